@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.22)
+project(cmcl VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release by default, but only when the user names no build type.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(CMCL_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CMCL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# Warnings on for the project's own targets. No -ffast-math: results must be reproducible.
+add_library(cmcl_warnings INTERFACE)
+target_compile_options(cmcl_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       -Wno-sign-conversion -ffp-contract=off)
+# GCC 12 false positives inside Eigen's SSE code and std::string concatenation (GCC PR 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(cmcl_warnings INTERFACE -Wno-maybe-uninitialized -Wno-restrict)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(box2d REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+
+# Source revision, recorded in results.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE CMCL_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT CMCL_REVISION)
+  set(CMCL_REVISION unknown)
+endif()
+
+# cmcl_module(NAME DEPS...): one library per top-level folder, sources in NAME/src,
+# public headers in NAME/include/cmcl/NAME, alias cmcl::NAME.
+function(cmcl_module name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/src/*.cpp)
+  add_library(cmcl_${name} STATIC ${sources})
+  add_library(cmcl::${name} ALIAS cmcl_${name})
+  target_include_directories(cmcl_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${name}/include)
+  target_link_libraries(cmcl_${name} PUBLIC ${ARGN} PRIVATE cmcl_warnings)
+endfunction()
+
+cmcl_module(localization Eigen3::Eigen)
+cmcl_module(world cmcl::localization Eigen3::Eigen box2d::box2d yaml-cpp opencv_core opencv_imgproc opencv_imgcodecs)
+target_compile_definitions(cmcl_world PRIVATE CMCL_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/world/maps")
+
+add_subdirectory(apps)
+
+if(CMCL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CMCL_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

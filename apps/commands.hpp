@@ -1,0 +1,11 @@
+#pragma once
+/// The cmcl subcommands; each takes the arguments after its name and returns the exit code.
+
+#include <string>
+#include <vector>
+
+namespace cmcl::apps {
+
+int map_command(const std::vector<std::string>& args);
+
+}  // namespace cmcl::apps

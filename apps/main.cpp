@@ -1,0 +1,40 @@
+/// cmcl: the command-line interface of the testbed (docs/cli.md).
+
+#include "commands.hpp"
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr const char* kUsage =
+    "cmcl: a deterministic testbed for resource-aware collaborative Monte Carlo localization\n\n"
+    "usage: cmcl <command> [arguments]\n\n"
+    "commands:\n"
+    "  map info|export|plan   inspect, rasterize and plan on maps\n"
+    "  --version              print the version and source revision\n\n"
+    "Every command has --help.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty()) {
+    std::cerr << kUsage;
+    return 2;
+  }
+  const std::string& command = args[0];
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (command == "--version") {
+    std::cout << "cmcl 0.1.0 (" << CMCL_REVISION << ")\n";
+    return 0;
+  }
+  if (command == "map") return cmcl::apps::map_command(rest);
+  std::cerr << "error: unknown command '" << command << "'\n\n" << kUsage;
+  return 2;
+}

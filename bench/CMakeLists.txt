@@ -1,0 +1,10 @@
+find_package(benchmark REQUIRED)
+
+# One benchmark program per file: bench/<name>_bench.cpp -> build/bin/<name>_bench.
+function(cmcl_benchmark name)
+  add_executable(${name}_bench ${name}_bench.cpp)
+  target_link_libraries(${name}_bench PRIVATE ${ARGN} benchmark::benchmark cmcl_warnings)
+  target_compile_definitions(${name}_bench PRIVATE CMCL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endfunction()
+
+cmcl_benchmark(world cmcl::world)

@@ -1,0 +1,48 @@
+#pragma once
+/// SE(2) poses and the helpers the filter needs: compose, inverse, relative motion, angle wrap.
+
+#include <Eigen/Core>
+
+#include <cmath>
+#include <numbers>
+
+namespace cmcl::localization {
+
+/// Angle wrapped to [-pi, pi), rad.
+inline double wrap_angle(double angle_rad) {
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  double a = std::fmod(angle_rad + std::numbers::pi, kTwoPi);
+  if (a < 0.0) a += kTwoPi;
+  return a - std::numbers::pi;
+}
+
+/// A planar rigid transform `a_T_b`: the pose of frame b in frame a (x, y in m, theta in rad).
+struct Pose2 {
+  double x = 0.0;
+  double y = 0.0;
+  double theta = 0.0;
+
+  Eigen::Vector2d translation() const { return {x, y}; }
+
+  /// a_T_c = a_T_b * b_T_c.
+  Pose2 operator*(const Pose2& b_T_c) const {
+    const double c = std::cos(theta), s = std::sin(theta);
+    return {x + c * b_T_c.x - s * b_T_c.y, y + s * b_T_c.x + c * b_T_c.y, wrap_angle(theta + b_T_c.theta)};
+  }
+  /// b_T_a from a_T_b.
+  Pose2 inverse() const {
+    const double c = std::cos(theta), s = std::sin(theta);
+    return {-c * x - s * y, s * x - c * y, wrap_angle(-theta)};
+  }
+  /// Maps a point given in frame b into frame a.
+  Eigen::Vector2d transform(const Eigen::Vector2d& p_b) const {
+    const double c = std::cos(theta), s = std::sin(theta);
+    return {x + c * p_b.x() - s * p_b.y(), y + s * p_b.x() + c * p_b.y()};
+  }
+};
+
+/// Motion from `map_T_prev` to `map_T_next` in the frame of `prev`: (forward, sideways, rotation),
+/// the proper SE(2) difference prev^-1 * next, rotation wrapped.
+inline Pose2 relative_motion(const Pose2& map_T_prev, const Pose2& map_T_next) { return map_T_prev.inverse() * map_T_next; }
+
+}  // namespace cmcl::localization

@@ -1,0 +1,1 @@
+#include "cmcl/localization/pose.hpp"

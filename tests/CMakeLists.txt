@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test program per module: tests/<module>/*_test.cpp.
+function(cmcl_module_tests module)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${module}_tests ${sources})
+  target_link_libraries(${module}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main cmcl_warnings)
+  target_include_directories(${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_compile_definitions(${module}_tests PRIVATE
+    CMCL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    CMCL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    CMCL_BINARY="$<TARGET_FILE:cmcl>")
+  if(module STREQUAL "apps")
+    add_dependencies(${module}_tests cmcl)
+  endif()
+  gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+cmcl_module_tests(localization cmcl::localization)
+cmcl_module_tests(world cmcl::world)
+cmcl_module_tests(apps cmcl::world)

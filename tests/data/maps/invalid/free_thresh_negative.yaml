@@ -1,0 +1,6 @@
+# expect: free_thresh: expected a number in [0, 1]
+image: map.pgm
+resolution: 0.05
+origin: [0, 0, 0]
+occupied_thresh: 0.65
+free_thresh: -0.1

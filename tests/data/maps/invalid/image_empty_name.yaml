@@ -1,0 +1,6 @@
+# expect: image: expected an image file name
+image: ''
+resolution: 0.05
+origin: [0, 0, 0]
+occupied_thresh: 0.65
+free_thresh: 0.196

@@ -1,0 +1,5 @@
+# expect: resolution: missing required key
+image: map.pgm
+origin: [0, 0, 0]
+occupied_thresh: 0.65
+free_thresh: 0.196

@@ -1,0 +1,3 @@
+# expect: not valid YAML
+image: [map.pgm
+resolution: 0.05

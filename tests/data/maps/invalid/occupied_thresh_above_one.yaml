@@ -1,0 +1,6 @@
+# expect: occupied_thresh: expected a number in [0, 1]
+image: map.pgm
+resolution: 0.05
+origin: [0, 0, 0]
+occupied_thresh: 1.5
+free_thresh: 0.196

@@ -1,0 +1,6 @@
+# expect: origin: expected a list of 3 numbers
+image: map.pgm
+resolution: 0.05
+origin: 0
+occupied_thresh: 0.65
+free_thresh: 0.196

@@ -1,0 +1,159 @@
+#include "cmcl/world/map.hpp"
+#include "cmcl/world/map_error.hpp"
+#include "cmcl/world/ros_map.hpp"
+#include "temp_dir.hpp"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+namespace cmcl::world {
+namespace {
+
+using testing::TempDir;
+
+std::string metadata(const std::string& image, const std::string& extra = "") {
+  return "image: " + image + "\nresolution: 0.1\norigin: [-1.0, 2.0, 0.0]\noccupied_thresh: 0.65\nfree_thresh: 0.196\n" + extra;
+}
+
+TEST(RosMap, PixelRulesFollowMapServer) {
+  RosMapMetadata meta;  // 0.65 / 0.196, trinary, not negated
+  EXPECT_EQ(occupancy_of_pixel(0, 255, meta), Cell::kOccupied);
+  EXPECT_EQ(occupancy_of_pixel(254, 255, meta), Cell::kFree);
+  EXPECT_EQ(occupancy_of_pixel(205, 255, meta), Cell::kUnknown);  // p = 0.19608 > 0.196
+  EXPECT_EQ(occupancy_of_pixel(254, 100, meta), Cell::kFree);     // alpha only matters between thresholds
+  meta.free_thresh = 0.25;                                         // the paper's maps
+  EXPECT_EQ(occupancy_of_pixel(205, 255, meta), Cell::kFree);
+  meta.negate = true;
+  EXPECT_EQ(occupancy_of_pixel(0, 255, meta), Cell::kFree);
+  EXPECT_EQ(occupancy_of_pixel(255, 255, meta), Cell::kOccupied);
+}
+
+TEST(RosMap, ThresholdsAreStrict) {
+  RosMapMetadata meta;
+  meta.occupied_thresh = 0.6;
+  meta.free_thresh = 0.2;
+  // p = (255 - 102) / 255 = 0.6 exactly: not greater than occupied_thresh.
+  EXPECT_EQ(occupancy_of_pixel(102, 255, meta), Cell::kUnknown);
+  EXPECT_EQ(occupancy_of_pixel(101, 255, meta), Cell::kOccupied);
+  // p = 51 / 255 = 0.2 exactly: not less than free_thresh.
+  EXPECT_EQ(occupancy_of_pixel(204, 255, meta), Cell::kUnknown);
+  EXPECT_EQ(occupancy_of_pixel(205, 255, meta), Cell::kFree);
+}
+
+TEST(RosMap, ScaleAndRawModes) {
+  RosMapMetadata scale;
+  scale.mode = MapMode::kScale;
+  EXPECT_EQ(occupancy_of_pixel(0, 255, scale), Cell::kOccupied);
+  EXPECT_EQ(occupancy_of_pixel(255, 255, scale), Cell::kFree);
+  const auto mid = static_cast<int>(occupancy_of_pixel(128, 255, scale));  // p = 0.498
+  EXPECT_GT(mid, 0);
+  EXPECT_LT(mid, 100);
+  EXPECT_NEAR(mid, 1 + 98 * (127.0 / 255 - 0.196) / (0.65 - 0.196), 1.0);
+  EXPECT_EQ(occupancy_of_pixel(128, 200, scale), Cell::kUnknown);  // translucent: unknown
+  RosMapMetadata raw;
+  raw.mode = MapMode::kRaw;
+  EXPECT_EQ(occupancy_of_pixel(0, 255, raw), Cell::kFree);
+  EXPECT_EQ(occupancy_of_pixel(100, 255, raw), Cell::kOccupied);
+  EXPECT_EQ(static_cast<int>(occupancy_of_pixel(42, 255, raw)), 42);
+  EXPECT_EQ(occupancy_of_pixel(101, 255, raw), Cell::kUnknown);
+}
+
+TEST(RosMap, RowZeroIsTheTopAndOriginIsLowerLeft) {
+  TempDir dir;
+  cv::Mat image(3, 4, CV_8UC1, cv::Scalar(254));
+  image.at<std::uint8_t>(0, 3) = 0;    // top-right pixel
+  image.at<std::uint8_t>(2, 0) = 205;  // bottom-left pixel
+  cv::imwrite(dir.file("m.pgm"), image);
+  const auto grid = load_ros_map(dir.write("m.yaml", metadata("m.pgm")));
+  ASSERT_EQ(grid.width, 4);
+  ASSERT_EQ(grid.height, 3);
+  EXPECT_EQ(grid.at({3, 2}), Cell::kOccupied);
+  EXPECT_EQ(grid.at({0, 0}), Cell::kUnknown);
+  EXPECT_EQ(grid.count(Cell::kFree), 10u);
+  EXPECT_DOUBLE_EQ(grid.origin_m.x(), -1.0);
+  EXPECT_DOUBLE_EQ(grid.origin_m.y(), 2.0);
+  EXPECT_EQ(grid.cell_at({-0.95, 2.05}), (CellIndex{0, 0}));
+  EXPECT_EQ(grid.cell_at({-1.0 + 0.35, 2.0 + 0.25}), (CellIndex{3, 2}));
+  EXPECT_TRUE(grid.center_of({3, 2}).isApprox(Eigen::Vector2d(-0.65, 2.25)));
+}
+
+TEST(RosMap, PngColourIsAveragedAndAlphaBelow255IsUnknown) {
+  TempDir dir;
+  cv::Mat image(1, 4, CV_8UC4);
+  image.at<cv::Vec4b>(0, 0) = {0, 0, 0, 255};        // black, opaque: occupied
+  image.at<cv::Vec4b>(0, 1) = {255, 255, 255, 255};  // white: free
+  image.at<cv::Vec4b>(0, 2) = {255, 255, 0, 255};    // average 170: p = 0.33, unknown
+  image.at<cv::Vec4b>(0, 3) = {200, 200, 200, 128};  // p = 0.216, translucent: unknown (trinary anyway)
+  cv::imwrite(dir.file("m.png"), image);
+  const auto grid = load_ros_map(dir.write("m.yaml", metadata("m.png")));
+  EXPECT_EQ(grid.at({0, 0}), Cell::kOccupied);
+  EXPECT_EQ(grid.at({1, 0}), Cell::kFree);
+  EXPECT_EQ(grid.at({2, 0}), Cell::kUnknown);
+  EXPECT_EQ(grid.at({3, 0}), Cell::kUnknown);
+}
+
+TEST(RosMap, OptionalKeysAndImagePathRelativeToYaml) {
+  TempDir dir;
+  std::filesystem::create_directories(dir.path() / "maps" / "img");
+  cv::Mat image(2, 2, CV_8UC1, cv::Scalar(0));
+  image.at<std::uint8_t>(0, 0) = 255;
+  cv::imwrite(dir.file("maps/img/m.pgm"), image);
+  const auto plain = load_ros_map(dir.write("maps/plain.yaml", metadata("img/m.pgm")));
+  const auto negated = load_ros_map(dir.write("maps/negated.yaml", metadata("img/m.pgm", "negate: 1\nmode: trinary\n")));
+  EXPECT_EQ(plain.count(Cell::kOccupied), 3u);
+  EXPECT_EQ(negated.count(Cell::kOccupied), 1u);
+  std::vector<std::string> unknown;
+  load_ros_map(dir.write("maps/extra.yaml", metadata("img/m.pgm", "comment: hello\n")), &unknown);
+  EXPECT_EQ(unknown, std::vector<std::string>{"comment"});
+}
+
+TEST(RosMap, ExportWritesMapSaverValuesAndReadsBack) {
+  TempDir dir;
+  OccupancyGrid grid(5, 3, 0.05, {-16.0, -16.0}, Cell::kUnknown);
+  grid.at({0, 0}) = Cell::kOccupied;
+  grid.at({4, 2}) = Cell::kFree;
+  grid.at({2, 1}) = Cell::kFree;
+  const std::string pgm = save_ros_map(grid, dir.file("out/exported.yaml"));
+  const cv::Mat image = cv::imread(pgm, cv::IMREAD_UNCHANGED);
+  ASSERT_EQ(image.type(), CV_8UC1);
+  EXPECT_EQ(image.at<std::uint8_t>(2, 0), 0);    // cell (0, 0) is the image's bottom-left
+  EXPECT_EQ(image.at<std::uint8_t>(0, 4), 254);
+  EXPECT_EQ(image.at<std::uint8_t>(0, 0), 205);
+  const auto back = load_ros_map(dir.file("out/exported.yaml"));
+  EXPECT_EQ(back.cells, grid.cells);
+  EXPECT_EQ(back.resolution_m, grid.resolution_m);
+  EXPECT_EQ(back.origin_m, grid.origin_m);
+}
+
+// Every file of tests/data/maps/invalid names the message it must produce on its first line
+// ("# expect: key: problem"); the message must also start with the file's path.
+TEST(RosMap, InvalidCorpusGivesMessagesNamingFileAndKey) {
+  const std::filesystem::path dir = std::filesystem::path(CMCL_TEST_DATA_DIR) / "maps" / "invalid";
+  int cases = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    std::ifstream in(entry.path());
+    std::string first;
+    std::getline(in, first);
+    const std::string tag = "# expect: ";
+    const std::string expected = first.rfind(tag, 0) == 0 ? first.substr(tag.size()) : "empty file";
+    SCOPED_TRACE(entry.path().filename().string());
+    try {
+      load_map(entry.path().string());
+      ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+      const std::string message = e.what();
+      EXPECT_EQ(message.rfind(entry.path().string(), 0), 0u) << message;
+      EXPECT_NE(message.find(expected), std::string::npos) << message;
+      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+    ++cases;
+  }
+  EXPECT_GE(cases, 40);
+}
+
+}  // namespace
+}  // namespace cmcl::world

@@ -1,0 +1,170 @@
+#include "cmcl/world/yaml_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace cmcl::world {
+
+YamlNode YamlNode::load_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return load_string(text.str(), path);
+}
+
+YamlNode YamlNode::load_string(const std::string& text, const std::string& file) {
+  auto name = std::make_shared<const std::string>(file);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "not valid YAML: " + e.msg);
+  }
+  if (!root || root.IsNull()) throw InputError(file, "", "empty file, expected a YAML map");
+  if (!root.IsMap()) throw InputError(file, 1, "", "expected a YAML map at the top level");
+  return YamlNode(root, name, "");
+}
+
+std::string YamlNode::describe() const {
+  if (!node_ || node_.IsNull()) return "nothing";
+  if (node_.IsScalar()) return "'" + node_.Scalar() + "'";
+  if (node_.IsSequence()) return "a list";
+  return "a map";
+}
+
+void YamlNode::fail(const std::string& problem) const { throw InputError(*file_, line(), key_, problem); }
+
+YamlNode YamlNode::operator[](const std::string& child) const {
+  if (!node_.IsMap()) fail("expected a map with key '" + child + "', got " + describe());
+  const YAML::Node value = node_[child];
+  const std::string path = key_.empty() ? child : key_ + "." + child;
+  if (!value) throw InputError(*file_, line(), path, "missing required key");
+  return YamlNode(value, file_, path);
+}
+
+std::optional<YamlNode> YamlNode::find(const std::string& child) const {
+  if (!has(child)) return std::nullopt;
+  return (*this)[child];
+}
+
+std::vector<YamlNode> YamlNode::elements() const {
+  if (!node_.IsSequence()) fail("expected a list, got " + describe());
+  std::vector<YamlNode> out;
+  out.reserve(node_.size());
+  for (std::size_t i = 0; i < node_.size(); ++i) {
+    out.push_back(YamlNode(node_[i], file_, key_ + "[" + std::to_string(i) + "]"));
+  }
+  return out;
+}
+
+void YamlNode::expect_keys(std::initializer_list<const char*> allowed) const {
+  if (!node_.IsMap()) fail("expected a map, got " + describe());
+  for (const auto& entry : node_) {
+    const std::string name = entry.first.as<std::string>();
+    const bool known = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return name == a; });
+    if (!known) {
+      std::string list;
+      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      const std::string path = key_.empty() ? name : key_ + "." + name;
+      throw InputError(*file_, entry.first.Mark().line + 1, path, "unknown key, expected one of: " + list);
+    }
+  }
+}
+
+double YamlNode::as_double() const {
+  if (node_.IsScalar()) {
+    const std::string& s = node_.Scalar();
+    std::size_t used = 0;
+    try {
+      const double v = std::stod(s, &used);
+      if (used == s.size() && std::isfinite(v)) return v;
+    } catch (const std::exception&) {
+    }
+  }
+  fail("expected a number, got " + describe());
+}
+
+double YamlNode::as_double(double lo, double hi) const {
+  const double v = as_double();
+  if (!(v >= lo && v <= hi)) {
+    std::ostringstream msg;
+    msg << "expected a number in [" << lo << ", " << hi << "], got " << v;
+    fail(msg.str());
+  }
+  return v;
+}
+
+long long YamlNode::as_int() const {
+  if (node_.IsScalar()) {
+    const std::string& s = node_.Scalar();
+    std::size_t used = 0;
+    try {
+      const long long v = std::stoll(s, &used);
+      if (used == s.size()) return v;
+    } catch (const std::exception&) {
+    }
+  }
+  fail("expected an integer, got " + describe());
+}
+
+long long YamlNode::as_int(long long lo, long long hi) const {
+  const long long v = as_int();
+  if (v < lo || v > hi) {
+    fail("expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(v));
+  }
+  return v;
+}
+
+bool YamlNode::as_bool() const {
+  if (node_.IsScalar()) {
+    const std::string& s = node_.Scalar();
+    if (s == "true" || s == "True" || s == "1") return true;
+    if (s == "false" || s == "False" || s == "0") return false;
+  }
+  fail("expected true or false, got " + describe());
+}
+
+std::string YamlNode::as_string() const {
+  if (!node_.IsScalar()) fail("expected a string, got " + describe());
+  return node_.Scalar();
+}
+
+std::string YamlNode::as_choice(std::initializer_list<const char*> choices) const {
+  const std::string s = as_string();
+  std::string list;
+  for (const char* c : choices) {
+    if (s == c) return s;
+    list += (list.empty() ? "" : ", ") + std::string(c);
+  }
+  fail("expected one of " + list + ", got '" + s + "'");
+}
+
+std::vector<double> YamlNode::as_numbers(std::size_t n) const {
+  if (!node_.IsSequence() || node_.size() != n) {
+    fail("expected a list of " + std::to_string(n) + " numbers, got " + describe() +
+         (node_.IsSequence() ? " of " + std::to_string(node_.size()) : std::string()));
+  }
+  std::vector<double> out;
+  for (const YamlNode& e : elements()) out.push_back(e.as_double());
+  return out;
+}
+
+Eigen::Vector2d YamlNode::as_vec2() const {
+  const auto v = as_numbers(2);
+  return {v[0], v[1]};
+}
+
+double YamlNode::get_double(const std::string& child, double fallback) const {
+  const auto n = find(child);
+  return n ? n->as_double() : fallback;
+}
+
+bool YamlNode::get_bool(const std::string& child, bool fallback) const {
+  const auto n = find(child);
+  return n ? n->as_bool() : fallback;
+}
+
+}  // namespace cmcl::world
