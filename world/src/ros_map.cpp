@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 namespace cmcl::world {
@@ -38,6 +39,22 @@ std::string shortest(double v) {
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
   return std::string(buffer, result.ptr);
+}
+
+/// cv::imread, with OpenCV 4.6's own report of a decoding failure (written to std::cerr) kept
+/// back: the caller turns the failure into an InputError that names the YAML key.
+cv::Mat read_image_quietly(const std::string& path) {
+  std::ostringstream swallowed;
+  std::streambuf* previous = std::cerr.rdbuf(swallowed.rdbuf());
+  cv::Mat image;
+  try {
+    image = cv::imread(path, cv::IMREAD_UNCHANGED);
+  } catch (...) {
+    std::cerr.rdbuf(previous);
+    throw;
+  }
+  std::cerr.rdbuf(previous);
+  return image;
 }
 
 RosMapMetadata read_metadata(const YamlNode& root) {
@@ -97,7 +114,7 @@ OccupancyGrid load_ros_map(const std::string& yaml_path, std::vector<std::string
   if (!fs::is_regular_file(image_path)) {
     root["image"].fail("image file '" + image_path.string() + "' does not exist");
   }
-  cv::Mat image = cv::imread(image_path.string(), cv::IMREAD_UNCHANGED);
+  cv::Mat image = read_image_quietly(image_path.string());
   if (image.empty()) root["image"].fail("cannot decode '" + image_path.string() + "', expected a PGM or PNG image");
   if (image.depth() == CV_16U) image.convertTo(image, CV_8U, 1.0 / 257.0);
   if (image.depth() != CV_8U) root["image"].fail("expected an 8- or 16-bit image, got another pixel depth");

@@ -1,0 +1,525 @@
+#include "cmcl/localization/kernel_thinning.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <set>
+#include <vector>
+
+#include "cmcl/localization/random.hpp"
+
+namespace cmcl::localization {
+namespace {
+
+// A fixed sequence of uniforms; counts the draws so tests can check the documented consumption.
+struct Sequence {
+  std::vector<double> values;
+  std::size_t drawn = 0;
+
+  UniformSource source() {
+    return [this] {
+      EXPECT_LT(drawn, values.size()) << "more uniforms drawn than supplied";
+      return drawn < values.size() ? values[drawn++] : 0.5;
+    };
+  }
+};
+
+UniformSource rng_source(Rng& rng) {
+  return [&rng] { return rng.uniform01(); };
+}
+
+PointSet2 gaussian_points(std::size_t n, std::uint64_t seed) {
+  Rng rng = Rng::stream(seed, "test/gaussian");
+  PointSet2 points(static_cast<Eigen::Index>(n), 2);
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    points(i, 0) = rng.normal();
+    points(i, 1) = rng.normal();
+  }
+  return points;
+}
+
+// §6: 4 equal components, means 3 (+-1, +-1), unit variance.
+PointSet2 mog_points(std::size_t n, std::uint64_t seed) {
+  Rng rng = Rng::stream(seed, "test/mog");
+  PointSet2 points(static_cast<Eigen::Index>(n), 2);
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    const std::uint64_t c = rng.uniform_index(4);
+    points(i, 0) = ((c & 1) != 0 ? 3.0 : -3.0) + rng.normal();
+    points(i, 1) = ((c & 2) != 0 ? 3.0 : -3.0) + rng.normal();
+  }
+  return points;
+}
+
+PointSet2 select_rows(const PointSet2& points, const IndexList& rows) {
+  PointSet2 out(static_cast<Eigen::Index>(rows.size()), 2);
+  for (std::size_t k = 0; k < rows.size(); ++k) out.row(static_cast<Eigen::Index>(k)) = points.row(static_cast<Eigen::Index>(rows[k]));
+  return out;
+}
+
+// MMD of an equal-weight coreset (positions of `kernel`) to the uniform measure on all positions.
+double coreset_mmd(const KernelMatrix& kernel, const std::vector<double>& row_means, const IndexList& coreset) {
+  const double mean_k = std::accumulate(row_means.begin(), row_means.end(), 0.0) / static_cast<double>(row_means.size());
+  return std::sqrt(std::max(0.0, relative_mmd2(kernel, row_means, coreset) + mean_k));
+}
+
+std::size_t distinct(const IndexList& list) { return std::set<std::size_t>(list.begin(), list.end()).size(); }
+
+bool is_partition(IndexList a, const IndexList& b, const IndexList& whole) {
+  a.insert(a.end(), b.begin(), b.end());
+  std::sort(a.begin(), a.end());
+  IndexList sorted_whole = whole;
+  std::sort(sorted_whole.begin(), sorted_whole.end());
+  return a == sorted_whole;
+}
+
+IndexList iota(std::size_t n) {
+  IndexList list(n);
+  std::iota(list.begin(), list.end(), std::size_t{0});
+  return list;
+}
+
+// §8 item 8 golden points; kernel exp(-|x - y|^2 / 2), i.e. lambda^2 = 2.
+PointSet2 golden_points() {
+  PointSet2 points(16, 2);
+  points << 0, 0, 1, .5, -.5, 1.2, 2, -1, .3, .3, -1.5, -.7, 1.1, 1.9, .8, -.2, -.9, .4, 2.4, .6, .1, -1.6, -2, 1,
+      1.6, -1.9, -.3, -.4, .6, 2.3, -1.2, -1.8;
+  return points;
+}
+
+const std::vector<double> kGoldenU = {.05, .95, .5, .25, .75, .1, .9, .6};
+
+std::vector<double> golden_split_uniforms() {
+  std::vector<double> u = kGoldenU;
+  u.insert(u.end(), kGoldenU.rbegin(), kGoldenU.rend());
+  return u;
+}
+
+double golden_mmd(const IndexList& coreset) {
+  const PointSet2 points = golden_points();
+  return mmd(select_rows(points, coreset), {}, points, {}, 2.0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// §8 items 1-7: structure.
+
+TEST(KernelThinning, OutputLengthIsTwoToTheFloorLog4N) {
+  const std::vector<std::pair<std::size_t, std::size_t>> cases = {
+      {1, 1},  {3, 1},   {4, 2},    {15, 2},   {16, 4},    {17, 4},    {64, 8},
+      {100, 8}, {1000, 16}, {1024, 32}, {2000, 32}, {4096, 64}, {10000, 64}};
+  CompressPPWorkspace workspace;
+  for (const auto& [n, expected] : cases) {
+    const PointSet2 points = gaussian_points(n, n);
+    for (int g = 0; g <= 4; ++g) {
+      const IndexList out = compresspp_kt(points, CompressPPConfig{.g = g}, 7, workspace);
+      ASSERT_EQ(out.size(), expected) << "n = " << n << ", g = " << g;
+      for (const std::size_t index : out) EXPECT_LT(index, n);
+    }
+  }
+  EXPECT_TRUE(compresspp_kt(PointSet2(0, 2), CompressPPConfig{}, 7).empty());
+}
+
+TEST(KernelThinning, PowerOfFourPreThinning) {
+  const IndexList kept = power_of_four_subsample(10000);
+  ASSERT_EQ(kept.size(), 4096u);
+  EXPECT_EQ(kept.front(), 0u);
+  EXPECT_EQ(kept.back(), 9999u);
+  for (std::size_t k = 1; k < kept.size(); ++k) EXPECT_LT(kept[k - 1], kept[k]);
+  EXPECT_EQ(power_of_four_subsample(4096), iota(4096));
+  EXPECT_EQ(power_of_four_subsample(3), IndexList{2});
+  EXPECT_EQ(power_of_four_subsample(2000).size(), 1024u);
+  // linspace(5, 0, 4) = 5, 3.33, 1.67, 0 -> 5, 3, 1, 0.
+  EXPECT_EQ(power_of_four_subsample(6), (IndexList{0, 1, 3, 5}));
+}
+
+TEST(KernelThinning, InvalidConfigThrows) {
+  const PointSet2 points = gaussian_points(64, 1);
+  EXPECT_THROW(compresspp_kt(points, CompressPPConfig{.g = -1}, 1), std::invalid_argument);
+  EXPECT_THROW(compresspp_kt(points, CompressPPConfig{.delta = 0.0}, 1), std::invalid_argument);
+  EXPECT_THROW(compresspp_kt(points, CompressPPConfig{.lambda2 = -1.0}, 1), std::invalid_argument);
+  EXPECT_THROW(compresspp_kt(points, CompressPPConfig{.num_bins = 2}, 1), std::invalid_argument);
+}
+
+TEST(KernelThinning, KernelHalvingPartitionsAndFirstPairIsAFairCoin) {
+  const PointSet2 points = gaussian_points(64, 3);
+  KernelMatrix kernel;
+  kernel.assign_gaussian(points, 1.0);
+  IndexList positions = iota(64);
+  std::reverse(positions.begin(), positions.end());
+  Rng rng(11);
+  const KernelHalves halves = kernel_halving(kernel, positions, 0.5, rng_source(rng));
+  EXPECT_EQ(halves.left.size(), 32u);
+  EXPECT_EQ(halves.right.size(), 32u);
+  EXPECT_TRUE(is_partition(halves.left, halves.right, positions));
+
+  // alpha = 0 for the first pair, so P = 1/2: u <= P swaps (idx[1] goes to L).
+  for (const auto& [u, expected] : {std::pair{0.4, positions[1]}, std::pair{0.6, positions[0]}}) {
+    Sequence seq{std::vector<double>(32, 0.5)};
+    seq.values[0] = u;
+    const KernelHalves h = kernel_halving(kernel, positions, 0.5, seq.source());
+    EXPECT_EQ(h.left[0], expected) << "u = " << u;
+    EXPECT_EQ(seq.drawn, 32u);
+  }
+}
+
+TEST(KernelThinning, IdenticalPointsGiveNoNaN) {
+  const PointSet2 points = PointSet2::Constant(16, 2, 0.25);
+  KernelMatrix kernel;
+  kernel.assign_gaussian(points, 1.0);
+  Rng rng(5);
+  const KernelHalves halves = kernel_halving(kernel, iota(16), 0.5, rng_source(rng));
+  EXPECT_TRUE(is_partition(halves.left, halves.right, iota(16)));
+  const IndexList thinned = kt_thin(kernel, 2, 0.5, rng_source(rng));
+  const std::vector<double> means = kernel_row_means(kernel);
+  EXPECT_FALSE(std::isnan(relative_mmd2(kernel, means, thinned)));
+  EXPECT_EQ(coreset_mmd(kernel, means, thinned), 0.0);
+  // goodpoints: 16 equal points, g = 0 -> [0, 0, 0, 0]; here the index is that of the first
+  // bin's four-point halving, which depends on the stream.
+  const IndexList out = compresspp_kt(points, CompressPPConfig{.g = 0}, 3);
+  ASSERT_EQ(out.size(), 4u);
+  EXPECT_LT(out[0], 2u);
+  for (const std::size_t index : out) EXPECT_EQ(index, out[0]);
+}
+
+TEST(KernelThinning, KtSplitGivesDisjointCandidatesCoveringAllPoints) {
+  const PointSet2 points = mog_points(256, 4);
+  KernelMatrix kernel;
+  kernel.assign_gaussian(points, 8.0);
+  for (int m = 0; m <= 4; ++m) {
+    Sequence seq{std::vector<double>(static_cast<std::size_t>(m) * 128)};
+    Rng rng(static_cast<std::uint64_t>(m));
+    for (double& u : seq.values) u = rng.uniform01();
+    const std::vector<IndexList> lists = kt_split(kernel, m, 0.5, seq.source());
+    EXPECT_EQ(seq.drawn, static_cast<std::size_t>(m) * 128);
+    ASSERT_EQ(lists.size(), std::size_t{1} << m);
+    IndexList all;
+    for (const IndexList& list : lists) {
+      EXPECT_EQ(list.size(), 256u >> m);
+      all.insert(all.end(), list.begin(), list.end());
+    }
+    EXPECT_TRUE(is_partition(all, {}, iota(256)));
+  }
+}
+
+TEST(KernelThinning, RefineNeverIncreasesMmd) {
+  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+    const PointSet2 points = mog_points(128, seed);
+    KernelMatrix kernel;
+    kernel.assign_gaussian(points, 1.0 + static_cast<double>(seed));
+    const std::vector<double> means = kernel_row_means(kernel);
+    Rng rng(seed);
+    const std::vector<IndexList> candidates = kt_split(kernel, 3, 0.5, rng_source(rng));
+    const IndexList baseline = thinning_baseline(128, 16);
+    IndexList best = kt_swap_best(kernel, means, candidates);
+    const double mmd_baseline = coreset_mmd(kernel, means, baseline);
+    const double mmd_best = coreset_mmd(kernel, means, best);
+    for (const IndexList& candidate : candidates) EXPECT_LE(mmd_best, coreset_mmd(kernel, means, candidate) + 1e-12);
+    EXPECT_LE(mmd_best, mmd_baseline + 1e-12);
+
+    IndexList refined = best;
+    kt_refine(kernel, means, refined);
+    EXPECT_LE(coreset_mmd(kernel, means, refined), mmd_best + 1e-12);
+
+    // Unique variant: C and N stay a partition of all positions.
+    IndexList coreset = best;
+    IndexList complement;
+    const std::set<std::size_t> in_best(best.begin(), best.end());
+    for (std::size_t y = 0; y < 128; ++y) {
+      if (in_best.count(y) == 0) complement.push_back(y);
+    }
+    kt_refine_unique(kernel, means, coreset, complement);
+    EXPECT_EQ(distinct(coreset), coreset.size());
+    EXPECT_TRUE(is_partition(coreset, complement, iota(128)));
+    EXPECT_LE(coreset_mmd(kernel, means, coreset), mmd_best + 1e-12);
+    EXPECT_LE(coreset_mmd(kernel, means, refined), coreset_mmd(kernel, means, coreset) + 1e-12);
+  }
+}
+
+TEST(KernelThinning, HalveAndCompressOutputsAreDistinct) {
+  const PointSet2 points = mog_points(4096, 6);
+  KernelMatrix kernel;
+  const IndexList first = iota(256);
+  kernel.assign_gaussian(points, first, 1.0);
+  Rng rng(2);
+  Sequence seq{std::vector<double>(129)};
+  for (double& u : seq.values) u = rng.uniform01();
+  const IndexList halved = symmetrized_halving(kernel, 1e-3, seq.source());
+  EXPECT_EQ(seq.drawn, 129u);
+  EXPECT_EQ(halved.size(), 128u);
+  EXPECT_EQ(distinct(halved), 128u);
+
+  // The compress stage of Compress++ (4 bins of 1024): 2^(g+1) sqrt(n') distinct points.
+  for (int g = 0; g <= 4; ++g) {
+    IndexList merged;
+    for (std::size_t b = 0; b < 4; ++b) {
+      IndexList bin(1024);
+      std::iota(bin.begin(), bin.end(), b * 1024);
+      const IndexList part = compress(points, bin, g, 1e-7, 1.0, rng_source(rng), kernel);
+      EXPECT_EQ(part.size(), (std::size_t{1} << g) * 32u);
+      for (const std::size_t index : part) EXPECT_EQ(index / 1024, b);
+      merged.insert(merged.end(), part.begin(), part.end());
+    }
+    EXPECT_EQ(merged.size(), (std::size_t{2} << g) * 64u) << "g = " << g;
+    EXPECT_EQ(distinct(merged), merged.size()) << "g = " << g;
+  }
+}
+
+TEST(KernelThinning, SameSeedSameOutput) {
+  const PointSet2 points = mog_points(10000, 8);
+  CompressPPWorkspace workspace;
+  const IndexList a = compresspp_kt(points, CompressPPConfig{}, 42, workspace);
+  const IndexList b = compresspp_kt(points, CompressPPConfig{}, 42, workspace);
+  const IndexList c = compresspp_kt(points, CompressPPConfig{}, 42);
+  const IndexList d = compresspp_kt(points, CompressPPConfig{}, 43, workspace);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a, c);
+  EXPECT_NE(a, d);
+}
+
+TEST(KernelThinning, ScalingTheKernelDoesNotChangeTheOutput) {
+  const PointSet2 points = mog_points(256, 9);
+  KernelMatrix kernel;
+  kernel.assign_gaussian(points, 2.0);
+  Eigen::MatrixXd values(256, 256);
+  for (Eigen::Index i = 0; i < 256; ++i) {
+    for (Eigen::Index j = 0; j < 256; ++j) values(i, j) = kernel(static_cast<std::size_t>(i), static_cast<std::size_t>(j));
+  }
+  Rng rng(4);
+  std::vector<double> u(4 * 128 + 1);
+  for (double& v : u) v = rng.uniform01();
+  for (const double scale : {2.5, 0.3}) {
+    KernelMatrix scaled;
+    scaled.assign(values * scale);
+    Sequence s1{u};
+    Sequence s2{u};
+    EXPECT_EQ(kt_thin(kernel, 4, 0.5, s1.source()), kt_thin(scaled, 4, 0.5, s2.source())) << scale;
+    Sequence s3{u};
+    Sequence s4{u};
+    EXPECT_EQ(symmetrized_halving(kernel, 1e-3, s3.source()), symmetrized_halving(scaled, 1e-3, s4.source()))
+        << scale;
+  }
+}
+
+TEST(KernelThinning, KernelMatrixAndMmdAgainstBruteForce) {
+  const PointSet2 p = mog_points(40, 10);
+  const PointSet2 q = gaussian_points(30, 10);
+  KernelMatrix kernel;
+  kernel.assign_gaussian(p, 1.7);
+  std::vector<double> wp(40);
+  std::vector<double> wq(30);
+  Rng rng(1);
+  for (double& w : wp) w = rng.uniform01();
+  for (double& w : wq) w = rng.uniform01();
+  double pp = 0.0;
+  double qq = 0.0;
+  double pq = 0.0;
+  auto k = [](const auto& a, const auto& b) { return std::exp(-(a - b).squaredNorm() / 1.7); };
+  for (Eigen::Index i = 0; i < 40; ++i) {
+    for (Eigen::Index j = 0; j < 40; ++j) {
+      EXPECT_NEAR(kernel(static_cast<std::size_t>(i), static_cast<std::size_t>(j)), k(p.row(i), p.row(j)), 1e-15);
+      pp += wp[static_cast<std::size_t>(i)] * wp[static_cast<std::size_t>(j)] * k(p.row(i), p.row(j));
+    }
+    for (Eigen::Index j = 0; j < 30; ++j) pq += wp[static_cast<std::size_t>(i)] * wq[static_cast<std::size_t>(j)] * k(p.row(i), q.row(j));
+  }
+  for (Eigen::Index i = 0; i < 30; ++i) {
+    for (Eigen::Index j = 0; j < 30; ++j) qq += wq[static_cast<std::size_t>(i)] * wq[static_cast<std::size_t>(j)] * k(q.row(i), q.row(j));
+  }
+  EXPECT_NEAR(mmd(p, wp, q, wq, 1.7), std::sqrt(pp + qq - 2.0 * pq), 1e-12);
+  EXPECT_NEAR(gaussian_kernel_mean(p, wp, q, wq, 1.7), pq, 1e-12);
+  EXPECT_EQ(mmd(p, {}, p, {}, 1.7), 0.0);
+  // Far apart points: the kernel underflows to exactly 0.
+  PointSet2 far(2, 2);
+  far << 0, 0, 1e3, 0;
+  kernel.assign_gaussian(far, 1.0);
+  EXPECT_EQ(kernel(0, 1), 0.0);
+  EXPECT_EQ(kernel(1, 1), 1.0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// §8 item 8: golden vectors from goodpoints' ktc.
+
+TEST(KernelThinning, GoldenKernelEntry) {
+  KernelMatrix kernel;
+  kernel.assign_gaussian(golden_points(), 2.0);
+  EXPECT_NEAR(kernel(0, 1), 0.535261428519, 1e-12);
+  EXPECT_EQ(kernel(0, 1), kernel(1, 0));
+}
+
+TEST(KernelThinning, GoldenKernelHalving) {
+  KernelMatrix kernel;
+  kernel.assign_gaussian(golden_points(), 2.0);
+  Sequence seq{kGoldenU};
+  const KernelHalves halves = kernel_halving(kernel, iota(16), 0.5, seq.source());
+  EXPECT_EQ(halves.left, (IndexList{1, 2, 5, 7, 8, 11, 12, 14}));
+  EXPECT_EQ(halves.right, (IndexList{0, 3, 4, 6, 9, 10, 13, 15}));
+  EXPECT_EQ(seq.drawn, 8u);
+}
+
+TEST(KernelThinning, GoldenKtSplitBestRefine) {
+  KernelMatrix kernel;
+  kernel.assign_gaussian(golden_points(), 2.0);
+  Sequence seq{golden_split_uniforms()};
+  const std::vector<IndexList> candidates = kt_split(kernel, 2, 0.5, seq.source());
+  EXPECT_EQ(seq.drawn, 16u);
+  ASSERT_EQ(candidates.size(), 4u);
+  EXPECT_EQ(candidates[0], (IndexList{1, 5, 11, 12}));
+  EXPECT_EQ(candidates[1], (IndexList{2, 7, 8, 14}));
+  EXPECT_EQ(candidates[2], (IndexList{3, 4, 9, 15}));
+  EXPECT_EQ(candidates[3], (IndexList{0, 6, 10, 13}));
+
+  const std::vector<double> means = kernel_row_means(kernel);
+  const IndexList baseline = thinning_baseline(16, 4);
+  EXPECT_EQ(baseline, (IndexList{3, 7, 11, 15}));
+  const IndexList best = kt_swap_best(kernel, means, candidates);
+  EXPECT_EQ(best, (IndexList{1, 5, 11, 12}));
+
+  IndexList refined = best;
+  kt_refine(kernel, means, refined);
+  EXPECT_EQ(refined, (IndexList{4, 13, 6, 3}));
+  IndexList unique = best;
+  IndexList complement = {0, 2, 3, 4, 6, 7, 8, 9, 10, 13, 14, 15};
+  kt_refine_unique(kernel, means, unique, complement);
+  EXPECT_EQ(unique, (IndexList{4, 13, 6, 3}));
+
+  Sequence again{golden_split_uniforms()};
+  EXPECT_EQ(kt_thin(kernel, 2, 0.5, again.source()), (IndexList{4, 13, 6, 3}));
+
+  // MMD to the 16 points, through mmd() and through the kernel matrix.
+  EXPECT_NEAR(golden_mmd(baseline), 0.372210, 1e-6);
+  const std::vector<double> expected = {0.347938, 0.362626, 0.360030, 0.371148};
+  for (std::size_t c = 0; c < 4; ++c) EXPECT_NEAR(golden_mmd(candidates[c]), expected[c], 1e-6) << c;
+  EXPECT_NEAR(golden_mmd(refined), 0.273508, 1e-6);
+  EXPECT_NEAR(coreset_mmd(kernel, means, refined), 0.273508, 1e-6);
+  EXPECT_NEAR(coreset_mmd(kernel, means, baseline), 0.372210, 1e-6);
+}
+
+TEST(KernelThinning, GoldenFourPointHalving) {
+  const PointSet2 points = golden_points().topRows(4);
+  KernelMatrix kernel;
+  kernel.assign_gaussian(points, 2.0);
+  Sequence low{{0.3}};
+  EXPECT_EQ(four_point_halving(kernel, low.source()), (IndexList{0, 3}));
+  Sequence high{{0.7}};
+  EXPECT_EQ(four_point_halving(kernel, high.source()), (IndexList{1, 2}));
+  Sequence through_halve{{0.3}};
+  EXPECT_EQ(symmetrized_halving(kernel, 0.5, through_halve.source()), (IndexList{0, 3}));
+  EXPECT_EQ(through_halve.drawn, 1u);
+}
+
+// ---------------------------------------------------------------------------------------------
+// §8 items 9-13: statistics over seeds 0 ... 19, n = 4096 i.i.d. points, 64-point coresets,
+// MMD to the input set. About 0.1 s per seed and target in Release.
+
+constexpr std::uint64_t kSeeds = 20;
+constexpr std::size_t kN = 4096;
+
+struct Scenario {
+  bool mog = true;
+  double lambda2 = 8.0;
+  bool with_g0 = false;
+  bool with_g4_and_kt = false;
+};
+
+struct Measured {
+  double iid = 0.0;  // means over seeds
+  double g0 = 0.0;
+  double g3 = 0.0;
+  double g4 = 0.0;
+  double kt = 0.0;
+  double distinct_g0 = 0.0;
+  double distinct_g3 = 0.0;
+};
+
+Measured measure(const Scenario& scenario) {
+  Measured sum;
+  KernelMatrix kernel;
+  CompressPPWorkspace workspace;
+  for (std::uint64_t seed = 0; seed < kSeeds; ++seed) {
+    const PointSet2 points = scenario.mog ? mog_points(kN, seed) : gaussian_points(kN, seed);
+    kernel.assign_gaussian(points, scenario.lambda2);
+    const std::vector<double> means = kernel_row_means(kernel);
+    Rng iid_rng = Rng::stream(seed, "test/iid");
+    IndexList iid(64);
+    for (std::size_t& index : iid) index = iid_rng.uniform_index(kN);
+    sum.iid += coreset_mmd(kernel, means, iid);
+    const IndexList g3 = compresspp_kt(points, CompressPPConfig{.g = 3, .lambda2 = scenario.lambda2}, seed, workspace);
+    sum.g3 += coreset_mmd(kernel, means, g3);
+    sum.distinct_g3 += static_cast<double>(distinct(g3));
+    if (scenario.with_g0) {
+      const IndexList g0 = compresspp_kt(points, CompressPPConfig{.g = 0, .lambda2 = scenario.lambda2}, seed, workspace);
+      sum.g0 += coreset_mmd(kernel, means, g0);
+      sum.distinct_g0 += static_cast<double>(distinct(g0));
+    }
+    if (scenario.with_g4_and_kt) {
+      const IndexList g4 = compresspp_kt(points, CompressPPConfig{.g = 4, .lambda2 = scenario.lambda2}, seed, workspace);
+      sum.g4 += coreset_mmd(kernel, means, g4);
+      Rng kt_rng = Rng::stream(seed, "test/kt");
+      sum.kt += coreset_mmd(kernel, means, kt_thin(kernel, 6, 0.5, rng_source(kt_rng)));
+    }
+  }
+  const double count = static_cast<double>(kSeeds);
+  for (double* value : {&sum.iid, &sum.g0, &sum.g3, &sum.g4, &sum.kt, &sum.distinct_g0, &sum.distinct_g3}) {
+    *value /= count;
+  }
+  std::printf("[ measured ] %s lambda2 = %g: MMD_in iid %.4f, g0 %.4f, g3 %.4f, g4 %.4f, KT %.4f; "
+              "distinct g0 %.1f, g3 %.1f\n",
+              scenario.mog ? "MoG" : "N(0, I)", scenario.lambda2, sum.iid, sum.g0, sum.g3, sum.g4, sum.kt,
+              sum.distinct_g0, sum.distinct_g3);
+  return sum;
+}
+
+const Measured& mog_wide() {
+  static const Measured measured = measure({.mog = true, .lambda2 = 8.0, .with_g0 = true, .with_g4_and_kt = true});
+  return measured;
+}
+
+const Measured& gaussian_wide() {
+  static const Measured measured = measure({.mog = false, .lambda2 = 8.0, .with_g0 = false, .with_g4_and_kt = true});
+  return measured;
+}
+
+const Measured& mog_cmcl() {
+  static const Measured measured = measure({.mog = true, .lambda2 = 1.0});
+  return measured;
+}
+
+// Item 9 (spec: g3 0.0112, iid/g3 9.9).
+TEST(KernelThinningStatistics, MogWideKernelBeatsIidTenfold) {
+  const Measured& m = mog_wide();
+  EXPECT_LE(m.g3, 0.016);
+  EXPECT_GE(m.iid / m.g3, 5.0);
+}
+
+// Item 10 (spec: ratios 13 and 3.4).
+TEST(KernelThinningStatistics, GaussianAndCmclKernelBeatIid) {
+  const Measured& gaussian = gaussian_wide();
+  EXPECT_GE(gaussian.iid / gaussian.g3, 6.0);
+  const Measured& cmcl = mog_cmcl();
+  EXPECT_GE(cmcl.iid / cmcl.g3, 2.5);
+}
+
+// Item 11 (spec: 0.0112 vs 0.0318).
+TEST(KernelThinningStatistics, LargerGIsBetterOnAverage) {
+  const Measured& m = mog_wide();
+  EXPECT_LT(m.g3, m.g0);
+}
+
+// Item 12 (spec: g4 within 1.4 % (MoG) and 2 % (Gaussian) of full KT).
+TEST(KernelThinningStatistics, G4IsWithinFifteenPercentOfFullKt) {
+  for (const Measured* m : {&mog_wide(), &gaussian_wide()}) {
+    EXPECT_LE(m->g4, 1.15 * m->kt);
+    EXPECT_LT(m->kt, m->g0 > 0.0 ? m->g0 : m->iid);
+  }
+}
+
+// Item 13 (spec: 62.8 and 63.5 distinct of 64 at g = 3, 55 at g = 0).
+TEST(KernelThinningStatistics, FinalStageDuplicatesAreRare) {
+  EXPECT_GE(mog_wide().distinct_g3, 60.0);
+  EXPECT_GE(mog_cmcl().distinct_g3, 60.0);
+  EXPECT_LT(mog_wide().distinct_g0, 64.0);
+}
+
+}  // namespace
+}  // namespace cmcl::localization
