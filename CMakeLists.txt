@@ -50,6 +50,9 @@ endfunction()
 cmcl_module(localization Eigen3::Eigen)
 cmcl_module(world cmcl::localization Eigen3::Eigen box2d::box2d yaml-cpp opencv_core opencv_imgproc opencv_imgcodecs)
 target_compile_definitions(cmcl_world PRIVATE CMCL_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/world/maps")
+cmcl_module(robots cmcl::world cmcl::localization box2d::box2d)
+cmcl_module(scenarios cmcl::world cmcl::robots yaml-cpp)
+cmcl_module(sim cmcl::world cmcl::robots cmcl::scenarios cmcl::localization box2d::box2d)
 
 add_subdirectory(apps)
 

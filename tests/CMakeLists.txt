@@ -22,4 +22,7 @@ endfunction()
 
 cmcl_module_tests(localization cmcl::localization)
 cmcl_module_tests(world cmcl::world)
+cmcl_module_tests(robots cmcl::robots)
+cmcl_module_tests(scenarios cmcl::scenarios)
+cmcl_module_tests(sim cmcl::sim)
 cmcl_module_tests(apps cmcl::world)

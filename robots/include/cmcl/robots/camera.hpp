@@ -1,0 +1,34 @@
+#pragma once
+/// Forward camera that detects other robots (paper Sec. V-A): identity known, relative range and
+/// bearing with zero-mean noise sigma_r = 0.05 r, sigma_theta = 0.03 rad.
+
+#include "cmcl/localization/pose.hpp"
+#include "cmcl/localization/random.hpp"
+#include "cmcl/robots/sensors_config.hpp"
+
+#include <box2d/box2d.h>
+
+#include <optional>
+
+namespace cmcl::robots {
+
+/// Range and bearing of a target's centre in the observer's frame.
+struct RangeBearing {
+  double range_m = 0.0;
+  double bearing_rad = 0.0;  ///< counter-clockwise from the observer's x axis
+};
+
+/// True range and bearing of `map_T_target` seen from `map_T_observer`.
+RangeBearing relative_range_bearing(const localization::Pose2& map_T_observer, const localization::Pose2& map_T_target);
+
+/// Is the target's centre inside the field of view, within range, and in line of sight (the ray
+/// between the two centres reaches the target's body before anything else)?
+bool can_see(const b2World& world, const b2Body* observer, const b2Body* target, const localization::Pose2& map_T_observer,
+             const localization::Pose2& map_T_target, const CameraConfig& config);
+
+/// A noisy detection when the target can be seen, else nothing (no random numbers drawn then).
+std::optional<RangeBearing> detect(const b2World& world, const b2Body* observer, const b2Body* target,
+                                   const localization::Pose2& map_T_observer, const localization::Pose2& map_T_target,
+                                   const CameraConfig& config, localization::Rng& rng);
+
+}  // namespace cmcl::robots

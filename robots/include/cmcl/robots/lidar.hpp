@@ -1,0 +1,34 @@
+#pragma once
+/// 2-D LiDAR simulated by closest-hit Box2D ray casts.
+
+#include "cmcl/localization/pose.hpp"
+#include "cmcl/localization/random.hpp"
+#include "cmcl/robots/sensors_config.hpp"
+
+#include <box2d/box2d.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace cmcl::robots {
+
+/// One scan in the robot frame: beam i points at angle_min + i * angle_increment, counter-clockwise
+/// from the robot's x axis. A beam with no hit reads `range_max_m` and has hit[i] = 0.
+struct Scan {
+  double angle_min_rad = 0.0;
+  double angle_increment_rad = 0.0;
+  double range_max_m = 12.0;
+  std::vector<float> ranges_m;
+  std::vector<std::uint8_t> hit;
+};
+
+/// Beam geometry of a configuration: a full circle spreads the beams without repeating the
+/// first direction; a partial field of view spans it end to end, centred on the x axis.
+Scan empty_scan(const LidarConfig& config);
+
+/// Casts every beam from the robot's centre, ignoring `own_body`; other robots are seen.
+/// Hits get Gaussian range noise (clamped to [0, range_max]).
+Scan simulate_scan(const b2World& world, const b2Body* own_body, const localization::Pose2& map_T_robot,
+                   const LidarConfig& config, localization::Rng& rng);
+
+}  // namespace cmcl::robots

@@ -1,0 +1,57 @@
+#pragma once
+/// Plain configuration of a robot's body, drive and sensors, with the paper's defaults
+/// (ALGORITHMS.md §1). Units are in the names.
+
+#include <array>
+
+namespace cmcl::robots {
+
+/// DJI RoboMaster EP body and omnidirectional drive.
+struct BodyConfig {
+  double length_m = 0.32;             ///< along the robot's x axis
+  double width_m = 0.24;              ///< along its y axis
+  double mass_kg = 3.3;
+  double max_speed_mps = 0.8;
+  double max_accel_mps2 = 1.0;        ///< limit on the change of the commanded velocity
+  double max_omega_radps = 2.0;
+  double max_alpha_radps2 = 4.0;
+};
+
+/// Path following (pure pursuit on the A* path).
+struct DriveConfig {
+  double cruise_speed_mps = 0.4;
+  double lookahead_m = 0.5;
+  double goal_tolerance_m = 0.15;
+  double heading_gain = 2.0;          ///< omega = gain * heading error, rad/s per rad
+  double yield_distance_m = 0.9;      ///< slow down and wait for a robot closer than this in front
+  double yield_half_angle_rad = 0.8;  ///< "in front": within this angle of the travel direction
+  double max_wait_s = 4.0;            ///< then go on anyway (Box2D resolves the contact)
+  double clearance_m = 0.25;          ///< inflation radius of the planner
+};
+
+/// 2-D LiDAR: closest-hit ray casts, Gaussian range noise; no hit reads max range, flagged.
+struct LidarConfig {
+  int beams = 667;                    ///< over the field of view
+  double fov_rad = 6.283185307179586; ///< 360 deg; the paper's real robot saw 300 deg
+  double range_max_m = 12.0;
+  int rate_hz = 6;
+  double noise_m = 0.01;              ///< range noise standard deviation
+};
+
+/// Forward camera that detects other robots: range and bearing with range-dependent noise.
+struct CameraConfig {
+  double fov_rad = 1.780235837034216; ///< 102 deg horizontal
+  double range_max_m = 10.0;
+  int rate_hz = 5;
+  double sigma_range_rel = 0.05;      ///< sigma_r = 0.05 r
+  double sigma_bearing_rad = 0.03;
+};
+
+/// Odometry integrated from the body's true motion with noise proportional to it: each
+/// increment's component i gets variance alpha_i^2 * |u_i| * (1 m or 1 rad), so the drift's
+/// variance grows with distance travelled and does not depend on the step rate.
+struct OdometryConfig {
+  std::array<double, 3> alpha{0.02, 0.02, 0.03};  ///< forward, sideways, rotation
+};
+
+}  // namespace cmcl::robots

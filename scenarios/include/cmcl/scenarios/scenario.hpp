@@ -1,0 +1,49 @@
+#pragma once
+/// A scenario: the environment, the robots with their starts, goals, sensors and noise, the
+/// duration and the seed (docs/scenario-format.md). Plain data; `load_scenario` fills it.
+
+#include "cmcl/localization/pose.hpp"
+#include "cmcl/robots/sensors_config.hpp"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace cmcl::scenarios {
+
+/// How a robot's particle filter starts (paper Sec. V-C).
+enum class FilterInit {
+  kGlobal,       ///< uniform over free space from the start
+  kTracking,     ///< Gaussian around the true start pose
+  kDelocalized,  ///< tracking, then global re-initialisation at its first detection by another robot (robot B)
+};
+
+struct RobotSpec {
+  std::string name;
+  localization::Pose2 start;                 ///< map frame; theta in rad
+  std::vector<Eigen::Vector2d> goals;        ///< visited in order, m
+  robots::BodyConfig body;
+  robots::DriveConfig drive;
+  robots::LidarConfig lidar;
+  robots::CameraConfig camera;
+  robots::OdometryConfig odometry;
+  FilterInit filter_init = FilterInit::kGlobal;
+  std::array<double, 3> tracking_sigma{0.1, 0.1, 0.05};  ///< x m, y m, theta rad
+  bool camera_enabled = true;
+};
+
+struct Scenario {
+  std::string file;                 ///< where it was loaded from ("" when built in code)
+  std::string name;
+  std::string environment;          ///< as written: env1, env2, env3 or a map path
+  std::string map_path;             ///< resolved path of the map file
+  std::uint64_t seed = 0;
+  double duration_s = 120.0;        ///< upper bound; the run also ends when every robot is done
+  int steps_per_second = 60;        ///< physics rate; sensor rates must divide it
+  int particles = 0;                ///< 0: the paper's count for the environment
+  std::vector<RobotSpec> robots;
+};
+
+}  // namespace cmcl::scenarios

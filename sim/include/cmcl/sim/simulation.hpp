@@ -1,0 +1,86 @@
+#pragma once
+/// The fixed-step simulation loop: immutable `SimWorld` (map, planner spaces) and mutable
+/// `Simulation` (Box2D world, robots, sensors, random streams).
+
+#include "cmcl/robots/odometry.hpp"
+#include "cmcl/robots/path_follower.hpp"
+#include "cmcl/robots/robot_body.hpp"
+#include "cmcl/scenarios/scenario.hpp"
+#include "cmcl/sim/events.hpp"
+#include "cmcl/world/map.hpp"
+#include "cmcl/world/planner.hpp"
+
+#include <box2d/box2d.h>
+
+#include <map>
+#include <memory>
+
+namespace cmcl::sim {
+
+/// What does not change during a run: the scenario, its map and the planner's spaces.
+class SimWorld {
+ public:
+  explicit SimWorld(scenarios::Scenario scenario);
+  /// Shares an already loaded map (e.g. across the candidates of the generator).
+  SimWorld(scenarios::Scenario scenario, std::shared_ptr<const world::Map> map);
+
+  const scenarios::Scenario& scenario() const { return scenario_; }
+  const world::Map& map() const { return *map_; }
+  std::shared_ptr<const world::Map> shared_map() const { return map_; }
+  /// The grid inflated by `clearance_m` (computed once per clearance).
+  const world::Traversability& space(double clearance_m) const;
+  double dt_s() const { return 1.0 / scenario_.steps_per_second; }
+
+ private:
+  scenarios::Scenario scenario_;
+  std::shared_ptr<const world::Map> map_;
+  mutable std::map<double, std::unique_ptr<world::Traversability>> spaces_;
+};
+
+/// Time of a step, s.
+inline double step_time_s(std::int64_t step, int steps_per_second) {
+  return static_cast<double>(step) / steps_per_second;
+}
+
+/// One run's mutable state. Random streams: "<robot>/lidar", "<robot>/camera",
+/// "<robot>/odometry", derived from the scenario seed (or the override).
+class Simulation {
+ public:
+  Simulation(const SimWorld& world, std::uint64_t seed);
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// Emits the events of step 0 (the initial state).
+  void start(EventSink& sink);
+  /// Advances one physics step and emits its events. False once the run is over.
+  bool step(EventSink& sink);
+  /// start(), then step() until the end.
+  void run(EventSink& sink);
+
+  std::int64_t current_step() const { return step_; }
+  double time_s() const { return step_time_s(step_, world_.scenario().steps_per_second); }
+  bool finished() const;
+  std::size_t robot_count() const { return robots_.size(); }
+  localization::Pose2 true_pose(int robot) const { return robots_[static_cast<std::size_t>(robot)].body.pose(); }
+  const robots::PathFollower& follower(int robot) const { return robots_[static_cast<std::size_t>(robot)].follower; }
+  const b2World& physics() const { return *physics_; }
+
+ private:
+  struct RobotState {
+    robots::RobotBody body;
+    robots::PathFollower follower;
+    robots::Odometry odometry;
+    localization::Rng lidar_rng;
+    localization::Rng camera_rng;
+    const scenarios::RobotSpec* spec;
+  };
+  void emit(EventSink& sink);
+
+  const SimWorld& world_;
+  std::unique_ptr<b2World> physics_;
+  std::vector<RobotState> robots_;
+  std::int64_t step_ = 0;
+  std::int64_t last_step_ = 0;
+};
+
+}  // namespace cmcl::sim

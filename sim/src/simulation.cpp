@@ -1,0 +1,104 @@
+#include "cmcl/sim/simulation.hpp"
+
+#include "cmcl/world/box2d_geometry.hpp"
+
+#include <cmath>
+
+namespace cmcl::sim {
+
+SimWorld::SimWorld(scenarios::Scenario scenario)
+    : SimWorld(scenario, std::make_shared<const world::Map>(world::load_map(scenario.map_path))) {}
+
+SimWorld::SimWorld(scenarios::Scenario scenario, std::shared_ptr<const world::Map> map)
+    : scenario_(std::move(scenario)), map_(std::move(map)) {}
+
+const world::Traversability& SimWorld::space(double clearance_m) const {
+  auto& slot = spaces_[clearance_m];
+  if (!slot) slot = std::make_unique<world::Traversability>(map_->grid, clearance_m);
+  return *slot;
+}
+
+Simulation::Simulation(const SimWorld& world, std::uint64_t seed)
+    : world_(world), physics_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
+  world::add_static_geometry(*physics_, world.map());
+  const auto& scenario = world.scenario();
+  robots_.reserve(scenario.robots.size());
+  for (const auto& spec : scenario.robots) {
+    robots_.push_back(RobotState{
+        robots::RobotBody(*physics_, spec.body, spec.start),
+        robots::PathFollower(spec.drive, world.space(spec.drive.clearance_m), spec.start.translation(), spec.goals),
+        robots::Odometry(spec.odometry, spec.start, localization::Rng::stream(seed, spec.name + "/odometry")),
+        localization::Rng::stream(seed, spec.name + "/lidar"),
+        localization::Rng::stream(seed, spec.name + "/camera"),
+        &spec,
+    });
+  }
+  last_step_ = static_cast<std::int64_t>(std::llround(scenario.duration_s * scenario.steps_per_second));
+}
+
+bool Simulation::finished() const {
+  if (step_ >= last_step_) return true;
+  for (const auto& r : robots_) {
+    if (!r.follower.done()) return false;
+  }
+  return true;
+}
+
+void Simulation::start(EventSink& sink) {
+  step_ = 0;
+  emit(sink);
+}
+
+bool Simulation::step(EventSink& sink) {
+  if (finished()) return false;
+  const double dt = world_.dt_s();
+  std::vector<Eigen::Vector2d> positions;
+  for (const auto& r : robots_) positions.push_back(r.body.pose().translation());
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    std::vector<Eigen::Vector2d> others;
+    for (std::size_t j = 0; j < robots_.size(); ++j) {
+      if (j != i) others.push_back(positions[j]);
+    }
+    auto& r = robots_[i];
+    r.body.apply(r.follower.update(r.body.pose(), others, dt), dt);
+  }
+  physics_->Step(static_cast<float>(dt), 8, 3);
+  ++step_;
+  emit(sink);
+  return true;
+}
+
+void Simulation::run(EventSink& sink) {
+  start(sink);
+  while (step(sink)) {
+  }
+}
+
+void Simulation::emit(EventSink& sink) {
+  const int rate = world_.scenario().steps_per_second;
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    auto& r = robots_[i];
+    const auto pose = r.body.pose();
+    const int index = static_cast<int>(i);
+    sink.on_ground_truth(step_, index, pose);
+    if (step_ > 0) r.odometry.update(pose);
+    sink.on_odometry(step_, index, r.odometry.pose());
+    if (step_ % (rate / r.spec->lidar.rate_hz) == 0) {
+      sink.on_scan(step_, index, robots::simulate_scan(*physics_, r.body.body(), pose, r.spec->lidar, r.lidar_rng));
+    }
+  }
+  for (std::size_t i = 0; i < robots_.size(); ++i) {
+    auto& observer = robots_[i];
+    if (!observer.spec->camera_enabled || step_ % (rate / observer.spec->camera.rate_hz) != 0) continue;
+    for (std::size_t j = 0; j < robots_.size(); ++j) {
+      if (j == i) continue;
+      const auto& target = robots_[j];
+      const auto seen = robots::detect(*physics_, observer.body.body(), target.body.body(), observer.body.pose(),
+                                       target.body.pose(), observer.spec->camera, observer.camera_rng);
+      if (seen) sink.on_detection(step_, Detection{static_cast<int>(i), static_cast<int>(j), *seen});
+    }
+  }
+  sink.on_step_end(step_);
+}
+
+}  // namespace cmcl::sim
