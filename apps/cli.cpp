@@ -139,6 +139,9 @@ int run_command(const CommandSpec& spec, const std::vector<std::string>& argv, c
   } catch (const world::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
   }
 }
 

@@ -12,8 +12,10 @@ constexpr const char* kUsage =
     "cmcl: a deterministic testbed for resource-aware collaborative Monte Carlo localization\n\n"
     "usage: cmcl <command> [arguments]\n\n"
     "commands:\n"
-    "  map info|export|plan   inspect, rasterize and plan on maps\n"
-    "  --version              print the version and source revision\n\n"
+    "  map info|export|plan     inspect, rasterize and plan on maps\n"
+    "  scenario check|generate  validate and generate scenario files\n"
+    "  sim SCENARIO -o DIR      simulate without localization\n"
+    "  --version                print the version and source revision\n\n"
     "Every command has --help.\n";
 
 }  // namespace
@@ -35,6 +37,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (command == "map") return cmcl::apps::map_command(rest);
+  if (command == "scenario") return cmcl::apps::scenario_command(rest);
+  if (command == "sim") return cmcl::apps::sim_command(rest);
   std::cerr << "error: unknown command '" << command << "'\n\n" << kUsage;
   return 2;
 }

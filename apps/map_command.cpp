@@ -69,12 +69,7 @@ int export_map(const std::vector<std::string>& argv) {
                          "Rasterizes MAP and writes it as a ROS map: OUT.yaml and OUT.pgm (map_saver values 0 / 205 / 254).",
                          {"MAP"},
                          {{"-o", "OUT.yaml", "output YAML path (required)"}, {"--output", "OUT.yaml", "same as -o"}, kResolution}};
-  // Accept -o as an option name: the parser only knows "--" options, so rewrite it first.
-  std::vector<std::string> args = argv;
-  for (auto& a : args) {
-    if (a == "-o") a = "--output";
-  }
-  return run_command(spec, args, [](const Args& a) {
+  return run_command(spec, with_short_output_option(argv), [](const Args& a) {
     const auto out = a.value("--output");
     if (!out) throw UsageError("missing -o OUT.yaml");
     const world::Map map = load(a);

@@ -15,12 +15,12 @@ void GroundTruthRecorder::on_ground_truth(std::int64_t, int robot, const localiz
 }
 
 void GroundTruthRecorder::on_detection(std::int64_t step, const Detection& d) {
-  detections_.push_back({static_cast<double>(step) / steps_per_second_, d});
+  detections_.push_back({step_time_s(step, steps_per_second_), d});
 }
 
 void GroundTruthRecorder::on_step_end(std::int64_t step) {
   if (step % period_ != 0) return;
-  const double t = static_cast<double>(step) / steps_per_second_;
+  const double t = step_time_s(step, steps_per_second_);
   for (std::size_t i = 0; i < latest_.size(); ++i) trajectories_[i].push_back({t, latest_[i]});
 }
 

@@ -1,6 +1,7 @@
 #include "cmcl/world/yaml_reader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -74,6 +75,32 @@ void YamlNode::expect_keys(std::initializer_list<const char*> allowed) const {
   }
 }
 
+namespace {
+
+void expect_unique_keys_below(const YAML::Node& node, const std::string& key, const std::string& file) {
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) expect_unique_keys_below(node[i], key + "[" + std::to_string(i) + "]", file);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::vector<std::pair<std::string, int>> seen;  // key, line
+  for (const auto& entry : node) {
+    const int line = entry.first.Mark().line + 1;
+    if (!entry.first.IsScalar()) throw InputError(file, line, key, "expected plain text keys, got a list or map as a key");
+    const std::string name = entry.first.Scalar();
+    const std::string path = key.empty() ? name : key + "." + name;
+    for (const auto& [other, other_line] : seen) {
+      if (other == name) throw InputError(file, line, path, "repeated key, first given on line " + std::to_string(other_line));
+    }
+    seen.emplace_back(name, line);
+    expect_unique_keys_below(entry.second, path, file);
+  }
+}
+
+}  // namespace
+
+void YamlNode::expect_unique_keys() const { expect_unique_keys_below(node_, key_, *file_); }
+
 double YamlNode::as_double() const {
   if (node_.IsScalar()) {
     const std::string& s = node_.Scalar();
@@ -116,6 +143,21 @@ long long YamlNode::as_int(long long lo, long long hi) const {
     fail("expected an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + std::to_string(v));
   }
   return v;
+}
+
+std::uint64_t YamlNode::as_uint64() const {
+  if (node_.IsScalar()) {
+    const std::string& s = node_.Scalar();
+    std::size_t used = 0;
+    try {
+      if (!s.empty() && std::isdigit(static_cast<unsigned char>(s[0]))) {
+        const unsigned long long v = std::stoull(s, &used);
+        if (used == s.size()) return v;
+      }
+    } catch (const std::exception&) {
+    }
+  }
+  fail("expected a non-negative integer below 2^64, got " + describe());
 }
 
 bool YamlNode::as_bool() const {

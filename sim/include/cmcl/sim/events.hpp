@@ -14,6 +14,9 @@
 
 namespace cmcl::sim {
 
+/// Time of a step, s.
+inline double step_time_s(std::int64_t step, int steps_per_second) { return static_cast<double>(step) / steps_per_second; }
+
 /// A camera detection of `target` by `observer` (robot indices in the scenario).
 struct Detection {
   int observer = 0;

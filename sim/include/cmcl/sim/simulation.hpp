@@ -37,11 +37,6 @@ class SimWorld {
   mutable std::map<double, std::unique_ptr<world::Traversability>> spaces_;
 };
 
-/// Time of a step, s.
-inline double step_time_s(std::int64_t step, int steps_per_second) {
-  return static_cast<double>(step) / steps_per_second;
-}
-
 /// One run's mutable state. Random streams: "<robot>/lidar", "<robot>/camera",
 /// "<robot>/odometry", derived from the scenario seed (or the override).
 class Simulation {

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <initializer_list>
 #include <memory>
 #include <optional>
@@ -41,12 +42,17 @@ class YamlNode {
   std::vector<YamlNode> elements() const;
   /// Fails unless the node is a map whose keys are all in `allowed`.
   void expect_keys(std::initializer_list<const char*> allowed) const;
+  /// Fails when a map anywhere in this subtree repeats a key or has a key that is not a plain
+  /// scalar (yaml-cpp itself keeps the first of repeated keys silently).
+  void expect_unique_keys() const;
 
   double as_double() const;
   /// A number within [lo, hi].
   double as_double(double lo, double hi) const;
   long long as_int() const;
   long long as_int(long long lo, long long hi) const;
+  /// An integer in [0, 2^64 - 1], e.g. a seed.
+  std::uint64_t as_uint64() const;
   bool as_bool() const;
   std::string as_string() const;
   /// A string among `choices`.

@@ -1,0 +1,158 @@
+#include "cli.hpp"
+#include "commands.hpp"
+#include "progress.hpp"
+
+#include "cmcl/scenarios/scenario_io.hpp"
+#include "cmcl/sim/scenario_generator.hpp"
+#include "cmcl/world/map_error.hpp"
+#include "cmcl/world/planner.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+
+namespace cmcl::apps {
+namespace {
+
+const char* filter_name(scenarios::FilterInit init) {
+  switch (init) {
+    case scenarios::FilterInit::kGlobal: return "global";
+    case scenarios::FilterInit::kTracking: return "tracking";
+    case scenarios::FilterInit::kDelocalized: return "delocalized";
+  }
+  return "?";
+}
+
+int check(const std::vector<std::string>& argv) {
+  const CommandSpec spec{"cmcl scenario check FILE",
+                         "Validates a scenario file (docs/scenario-format.md) with its map, starts and goals, and prints\n"
+                         "one line per robot: start, goals and the planned path length through all goals. Exit 2 with\n"
+                         "'error: file:line: key: problem' on the first problem.",
+                         {"FILE"},
+                         {}};
+  return run_command(spec, argv, [](const Args& args) {
+    const scenarios::LoadedScenario loaded = scenarios::load_scenario_and_map(args.positional(0));
+    const scenarios::Scenario& s = loaded.scenario;
+    std::cout << s.file << ": scenario '" << s.name << "' on " << s.environment << ", seed " << s.seed << ", "
+              << s.duration_s << " s at " << s.steps_per_second << " steps/s, " << scenarios::particle_count(s)
+              << " particles, " << s.robots.size() << (s.robots.size() == 1 ? " robot\n" : " robots\n");
+    std::map<double, world::Traversability> spaces;
+    for (const scenarios::RobotSpec& robot : s.robots) {
+      const double clearance = robot.drive.clearance_m;
+      const world::Traversability& space = spaces.try_emplace(clearance, loaded.map.grid, clearance).first->second;
+      double length_m = 0.0;
+      Eigen::Vector2d from = robot.start.translation();
+      for (std::size_t g = 0; g < robot.goals.size(); ++g) {
+        const auto path = world::plan_path(space, from, robot.goals[g]);
+        if (!path) {
+          std::cerr << "error: " << s.file << ": robot " << robot.name << ": no path to goals[" << g << "]\n";
+          return 1;
+        }
+        length_m += path->length_m;
+        from = robot.goals[g];
+      }
+      std::cout << std::fixed << std::setprecision(3) << "  " << robot.name << ": start (" << robot.start.x << ", "
+                << robot.start.y << ", " << robot.start.theta << "), " << robot.goals.size()
+                << (robot.goals.size() == 1 ? " goal" : " goals") << ", path " << std::setprecision(2) << length_m
+                << " m, filter " << filter_name(robot.filter_init) << "\n"
+                << std::defaultfloat;
+    }
+    return 0;
+  });
+}
+
+int generate(const std::vector<std::string>& argv) {
+  const CommandSpec spec{"cmcl scenario generate --env E --count N --seed S -o DIR [options]",
+                         "Generates scenarios by the paper's procedure (Sec. V-E): A gets a random start and goal and its\n"
+                         "shortest path; B a start from which A sees B along that path, and a random goal. Each\n"
+                         "candidate is simulated and kept only if A detects B often enough. E is env1, env2, env3 or a\n"
+                         "map file. Writes DIR/<name>.yaml for each and DIR/index.yaml listing them.",
+                         {},
+                         {{"--env", "E", "environment: env1, env2, env3 or a map path (required)"},
+                          {"--count", "N", "number of scenarios (required, >= 1)"},
+                          {"--seed", "S", "generator seed (required)"},
+                          {"-o", "DIR", "output folder (required)"},
+                          {"--output", "DIR", "same as -o"},
+                          {"--name", "PREFIX", "scenario names PREFIX_NN (default: the map's name)"},
+                          {"--min-detections", "K", "keep candidates where A detects B at least K times (default 3)"},
+                          {"--min-path", "M", "A's path at least M metres (default 6)"}}};
+  return run_command(spec, with_short_output_option(argv), [](const Args& args) {
+    sim::GeneratorConfig config;
+    const auto env = args.value("--env");
+    const auto count = args.integer("--count");
+    const auto seed = args.seed("--seed");
+    if (!env) throw UsageError("missing --env E");
+    if (!count) throw UsageError("missing --count N");
+    if (!seed) throw UsageError("missing --seed S");
+    if (*count < 1 || *count > 10000) throw UsageError("--count: expected 1 to 10000, got " + std::to_string(*count));
+    config.count = static_cast<int>(*count);
+    config.seed = *seed;
+    config.name_prefix = args.value_or("--name", "");
+    config.min_detections = static_cast<int>(args.integer("--min-detections").value_or(config.min_detections));
+    config.min_path_m = args.number("--min-path").value_or(config.min_path_m);
+    if (config.min_detections < 1) throw UsageError("--min-detections: expected at least 1");
+    if (!(config.min_path_m > 0.0)) throw UsageError("--min-path: expected a positive length");
+    const auto dir = prepare_output_dir(args);
+    // A map path is written relative to the output folder, so the files keep working beside it.
+    config.environment = *env;
+    const std::string resolved = world::resolve_map_path(*env);
+    if (resolved == *env && !std::filesystem::exists(*env)) throw world::InputError(*env, "--env", "no such map file");
+    const std::string written_env =
+        resolved == *env ? std::filesystem::relative(std::filesystem::absolute(*env), std::filesystem::absolute(dir)).string() : *env;
+
+    Progress progress("generate");
+    const auto scenarios = sim::generate_scenarios(config, [&](int done, int total) {
+      progress.update(done, total, std::to_string(done) + "/" + std::to_string(total) + " scenarios,");
+    });
+    progress.finish();
+    std::string index = "# Scenarios generated by: cmcl scenario generate --env " + *env + " --count " + std::to_string(*count) +
+                        " --seed " + std::to_string(*seed) + "\nscenarios:\n";
+    for (auto s : scenarios) {
+      s.environment = written_env;
+      const std::string file = s.name + ".yaml";
+      scenarios::save_scenario(s, (dir / file).string());
+      index += "  - " + file + "\n";
+      std::cout << (dir / file).string() << "\n";
+    }
+    std::ofstream((dir / "index.yaml").string()) << index;
+    return 0;
+  });
+}
+
+/// The scenario subcommands.
+struct Subcommand {
+  const char* name;
+  const char* usage;
+  int (*run)(const std::vector<std::string>&);
+};
+
+constexpr Subcommand kSubcommands[] = {
+    {"check", "check FILE          validate a scenario file and summarise its robots", check},
+    {"generate", "generate --env E --count N --seed S -o DIR   write scenarios by the paper's procedure", generate},
+};
+
+std::string usage() {
+  std::string text = "usage: cmcl scenario <check|generate> ...\n\n";
+  for (const Subcommand& sub : kSubcommands) text += std::string("  ") + sub.usage + "\n";
+  return text + "\nScenario files are described in docs/scenario-format.md. Each subcommand has --help.\n";
+}
+
+}  // namespace
+
+int scenario_command(const std::vector<std::string>& args) {
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    (args.empty() ? std::cerr : std::cout) << usage();
+    return args.empty() ? 2 : 0;
+  }
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  for (const Subcommand& sub : kSubcommands) {
+    if (args[0] != sub.name) continue;
+    return sub.run(rest);
+  }
+  std::cerr << "error: unknown scenario subcommand '" << args[0] << "'\n" << usage();
+  return 2;
+}
+
+}  // namespace cmcl::apps

@@ -1,0 +1,26 @@
+#pragma once
+/// Omnidirectional ("forward, sideways, rotation") motion model (paper Sec. III-A, Table II).
+
+#include "cmcl/localization/particles.hpp"
+#include "cmcl/localization/random.hpp"
+
+#include <array>
+
+namespace cmcl::localization {
+
+/// Each component of the relative motion u = (f, s, r) gets zero-mean Gaussian noise with
+/// standard deviation alpha_i * |u_i|, independently per particle.
+struct OmniMotionModel {
+  std::array<double, 3> alpha{0.05, 0.05, 0.05};  ///< forward, sideways, rotation (Table II)
+
+  /// Moves every particle by a noisy copy of `u` (expressed in the robot frame).
+  void sample(ParticleSet& particles, const Pose2& u, Rng& rng) const {
+    const double sf = alpha[0] * std::abs(u.x), ss = alpha[1] * std::abs(u.y), sr = alpha[2] * std::abs(u.theta);
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      const Pose2 noisy{u.x + sf * rng.normal(), u.y + ss * rng.normal(), u.theta + sr * rng.normal()};
+      particles.set(i, particles.pose(i) * noisy);
+    }
+  }
+};
+
+}  // namespace cmcl::localization

@@ -1,0 +1,47 @@
+#pragma once
+/// Reading and writing scenario files (docs/scenario-format.md). Reading is strict: every problem
+/// is a world::InputError "file:line: key: problem", e.g. "s.yaml:12: robots[1].goals[0]: ...".
+
+#include "cmcl/scenarios/scenario.hpp"
+#include "cmcl/world/map.hpp"
+
+#include <string>
+
+namespace cmcl::scenarios {
+
+/// A scenario and the map it was checked against (loaded at the map's own resolution).
+struct LoadedScenario {
+  Scenario scenario;
+  world::Map map;
+};
+
+/// Reads and validates the scenario file `path`, including its map and every start and goal.
+/// `file` is `path` as given; `map_path` is the bundled environment or `environment` taken
+/// relative to the folder of `path`.
+Scenario load_scenario(const std::string& path);
+
+/// As `load_scenario`, keeping the loaded map.
+LoadedScenario load_scenario_and_map(const std::string& path);
+
+/// Reads scenario YAML text: `file` names it in messages (and gives the default name, its stem);
+/// a relative map path in `environment` is taken relative to `base_dir` ("" for the current folder).
+Scenario load_scenario_string(const std::string& text, const std::string& file, const std::string& base_dir);
+
+/// YAML text that `load_scenario` reads back to an identical Scenario, with every value written
+/// out (defaults included) in the shortest form that reads back exactly. `particles` is omitted
+/// when it is 0, and so is `name` when it is empty (it then reads back as the file's stem).
+/// `environment` is written as it is: a relative map path stays relative to the file's folder.
+/// The values are written as given, not validated.
+std::string write_scenario(const Scenario& scenario);
+
+/// Writes `write_scenario(scenario)` to `path`; an unwritable path is an InputError.
+void save_scenario(const Scenario& scenario, const std::string& path);
+
+/// Particles per filter: `particles`, or when it is 0 the paper's count for the environment,
+/// 2000 on env3 and 10000 on every other map.
+int particle_count(const Scenario& scenario);
+
+/// Degrees in a `_deg` key to the radians stored in the structs: deg * pi / 180 in double.
+double degrees_to_radians(double degrees);
+
+}  // namespace cmcl::scenarios

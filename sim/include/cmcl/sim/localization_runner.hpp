@@ -1,0 +1,53 @@
+#pragma once
+/// Runs every robot's particle filter on the event stream (live or replayed) and records the
+/// estimates beside the ground truth, on the same timestamps.
+
+#include "cmcl/localization/particle_filter.hpp"
+#include "cmcl/scenarios/scenario.hpp"
+#include "cmcl/sim/recorder.hpp"
+#include "cmcl/world/map.hpp"
+
+#include <memory>
+
+namespace cmcl::sim {
+
+/// The filter's view of a map: the distance field of its occupied cells and its free cells.
+/// Only what a real map gives, never the simulator's exact shapes.
+localization::LocalizationMap make_localization_map(const world::OccupancyGrid& grid);
+
+struct RunnerConfig {
+  localization::FilterConfig filter;  ///< particles set per scenario (paper: 10000, Env3 2000)
+  int sample_rate_hz = 10;            ///< estimate and ground-truth sampling
+};
+
+/// One filter per robot, started as the scenario says (global, tracking, or delocalized at the
+/// robot's first detection by another robot). Filter streams are "<robot>/filter" of `seed`.
+class LocalizationRunner : public EventSink {
+ public:
+  LocalizationRunner(const scenarios::Scenario& scenario, const localization::LocalizationMap& map, const RunnerConfig& config,
+                     std::uint64_t seed);
+
+  void on_ground_truth(std::int64_t step, int robot, const localization::Pose2& p) override;
+  void on_odometry(std::int64_t step, int robot, const localization::Pose2& p) override;
+  void on_scan(std::int64_t step, int robot, const robots::Scan& scan) override;
+  void on_detection(std::int64_t step, const Detection& d) override;
+  void on_step_end(std::int64_t step) override;
+
+  std::size_t robot_count() const { return filters_.size(); }
+  const localization::ParticleFilter& filter(int robot) const { return *filters_[static_cast<std::size_t>(robot)]; }
+  localization::ParticleFilter& filter_mut(int robot) { return *filters_[static_cast<std::size_t>(robot)]; }
+  const std::vector<TimedPose>& ground_truth(int robot) const { return truth_.trajectory(robot); }
+  const std::vector<TimedPose>& estimates(int robot) const { return estimates_[static_cast<std::size_t>(robot)]; }
+  const std::vector<TimedDetection>& detections() const { return truth_.detections(); }
+  /// Sim time of the robot's delocalization (first detection of it), or a negative value.
+  double delocalized_at_s(int robot) const { return delocalized_at_s_[static_cast<std::size_t>(robot)]; }
+
+ private:
+  const scenarios::Scenario& scenario_;
+  std::vector<std::unique_ptr<localization::ParticleFilter>> filters_;
+  GroundTruthRecorder truth_;
+  std::vector<std::vector<TimedPose>> estimates_;
+  std::vector<double> delocalized_at_s_;
+};
+
+}  // namespace cmcl::sim

@@ -1,0 +1,33 @@
+#pragma once
+/// The paper's scenario procedure (Sec. V-E): A gets a random start and goal with clearance and
+/// its shortest path; B a start from which A sees B somewhere along that path, and a random goal.
+/// Each candidate is simulated and kept only if A detects B often enough.
+
+#include "cmcl/scenarios/scenario.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace cmcl::sim {
+
+struct GeneratorConfig {
+  std::string environment = "env1";  ///< env1, env2, env3 or a map path
+  std::string name_prefix;           ///< scenario names are prefix_NN (default: the map's file stem)
+  int count = 1;
+  std::uint64_t seed = 0;
+  double min_path_m = 6.0;           ///< A's path at least this long (shortened for small regions)
+  double b_min_path_m = 3.0;         ///< B's path at least this long
+  double b_min_range_m = 1.0;        ///< B's start seen by A from this far ...
+  double b_max_range_m = 6.0;        ///< ... up to this far
+  double b_path_gap_m = 0.7;         ///< B's start this far from A's path, so B does not block it
+  int min_detections = 3;            ///< kept only if A detects B at least this often
+  int max_attempts = 400;            ///< candidates tried per scenario before giving up
+};
+
+/// Generates `count` scenarios; throws std::runtime_error when a scenario cannot be found in
+/// `max_attempts` candidates, and world::InputError for a bad map.
+std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& config,
+                                                    const std::function<void(int done, int total)>& progress = {});
+
+}  // namespace cmcl::sim

@@ -1,0 +1,87 @@
+#include "run_binary.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace cmcl::apps {
+namespace {
+
+using testing::run_cmcl;
+
+const std::filesystem::path kScenarios = std::filesystem::path(CMCL_TEST_DATA_DIR) / "scenarios";
+
+TEST(ScenarioCommand, HelpExitsZeroAndListsTheSubcommands) {
+  const auto r = run_cmcl("scenario --help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("check"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("generate"), std::string::npos) << r.out;
+  const auto check = run_cmcl("scenario check --help");
+  EXPECT_EQ(check.exit_code, 0);
+  EXPECT_NE(check.out.find("usage: cmcl scenario check FILE"), std::string::npos) << check.out;
+  EXPECT_NE(run_cmcl("--help").out.find("scenario"), std::string::npos);
+}
+
+TEST(ScenarioCommand, BadUsageExitsTwo) {
+  EXPECT_EQ(run_cmcl("scenario").exit_code, 2);
+  EXPECT_EQ(run_cmcl("scenario bogus").exit_code, 2);
+  EXPECT_EQ(run_cmcl("scenario check").exit_code, 2);
+  const std::string file = (kScenarios / "valid" / "minimal_env3.yaml").string();
+  EXPECT_EQ(run_cmcl("scenario check " + file + " " + file).exit_code, 2);
+  EXPECT_EQ(run_cmcl("scenario check " + file + " --bogus").exit_code, 2);
+  const auto missing = run_cmcl("scenario check /no/such/scenario.yaml");
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_EQ(missing.err, "error: /no/such/scenario.yaml: cannot open file\n");
+}
+
+TEST(ScenarioCommand, ValidFileSummarisesEveryRobot) {
+  const std::string file = (kScenarios / "valid" / "env1_two_robots.yaml").string();
+  const auto r = run_cmcl("scenario check " + file);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 3) << r.out;  // the scenario, then one line per robot
+  EXPECT_NE(r.out.find("scenario 'env1-pair' on env1, seed 42"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("5000 particles, 2 robots"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  A: start (-12.000, 3.500, 1.571), 2 goals, path "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  B_2: start (-13.000, -7.000, -3.000), 1 goal, path "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" m, filter delocalized\n"), std::string::npos) << r.out;
+}
+
+TEST(ScenarioCommand, PathLengthIsAtLeastTheStraightLine) {
+  // own_map.yaml: (1, 1) -> (5, 1) -> (1.5, 3.2) through the door of the wall at x = 3.
+  const auto r = run_cmcl("scenario check " + (kScenarios / "valid" / "own_map.yaml").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto at = r.out.find("path ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const double length_m = std::stod(r.out.substr(at + 5));
+  EXPECT_GT(length_m, 4.0 + std::hypot(3.5, 2.2) + 1.0);  // the wall forces a detour up to the door
+  EXPECT_LT(length_m, 15.0);
+}
+
+TEST(ScenarioCommand, InvalidCorpusExitsTwoWithTheMessageOnOneLine) {
+  int cases = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kScenarios / "invalid")) {
+    if (entry.path().extension() != ".yaml") continue;
+    std::ifstream in(entry.path());
+    std::string first;
+    std::getline(in, first);
+    const std::string tag = "# expect: ";
+    const std::string expected = first.rfind(tag, 0) == 0 ? first.substr(tag.size()) : "empty file";
+    const auto r = run_cmcl("scenario check " + entry.path().string());
+    SCOPED_TRACE(entry.path().filename().string());
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.out, "");
+    EXPECT_EQ(r.err.rfind("error: " + entry.path().string() + ":", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(r.err.back(), '\n');
+    ++cases;
+  }
+  EXPECT_GE(cases, 30);
+}
+
+}  // namespace
+}  // namespace cmcl::apps

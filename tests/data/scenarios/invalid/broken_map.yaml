@@ -1,0 +1,10 @@
+# expect: environment: cannot load the map:
+format: cmcl-scenario
+version: 1
+environment: ../../maps/invalid/world_unknown_key.yaml
+seed: 7
+duration_s: 120
+robots:
+  - name: A
+    start: [-12, 3.5, 0]
+    goals: [[10, 3.5]]

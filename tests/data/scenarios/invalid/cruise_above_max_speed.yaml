@@ -1,0 +1,11 @@
+# expect: robots[0].drive.cruise_speed_mps: 1 m/s is above body.max_speed_mps (0.8 m/s)
+format: cmcl-scenario
+version: 1
+environment: env1
+seed: 7
+duration_s: 120
+robots:
+  - name: A
+    start: [-12, 3.5, 0]
+    goals: [[10, 3.5]]
+    drive: {cruise_speed_mps: 1.0}

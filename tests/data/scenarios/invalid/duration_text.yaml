@@ -1,0 +1,10 @@
+# expect: duration_s: expected a number, got 'long'
+format: cmcl-scenario
+version: 1
+environment: env1
+seed: 7
+duration_s: long
+robots:
+  - name: A
+    start: [-12, 3.5, 0]
+    goals: [[10, 3.5]]

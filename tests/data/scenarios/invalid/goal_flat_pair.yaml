@@ -1,0 +1,10 @@
+# expect: robots[0].goals[0]: expected a list of 2 numbers, got '10'
+format: cmcl-scenario
+version: 1
+environment: env1
+seed: 7
+duration_s: 120
+robots:
+  - name: A
+    start: [-12, 3.5, 0]
+    goals: [10, 3.5]

@@ -1,0 +1,9 @@
+# expect: duration_s: missing required key
+format: cmcl-scenario
+version: 1
+environment: env1
+seed: 7
+robots:
+  - name: A
+    start: [-12, 3.5, 0]
+    goals: [[10, 3.5]]

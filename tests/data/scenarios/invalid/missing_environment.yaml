@@ -1,0 +1,9 @@
+# expect: environment: missing required key
+format: cmcl-scenario
+version: 1
+seed: 7
+duration_s: 120
+robots:
+  - name: A
+    start: [-12, 3.5, 0]
+    goals: [[10, 3.5]]

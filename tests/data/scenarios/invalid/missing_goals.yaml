@@ -1,0 +1,9 @@
+# expect: robots[0].goals: missing required key
+format: cmcl-scenario
+version: 1
+environment: env1
+seed: 7
+duration_s: 120
+robots:
+  - name: A
+    start: [-12, 3.5, 0]

@@ -1,0 +1,9 @@
+# expect: robots[0].name: missing required key
+format: cmcl-scenario
+version: 1
+environment: env1
+seed: 7
+duration_s: 120
+robots:
+  - start: [-12, 3.5, 0]
+    goals: [[10, 3.5]]

@@ -1,0 +1,12 @@
+# expect: robots[1].start: missing required key
+format: cmcl-scenario
+version: 1
+environment: env1
+seed: 7
+duration_s: 120
+robots:
+  - name: A
+    start: [-12, 3.5, 0]
+    goals: [[10, 3.5]]
+  - name: B
+    goals: [[10, 3.5]]

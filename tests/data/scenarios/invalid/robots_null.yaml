@@ -1,0 +1,7 @@
+# expect: robots: expected a list, got nothing
+format: cmcl-scenario
+version: 1
+environment: env1
+seed: 7
+duration_s: 120
+robots:

@@ -1,0 +1,11 @@
+# expect: name: expected a non-empty name on one line
+format: cmcl-scenario
+version: 1
+name: ''
+environment: env1
+seed: 7
+duration_s: 120
+robots:
+  - name: A
+    start: [-12, 3.5, 0]
+    goals: [[10, 3.5]]

@@ -1,0 +1,3 @@
+# expect: expected a YAML map at the top level
+- format: cmcl-scenario
+- version: 1

@@ -1,0 +1,10 @@
+# expect: format: expected 'cmcl-scenario', got 'cmcl-world'
+format: cmcl-world
+version: 1
+environment: env1
+seed: 7
+duration_s: 120
+robots:
+  - name: A
+    start: [-12, 3.5, 0]
+    goals: [[10, 3.5]]

@@ -1,0 +1,86 @@
+#include "cmcl/sim/localization_runner.hpp"
+#include "cmcl/sim/simulation.hpp"
+#include "scenario_fixtures.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace cmcl::sim {
+namespace {
+
+double position_error(const TimedPose& truth, const TimedPose& estimate) { return (truth.pose.translation() - estimate.pose.translation()).norm(); }
+double heading_error(const TimedPose& truth, const TimedPose& estimate) {
+  return std::abs(localization::wrap_angle(truth.pose.theta - estimate.pose.theta));
+}
+
+/// One robot driving across the asymmetric room with a globally initialised filter.
+scenarios::Scenario asymmetric_scenario(std::uint64_t seed) {
+  scenarios::Scenario s;
+  s.name = "asymmetric";
+  s.map_path = std::string(CMCL_TEST_DATA_DIR) + "/worlds/asymmetric_room.yaml";
+  s.environment = s.map_path;
+  s.seed = seed;
+  s.duration_s = 40.0;
+  scenarios::RobotSpec r;
+  r.name = "R";
+  r.start = {-2.4, -1.7, 0.3};
+  r.goals = {{0.9, 0.1}, {2.4, -0.5}, {-1.0, 0.5}};
+  r.filter_init = scenarios::FilterInit::kGlobal;
+  s.robots = {r};
+  return s;
+}
+
+struct RunResult {
+  std::vector<TimedPose> truth, estimate;
+};
+
+RunResult run(const scenarios::Scenario& scenario, int particles, int threads, std::uint64_t seed, int robot = 0) {
+  const SimWorld world(scenario);
+  const auto map = make_localization_map(world.map().grid);
+  RunnerConfig config;
+  config.filter.particles = particles;
+  config.filter.threads = threads;
+  LocalizationRunner runner(scenario, map, config, seed);
+  Simulation simulation(world, seed);
+  simulation.run(runner);
+  return {runner.ground_truth(robot), runner.estimates(robot)};
+}
+
+TEST(LocalizationRunner, GlobalLocalizationConvergesInAnAsymmetricWorld) {
+  int converged = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const auto r = run(asymmetric_scenario(seed), 10000, 2, seed);  // the paper's particle count
+    ASSERT_EQ(r.truth.size(), r.estimate.size());
+    const bool ok = position_error(r.truth.back(), r.estimate.back()) < 0.3 && heading_error(r.truth.back(), r.estimate.back()) < 0.3;
+    converged += ok;
+    if (!ok) std::cout << "seed " << seed << ": final error " << position_error(r.truth.back(), r.estimate.back()) << " m\n";
+  }
+  EXPECT_GE(converged, 9);
+}
+
+TEST(LocalizationRunner, TrackingStaysConvergedAlongAWholeScenario) {
+  const auto scenario = testing::two_robots_env1(4);
+  const auto r = run(scenario, 2000, 1, 4, 0);
+  double worst = 0.0, worst_heading = 0.0;
+  for (std::size_t k = 0; k < r.truth.size(); ++k) {
+    worst = std::max(worst, position_error(r.truth[k], r.estimate[k]));
+    worst_heading = std::max(worst_heading, heading_error(r.truth[k], r.estimate[k]));
+  }
+  EXPECT_LT(worst, 0.3);
+  EXPECT_LT(worst_heading, 0.3);
+}
+
+TEST(LocalizationRunner, SameResultsForOneAndTwoThreads) {
+  const auto scenario = testing::two_robots_env1(2, 10.0);
+  const auto one = run(scenario, 3000, 1, 2, 1);
+  const auto two = run(scenario, 3000, 2, 2, 1);
+  ASSERT_EQ(one.estimate.size(), two.estimate.size());
+  for (std::size_t k = 0; k < one.estimate.size(); ++k) {
+    EXPECT_EQ(one.estimate[k].pose.x, two.estimate[k].pose.x);
+    EXPECT_EQ(one.estimate[k].pose.theta, two.estimate[k].pose.theta);
+  }
+}
+
+}  // namespace
+}  // namespace cmcl::sim
