@@ -4,9 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <numeric>
 #include <set>
+#include <span>
+#include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "cmcl/localization/random.hpp"
@@ -55,14 +59,16 @@ PointSet2 mog_points(std::size_t n, std::uint64_t seed) {
 
 PointSet2 select_rows(const PointSet2& points, const IndexList& rows) {
   PointSet2 out(static_cast<Eigen::Index>(rows.size()), 2);
-  for (std::size_t k = 0; k < rows.size(); ++k) out.row(static_cast<Eigen::Index>(k)) = points.row(static_cast<Eigen::Index>(rows[k]));
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    out.row(static_cast<Eigen::Index>(k)) = points.row(static_cast<Eigen::Index>(rows[k]));
   return out;
 }
 
 // MMD of an equal-weight coreset (positions of `kernel`) to the uniform measure on all positions.
-double coreset_mmd(const KernelMatrix& kernel, const std::vector<double>& row_means, const IndexList& coreset) {
-  const double mean_k = std::accumulate(row_means.begin(), row_means.end(), 0.0) / static_cast<double>(row_means.size());
-  return std::sqrt(std::max(0.0, relative_mmd2(kernel, row_means, coreset) + mean_k));
+double coreset_mmd(const KernelMatrix& kernel, const IndexList& coreset) {
+  const std::span<const double> means = kernel.row_means();
+  const double mean_k = std::accumulate(means.begin(), means.end(), 0.0) / static_cast<double>(means.size());
+  return std::sqrt(std::max(0.0, relative_mmd2(kernel, coreset) + mean_k));
 }
 
 std::size_t distinct(const IndexList& list) { return std::set<std::size_t>(list.begin(), list.end()).size(); }
@@ -84,8 +90,8 @@ IndexList iota(std::size_t n) {
 // §8 item 8 golden points; kernel exp(-|x - y|^2 / 2), i.e. lambda^2 = 2.
 PointSet2 golden_points() {
   PointSet2 points(16, 2);
-  points << 0, 0, 1, .5, -.5, 1.2, 2, -1, .3, .3, -1.5, -.7, 1.1, 1.9, .8, -.2, -.9, .4, 2.4, .6, .1, -1.6, -2, 1,
-      1.6, -1.9, -.3, -.4, .6, 2.3, -1.2, -1.8;
+  points << 0, 0, 1, .5, -.5, 1.2, 2, -1, .3, .3, -1.5, -.7, 1.1, 1.9, .8, -.2, -.9, .4, 2.4, .6, .1, -1.6, -2, 1, 1.6,
+      -1.9, -.3, -.4, .6, 2.3, -1.2, -1.8;
   return points;
 }
 
@@ -107,7 +113,7 @@ double golden_mmd(const IndexList& coreset) {
 
 TEST(KernelThinning, OutputLengthIsTwoToTheFloorLog4N) {
   const std::vector<std::pair<std::size_t, std::size_t>> cases = {
-      {1, 1},  {3, 1},   {4, 2},    {15, 2},   {16, 4},    {17, 4},    {64, 8},
+      {1, 1},   {3, 1},     {4, 2},     {15, 2},    {16, 4},    {17, 4},    {64, 8},
       {100, 8}, {1000, 16}, {1024, 32}, {2000, 32}, {4096, 64}, {10000, 64}};
   CompressPPWorkspace workspace;
   for (const auto& [n, expected] : cases) {
@@ -140,6 +146,9 @@ TEST(KernelThinning, InvalidConfigThrows) {
   EXPECT_THROW(compresspp_kt(points, CompressPPConfig{.delta = 0.0}, 1), std::invalid_argument);
   EXPECT_THROW(compresspp_kt(points, CompressPPConfig{.lambda2 = -1.0}, 1), std::invalid_argument);
   EXPECT_THROW(compresspp_kt(points, CompressPPConfig{.num_bins = 2}, 1), std::invalid_argument);
+  PointSet2 bad = points;
+  bad(10, 1) = std::nan("");
+  EXPECT_THROW(compresspp_kt(bad, CompressPPConfig{}, 1), std::invalid_argument);
 }
 
 TEST(KernelThinning, KernelHalvingPartitionsAndFirstPairIsAFairCoin) {
@@ -164,6 +173,55 @@ TEST(KernelThinning, KernelHalvingPartitionsAndFirstPairIsAFairCoin) {
   }
 }
 
+// §1a transcribed literally (alpha as the sum over earlier pairs), as an oracle.
+KernelHalves reference_kernel_halving(const KernelMatrix& k, const IndexList& idx, double delta,
+                                      const std::vector<double>& u) {
+  KernelHalves out;
+  double sigma2 = 0.0;
+  const double log_m = 2.0 * std::log(2.0 * static_cast<double>(idx.size()) / delta);
+  for (std::size_t i = 0; i < idx.size() / 2; ++i) {
+    const std::size_t p = idx[2 * i];
+    const std::size_t q = idx[2 * i + 1];
+    const double b2 = k(p, p) + k(q, q) - 2.0 * k(p, q);
+    double a = std::max(std::sqrt(sigma2 * b2 * log_m), b2);
+    if (sigma2 == 0.0) {
+      sigma2 = b2;
+    } else if (a != 0.0) {
+      sigma2 += b2 * std::max(0.0, 1.0 + (b2 - 2.0 * a) * sigma2 / (a * a));
+    }
+    if (a == 0.0) a = 1.0;
+    double alpha = 0.0;
+    for (std::size_t j = 0; j < i; ++j) {
+      alpha += k(p, out.right[j]) - k(p, out.left[j]) + k(q, out.left[j]) - k(q, out.right[j]);
+    }
+    const bool swap = u[i] <= 0.5 * (1.0 - alpha / a);
+    out.left.push_back(swap ? q : p);
+    out.right.push_back(swap ? p : q);
+  }
+  return out;
+}
+
+TEST(KernelThinning, KernelHalvingMatchesTheLiteralAlgorithm) {
+  const PointSet2 points = mog_points(200, 12);
+  KernelMatrix kernel;
+  kernel.assign_gaussian(points, 2.0);
+  Rng rng(12);
+  IndexList shuffled = iota(200);
+  for (std::size_t i = 199; i > 0; --i) std::swap(shuffled[i], shuffled[rng.uniform_index(i + 1)]);
+  IndexList offset(64);
+  std::iota(offset.begin(), offset.end(), std::size_t{100});
+  for (const IndexList& idx : {iota(200), offset, shuffled}) {
+    for (const double delta : {0.5, 1e-6}) {
+      Sequence seq{std::vector<double>(idx.size() / 2)};
+      for (double& v : seq.values) v = rng.uniform01();
+      const KernelHalves expected = reference_kernel_halving(kernel, idx, delta, seq.values);
+      const KernelHalves halves = kernel_halving(kernel, idx, delta, seq.source());
+      EXPECT_EQ(halves.left, expected.left);
+      EXPECT_EQ(halves.right, expected.right);
+    }
+  }
+}
+
 TEST(KernelThinning, IdenticalPointsGiveNoNaN) {
   const PointSet2 points = PointSet2::Constant(16, 2, 0.25);
   KernelMatrix kernel;
@@ -172,9 +230,8 @@ TEST(KernelThinning, IdenticalPointsGiveNoNaN) {
   const KernelHalves halves = kernel_halving(kernel, iota(16), 0.5, rng_source(rng));
   EXPECT_TRUE(is_partition(halves.left, halves.right, iota(16)));
   const IndexList thinned = kt_thin(kernel, 2, 0.5, rng_source(rng));
-  const std::vector<double> means = kernel_row_means(kernel);
-  EXPECT_FALSE(std::isnan(relative_mmd2(kernel, means, thinned)));
-  EXPECT_EQ(coreset_mmd(kernel, means, thinned), 0.0);
+  EXPECT_FALSE(std::isnan(relative_mmd2(kernel, thinned)));
+  EXPECT_EQ(coreset_mmd(kernel, thinned), 0.0);
   // goodpoints: 16 equal points, g = 0 -> [0, 0, 0, 0]; here the index is that of the first
   // bin's four-point halving, which depends on the stream.
   const IndexList out = compresspp_kt(points, CompressPPConfig{.g = 0}, 3);
@@ -208,19 +265,18 @@ TEST(KernelThinning, RefineNeverIncreasesMmd) {
     const PointSet2 points = mog_points(128, seed);
     KernelMatrix kernel;
     kernel.assign_gaussian(points, 1.0 + static_cast<double>(seed));
-    const std::vector<double> means = kernel_row_means(kernel);
     Rng rng(seed);
     const std::vector<IndexList> candidates = kt_split(kernel, 3, 0.5, rng_source(rng));
     const IndexList baseline = thinning_baseline(128, 16);
-    IndexList best = kt_swap_best(kernel, means, candidates);
-    const double mmd_baseline = coreset_mmd(kernel, means, baseline);
-    const double mmd_best = coreset_mmd(kernel, means, best);
-    for (const IndexList& candidate : candidates) EXPECT_LE(mmd_best, coreset_mmd(kernel, means, candidate) + 1e-12);
+    IndexList best = kt_swap_best(kernel, candidates);
+    const double mmd_baseline = coreset_mmd(kernel, baseline);
+    const double mmd_best = coreset_mmd(kernel, best);
+    for (const IndexList& candidate : candidates) EXPECT_LE(mmd_best, coreset_mmd(kernel, candidate) + 1e-12);
     EXPECT_LE(mmd_best, mmd_baseline + 1e-12);
 
     IndexList refined = best;
-    kt_refine(kernel, means, refined);
-    EXPECT_LE(coreset_mmd(kernel, means, refined), mmd_best + 1e-12);
+    kt_refine(kernel, refined);
+    EXPECT_LE(coreset_mmd(kernel, refined), mmd_best + 1e-12);
 
     // Unique variant: C and N stay a partition of all positions.
     IndexList coreset = best;
@@ -229,11 +285,11 @@ TEST(KernelThinning, RefineNeverIncreasesMmd) {
     for (std::size_t y = 0; y < 128; ++y) {
       if (in_best.count(y) == 0) complement.push_back(y);
     }
-    kt_refine_unique(kernel, means, coreset, complement);
+    kt_refine_unique(kernel, coreset, complement);
     EXPECT_EQ(distinct(coreset), coreset.size());
     EXPECT_TRUE(is_partition(coreset, complement, iota(128)));
-    EXPECT_LE(coreset_mmd(kernel, means, coreset), mmd_best + 1e-12);
-    EXPECT_LE(coreset_mmd(kernel, means, refined), coreset_mmd(kernel, means, coreset) + 1e-12);
+    EXPECT_LE(coreset_mmd(kernel, coreset), mmd_best + 1e-12);
+    EXPECT_LE(coreset_mmd(kernel, refined), coreset_mmd(kernel, coreset) + 1e-12);
   }
 }
 
@@ -284,7 +340,8 @@ TEST(KernelThinning, ScalingTheKernelDoesNotChangeTheOutput) {
   kernel.assign_gaussian(points, 2.0);
   Eigen::MatrixXd values(256, 256);
   for (Eigen::Index i = 0; i < 256; ++i) {
-    for (Eigen::Index j = 0; j < 256; ++j) values(i, j) = kernel(static_cast<std::size_t>(i), static_cast<std::size_t>(j));
+    for (Eigen::Index j = 0; j < 256; ++j)
+      values(i, j) = kernel(static_cast<std::size_t>(i), static_cast<std::size_t>(j));
   }
   Rng rng(4);
   std::vector<double> u(4 * 128 + 1);
@@ -297,44 +354,74 @@ TEST(KernelThinning, ScalingTheKernelDoesNotChangeTheOutput) {
     EXPECT_EQ(kt_thin(kernel, 4, 0.5, s1.source()), kt_thin(scaled, 4, 0.5, s2.source())) << scale;
     Sequence s3{u};
     Sequence s4{u};
-    EXPECT_EQ(symmetrized_halving(kernel, 1e-3, s3.source()), symmetrized_halving(scaled, 1e-3, s4.source()))
-        << scale;
+    EXPECT_EQ(symmetrized_halving(kernel, 1e-3, s3.source()), symmetrized_halving(scaled, 1e-3, s4.source())) << scale;
   }
 }
 
-TEST(KernelThinning, KernelMatrixAndMmdAgainstBruteForce) {
+TEST(KernelThinning, KernelMatrixAgainstBruteForce) {
+  // 40 (one block and a part), 128 (padded rows), 130 points; lambda^2 = 0.05 takes the clamped
+  // path (far pairs below exp(-708) are 0).
+  for (const auto& [n, lambda2] :
+       {std::pair{40u, 1.7}, std::pair{128u, 1.7}, std::pair{130u, 1.7}, std::pair{100u, 0.05}}) {
+    const PointSet2 p = mog_points(n, n);
+    IndexList rows = iota(n);
+    std::reverse(rows.begin(), rows.end());
+    rows[3] = rows[5];  // a repeated row
+    KernelMatrix kernel;
+    kernel.assign_gaussian(p, rows, lambda2);
+    ASSERT_EQ(kernel.size(), n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::RowVector2d pi = p.row(static_cast<Eigen::Index>(rows[i]));
+      double row_sum = 0.0;
+      for (std::size_t j = 0; j < n; ++j) {
+        const Eigen::RowVector2d pj = p.row(static_cast<Eigen::Index>(rows[j]));
+        const double exponent = (pi - pj).squaredNorm() / lambda2;
+        const double expected = std::exp(-exponent);
+        // Relative error of exp from the rounding of its argument: about exponent * 2^-53.
+        EXPECT_NEAR(kernel(i, j), expected, 1e-15 * (1.0 + exponent) * expected + 1e-300) << i << ", " << j;
+        EXPECT_EQ(kernel(i, j), kernel(j, i));
+        row_sum += kernel(i, j);
+      }
+      EXPECT_NEAR(kernel.row_means()[i], row_sum / static_cast<double>(n), 1e-15);
+    }
+    EXPECT_EQ(kernel(3, 5), 1.0);
+  }
+  // Far apart points: the kernel underflows to exactly 0.
+  PointSet2 far(2, 2);
+  far << 0, 0, 1e3, 0;
+  KernelMatrix kernel;
+  kernel.assign_gaussian(far, 1.0);
+  EXPECT_EQ(kernel(0, 1), 0.0);
+  EXPECT_EQ(kernel(1, 1), 1.0);
+}
+
+TEST(KernelThinning, MmdAgainstBruteForce) {
   const PointSet2 p = mog_points(40, 10);
   const PointSet2 q = gaussian_points(30, 10);
-  KernelMatrix kernel;
-  kernel.assign_gaussian(p, 1.7);
   std::vector<double> wp(40);
   std::vector<double> wq(30);
   Rng rng(1);
   for (double& w : wp) w = rng.uniform01();
   for (double& w : wq) w = rng.uniform01();
-  double pp = 0.0;
-  double qq = 0.0;
-  double pq = 0.0;
   auto k = [](const auto& a, const auto& b) { return std::exp(-(a - b).squaredNorm() / 1.7); };
-  for (Eigen::Index i = 0; i < 40; ++i) {
-    for (Eigen::Index j = 0; j < 40; ++j) {
-      EXPECT_NEAR(kernel(static_cast<std::size_t>(i), static_cast<std::size_t>(j)), k(p.row(i), p.row(j)), 1e-15);
-      pp += wp[static_cast<std::size_t>(i)] * wp[static_cast<std::size_t>(j)] * k(p.row(i), p.row(j));
+  auto inner = [&](const PointSet2& a, const std::vector<double>& wa, const PointSet2& b,
+                   const std::vector<double>& wb) {
+    double sum = 0.0;
+    for (Eigen::Index i = 0; i < a.rows(); ++i) {
+      for (Eigen::Index j = 0; j < b.rows(); ++j)
+        sum += wa[static_cast<std::size_t>(i)] * wb[static_cast<std::size_t>(j)] * k(a.row(i), b.row(j));
     }
-    for (Eigen::Index j = 0; j < 30; ++j) pq += wp[static_cast<std::size_t>(i)] * wq[static_cast<std::size_t>(j)] * k(p.row(i), q.row(j));
-  }
-  for (Eigen::Index i = 0; i < 30; ++i) {
-    for (Eigen::Index j = 0; j < 30; ++j) qq += wq[static_cast<std::size_t>(i)] * wq[static_cast<std::size_t>(j)] * k(q.row(i), q.row(j));
-  }
-  EXPECT_NEAR(mmd(p, wp, q, wq, 1.7), std::sqrt(pp + qq - 2.0 * pq), 1e-12);
+    return sum;
+  };
+  const double pq = inner(p, wp, q, wq);
   EXPECT_NEAR(gaussian_kernel_mean(p, wp, q, wq, 1.7), pq, 1e-12);
-  EXPECT_EQ(mmd(p, {}, p, {}, 1.7), 0.0);
-  // Far apart points: the kernel underflows to exactly 0.
-  PointSet2 far(2, 2);
-  far << 0, 0, 1e3, 0;
-  kernel.assign_gaussian(far, 1.0);
-  EXPECT_EQ(kernel(0, 1), 0.0);
-  EXPECT_EQ(kernel(1, 1), 1.0);
+  EXPECT_NEAR(mmd(p, wp, q, wq, 1.7), std::sqrt(inner(p, wp, p, wp) + inner(q, wq, q, wq) - 2.0 * pq), 1e-12);
+  // Empty weights are uniform.
+  const std::vector<double> up(40, 1.0 / 40.0);
+  const std::vector<double> uq(30, 1.0 / 30.0);
+  EXPECT_NEAR(mmd(p, {}, q, {}, 1.7), mmd(p, up, q, uq, 1.7), 1e-12);
+  // Equal sets: MMD^2 rounds to about +-1e-16 and is clamped, never NaN.
+  EXPECT_LT(mmd(p, {}, p, {}, 1.7), 1e-7);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -369,18 +456,17 @@ TEST(KernelThinning, GoldenKtSplitBestRefine) {
   EXPECT_EQ(candidates[2], (IndexList{3, 4, 9, 15}));
   EXPECT_EQ(candidates[3], (IndexList{0, 6, 10, 13}));
 
-  const std::vector<double> means = kernel_row_means(kernel);
   const IndexList baseline = thinning_baseline(16, 4);
   EXPECT_EQ(baseline, (IndexList{3, 7, 11, 15}));
-  const IndexList best = kt_swap_best(kernel, means, candidates);
+  const IndexList best = kt_swap_best(kernel, candidates);
   EXPECT_EQ(best, (IndexList{1, 5, 11, 12}));
 
   IndexList refined = best;
-  kt_refine(kernel, means, refined);
+  kt_refine(kernel, refined);
   EXPECT_EQ(refined, (IndexList{4, 13, 6, 3}));
   IndexList unique = best;
   IndexList complement = {0, 2, 3, 4, 6, 7, 8, 9, 10, 13, 14, 15};
-  kt_refine_unique(kernel, means, unique, complement);
+  kt_refine_unique(kernel, unique, complement);
   EXPECT_EQ(unique, (IndexList{4, 13, 6, 3}));
 
   Sequence again{golden_split_uniforms()};
@@ -391,8 +477,8 @@ TEST(KernelThinning, GoldenKtSplitBestRefine) {
   const std::vector<double> expected = {0.347938, 0.362626, 0.360030, 0.371148};
   for (std::size_t c = 0; c < 4; ++c) EXPECT_NEAR(golden_mmd(candidates[c]), expected[c], 1e-6) << c;
   EXPECT_NEAR(golden_mmd(refined), 0.273508, 1e-6);
-  EXPECT_NEAR(coreset_mmd(kernel, means, refined), 0.273508, 1e-6);
-  EXPECT_NEAR(coreset_mmd(kernel, means, baseline), 0.372210, 1e-6);
+  EXPECT_NEAR(coreset_mmd(kernel, refined), 0.273508, 1e-6);
+  EXPECT_NEAR(coreset_mmd(kernel, baseline), 0.372210, 1e-6);
 }
 
 TEST(KernelThinning, GoldenFourPointHalving) {
@@ -409,8 +495,9 @@ TEST(KernelThinning, GoldenFourPointHalving) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// §8 items 9-13: statistics over seeds 0 ... 19, n = 4096 i.i.d. points, 64-point coresets,
-// MMD to the input set. About 0.1 s per seed and target in Release.
+// §8 items 9-13: statistics over the spec's seeds 0 ... 19, n = 4096 i.i.d. points, 64-point
+// coresets, MMD to the input set (the spec's MMD_in). Each scenario is measured once and shared by
+// the tests that read it; all three take about 4 s in Release.
 
 constexpr std::uint64_t kSeeds = 20;
 constexpr std::size_t kN = 4096;
@@ -439,34 +526,38 @@ Measured measure(const Scenario& scenario) {
   for (std::uint64_t seed = 0; seed < kSeeds; ++seed) {
     const PointSet2 points = scenario.mog ? mog_points(kN, seed) : gaussian_points(kN, seed);
     kernel.assign_gaussian(points, scenario.lambda2);
-    const std::vector<double> means = kernel_row_means(kernel);
+    // The i.i.d. baseline: 64 input points drawn with replacement (64 i.i.d. draws from P).
     Rng iid_rng = Rng::stream(seed, "test/iid");
     IndexList iid(64);
     for (std::size_t& index : iid) index = iid_rng.uniform_index(kN);
-    sum.iid += coreset_mmd(kernel, means, iid);
+    sum.iid += coreset_mmd(kernel, iid);
     const IndexList g3 = compresspp_kt(points, CompressPPConfig{.g = 3, .lambda2 = scenario.lambda2}, seed, workspace);
-    sum.g3 += coreset_mmd(kernel, means, g3);
+    sum.g3 += coreset_mmd(kernel, g3);
     sum.distinct_g3 += static_cast<double>(distinct(g3));
     if (scenario.with_g0) {
-      const IndexList g0 = compresspp_kt(points, CompressPPConfig{.g = 0, .lambda2 = scenario.lambda2}, seed, workspace);
-      sum.g0 += coreset_mmd(kernel, means, g0);
+      const IndexList g0 =
+          compresspp_kt(points, CompressPPConfig{.g = 0, .lambda2 = scenario.lambda2}, seed, workspace);
+      sum.g0 += coreset_mmd(kernel, g0);
       sum.distinct_g0 += static_cast<double>(distinct(g0));
     }
     if (scenario.with_g4_and_kt) {
-      const IndexList g4 = compresspp_kt(points, CompressPPConfig{.g = 4, .lambda2 = scenario.lambda2}, seed, workspace);
-      sum.g4 += coreset_mmd(kernel, means, g4);
+      const IndexList g4 =
+          compresspp_kt(points, CompressPPConfig{.g = 4, .lambda2 = scenario.lambda2}, seed, workspace);
+      sum.g4 += coreset_mmd(kernel, g4);
       Rng kt_rng = Rng::stream(seed, "test/kt");
-      sum.kt += coreset_mmd(kernel, means, kt_thin(kernel, 6, 0.5, rng_source(kt_rng)));
+      sum.kt += coreset_mmd(kernel, kt_thin(kernel, 6, 0.5, rng_source(kt_rng)));
     }
   }
   const double count = static_cast<double>(kSeeds);
   for (double* value : {&sum.iid, &sum.g0, &sum.g3, &sum.g4, &sum.kt, &sum.distinct_g0, &sum.distinct_g3}) {
     *value /= count;
   }
-  std::printf("[ measured ] %s lambda2 = %g: MMD_in iid %.4f, g0 %.4f, g3 %.4f, g4 %.4f, KT %.4f; "
-              "distinct g0 %.1f, g3 %.1f\n",
-              scenario.mog ? "MoG" : "N(0, I)", scenario.lambda2, sum.iid, sum.g0, sum.g3, sum.g4, sum.kt,
-              sum.distinct_g0, sum.distinct_g3);
+  std::printf("[ measured ] %s, lambda2 = %g, mean over %d seeds: MMD_in iid %.4f, g3 %.4f, distinct g3 %.1f",
+              scenario.mog ? "MoG" : "N(0, I)", scenario.lambda2, static_cast<int>(kSeeds), sum.iid, sum.g3,
+              sum.distinct_g3);
+  if (scenario.with_g0) std::printf(", g0 %.4f, distinct g0 %.1f", sum.g0, sum.distinct_g0);
+  if (scenario.with_g4_and_kt) std::printf(", g4 %.4f, full KT %.4f", sum.g4, sum.kt);
+  std::printf("\n");
   return sum;
 }
 
@@ -486,7 +577,7 @@ const Measured& mog_cmcl() {
 }
 
 // Item 9 (spec: g3 0.0112, iid/g3 9.9).
-TEST(KernelThinningStatistics, MogWideKernelBeatsIidTenfold) {
+TEST(KernelThinningStatistics, MogWideKernelIsFarBetterThanIid) {
   const Measured& m = mog_wide();
   EXPECT_LE(m.g3, 0.016);
   EXPECT_GE(m.iid / m.g3, 5.0);

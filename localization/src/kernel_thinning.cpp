@@ -1,0 +1,736 @@
+#include "cmcl/localization/kernel_thinning.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cassert>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "cmcl/localization/random.hpp"
+
+// The hot loops are compiled for AVX-512 and AVX2 as well as the baseline and picked at run time
+// (GCC function multi-versioning; other compilers and CPUs build the baseline only). They are
+// element-wise, use no FMA (-ffp-contract=off) and no reassociation, so every version computes
+// bit-identical results (checked against SSE2, AVX2, -march=native and clang builds).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define CMCL_KT_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define CMCL_KT_VECTOR_CLONES
+#endif
+
+namespace cmcl::localization {
+namespace {
+
+// Gaussian kernel rows. The kernel evaluations dominate Compress++ (about 1.6 M per call for
+// n = 10000, g = 3, §4c), so exp is computed here by a table-driven routine written to be
+// auto-vectorised: exp(x) = 2^(k/64) e^r with k = round(64 x / ln 2), |r| <= ln 2 / 128, and a
+// degree-5 Taylor polynomial for e^r (truncation error < 4e-17 relative; total error about
+// 2 ulp). It uses only IEEE +, -, * and integer bit operations, so its results do not depend on
+// the C library (BM_CompressPP_10000 justifies it: std::exp cannot be vectorised).
+
+// 2^(j/64), j = 0 ... 63, correctly rounded.
+alignas(64) constexpr double kExp2Table[64] = {
+    0x1.0000000000000p+0, 0x1.02c9a3e778061p+0, 0x1.059b0d3158574p+0, 0x1.0874518759bc8p+0, 0x1.0b5586cf9890fp+0,
+    0x1.0e3ec32d3d1a2p+0, 0x1.11301d0125b51p+0, 0x1.1429aaea92de0p+0, 0x1.172b83c7d517bp+0, 0x1.1a35beb6fcb75p+0,
+    0x1.1d4873168b9aap+0, 0x1.2063b88628cd6p+0, 0x1.2387a6e756238p+0, 0x1.26b4565e27cddp+0, 0x1.29e9df51fdee1p+0,
+    0x1.2d285a6e4030bp+0, 0x1.306fe0a31b715p+0, 0x1.33c08b26416ffp+0, 0x1.371a7373aa9cbp+0, 0x1.3a7db34e59ff7p+0,
+    0x1.3dea64c123422p+0, 0x1.4160a21f72e2ap+0, 0x1.44e086061892dp+0, 0x1.486a2b5c13cd0p+0, 0x1.4bfdad5362a27p+0,
+    0x1.4f9b2769d2ca7p+0, 0x1.5342b569d4f82p+0, 0x1.56f4736b527dap+0, 0x1.5ab07dd485429p+0, 0x1.5e76f15ad2148p+0,
+    0x1.6247eb03a5585p+0, 0x1.6623882552225p+0, 0x1.6a09e667f3bcdp+0, 0x1.6dfb23c651a2fp+0, 0x1.71f75e8ec5f74p+0,
+    0x1.75feb564267c9p+0, 0x1.7a11473eb0187p+0, 0x1.7e2f336cf4e62p+0, 0x1.82589994cce13p+0, 0x1.868d99b4492edp+0,
+    0x1.8ace5422aa0dbp+0, 0x1.8f1ae99157736p+0, 0x1.93737b0cdc5e5p+0, 0x1.97d829fde4e50p+0, 0x1.9c49182a3f090p+0,
+    0x1.a0c667b5de565p+0, 0x1.a5503b23e255dp+0, 0x1.a9e6b5579fdbfp+0, 0x1.ae89f995ad3adp+0, 0x1.b33a2b84f15fbp+0,
+    0x1.b7f76f2fb5e47p+0, 0x1.bcc1e904bc1d2p+0, 0x1.c199bdd85529cp+0, 0x1.c67f12e57d14bp+0, 0x1.cb720dcef9069p+0,
+    0x1.d072d4a07897cp+0, 0x1.d5818dcfba487p+0, 0x1.da9e603db3285p+0, 0x1.dfc97337b9b5fp+0, 0x1.e502ee78b3ff6p+0,
+    0x1.ea4afa2a490dap+0, 0x1.efa1bee615a27p+0, 0x1.f50765b6e4540p+0, 0x1.fa7c1819e90d8p+0,
+};
+
+// Table bits minus j << 46, so that adding (k << 46) for k = 64 e + j gives 2^(j/64) 2^e.
+struct Exp2TableBits {
+  std::uint64_t bits[64];
+  constexpr Exp2TableBits() : bits{} {
+    for (std::uint64_t j = 0; j < 64; ++j) bits[j] = std::bit_cast<std::uint64_t>(kExp2Table[j]) - (j << 46);
+  }
+};
+constexpr Exp2TableBits kExp2Bits{};
+
+// exp(-708) ~ 3.3e-308 is the smallest value whose 2^e scale is a normal double; anything at or
+// below is stored as 0 (the libm value would be a subnormal or 0: no decision can depend on it).
+constexpr double kMinExponent = -708.0;
+
+// exp(x) for kMinExponent <= x <= 0.
+inline double exp_core(double x) {
+  constexpr double k64OverLn2 = 0x1.71547652b82fep+6;
+  constexpr double kLn2Over64Hi = 0x1.62e42ff000000p-7;  // 32 bits: k * hi is exact
+  constexpr double kLn2Over64Lo = -0x1.718432a1b0e26p-41;
+  constexpr double kShift = 0x1.8p52;  // adding it rounds to an integer kept in the low bits
+  const double kd = x * k64OverLn2 + kShift;
+  const double k = kd - kShift;
+  const double r = (x - k * kLn2Over64Hi) - k * kLn2Over64Lo;
+  const std::uint64_t u = std::bit_cast<std::uint64_t>(kd);
+  const double scale = std::bit_cast<double>(kExp2Bits.bits[u & 63] + (u << 46));
+  double p = 1.0 / 120.0;
+  p = p * r + 1.0 / 24.0;
+  p = p * r + 1.0 / 6.0;
+  p = p * r + 0.5;
+  p = p * r + 1.0;
+  p = p * r + 1.0;
+  return scale * p;
+}
+
+// True if every exponent -|x_i - x_j|^2 / lambda2 among the points is above kMinExponent: the
+// squared bounding-box diagonal bounds every squared distance, also after rounding (each step is
+// monotonic), so then the clamping passes of gaussian_row change nothing and can be skipped.
+bool exponents_stay_above_min(const double* xs, const double* ys, std::size_t n, double neg_inv_lambda2) {
+  if (n == 0) return true;
+  const auto [x_min, x_max] = std::minmax_element(xs, xs + n);
+  const auto [y_min, y_max] = std::minmax_element(ys, ys + n);
+  const double dx = *x_max - *x_min;
+  const double dy = *y_max - *y_min;
+  return (dx * dx + dy * dy) * neg_inv_lambda2 > kMinExponent;
+}
+
+// out[j] = exp(-((xs[j] - xi)^2 + (ys[j] - yi)^2) / lambda2), j < count. With far points, four
+// simple loops instead of one, because each of them vectorises (a select after arithmetic does not).
+CMCL_KT_VECTOR_CLONES void gaussian_row(const double* xs, const double* ys, std::size_t count, double xi, double yi,
+                                        double neg_inv_lambda2, bool clamp, double* exponents, double* out) {
+  if (!clamp) {
+    for (std::size_t j = 0; j < count; ++j) {
+      const double dx = xs[j] - xi;
+      const double dy = ys[j] - yi;
+      out[j] = exp_core((dx * dx + dy * dy) * neg_inv_lambda2);
+    }
+    return;
+  }
+  for (std::size_t j = 0; j < count; ++j) {
+    const double dx = xs[j] - xi;
+    const double dy = ys[j] - yi;
+    exponents[j] = (dx * dx + dy * dy) * neg_inv_lambda2;
+  }
+  for (std::size_t j = 0; j < count; ++j) exponents[j] = exponents[j] < kMinExponent ? kMinExponent : exponents[j];
+  for (std::size_t j = 0; j < count; ++j) out[j] = exp_core(exponents[j]);
+  for (std::size_t j = 0; j < count; ++j) out[j] = exponents[j] == kMinExponent ? 0.0 : out[j];
+}
+
+IndexList iota_list(std::size_t n) {
+  IndexList list(n);
+  for (std::size_t i = 0; i < n; ++i) list[i] = i;
+  return list;
+}
+
+bool is_power_of_four(std::size_t n) { return n != 0 && (n & (n - 1)) == 0 && (std::countr_zero(n) % 2) == 0; }
+
+int log4(std::size_t n) { return std::countr_zero(n) / 2; }
+
+// acc[y] += row[y], y < n.
+CMCL_KT_VECTOR_CLONES void accumulate(double* acc, const double* row, std::size_t n) {
+  for (std::size_t y = 0; y < n; ++y) acc[y] += row[y];
+}
+
+// stat[y] = (stat[y] + coef add[y]) - coef sub[y], y < n: two refine steps' updates in one pass,
+// bit-identical to two passes. add or sub may be null.
+CMCL_KT_VECTOR_CLONES void add_sub_rows(double* stat, const double* add, const double* sub, double coef,
+                                        std::size_t n) {
+  if (add != nullptr && sub != nullptr) {
+    for (std::size_t y = 0; y < n; ++y) stat[y] = (stat[y] + coef * add[y]) - coef * sub[y];
+  } else if (add != nullptr) {
+    for (std::size_t y = 0; y < n; ++y) stat[y] += coef * add[y];
+  } else if (sub != nullptr) {
+    for (std::size_t y = 0; y < n; ++y) stat[y] -= coef * sub[y];
+  }
+}
+
+// §1a running signed sums psi[t] += right[t] - left[t], t < n (contiguous positions) ...
+CMCL_KT_VECTOR_CLONES void add_difference(double* psi, const double* right, const double* left, std::size_t n) {
+  for (std::size_t t = 0; t < n; ++t) psi[t] += right[t] - left[t];
+}
+
+// ... and psi[t] += right[at[t]] - left[at[t]] (a KT-SPLIT round after the first).
+CMCL_KT_VECTOR_CLONES void add_difference_at(double* psi, const double* right, const double* left,
+                                             const std::size_t* at, std::size_t n) {
+  for (std::size_t t = 0; t < n; ++t) psi[t] += right[at[t]] - left[at[t]];
+}
+
+// §2 relMMD^2 = sum_{c in C} [ (sum_{c' in C} K[c][c']) / s^2 - 2 meanK[c] / s ], each row summed
+// in coreset order, rows accumulated in coreset order; four rows at a time for parallel adds.
+double relative_mmd2_impl(const KernelMatrix& kernel, std::span<const std::size_t> coreset) {
+  const std::span<const double> row_means = kernel.row_means();
+  const std::size_t s = coreset.size();
+  const double s_d = static_cast<double>(s);
+  const double s2 = s_d * s_d;
+  double total = 0.0;
+  std::size_t k = 0;
+  for (; k + 4 <= s; k += 4) {
+    const double* r0 = kernel.row(coreset[k]);
+    const double* r1 = kernel.row(coreset[k + 1]);
+    const double* r2 = kernel.row(coreset[k + 2]);
+    const double* r3 = kernel.row(coreset[k + 3]);
+    double a0 = 0.0;
+    double a1 = 0.0;
+    double a2 = 0.0;
+    double a3 = 0.0;
+    for (const std::size_t c : coreset) {
+      a0 += r0[c];
+      a1 += r1[c];
+      a2 += r2[c];
+      a3 += r3[c];
+    }
+    total += a0 / s2 - 2.0 * row_means[coreset[k]] / s_d;
+    total += a1 / s2 - 2.0 * row_means[coreset[k + 1]] / s_d;
+    total += a2 / s2 - 2.0 * row_means[coreset[k + 2]] / s_d;
+    total += a3 / s2 - 2.0 * row_means[coreset[k + 3]] / s_d;
+  }
+  for (; k < s; ++k) {
+    const double* r = kernel.row(coreset[k]);
+    double a = 0.0;
+    for (const std::size_t c : coreset) a += r[c];
+    total += a / s2 - 2.0 * row_means[coreset[k]] / s_d;
+  }
+  return total;
+}
+
+// sums[y] = sum_{c in C} K[c][y] for all y, rows accumulated in coreset order. K is symmetric, so
+// sums[c] equals the coreset row sum sum_{c' in C} K[c][c'] in coreset order, as gathered by
+// relative_mmd2_impl, bit for bit; contiguous rows make this the faster way when s is about n/2.
+std::vector<double> coreset_column_sums(const KernelMatrix& kernel, std::span<const std::size_t> coreset) {
+  std::vector<double> sums(kernel.size(), 0.0);
+  for (const std::size_t c : coreset) accumulate(sums.data(), kernel.row(c), kernel.size());
+  return sums;
+}
+
+// relative_mmd2_impl from coreset_column_sums.
+double relative_mmd2_from_sums(const KernelMatrix& kernel, std::span<const std::size_t> coreset,
+                               std::span<const double> sums) {
+  const std::span<const double> row_means = kernel.row_means();
+  const double s_d = static_cast<double>(coreset.size());
+  const double s2 = s_d * s_d;
+  double total = 0.0;
+  for (const std::size_t c : coreset) total += sums[c] / s2 - 2.0 * row_means[c] / s_d;
+  return total;
+}
+
+// §2 refine statistic stat[y] = K[y][y]/s + 2 ((1/s) sum_{c in C} K[y][c] - meanK[y]), in place
+// over coreset_column_sums.
+std::vector<double> refine_statistic(const KernelMatrix& kernel, std::size_t s, std::vector<double> sums) {
+  const std::span<const double> row_means = kernel.row_means();
+  const double s_d = static_cast<double>(s);
+  for (std::size_t y = 0; y < sums.size(); ++y) sums[y] = kernel(y, y) / s_d + 2.0 * (sums[y] / s_d - row_means[y]);
+  return sums;
+}
+
+// §2 unique refine from a given statistic.
+void refine_unique_impl(const KernelMatrix& kernel, IndexList& coreset, IndexList& complement,
+                        std::vector<double> stat) {
+  const std::size_t n = kernel.size();
+  const double coef = 2.0 / static_cast<double>(coreset.size());
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  const double* added = nullptr;
+  for (std::size_t& entry : coreset) {
+    // Remove the outgoing point (and add the previous step's incoming one in the same pass).
+    add_sub_rows(stat.data(), added, kernel.row(entry), coef, n);
+    double best_value = stat[entry];
+    std::size_t best = kNone;
+    for (std::size_t j = 0; j < complement.size(); ++j) {
+      if (stat[complement[j]] < best_value) {
+        best_value = stat[complement[j]];
+        best = j;
+      }
+    }
+    if (best != kNone) std::swap(entry, complement[best]);
+    added = kernel.row(entry);
+  }
+}
+
+// Mirrors the upper part of rows ib ... ie-1 into the lower triangle of the rows below: K[j][i] =
+// K[i][j] for j > i. Off the diagonal block in 4 x 4 tiles through a local buffer, so that loads
+// and stores are contiguous runs of 4 (2-3x faster than column-wise copies, BM_GaussianKernelMatrix).
+CMCL_KT_VECTOR_CLONES void mirror_rows(double* data, std::size_t pitch, std::size_t ib, std::size_t ie, std::size_t n) {
+  for (std::size_t j = ib + 1; j < ie; ++j) {
+    for (std::size_t i = ib; i < j; ++i) data[j * pitch + i] = data[i * pitch + j];
+  }
+  constexpr std::size_t kTile = 4;
+  const std::size_t i_tiled = ib + (ie - ib) / kTile * kTile;
+  std::size_t j0 = ie;
+  for (; j0 + kTile <= n; j0 += kTile) {
+    for (std::size_t i0 = ib; i0 < i_tiled; i0 += kTile) {
+      double tile[kTile][kTile];
+      for (std::size_t a = 0; a < kTile; ++a) {
+        for (std::size_t b = 0; b < kTile; ++b) tile[b][a] = data[(i0 + a) * pitch + j0 + b];
+      }
+      for (std::size_t b = 0; b < kTile; ++b) {
+        for (std::size_t a = 0; a < kTile; ++a) data[(j0 + b) * pitch + i0 + a] = tile[b][a];
+      }
+    }
+    for (std::size_t j = j0; j < j0 + kTile; ++j) {
+      for (std::size_t i = i_tiled; i < ie; ++i) data[j * pitch + i] = data[i * pitch + j];
+    }
+  }
+  for (std::size_t j = j0; j < n; ++j) {
+    for (std::size_t i = ib; i < ie; ++i) data[j * pitch + i] = data[i * pitch + j];
+  }
+}
+
+// Sum of v[0 ... n-1] in 8 interleaved lanes (vectorises; a fixed order, the same on every ISA).
+CMCL_KT_VECTOR_CLONES double lane_sum(const double* v, std::size_t n) {
+  double lanes[8] = {};
+  std::size_t j = 0;
+  for (; j + 8 <= n; j += 8) {
+    for (std::size_t l = 0; l < 8; ++l) lanes[l] += v[j + l];
+  }
+  double total = ((lanes[0] + lanes[1]) + (lanes[2] + lanes[3])) + ((lanes[4] + lanes[5]) + (lanes[6] + lanes[7]));
+  for (; j < n; ++j) total += v[j];
+  return total;
+}
+
+// §4a COMPRESS on 4^k rows, k >= g; `leaf` = 4^g.
+IndexList compress_recursive(const PointsRef& points, std::span<const std::size_t> indices, std::size_t leaf,
+                             double halve_prob, double lambda2, const UniformSource& uniform01,
+                             KernelMatrix& halve_kernel) {
+  const std::size_t n = indices.size();
+  if (n <= leaf) return IndexList(indices.begin(), indices.end());
+  const std::size_t quarter = n / 4;
+  IndexList merged;
+  merged.reserve(n);
+  for (std::size_t q = 0; q < 4; ++q) {
+    const IndexList part = compress_recursive(points, indices.subspan(q * quarter, quarter), leaf, halve_prob, lambda2,
+                                              uniform01, halve_kernel);
+    merged.insert(merged.end(), part.begin(), part.end());
+  }
+  // §3 Halve on l points with delta_h = halve_prob * l^2.
+  halve_kernel.assign_gaussian(points, merged, lambda2);
+  const double ell = static_cast<double>(merged.size());
+  const IndexList positions = symmetrized_halving(halve_kernel, halve_prob * ell * ell, uniform01);
+  IndexList out(positions.size());
+  for (std::size_t k = 0; k < positions.size(); ++k) out[k] = merged[positions[k]];
+  return out;
+}
+
+IndexList map_through(std::span<const std::size_t> map, std::span<const std::size_t> positions) {
+  IndexList out(positions.size());
+  for (std::size_t k = 0; k < positions.size(); ++k) out[k] = map[positions[k]];
+  return out;
+}
+
+void validate(const CompressPPConfig& config) {
+  if (config.g < 0 || config.g > 12) {
+    throw std::invalid_argument("compresspp: g must be in 0 ... 12, got " + std::to_string(config.g));
+  }
+  if (!(config.delta > 0.0 && config.delta <= 1.0)) {
+    throw std::invalid_argument("compresspp: delta must be in (0, 1], got " + std::to_string(config.delta));
+  }
+  if (!(config.lambda2 > 0.0 && std::isfinite(config.lambda2))) {
+    throw std::invalid_argument("compresspp: lambda2 must be positive and finite, got " +
+                                std::to_string(config.lambda2));
+  }
+  if (config.num_bins < 1 || !is_power_of_four(static_cast<std::size_t>(config.num_bins))) {
+    throw std::invalid_argument("compresspp: num_bins must be a power of 4, got " + std::to_string(config.num_bins));
+  }
+}
+
+}  // namespace
+
+void KernelMatrix::resize(std::size_t n) {
+  size_ = n;
+  // Rows a multiple of 4 kB apart share cache sets, which makes the strided accesses of the mirror
+  // thrash; pad such rows by one cache line.
+  stride_ = n >= 64 && n % 64 == 0 ? n + 8 : n;
+  if (data_.size() < n * stride_) data_.resize(n * stride_);
+  if (xs_.size() < n) {
+    xs_.resize(n);
+    ys_.resize(n);
+    exponents_.resize(n);
+    row_means_.resize(n);
+  }
+}
+
+void KernelMatrix::assign_gaussian(const PointsRef& points, std::span<const std::size_t> indices, double lambda2) {
+  resize(indices.size());
+  for (std::size_t k = 0; k < indices.size(); ++k) {
+    assert(indices[k] < static_cast<std::size_t>(points.rows()));
+    const auto row = static_cast<Eigen::Index>(indices[k]);
+    xs_[k] = points(row, 0);
+    ys_[k] = points(row, 1);
+  }
+  fill_gaussian(lambda2);
+}
+
+void KernelMatrix::assign_gaussian(const PointsRef& points, double lambda2) {
+  resize(static_cast<std::size_t>(points.rows()));
+  for (std::size_t k = 0; k < size_; ++k) {
+    xs_[k] = points(static_cast<Eigen::Index>(k), 0);
+    ys_[k] = points(static_cast<Eigen::Index>(k), 1);
+  }
+  fill_gaussian(lambda2);
+}
+
+void KernelMatrix::fill_gaussian(double lambda2) {
+  assert(lambda2 > 0.0);
+  const std::size_t n = size_;
+  const std::size_t pitch = stride_;
+  const double neg_inv_lambda2 = -1.0 / lambda2;
+  double* data = data_.data();
+  double* means = row_means_.data();
+  std::fill(means, means + n, 0.0);
+  const bool clamp = !exponents_stay_above_min(xs_.data(), ys_.data(), n, neg_inv_lambda2);
+  // Blocks of rows, so that each block is still in cache for its mirror.
+  constexpr std::size_t kBlock = 32;
+  for (std::size_t ib = 0; ib < n; ib += kBlock) {
+    const std::size_t ie = std::min(ib + kBlock, n);
+    for (std::size_t i = ib; i < ie; ++i) {
+      // Upper triangle (one exp per pair) and the diagonal exp(0) = 1.
+      double* row = data + i * pitch;
+      row[i] = 1.0;
+      gaussian_row(xs_.data() + i + 1, ys_.data() + i + 1, n - i - 1, xs_[i], ys_[i], neg_inv_lambda2, clamp,
+                   exponents_.data(), row + i + 1);
+      // Row sums while the row is in cache: K[i][j >= i] for row i, K[j][i] = K[i][j] for rows j > i.
+      means[i] += lane_sum(row + i, n - i);
+      accumulate(means + i + 1, row + i + 1, n - i - 1);
+    }
+    mirror_rows(data, pitch, ib, ie, n);
+  }
+  const double n_d = static_cast<double>(n);
+  for (std::size_t i = 0; i < n; ++i) means[i] /= n_d;
+}
+
+void KernelMatrix::assign(const Eigen::Ref<const Eigen::MatrixXd>& values) {
+  assert(values.rows() == values.cols());
+  resize(static_cast<std::size_t>(values.rows()));
+  std::fill(row_means_.begin(), row_means_.begin() + static_cast<std::ptrdiff_t>(size_), 0.0);
+  for (std::size_t i = 0; i < size_; ++i) {
+    for (std::size_t j = 0; j < size_; ++j) {
+      data_[i * stride_ + j] = values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+      row_means_[i] += data_[i * stride_ + j];
+    }
+  }
+  for (std::size_t i = 0; i < size_; ++i) row_means_[i] /= static_cast<double>(size_);
+}
+
+KernelHalves kernel_halving(const KernelMatrix& kernel, std::span<const std::size_t> positions, double delta,
+                            const UniformSource& uniform01) {
+  assert(delta > 0.0);
+  const std::size_t ell = positions.size();
+  const std::size_t pairs = ell / 2;
+  KernelHalves halves;
+  halves.left.reserve(pairs);
+  halves.right.reserve(pairs);
+  if (pairs == 0) return halves;
+
+  // psi[t] = sum_{r in R} K[r][x_t] - sum_{l in L} K[l][x_t] at the list entries t still to come,
+  // so that alpha = <f, psi> = psi[2i] - psi[2i+1] for f = k(p, .) - k(q, .) (§1a step 5).
+  std::vector<double> psi(2 * pairs, 0.0);
+  bool contiguous = true;
+  for (std::size_t t = 1; t < 2 * pairs && contiguous; ++t) contiguous = positions[t] == positions[0] + t;
+
+  // §1a: logM = 2 ln(2 l / delta), i.e. 2 ln(2 / delta_i) with delta_i = delta / l.
+  const double log_m = 2.0 * std::log(2.0 * static_cast<double>(ell) / delta);
+  double sigma2 = 0.0;
+  for (std::size_t i = 0; i < pairs; ++i) {
+    const std::size_t p = positions[2 * i];
+    const std::size_t q = positions[2 * i + 1];
+    // Step 1: squared RKHS norm of f = k(p, .) - k(q, .).
+    const double b2 = kernel(p, p) + kernel(q, q) - 2.0 * kernel(p, q);
+    // Step 2: threshold.
+    double a = std::max(std::sqrt(sigma2 * b2 * log_m), b2);
+    // Step 3: sub-Gaussian constant update.
+    if (sigma2 == 0.0) {
+      sigma2 = b2;
+    } else if (a != 0.0) {
+      const double t = 1.0 + (b2 / a - 2.0) * sigma2 / a;
+      if (t > 0.0) sigma2 += b2 * t;
+    }
+    // Step 4: b2 = 0 (identical points) makes alpha = 0 too; any positive a avoids 0/0.
+    if (a == 0.0) a = 1.0;
+    // Steps 5-6: swap the pair into (q -> L, p -> R) with probability 1/2 (1 - alpha / a).
+    const double alpha = psi[2 * i] - psi[2 * i + 1];
+    const double probability = 0.5 * (1.0 - alpha / a);
+    const bool swap = uniform01() <= probability;
+    const std::size_t to_left = swap ? q : p;
+    const std::size_t to_right = swap ? p : q;
+    halves.left.push_back(to_left);
+    halves.right.push_back(to_right);
+    if (i + 1 == pairs) break;
+    const std::size_t first = 2 * i + 2;
+    if (contiguous) {
+      const std::size_t offset = positions[0] + first;
+      add_difference(psi.data() + first, kernel.row(to_right) + offset, kernel.row(to_left) + offset,
+                     2 * pairs - first);
+    } else {
+      add_difference_at(psi.data() + first, kernel.row(to_right), kernel.row(to_left), positions.data() + first,
+                        2 * pairs - first);
+    }
+  }
+  return halves;
+}
+
+std::vector<IndexList> kt_split(const KernelMatrix& kernel, int m, double delta, const UniformSource& uniform01) {
+  assert(m >= 0);
+  std::vector<IndexList> lists;
+  lists.push_back(iota_list(kernel.size()));
+  // §1b round j halves every list with delta_j = delta 2^j / m; outputs go to 2l (L), 2l+1 (R).
+  for (int j = 0; j < m; ++j) {
+    const double delta_j = delta * std::ldexp(1.0, j) / static_cast<double>(m);
+    std::vector<IndexList> next;
+    next.reserve(2 * lists.size());
+    for (const IndexList& list : lists) {
+      KernelHalves halves = kernel_halving(kernel, list, delta_j, uniform01);
+      next.push_back(std::move(halves.left));
+      next.push_back(std::move(halves.right));
+    }
+    lists = std::move(next);
+  }
+  return lists;
+}
+
+double relative_mmd2(const KernelMatrix& kernel, std::span<const std::size_t> coreset) {
+  assert(!coreset.empty());
+  return relative_mmd2_impl(kernel, coreset);
+}
+
+IndexList thinning_baseline(std::size_t n, std::size_t s) {
+  assert(s >= 1 && s <= n);
+  const std::size_t t = n / s;
+  IndexList baseline(s);
+  for (std::size_t k = 0; k < s; ++k) baseline[s - 1 - k] = n - 1 - k * t;
+  return baseline;
+}
+
+IndexList kt_swap_best(const KernelMatrix& kernel, std::span<const IndexList> candidates) {
+  assert(!candidates.empty());
+  IndexList best = thinning_baseline(kernel.size(), candidates.front().size());
+  double best_value = relative_mmd2_impl(kernel, best);
+  // Two candidates are the two halves of one KH: equal MMD to P_in, so only the first is tried.
+  const std::size_t evaluated = candidates.size() == 2 ? 1 : candidates.size();
+  std::size_t chosen = candidates.size();
+  for (std::size_t c = 0; c < evaluated; ++c) {
+    const double value = relative_mmd2_impl(kernel, candidates[c]);
+    if (value < best_value) {
+      best_value = value;
+      chosen = c;
+    }
+  }
+  if (chosen < candidates.size()) best = candidates[chosen];
+  return best;
+}
+
+void kt_refine(const KernelMatrix& kernel, IndexList& coreset) {
+  const std::size_t n = kernel.size();
+  if (coreset.empty()) return;
+  std::vector<double> stat = refine_statistic(kernel, coreset.size(), coreset_column_sums(kernel, coreset));
+  const double coef = 2.0 / static_cast<double>(coreset.size());
+  const double* added = nullptr;
+  for (std::size_t& entry : coreset) {
+    // Remove the outgoing point; stat[y] / s is then the y-dependent part of
+    // MMD^2((C \ {out}) + {y}, P_in). (Adds the previous step's incoming point in the same pass.)
+    add_sub_rows(stat.data(), added, kernel.row(entry), coef, n);
+    std::size_t best = 0;
+    double best_value = stat[0];
+    for (std::size_t y = 1; y < n; ++y) {
+      if (stat[y] < best_value) {
+        best_value = stat[y];
+        best = y;
+      }
+    }
+    entry = best;
+    added = kernel.row(best);
+  }
+}
+
+void kt_refine_unique(const KernelMatrix& kernel, IndexList& coreset, IndexList& complement) {
+  if (coreset.empty()) return;
+  refine_unique_impl(kernel, coreset, complement,
+                     refine_statistic(kernel, coreset.size(), coreset_column_sums(kernel, coreset)));
+}
+
+IndexList kt_thin(const KernelMatrix& kernel, int m, double delta, const UniformSource& uniform01) {
+  assert(m >= 0 && (std::size_t{1} << m) <= std::max<std::size_t>(kernel.size(), 1));
+  if (m == 0) return iota_list(kernel.size());
+  const std::vector<IndexList> candidates = kt_split(kernel, m, delta, uniform01);
+  IndexList coreset = kt_swap_best(kernel, candidates);
+  kt_refine(kernel, coreset);
+  return coreset;
+}
+
+IndexList four_point_halving(const KernelMatrix& kernel, const UniformSource& uniform01) {
+  assert(kernel.size() == 4);
+  // Within-half kernel sums of the three pairings {03|12}, {01|23}, {02|13}.
+  const double a = kernel(1, 2) + kernel(0, 3);
+  const double b = kernel(0, 1) + kernel(2, 3);
+  const double c = kernel(0, 2) + kernel(1, 3);
+  IndexList first;
+  IndexList second;
+  if (a < b) {
+    if (a < c) {
+      first = {0, 3};
+      second = {1, 2};
+    } else {
+      first = {0, 2};
+      second = {1, 3};
+    }
+  } else if (b < c) {
+    first = {0, 1};
+    second = {2, 3};
+  } else {
+    first = {0, 2};
+    second = {1, 3};
+  }
+  return uniform01() < 0.5 ? first : second;
+}
+
+IndexList symmetrized_halving(const KernelMatrix& kernel, double delta, const UniformSource& uniform01) {
+  const std::size_t n = kernel.size();
+  assert(n % 2 == 0 && n >= 2);
+  if (n == 4) return four_point_halving(kernel, uniform01);
+  const IndexList all = iota_list(n);
+  KernelHalves halves = kernel_halving(kernel, all, delta, uniform01);
+  // §3 step 4: L against the odd-position baseline, strict improvement only.
+  IndexList odd(n / 2);
+  IndexList even(n / 2);
+  for (std::size_t k = 0; k < n / 2; ++k) {
+    even[k] = 2 * k;
+    odd[k] = 2 * k + 1;
+  }
+  std::vector<double> sums_left = coreset_column_sums(kernel, halves.left);
+  std::vector<double> sums_odd = coreset_column_sums(kernel, odd);
+  const bool take_left =
+      relative_mmd2_from_sums(kernel, halves.left, sums_left) < relative_mmd2_from_sums(kernel, odd, sums_odd);
+  IndexList coreset = take_left ? std::move(halves.left) : std::move(odd);
+  IndexList complement = take_left ? std::move(halves.right) : std::move(even);
+  // §3 step 5: unique refine, starting from the sums already at hand.
+  refine_unique_impl(kernel, coreset, complement,
+                     refine_statistic(kernel, coreset.size(), take_left ? std::move(sums_left) : std::move(sums_odd)));
+  // §3 step 6: the coreset or its complement with probability 1/2 each makes Halve unbiased.
+  return uniform01() > 0.5 ? complement : coreset;
+}
+
+IndexList compress(const PointsRef& points, std::span<const std::size_t> indices, int g, double halve_prob,
+                   double lambda2, const UniformSource& uniform01, KernelMatrix& halve_kernel) {
+  assert(g >= 0);
+  const std::size_t leaf = std::size_t{1} << (2 * g);
+  assert(is_power_of_four(indices.size()) && indices.size() >= leaf);
+  return compress_recursive(points, indices, leaf, halve_prob, lambda2, uniform01, halve_kernel);
+}
+
+IndexList power_of_four_subsample(std::size_t n) {
+  assert(n >= 1);
+  std::size_t reduced = 1;
+  while (reduced <= n / 4) reduced *= 4;
+  if (reduced == n) return iota_list(n);
+  if (reduced == 1) return {n - 1};
+  // numpy linspace(n-1, 0, n'): y_k = k * step + (n-1), step = -(n-1)/(n'-1), last forced to 0,
+  // truncated; reversed to ascending order.
+  const double start = static_cast<double>(n - 1);
+  const double step = -start / static_cast<double>(reduced - 1);
+  IndexList kept(reduced);
+  for (std::size_t k = 0; k < reduced; ++k) {
+    const double y = k + 1 == reduced ? 0.0 : static_cast<double>(k) * step + start;
+    kept[reduced - 1 - k] = static_cast<std::size_t>(y);
+  }
+  return kept;
+}
+
+IndexList compresspp_kt(const PointsRef& points, const CompressPPConfig& config,
+                        const UniformSource& compress_uniform01, const UniformSource& thin_uniform01,
+                        CompressPPWorkspace& workspace) {
+  validate(config);
+  const auto n = static_cast<std::size_t>(points.rows());
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    if (!std::isfinite(points(i, 0)) || !std::isfinite(points(i, 1))) {
+      throw std::invalid_argument("compresspp: point " + std::to_string(i) + " is not finite");
+    }
+  }
+  if (n == 0) return {};
+  // §4c step 0: power-of-4 pre-thinning.
+  const IndexList kept = power_of_four_subsample(n);
+  const std::size_t reduced = kept.size();
+  // Step 1: m = g + log2(sqrt(num_bins)), L2 = log4(n').
+  const int bins_log4 = log4(static_cast<std::size_t>(config.num_bins));
+  const int m = config.g + bins_log4;
+  const int l2 = log4(reduced);
+  // Step 2: small inputs, plain KT to sqrt(n').
+  if (l2 <= m) {
+    workspace.final_kernel.assign_gaussian(points, kept, config.lambda2);
+    return map_through(kept, kt_thin(workspace.final_kernel, l2, config.delta, thin_uniform01));
+  }
+  // Step 3: delta split between the final thin and the compress stage.
+  const double m_d = static_cast<double>(m);
+  const double f = m_d / (m_d + std::ldexp(1.0, m) * static_cast<double>(l2 - m));
+  const double delta_thin = config.delta * f;
+  const double delta_compress = config.delta * (1.0 - f);
+  // Step 5: bins of B = n' / num_bins consecutive points, each compressed to 2^g sqrt(B).
+  const std::size_t bin_size = reduced / static_cast<std::size_t>(config.num_bins);
+  const int bin_log4 = log4(bin_size);
+  const double halve_prob = delta_compress / std::ldexp(1.0, 2 * (config.g + 1)) /
+                            static_cast<double>(bin_log4 - config.g) / static_cast<double>(reduced);
+  IndexList merged;
+  for (std::size_t b = 0; b < static_cast<std::size_t>(config.num_bins); ++b) {
+    const std::span<const std::size_t> bin(kept.data() + b * bin_size, bin_size);
+    const IndexList part =
+        compress(points, bin, config.g, halve_prob, config.lambda2, compress_uniform01, workspace.halve_kernel);
+    merged.insert(merged.end(), part.begin(), part.end());
+  }
+  // Step 6: KT with m = g + log4(num_bins) halving rounds on the 2^m sqrt(n') merged points.
+  workspace.final_kernel.assign_gaussian(points, merged, config.lambda2);
+  return map_through(merged, kt_thin(workspace.final_kernel, m, delta_thin, thin_uniform01));
+}
+
+IndexList compresspp_kt(const PointsRef& points, const CompressPPConfig& config, std::uint64_t seed,
+                        CompressPPWorkspace& workspace) {
+  Rng compress_rng(derive_seed(seed, "compresspp/compress"));
+  Rng thin_rng(derive_seed(seed, "compresspp/thin"));
+  const UniformSource compress_uniform01 = [&compress_rng] { return compress_rng.uniform01(); };
+  const UniformSource thin_uniform01 = [&thin_rng] { return thin_rng.uniform01(); };
+  return compresspp_kt(points, config, compress_uniform01, thin_uniform01, workspace);
+}
+
+IndexList compresspp_kt(const PointsRef& points, const CompressPPConfig& config, std::uint64_t seed) {
+  CompressPPWorkspace workspace;
+  return compresspp_kt(points, config, seed, workspace);
+}
+
+double gaussian_kernel_mean(const PointsRef& p, std::span<const double> p_weights, const PointsRef& q,
+                            std::span<const double> q_weights, double lambda2) {
+  assert(lambda2 > 0.0);
+  const auto np = static_cast<std::size_t>(p.rows());
+  const auto nq = static_cast<std::size_t>(q.rows());
+  assert(p_weights.empty() || p_weights.size() == np);
+  assert(q_weights.empty() || q_weights.size() == nq);
+  if (np == 0 || nq == 0) return 0.0;
+  std::vector<double> qx(nq);
+  std::vector<double> qy(nq);
+  for (std::size_t j = 0; j < nq; ++j) {
+    qx[j] = q(static_cast<Eigen::Index>(j), 0);
+    qy[j] = q(static_cast<Eigen::Index>(j), 1);
+  }
+  std::vector<double> exponents(nq);
+  std::vector<double> row(nq);
+  const double uniform_p = 1.0 / static_cast<double>(np);
+  const double uniform_q = 1.0 / static_cast<double>(nq);
+  double total = 0.0;
+  for (std::size_t i = 0; i < np; ++i) {
+    const auto r = static_cast<Eigen::Index>(i);
+    gaussian_row(qx.data(), qy.data(), nq, p(r, 0), p(r, 1), -1.0 / lambda2, true, exponents.data(), row.data());
+    double sum = 0.0;
+    if (q_weights.empty()) {
+      for (std::size_t j = 0; j < nq; ++j) sum += row[j];
+      sum *= uniform_q;
+    } else {
+      for (std::size_t j = 0; j < nq; ++j) sum += q_weights[j] * row[j];
+    }
+    total += (p_weights.empty() ? uniform_p : p_weights[i]) * sum;
+  }
+  return total;
+}
+
+double mmd(const PointsRef& p, std::span<const double> p_weights, const PointsRef& q, std::span<const double> q_weights,
+           double lambda2) {
+  // §6 MMD^2 = <P, P> + <Q, Q> - 2 <P, Q> in the RKHS, clamped at 0.
+  const double pp = gaussian_kernel_mean(p, p_weights, p, p_weights, lambda2);
+  const double qq = gaussian_kernel_mean(q, q_weights, q, q_weights, lambda2);
+  const double pq = gaussian_kernel_mean(p, p_weights, q, q_weights, lambda2);
+  return std::sqrt(std::max(0.0, pp + qq - 2.0 * pq));
+}
+
+}  // namespace cmcl::localization
