@@ -15,6 +15,7 @@ constexpr const char* kUsage =
     "  map info|export|plan     inspect, rasterize and plan on maps\n"
     "  scenario check|generate  validate and generate scenario files\n"
     "  sim SCENARIO -o DIR      simulate without localization\n"
+    "  run SCENARIO --method M -o DIR   run the filters in the loop\n"
     "  --version                print the version and source revision\n\n"
     "Every command has --help.\n";
 
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
   if (command == "map") return cmcl::apps::map_command(rest);
   if (command == "scenario") return cmcl::apps::scenario_command(rest);
   if (command == "sim") return cmcl::apps::sim_command(rest);
+  if (command == "run") return cmcl::apps::run_command(rest);
   std::cerr << "error: unknown command '" << command << "'\n\n" << kUsage;
   return 2;
 }

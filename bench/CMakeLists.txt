@@ -8,3 +8,6 @@ function(cmcl_benchmark name)
 endfunction()
 
 cmcl_benchmark(world cmcl::world)
+cmcl_benchmark(compresspp cmcl::localization)
+cmcl_benchmark(sim cmcl::sim)
+cmcl_benchmark(localization cmcl::sim)

@@ -1,61 +1,86 @@
 #include "cmcl/localization/beam_end_model.hpp"
 
+#include "cmcl/localization/vector_clones.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace cmcl::localization {
+namespace {
 
-BeamEndModel::BeamEndModel(const LocalizationMap& map, const BeamEndModelConfig& config) : map_(&map), config_(config) {
-  const auto max = static_cast<float>(config.max_distance_m);
-  clipped_sq_.resize(map.distances().size());
-  std::transform(map.distances().begin(), map.distances().end(), clipped_sq_.begin(), [max](float d) {
-    const float c = std::min(d, max);
-    return c * c;
-  });
+/// Grid coordinates of beam end points stay above -kShift cells (12 m beams, 0.05 m cells: 240).
+constexpr float kShift = 65536.0f;
+
+std::uint32_t quantize_squared(double d_m) {
+  return static_cast<std::uint32_t>(std::lround(d_m * d_m / BeamEndModel::kSquaredDistanceUnit_m2));
 }
 
-std::vector<Eigen::Vector2f> BeamEndModel::endpoints(const RangeScan& scan) const {
-  std::vector<Eigen::Vector2f> out;
+/// Sum over beams of the quantized squared distances for one pose given in cell units:
+/// (px, py) the particle in cells, (cr, sr) its cos and sin divided by the resolution.
+CMCL_VECTOR_CLONES std::uint32_t sum_squared_distances(const float* ex, const float* ey, std::size_t beams, float px, float py,
+                                                       float cr, float sr, const std::uint32_t* field, int width, int height,
+                                                       std::uint32_t off_map) {
+  std::uint32_t sum = 0;
+  for (std::size_t b = 0; b < beams; ++b) {
+    const float gx = px + cr * ex[b] - sr * ey[b];
+    const float gy = py + sr * ex[b] + cr * ey[b];
+    // floor by truncation after a shift (grid coordinates stay above -kShift), then one unsigned
+    // comparison per axis: integer-only and branch-free, so the loop vectorises.
+    const int col = static_cast<int>(gx + kShift) - static_cast<int>(kShift);
+    const int row = static_cast<int>(gy + kShift) - static_cast<int>(kShift);
+    const std::uint32_t inside = static_cast<std::uint32_t>((static_cast<unsigned>(col) < static_cast<unsigned>(width)) &
+                                                            (static_cast<unsigned>(row) < static_cast<unsigned>(height)));
+    const std::uint32_t v = field[inside * static_cast<std::uint32_t>(row * width + col)];
+    sum += inside * v + (1u - inside) * off_map;
+  }
+  return sum;
+}
+
+}  // namespace
+
+BeamEndModel::BeamEndModel(const LocalizationMap& map, const BeamEndModelConfig& config) : map_(&map), config_(config) {
+  if (!(config.max_distance_m > 0.0 && config.max_distance_m <= 20.0)) {
+    throw std::invalid_argument("BeamEndModel: max_distance_m must be in (0, 20] m");
+  }
+  clipped_sq_.resize(map.distances().size());
+  std::transform(map.distances().begin(), map.distances().end(), clipped_sq_.begin(),
+                 [&](float d) { return quantize_squared(std::min<double>(d, config.max_distance_m)); });
+  off_map_sq_ = quantize_squared(config.max_distance_m);
+}
+
+BeamEndModel::Endpoints BeamEndModel::endpoints(const RangeScan& scan) const {
+  Endpoints out;
   const auto stride = static_cast<std::size_t>(std::max(config_.beam_stride, 1));
   for (std::size_t i = 0; i < scan.ranges_m.size(); i += stride) {
     const float r = scan.ranges_m[i];
     if (!scan.valid[i] || !(r > 0.0f) || r >= scan.range_max_m) continue;
     const double a = scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
-    out.emplace_back(static_cast<float>(r * std::cos(a)), static_cast<float>(r * std::sin(a)));
+    out.x.push_back(static_cast<float>(r * std::cos(a)));
+    out.y.push_back(static_cast<float>(r * std::sin(a)));
   }
   return out;
 }
 
-void BeamEndModel::weigh(ParticleSet& particles, std::span<const Eigen::Vector2f> endpoints, std::size_t begin,
-                         std::size_t end) const {
-  if (endpoints.empty()) return;
+void BeamEndModel::weigh(ParticleSet& particles, const Endpoints& endpoints, std::size_t begin, std::size_t end) const {
+  if (endpoints.size() == 0) return;
+  if (static_cast<double>(endpoints.size()) * off_map_sq_ >= 4294967295.0) {
+    throw std::invalid_argument("BeamEndModel: too many beams for the distance clip (the integer sum would overflow)");
+  }
   const GridGeometry& g = map_->geometry();
   const float inv_res = static_cast<float>(1.0 / g.resolution_m);
-  const float ox = static_cast<float>(g.origin_m.x()), oy = static_cast<float>(g.origin_m.y());
-  const float off_map = static_cast<float>(config_.max_distance_m * config_.max_distance_m);
-  const int w = g.width, h = g.height;
-  const float* field = clipped_sq_.data();
-  const double scale = -1.0 / (2.0 * config_.sigma_m * config_.sigma_m * static_cast<double>(endpoints.size()));
-  // Hot loop (BM_Correction_10000x667): per beam one transform, one cell lookup, one add.
+  const double scale = -kSquaredDistanceUnit_m2 / (2.0 * config_.sigma_m * config_.sigma_m * static_cast<double>(endpoints.size()));
   for (std::size_t i = begin; i < end; ++i) {
     const float c = static_cast<float>(std::cos(particles.theta[i])), s = static_cast<float>(std::sin(particles.theta[i]));
-    // Grid coordinates of the particle and of the rotated beam, in cells.
-    const float px = (static_cast<float>(particles.x[i]) - ox) * inv_res;
-    const float py = (static_cast<float>(particles.y[i]) - oy) * inv_res;
-    const float cr = c * inv_res, sr = s * inv_res;
-    float sum = 0.0f;
-    for (const Eigen::Vector2f& e : endpoints) {
-      const float gx = px + cr * e.x() - sr * e.y();
-      const float gy = py + sr * e.x() + cr * e.y();
-      const int col = static_cast<int>(gx), row = static_cast<int>(gy);
-      const bool inside = gx >= 0.0f && gy >= 0.0f && col < w && row < h;
-      sum += inside ? field[static_cast<std::size_t>(row) * static_cast<std::size_t>(w) + static_cast<std::size_t>(col)] : off_map;
-    }
+    const auto px = static_cast<float>((particles.x[i] - g.origin_m.x()) / g.resolution_m);
+    const auto py = static_cast<float>((particles.y[i] - g.origin_m.y()) / g.resolution_m);
+    const std::uint32_t sum = sum_squared_distances(endpoints.x.data(), endpoints.y.data(), endpoints.size(), px, py, c * inv_res,
+                                                    s * inv_res, clipped_sq_.data(), g.width, g.height, off_map_sq_);
     particles.weight[i] *= std::exp(scale * static_cast<double>(sum));
   }
 }
 
-double BeamEndModel::log_factor(const Pose2& map_T_robot, std::span<const Eigen::Vector2f> endpoints) const {
+double BeamEndModel::log_factor(const Pose2& map_T_robot, const Endpoints& endpoints) const {
   ParticleSet one(1);
   one.set(0, map_T_robot);
   one.weight[0] = 1.0;

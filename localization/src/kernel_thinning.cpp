@@ -10,16 +10,8 @@
 #include <utility>
 
 #include "cmcl/localization/random.hpp"
+#include "cmcl/localization/vector_clones.hpp"
 
-// The hot loops are compiled for AVX-512 and AVX2 as well as the baseline and picked at run time
-// (GCC function multi-versioning; other compilers and CPUs build the baseline only). They are
-// element-wise, use no FMA (-ffp-contract=off) and no reassociation, so every version computes
-// bit-identical results (checked against SSE2, AVX2, -march=native and clang builds).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define CMCL_KT_VECTOR_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define CMCL_KT_VECTOR_CLONES
-#endif
 
 namespace cmcl::localization {
 namespace {
@@ -95,7 +87,7 @@ bool exponents_stay_above_min(const double* xs, const double* ys, std::size_t n,
 
 // out[j] = exp(-((xs[j] - xi)^2 + (ys[j] - yi)^2) / lambda2), j < count. With far points, four
 // simple loops instead of one, because each of them vectorises (a select after arithmetic does not).
-CMCL_KT_VECTOR_CLONES void gaussian_row(const double* xs, const double* ys, std::size_t count, double xi, double yi,
+CMCL_VECTOR_CLONES void gaussian_row(const double* xs, const double* ys, std::size_t count, double xi, double yi,
                                         double neg_inv_lambda2, bool clamp, double* exponents, double* out) {
   if (!clamp) {
     for (std::size_t j = 0; j < count; ++j) {
@@ -126,13 +118,13 @@ bool is_power_of_four(std::size_t n) { return n != 0 && (n & (n - 1)) == 0 && (s
 int log4(std::size_t n) { return std::countr_zero(n) / 2; }
 
 // acc[y] += row[y], y < n.
-CMCL_KT_VECTOR_CLONES void accumulate(double* acc, const double* row, std::size_t n) {
+CMCL_VECTOR_CLONES void accumulate(double* acc, const double* row, std::size_t n) {
   for (std::size_t y = 0; y < n; ++y) acc[y] += row[y];
 }
 
 // stat[y] = (stat[y] + coef add[y]) - coef sub[y], y < n: two refine steps' updates in one pass,
 // bit-identical to two passes. add or sub may be null.
-CMCL_KT_VECTOR_CLONES void add_sub_rows(double* stat, const double* add, const double* sub, double coef,
+CMCL_VECTOR_CLONES void add_sub_rows(double* stat, const double* add, const double* sub, double coef,
                                         std::size_t n) {
   if (add != nullptr && sub != nullptr) {
     for (std::size_t y = 0; y < n; ++y) stat[y] = (stat[y] + coef * add[y]) - coef * sub[y];
@@ -144,12 +136,12 @@ CMCL_KT_VECTOR_CLONES void add_sub_rows(double* stat, const double* add, const d
 }
 
 // §1a running signed sums psi[t] += right[t] - left[t], t < n (contiguous positions) ...
-CMCL_KT_VECTOR_CLONES void add_difference(double* psi, const double* right, const double* left, std::size_t n) {
+CMCL_VECTOR_CLONES void add_difference(double* psi, const double* right, const double* left, std::size_t n) {
   for (std::size_t t = 0; t < n; ++t) psi[t] += right[t] - left[t];
 }
 
 // ... and psi[t] += right[at[t]] - left[at[t]] (a KT-SPLIT round after the first).
-CMCL_KT_VECTOR_CLONES void add_difference_at(double* psi, const double* right, const double* left,
+CMCL_VECTOR_CLONES void add_difference_at(double* psi, const double* right, const double* left,
                                              const std::size_t* at, std::size_t n) {
   for (std::size_t t = 0; t < n; ++t) psi[t] += right[at[t]] - left[at[t]];
 }
@@ -247,7 +239,7 @@ void refine_unique_impl(const KernelMatrix& kernel, IndexList& coreset, IndexLis
 // Mirrors the upper part of rows ib ... ie-1 into the lower triangle of the rows below: K[j][i] =
 // K[i][j] for j > i. Off the diagonal block in 4 x 4 tiles through a local buffer, so that loads
 // and stores are contiguous runs of 4 (2-3x faster than column-wise copies, BM_GaussianKernelMatrix).
-CMCL_KT_VECTOR_CLONES void mirror_rows(double* data, std::size_t pitch, std::size_t ib, std::size_t ie, std::size_t n) {
+CMCL_VECTOR_CLONES void mirror_rows(double* data, std::size_t pitch, std::size_t ib, std::size_t ie, std::size_t n) {
   for (std::size_t j = ib + 1; j < ie; ++j) {
     for (std::size_t i = ib; i < j; ++i) data[j * pitch + i] = data[i * pitch + j];
   }
@@ -274,7 +266,7 @@ CMCL_KT_VECTOR_CLONES void mirror_rows(double* data, std::size_t pitch, std::siz
 }
 
 // Sum of v[0 ... n-1] in 8 interleaved lanes (vectorises; a fixed order, the same on every ISA).
-CMCL_KT_VECTOR_CLONES double lane_sum(const double* v, std::size_t n) {
+CMCL_VECTOR_CLONES double lane_sum(const double* v, std::size_t n) {
   double lanes[8] = {};
   std::size_t j = 0;
   for (; j + 8 <= n; j += 8) {

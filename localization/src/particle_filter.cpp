@@ -59,7 +59,7 @@ void ParticleFilter::predict(const Pose2& u) {
   predicted_since_correction_ = true;
 }
 
-void ParticleFilter::weigh(std::span<const Eigen::Vector2f> endpoints) {
+void ParticleFilter::weigh(const BeamEndModel::Endpoints& endpoints) {
   const std::size_t n = particles_.size();
   const int threads = std::max(1, config_.threads);
   if (threads == 1 || n < 256) {
@@ -72,7 +72,7 @@ void ParticleFilter::weigh(std::span<const Eigen::Vector2f> endpoints) {
   for (int t = 1; t < threads; ++t) {
     const std::size_t begin = std::min(n, chunk * static_cast<std::size_t>(t));
     const std::size_t end = std::min(n, begin + chunk);
-    workers.emplace_back([this, endpoints, begin, end] { beam_.weigh(particles_, endpoints, begin, end); });
+    workers.emplace_back([this, &endpoints, begin, end] { beam_.weigh(particles_, endpoints, begin, end); });
   }
   beam_.weigh(particles_, endpoints, 0, std::min(n, chunk));
   for (auto& w : workers) w.join();

@@ -71,11 +71,11 @@ TEST(BeamEndModel, HandComputedFactors) {
   const BeamEndModel model(map, config);
   // Robot at (1.05, 1.05) facing +x. Beam end points at x = 2.05 (in the wall cell: d = 0),
   // at x = 1.75 (cell 17: d = 0.3) and one off the map (counts as the clip distance 2.0).
-  const std::vector<Eigen::Vector2f> ends{{1.0f, 0.0f}, {0.7f, 0.0f}, {0.0f, 5.0f}};
+  const BeamEndModel::Endpoints ends{{1.0f, 0.7f, 0.0f}, {0.0f, 0.0f, 5.0f}};
   const double expected = -(0.0 + 0.09 + 4.0) / 3.0 / (2 * 0.25);
   EXPECT_NEAR(model.log_factor({1.05, 1.05, 0.0}, ends), expected, 1e-6);
   // Turned by pi, a 0.5 m beam ends at x = 0.55 (cell 5): 1.5 m from the wall.
-  const std::vector<Eigen::Vector2f> one{{0.5f, 0.0f}};
+  const BeamEndModel::Endpoints one{{0.5f}, {0.0f}};
   EXPECT_NEAR(model.log_factor({1.05, 1.05, std::numbers::pi}, one), -(1.5 * 1.5) / (2 * 0.25), 1e-5);
   // Distances beyond the clip are clipped: the 1.5 m counts as 1.0.
   BeamEndModelConfig tight = config;
@@ -91,8 +91,8 @@ TEST(BeamEndModel, EndpointsSkipNoHitBeamsAndHonourTheStride) {
   const RangeScan scan{0.0, std::numbers::pi / 2, 12.0, ranges, valid};
   const auto all = BeamEndModel(map, {}).endpoints(scan);
   ASSERT_EQ(all.size(), 3u);
-  EXPECT_NEAR(all[1].x(), -2.0f, 1e-6);
-  EXPECT_NEAR(all[2].y(), -0.5f, 1e-6);
+  EXPECT_NEAR(all.x[1], -2.0f, 1e-6);
+  EXPECT_NEAR(all.y[2], -0.5f, 1e-6);
   BeamEndModelConfig strided;
   strided.beam_stride = 2;
   EXPECT_EQ(BeamEndModel(map, strided).endpoints(scan).size(), 2u);

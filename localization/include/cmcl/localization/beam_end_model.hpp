@@ -5,6 +5,7 @@
 #include "cmcl/localization/localization_map.hpp"
 #include "cmcl/localization/particles.hpp"
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -30,21 +31,31 @@ class BeamEndModel {
  public:
   BeamEndModel(const LocalizationMap& map, const BeamEndModelConfig& config);
 
-  /// Robot-frame end points of the used beams of `scan`.
-  std::vector<Eigen::Vector2f> endpoints(const RangeScan& scan) const;
+  /// Robot-frame end points of the used beams of `scan`, m.
+  struct Endpoints {
+    std::vector<float> x;
+    std::vector<float> y;
+    std::size_t size() const { return x.size(); }
+  };
+  Endpoints endpoints(const RangeScan& scan) const;
 
   /// Multiplies weight[i] by the model's factor for particles [begin, end) given the end points.
-  void weigh(ParticleSet& particles, std::span<const Eigen::Vector2f> endpoints, std::size_t begin, std::size_t end) const;
+  void weigh(ParticleSet& particles, const Endpoints& endpoints, std::size_t begin, std::size_t end) const;
 
   /// log of the factor for one pose: -mean(d^2) / (2 sigma^2).
-  double log_factor(const Pose2& map_T_robot, std::span<const Eigen::Vector2f> endpoints) const;
+  double log_factor(const Pose2& map_T_robot, const Endpoints& endpoints) const;
+
+  /// Squared clipped distances are stored in units of this many m^2, as integers, so the sum
+  /// over beams is exact in any order and the loop vectorises with identical results.
+  static constexpr double kSquaredDistanceUnit_m2 = 1e-4;
 
   const BeamEndModelConfig& config() const { return config_; }
 
  private:
   const LocalizationMap* map_;
   BeamEndModelConfig config_;
-  std::vector<float> clipped_sq_;  ///< per cell, min(d, max)^2 (BM_Correction: one load per beam)
+  std::vector<std::uint32_t> clipped_sq_;  ///< per cell, min(d, max)^2 in kSquaredDistanceUnit_m2 (BM_Correction_10000x667)
+  std::uint32_t off_map_sq_ = 0;
 };
 
 }  // namespace cmcl::localization

@@ -60,7 +60,7 @@ class ParticleFilter {
   std::size_t corrections() const { return corrections_; }
 
  private:
-  void weigh(std::span<const Eigen::Vector2f> endpoints);
+  void weigh(const BeamEndModel::Endpoints& endpoints);
 
   const LocalizationMap* map_;
   FilterConfig config_;

@@ -8,12 +8,18 @@
 
 namespace cmcl::localization {
 
-/// Angle wrapped to [-pi, pi), rad.
+/// Angle wrapped to [-pi, pi), rad. One step of 2 pi covers sums of two wrapped angles (the hot
+/// case, BM_Predict_10000); anything farther goes through fmod.
 inline double wrap_angle(double angle_rad) {
+  constexpr double kPi = std::numbers::pi;
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  double a = std::fmod(angle_rad + std::numbers::pi, kTwoPi);
+  if (angle_rad >= -kPi && angle_rad < kPi) return angle_rad;
+  if (angle_rad >= kPi && angle_rad < 3.0 * kPi) return angle_rad - kTwoPi;
+  if (angle_rad < -kPi && angle_rad >= -3.0 * kPi) return angle_rad + kTwoPi;
+  double a = std::fmod(angle_rad + kPi, kTwoPi);
   if (a < 0.0) a += kTwoPi;
-  return a - std::numbers::pi;
+  const double wrapped = a - kPi;
+  return wrapped < kPi ? wrapped : -kPi;
 }
 
 /// A planar rigid transform `a_T_b`: the pose of frame b in frame a (x, y in m, theta in rad).

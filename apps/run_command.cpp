@@ -1,0 +1,147 @@
+#include "cli.hpp"
+#include "commands.hpp"
+#include "json.hpp"
+#include "progress.hpp"
+
+#include "cmcl/eval/metrics.hpp"
+#include "cmcl/scenarios/scenario_io.hpp"
+#include "cmcl/sim/event_log.hpp"
+#include "cmcl/sim/localization_runner.hpp"
+#include "cmcl/sim/simulation.hpp"
+#include "cmcl/world/map_error.hpp"
+
+#include <fstream>
+#include <iostream>
+
+namespace cmcl::apps {
+namespace {
+
+const char* kMethods[] = {"mcl"};
+
+std::vector<eval::Sample> samples_of(const sim::LocalizationRunner& runner, int robot) {
+  const auto& truth = runner.ground_truth(robot);
+  const auto& estimate = runner.estimates(robot);
+  std::vector<eval::Sample> out;
+  for (std::size_t k = 0; k < truth.size(); ++k) out.push_back({truth[k].t_s, truth[k].pose, estimate[k].pose});
+  return out;
+}
+
+void write_metrics(const std::filesystem::path& path, const scenarios::Scenario& scenario, const std::string& method,
+                   std::uint64_t seed, int particles, double wall_s, const sim::LocalizationRunner& runner) {
+  JsonWriter j;
+  j.begin_object();
+  j.key("scenario").string(scenario.name);
+  j.key("method").string(method);
+  j.key("seed").unsigned_integer(seed);
+  j.key("particles").integer(particles);
+  j.key("revision").string(CMCL_REVISION);
+  j.key("wall_time_s").number(wall_s);
+  j.key("robots").begin_object();
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
+    const int r = static_cast<int>(i);
+    const double t0 = std::max(0.0, runner.delocalized_at_s(r));
+    const auto m = eval::compute_metrics(samples_of(runner, r), t0);
+    const auto optional = [&](const std::optional<double>& v) -> JsonWriter& { return v ? j.number(*v) : j.null(); };
+    j.key(scenario.robots[i].name).begin_object();
+    j.key("success").boolean(m.success);
+    j.key("t0_s").number(m.t0_s);
+    j.key("convergence_time_s");
+    optional(m.convergence_s);
+    j.key("ate_position_m");
+    optional(m.ate_position_m);
+    j.key("ate_heading_rad");
+    optional(m.ate_heading_rad);
+    j.key("final_position_error_m").number(m.final_position_error_m);
+    j.key("final_heading_error_rad").number(m.final_heading_error_rad);
+    j.key("mean_position_error_m").number(m.mean_position_error_m);
+    j.key("mean_heading_error_rad").number(m.mean_heading_error_rad);
+    j.end_object();
+  }
+  j.end_object();
+  j.end_object();
+  std::ofstream out(path);
+  out << j.str() << "\n";
+  if (!out) throw std::runtime_error(path.string() + ": cannot write file");
+}
+
+}  // namespace
+
+int run_command(const std::vector<std::string>& argv) {
+  const CommandSpec spec{"cmcl run SCENARIO --method M -o DIR [--seed S] [--particles N] [--threads T] [--from-log LOG]",
+                         "Runs SCENARIO with every robot's particle filter in the loop and writes DIR/<robot>_gt.tum and\n"
+                         "DIR/<robot>_est.tum (TUM, 10 Hz, same timestamps), DIR/events.log and DIR/metrics.json.\n"
+                         "M is one of: mcl. With --from-log the sensor data come from a saved event log instead of\n"
+                         "the simulator, and --seed then seeds the filters only.",
+                         {"SCENARIO"},
+                         {{"--method", "M", "exchange method (required)"},
+                          {"-o", "DIR", "output folder (required)"},
+                          {"--output", "DIR", "same as -o"},
+                          {"--seed", "S", "run seed (default: the scenario's, or the log's)"},
+                          {"--particles", "N", "particles per filter (default: 10000, 2000 in env3)"},
+                          {"--threads", "T", "weighting threads per filter (default 1; results do not depend on it)"},
+                          {"--from-log", "LOG", "replay this event log instead of simulating"}}};
+  return run_command(spec, with_short_output_option(argv), [](const Args& args) {
+    const auto method = args.value("--method");
+    if (!method) throw UsageError("missing --method M");
+    if (std::find(std::begin(kMethods), std::end(kMethods), *method) == std::end(kMethods)) {
+      throw UsageError("--method: expected one of mcl, got '" + *method + "'");
+    }
+    const auto particles_option = args.integer("--particles");
+    if (particles_option && (*particles_option < 1 || *particles_option > 10000000)) throw UsageError("--particles: expected 1 to 10000000");
+    const auto threads = args.integer("--threads").value_or(1);
+    if (threads < 1 || threads > 256) throw UsageError("--threads: expected 1 to 256");
+    const auto dir = prepare_output_dir(args);
+    const scenarios::Scenario scenario = scenarios::load_scenario(args.positional(0));
+    std::optional<sim::EventLogReader> log;
+    if (const auto path = args.value("--from-log")) {
+      try {
+        log.emplace(*path);
+      } catch (const sim::LogError& e) {
+        throw world::InputError(*path, "--from-log", e.what());
+      }
+      if (log->header().robot_names.size() != scenario.robots.size()) {
+        throw world::InputError(*path, "--from-log", "the log has " + std::to_string(log->header().robot_names.size()) +
+                                                         " robots, the scenario " + std::to_string(scenario.robots.size()));
+      }
+    }
+    const std::uint64_t seed = args.seed("--seed").value_or(log ? log->header().seed : scenario.seed);
+    const int particles = particles_option ? static_cast<int>(*particles_option) : scenarios::particle_count(scenario);
+
+    const sim::SimWorld world(scenario);
+    const auto map = sim::make_localization_map(world.map().grid);
+    sim::RunnerConfig config;
+    config.filter.particles = particles;
+    config.filter.threads = static_cast<int>(threads);
+    sim::LocalizationRunner runner(scenario, map, config, seed);
+
+    Progress progress("run " + scenario.name + " " + *method);
+    if (log) {
+      log->replay(runner);
+    } else {
+      std::vector<std::string> names;
+      for (const auto& r : scenario.robots) names.push_back(r.name);
+      sim::EventLogWriter writer((dir / "events.log").string(), {1, static_cast<std::uint32_t>(scenario.steps_per_second), seed, names});
+      sim::FanOut sinks({&runner, &writer});
+      sim::Simulation simulation(world, seed);
+      simulation.start(sinks);
+      while (simulation.step(sinks)) {
+        if (simulation.current_step() % scenario.steps_per_second == 0) {
+          progress.update(simulation.time_s(), scenario.duration_s, "sim " + std::to_string(static_cast<int>(simulation.time_s())) + " s,");
+        }
+      }
+      writer.close();
+    }
+    progress.finish();
+
+    for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
+      const int r = static_cast<int>(i);
+      sim::write_tum((dir / (scenario.robots[i].name + "_gt.tum")).string(), runner.ground_truth(r));
+      sim::write_tum((dir / (scenario.robots[i].name + "_est.tum")).string(), runner.estimates(r));
+    }
+    write_metrics(dir / "metrics.json", scenario, *method, seed, particles, progress.elapsed_s(), runner);
+    std::cout << "wrote " << (dir / "metrics.json").string() << "\n";
+    return 0;
+  });
+}
+
+}  // namespace cmcl::apps

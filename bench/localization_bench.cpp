@@ -1,0 +1,94 @@
+// Particle filter benchmarks (docs/benchmarks.md): correction with 10000 particles and 667 beams,
+// prediction and resampling of 10000 particles, on Env2's distance field.
+
+#include "cmcl/localization/particle_filter.hpp"
+#include "cmcl/sim/localization_runner.hpp"
+#include "cmcl/world/map.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+namespace {
+
+using namespace cmcl;
+
+const localization::LocalizationMap& env2() {
+  static const localization::LocalizationMap map =
+      sim::make_localization_map(world::load_map(std::string(CMCL_SOURCE_DIR) + "/world/maps/env2.yaml").grid);
+  return map;
+}
+
+/// A 667-beam scan of ranges between 0.5 and 8 m (the values do not change the cost).
+struct SyntheticScan {
+  std::vector<float> ranges;
+  std::vector<std::uint8_t> valid;
+  SyntheticScan() {
+    localization::Rng rng(5);
+    for (int i = 0; i < 667; ++i) {
+      ranges.push_back(static_cast<float>(rng.uniform(0.5, 8.0)));
+      valid.push_back(1);
+    }
+  }
+  localization::RangeScan view() const { return {-M_PI, 2 * M_PI / 667, 12.0, ranges, valid}; }
+};
+
+localization::ParticleFilter make_filter(int threads) {
+  localization::FilterConfig config;
+  config.particles = 10000;
+  config.threads = threads;
+  localization::ParticleFilter filter(env2(), config, localization::Rng(1));
+  filter.init_global();
+  return filter;
+}
+
+void BM_Correction_10000x667(benchmark::State& state) {
+  auto filter = make_filter(static_cast<int>(state.range(0)));
+  const SyntheticScan scan;
+  const localization::BeamEndModel model(env2(), filter.config().beam);
+  const auto ends = model.endpoints(scan.view());
+  for (auto _ : state) {
+    filter.particles_mut().reset_weights();
+    model.weigh(filter.particles_mut(), ends, 0, filter.particles().size());
+    benchmark::DoNotOptimize(filter.particles().weight.data());
+  }
+  state.counters["ns_per_particle_beam"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * 10000 * 667, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_Correction_10000x667)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_CorrectStep_10000x667(benchmark::State& state) {
+  auto filter = make_filter(static_cast<int>(state.range(0)));
+  const SyntheticScan scan;
+  for (auto _ : state) {
+    filter.correct(scan.view());
+    benchmark::DoNotOptimize(filter.particles().weight.data());
+  }
+}
+BENCHMARK(BM_CorrectStep_10000x667)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+void BM_Predict_10000(benchmark::State& state) {
+  auto filter = make_filter(1);
+  for (auto _ : state) {
+    filter.predict({0.05, 0.01, 0.02});
+    benchmark::DoNotOptimize(filter.particles().x.data());
+  }
+}
+BENCHMARK(BM_Predict_10000)->Unit(benchmark::kMicrosecond);
+
+void BM_Resample_10000(benchmark::State& state) {
+  auto filter = make_filter(1);
+  localization::Rng rng(3);
+  for (auto _ : state) {
+    state.PauseTiming();
+    for (auto& w : filter.particles_mut().weight) w = rng.uniform01();
+    state.ResumeTiming();
+    filter.resample_now();
+    benchmark::DoNotOptimize(filter.particles().x.data());
+  }
+}
+BENCHMARK(BM_Resample_10000)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
