@@ -16,14 +16,27 @@
 namespace cmcl::apps {
 namespace {
 
-const char* kMethods[] = {"mcl"};
-
 std::vector<eval::Sample> samples_of(const sim::LocalizationRunner& runner, int robot) {
   const auto& truth = runner.ground_truth(robot);
   const auto& estimate = runner.estimates(robot);
   std::vector<eval::Sample> out;
   for (std::size_t k = 0; k < truth.size(); ++k) out.push_back({truth[k].t_s, truth[k].pose, estimate[k].pose});
   return out;
+}
+
+void write_exchanges(const std::filesystem::path& path, const scenarios::Scenario& scenario, const std::string& method,
+                     const sim::LocalizationRunner& runner) {
+  std::ofstream out(path);
+  out << "time_s,sender,receiver,method,bytes,delivered_s,compress_ms,fuse_ms\n";
+  char line[256];
+  for (const auto& e : runner.exchanges()) {
+    const std::string delivered = e.delivered_s ? std::to_string(*e.delivered_s) : std::string("lost");
+    std::snprintf(line, sizeof line, "%.3f,%s,%s,%s,%zu,%s,%.3f,%.3f\n", e.sent_s, scenario.robots[static_cast<std::size_t>(e.sender)].name.c_str(),
+                  scenario.robots[static_cast<std::size_t>(e.receiver)].name.c_str(), method.c_str(), e.bytes, delivered.c_str(),
+                  e.compress_ms, e.fuse_ms);
+    out << line;
+  }
+  if (!out) throw std::runtime_error(path.string() + ": cannot write file");
 }
 
 void write_metrics(const std::filesystem::path& path, const scenarios::Scenario& scenario, const std::string& method,
@@ -39,10 +52,17 @@ void write_metrics(const std::filesystem::path& path, const scenarios::Scenario&
   j.key("robots").begin_object();
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
     const int r = static_cast<int>(i);
-    const double t0 = std::max(0.0, runner.delocalized_at_s(r));
+    // t0: arrival of the robot's first message (paper Sec. VI-A); from the start for a robot that never gets one.
+    const double t0 = runner.first_message_s(r).value_or(0.0);
     const auto m = eval::compute_metrics(samples_of(runner, r), t0);
+    std::size_t received = 0, received_bytes = 0, sent = 0, sent_bytes = 0;
+    for (const auto& e : runner.exchanges()) {
+      if (e.receiver == r && e.delivered_s) ++received, received_bytes += e.bytes;
+      if (e.sender == r) ++sent, sent_bytes += e.bytes;
+    }
     const auto optional = [&](const std::optional<double>& v) -> JsonWriter& { return v ? j.number(*v) : j.null(); };
     j.key(scenario.robots[i].name).begin_object();
+    j.key("received_message").boolean(runner.first_message_s(r).has_value());
     j.key("success").boolean(m.success);
     j.key("t0_s").number(m.t0_s);
     j.key("convergence_time_s");
@@ -55,6 +75,12 @@ void write_metrics(const std::filesystem::path& path, const scenarios::Scenario&
     j.key("final_heading_error_rad").number(m.final_heading_error_rad);
     j.key("mean_position_error_m").number(m.mean_position_error_m);
     j.key("mean_heading_error_rad").number(m.mean_heading_error_rad);
+    j.key("exchanges").unsigned_integer(received);
+    j.key("bytes_total").unsigned_integer(received_bytes);
+    j.key("exchanges_sent").unsigned_integer(sent);
+    j.key("bytes_sent").unsigned_integer(sent_bytes);
+    j.key("delocalized_at_s");
+    runner.delocalized_at_s(r) >= 0.0 ? j.number(runner.delocalized_at_s(r)) : j.null();
     j.end_object();
   }
   j.end_object();
@@ -69,8 +95,9 @@ void write_metrics(const std::filesystem::path& path, const scenarios::Scenario&
 int run_command(const std::vector<std::string>& argv) {
   const CommandSpec spec{"cmcl run SCENARIO --method M -o DIR [--seed S] [--particles N] [--threads T] [--from-log LOG]",
                          "Runs SCENARIO with every robot's particle filter in the loop and writes DIR/<robot>_gt.tum and\n"
-                         "DIR/<robot>_est.tum (TUM, 10 Hz, same timestamps), DIR/events.log and DIR/metrics.json.\n"
-                         "M is one of: mcl. With --from-log the sensor data come from a saved event log instead of\n"
+                         "DIR/<robot>_est.tum (TUM, 10 Hz, same timestamps), DIR/exchanges.csv, DIR/events.log and\n"
+                         "DIR/metrics.json. M is one of: mcl naive thinning fox prorok kmeans compresspp.\n"
+                         "With --from-log the sensor data come from a saved event log instead of\n"
                          "the simulator, and --seed then seeds the filters only.",
                          {"SCENARIO"},
                          {{"--method", "M", "exchange method (required)"},
@@ -83,8 +110,9 @@ int run_command(const std::vector<std::string>& argv) {
   return run_command(spec, with_short_output_option(argv), [](const Args& args) {
     const auto method = args.value("--method");
     if (!method) throw UsageError("missing --method M");
-    if (std::find(std::begin(kMethods), std::end(kMethods), *method) == std::end(kMethods)) {
-      throw UsageError("--method: expected one of mcl, got '" + *method + "'");
+    localization::ExchangeMethod exchange_method;
+    if (!localization::parse_method(*method, exchange_method)) {
+      throw UsageError("--method: expected one of mcl naive thinning fox prorok kmeans compresspp, got '" + *method + "'");
     }
     const auto particles_option = args.integer("--particles");
     if (particles_option && (*particles_option < 1 || *particles_option > 10000000)) throw UsageError("--particles: expected 1 to 10000000");
@@ -112,6 +140,7 @@ int run_command(const std::vector<std::string>& argv) {
     sim::RunnerConfig config;
     config.filter.particles = particles;
     config.filter.threads = static_cast<int>(threads);
+    config.method = exchange_method;
     sim::LocalizationRunner runner(scenario, map, config, seed);
 
     Progress progress("run " + scenario.name + " " + *method);
@@ -138,6 +167,7 @@ int run_command(const std::vector<std::string>& argv) {
       sim::write_tum((dir / (scenario.robots[i].name + "_gt.tum")).string(), runner.ground_truth(r));
       sim::write_tum((dir / (scenario.robots[i].name + "_est.tum")).string(), runner.estimates(r));
     }
+    write_exchanges(dir / "exchanges.csv", scenario, *method, runner);
     write_metrics(dir / "metrics.json", scenario, *method, seed, particles, progress.elapsed_s(), runner);
     std::cout << "wrote " << (dir / "metrics.json").string() << "\n";
     return 0;

@@ -682,6 +682,25 @@ IndexList compresspp_kt(const PointsRef& points, const CompressPPConfig& config,
   return compresspp_kt(points, config, seed, workspace);
 }
 
+std::vector<double> gaussian_kernel_means(const PointsRef& p, const PointsRef& q, double lambda2) {
+  assert(lambda2 > 0.0);
+  const auto np = static_cast<std::size_t>(p.rows());
+  const auto nq = static_cast<std::size_t>(q.rows());
+  std::vector<double> means(np, 0.0);
+  if (np == 0 || nq == 0) return means;
+  std::vector<double> qx(nq), qy(nq), exponents(nq), row(nq);
+  for (std::size_t j = 0; j < nq; ++j) {
+    qx[j] = q(static_cast<Eigen::Index>(j), 0);
+    qy[j] = q(static_cast<Eigen::Index>(j), 1);
+  }
+  for (std::size_t i = 0; i < np; ++i) {
+    const auto r = static_cast<Eigen::Index>(i);
+    gaussian_row(qx.data(), qy.data(), nq, p(r, 0), p(r, 1), -1.0 / lambda2, true, exponents.data(), row.data());
+    means[i] = lane_sum(row.data(), nq) / static_cast<double>(nq);
+  }
+  return means;
+}
+
 double gaussian_kernel_mean(const PointsRef& p, std::span<const double> p_weights, const PointsRef& q,
                             std::span<const double> q_weights, double lambda2) {
   assert(lambda2 > 0.0);

@@ -271,7 +271,7 @@ LoadedScenario read_scenario(const YamlNode& root, const std::string& file, cons
   const YamlNode format = root["format"];
   if (format.as_string() != "cmcl-scenario") format.fail("expected 'cmcl-scenario', got '" + format.as_string() + "'");
   root["version"].as_int(1, 1);
-  root.expect_keys({"format", "version", "name", "environment", "seed", "duration_s", "steps_per_second", "particles", "robots"});
+  root.expect_keys({"format", "version", "name", "environment", "seed", "duration_s", "steps_per_second", "particles", "channel", "robots"});
 
   LoadedScenario out;
   Scenario& s = out.scenario;
@@ -290,6 +290,12 @@ LoadedScenario read_scenario(const YamlNode& root, const std::string& file, cons
   s.duration_s = bounded(root["duration_s"], Bound::kPositive);
   if (const auto steps = root.find("steps_per_second")) s.steps_per_second = static_cast<int>(steps->as_int(1, kMaxStepsPerSecond));
   if (const auto particles = root.find("particles")) s.particles = static_cast<int>(particles->as_int(1, kMaxParticles));
+  if (const auto channel = root.find("channel")) {
+    channel->expect_keys({"latency_s", "drop_probability", "bandwidth_bps"});
+    read(*channel, "latency_s", Bound::kNonNegative, s.channel.latency_s);
+    if (const auto drop = channel->find("drop_probability")) s.channel.drop_probability = drop->as_double(0.0, 1.0);
+    read(*channel, "bandwidth_bps", Bound::kNonNegative, s.channel.bandwidth_bps);
+  }
 
   const YamlNode robots = root["robots"];
   const std::vector<YamlNode> robot_nodes = robots.elements();
@@ -438,6 +444,10 @@ std::string write_scenario(const Scenario& s) {
   out << "duration_s: " << number_text(s.duration_s) << "\n";
   out << "steps_per_second: " << std::to_string(s.steps_per_second) << "\n";
   if (s.particles != 0) out << "particles: " << std::to_string(s.particles) << "\n";
+  if (s.channel != ChannelSpec{}) {
+    out << "channel: {latency_s: " << number_text(s.channel.latency_s) << ", drop_probability: " << number_text(s.channel.drop_probability)
+        << ", bandwidth_bps: " << number_text(s.channel.bandwidth_bps) << "}\n";
+  }
   out << "robots:\n";
   for (const RobotSpec& robot : s.robots) write_robot(out, robot);
   return out.str();

@@ -1,6 +1,10 @@
 #include "cmcl/sim/localization_runner.hpp"
 
+#include "cmcl/localization/exchange_codec.hpp"
 #include "cmcl/world/distance_field.hpp"
+
+#include <chrono>
+#include <cmath>
 
 namespace cmcl::sim {
 
@@ -14,10 +18,15 @@ localization::LocalizationMap make_localization_map(const world::OccupancyGrid& 
 LocalizationRunner::LocalizationRunner(const scenarios::Scenario& scenario, const localization::LocalizationMap& map,
                                        const RunnerConfig& config, std::uint64_t seed)
     : scenario_(scenario),
+      config_(config),
       truth_(scenario.robots.size(), scenario.steps_per_second, config.sample_rate_hz),
       estimates_(scenario.robots.size()),
-      delocalized_at_s_(scenario.robots.size(), -1.0) {
+      delocalized_at_s_(scenario.robots.size(), -1.0),
+      first_message_s_(scenario.robots.size()),
+      odometry_(scenario.robots.size()),
+      channel_(scenario.channel, localization::Rng::stream(seed, "channel")) {
   for (const auto& spec : scenario.robots) {
+    exchange_rngs_.push_back(localization::Rng::stream(seed, spec.name + "/exchange"));
     auto filter = std::make_unique<localization::ParticleFilter>(map, config.filter,
                                                                  localization::Rng::stream(seed, spec.name + "/filter"));
     if (spec.filter_init == scenarios::FilterInit::kGlobal) {
@@ -34,6 +43,7 @@ void LocalizationRunner::on_ground_truth(std::int64_t step, int robot, const loc
 }
 
 void LocalizationRunner::on_odometry(std::int64_t, int robot, const localization::Pose2& p) {
+  odometry_[static_cast<std::size_t>(robot)] = p;
   filters_[static_cast<std::size_t>(robot)]->on_odometry(p);
 }
 
@@ -51,9 +61,54 @@ void LocalizationRunner::on_detection(std::int64_t step, const Detection& d) {
     delocalized_at_s_[target] = t;
     filters_[target]->init_global();
   }
+  exchange(step, d);
+}
+
+void LocalizationRunner::exchange(std::int64_t step, const Detection& d) {
+  // Gate (paper Sec. III-B): the first detection of a robot always sends; later ones only after
+  // the observer has moved gate_distance_m or turned gate_angle_rad since its last message to it.
+  const auto key = std::pair{d.observer, d.target};
+  const localization::Pose2& now = odometry_[static_cast<std::size_t>(d.observer)];
+  if (const auto it = last_sent_from_.find(key); it != last_sent_from_.end()) {
+    const localization::Pose2 moved = localization::relative_motion(it->second, now);
+    if (std::hypot(moved.x, moved.y) < config_.gate_distance_m && std::abs(moved.theta) < config_.gate_angle_rad) return;
+  }
+  last_sent_from_[key] = now;
+  const double t = step_time_s(step, scenario_.steps_per_second);
+  auto& first = first_message_s_[static_cast<std::size_t>(d.target)];
+  if (config_.method == localization::ExchangeMethod::kNone) {
+    // Single-robot MCL sends nothing; t0 is when the first message would have arrived.
+    if (!first) first = channel_.delivery_time(t, 0);
+    return;
+  }
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto message = localization::compress_belief(config_.method, filters_[static_cast<std::size_t>(d.observer)]->particles(),
+                                               d.measurement.range_m, d.measurement.bearing_rad,
+                                               static_cast<std::uint16_t>(d.observer), static_cast<std::uint16_t>(d.target), t,
+                                               config_.exchange, exchange_rngs_[static_cast<std::size_t>(d.observer)]);
+  auto bytes = localization::encode_message(message);
+  const double compress_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  ExchangeRecord record{t, std::nullopt, d.observer, d.target, bytes.size(), compress_ms, 0.0, std::move(message)};
+  record.delivered_s = channel_.send(t, d.observer, d.target, exchanges_.size(), std::move(bytes));
+  exchanges_.push_back(std::move(record));
+}
+
+void LocalizationRunner::deliver(double now_s) {
+  for (const Packet& packet : channel_.deliver(now_s)) {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    const auto message = localization::decode_message(packet.bytes);
+    localization::fuse_belief(message, *filters_[static_cast<std::size_t>(packet.receiver)], config_.exchange);
+    const double fuse_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    auto& first = first_message_s_[static_cast<std::size_t>(packet.receiver)];
+    if (!first) first = packet.deliver_s;
+    exchanges_[packet.id].fuse_ms = fuse_ms;
+  }
 }
 
 void LocalizationRunner::on_step_end(std::int64_t step) {
+  deliver(step_time_s(step, scenario_.steps_per_second));
   truth_.on_step_end(step);
   if (step % truth_.sample_period_steps() != 0) return;
   const double t = step_time_s(step, scenario_.steps_per_second);

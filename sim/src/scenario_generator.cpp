@@ -64,6 +64,28 @@ std::optional<world::Path> random_leg(const world::Traversability& space, const 
 double rounded(double v, double step) { return std::round(v / step) * step; }
 Eigen::Vector2d rounded(const Eigen::Vector2d& p) { return {rounded(p.x(), 1e-3), rounded(p.y(), 1e-3)}; }
 
+/// A tour of `legs` random legs from `from`; nothing when one cannot be found.
+std::optional<world::Path> random_tour(const world::Traversability& space, const Eigen::Vector2d& from, double min_len, int legs,
+                                       Rng& rng, std::vector<Eigen::Vector2d>& goals) {
+  world::Path tour;
+  tour.waypoints_m.push_back(from);
+  goals.clear();
+  Eigen::Vector2d at = from;
+  for (int k = 0; k < legs; ++k) {
+    auto leg = random_leg(space, at, min_len, rng);
+    if (!leg) return std::nullopt;
+    const Eigen::Vector2d goal = rounded(leg->waypoints_m.back());
+    if (!space.passable(goal)) return std::nullopt;  // rounding left the free space
+    leg = world::plan_path(space, at, goal);
+    if (!leg) return std::nullopt;
+    tour.waypoints_m.insert(tour.waypoints_m.end(), leg->waypoints_m.begin() + 1, leg->waypoints_m.end());
+    tour.length_m += leg->length_m;
+    goals.push_back(goal);
+    at = goal;
+  }
+  return tour;
+}
+
 }  // namespace
 
 std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& config,
@@ -85,7 +107,8 @@ std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& confi
     for (int attempt = 0; attempt < config.max_attempts && !found; ++attempt) {
       // Robot A: random start, random goal, shortest path.
       const Eigen::Vector2d a_start = rounded(world::sample_passable(space, [&] { return rng.uniform01(); }));
-      const auto a_leg = random_leg(space, a_start, config.min_path_m, rng);
+      std::vector<Eigen::Vector2d> a_goals, b_goals;
+      const auto a_leg = random_tour(space, a_start, config.min_path_m, config.goals, rng, a_goals);
       if (!a_leg) continue;
       const auto& a_path = a_leg->waypoints_m;
 
@@ -100,7 +123,7 @@ std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& confi
       }
       if (world::cast_ray_closest(statics, a_at, b_start)) continue;  // a wall between them
       if (distance_to_path(b_start, a_path) < config.b_path_gap_m) continue;
-      const auto b_leg = random_leg(space, b_start, config.b_min_path_m, rng);
+      const auto b_leg = random_tour(space, b_start, config.b_min_path_m, config.goals, rng, b_goals);
       if (!b_leg) continue;
 
       scenarios::Scenario s;
@@ -114,15 +137,14 @@ std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& confi
       a.name = "A";
       const double a_theta = std::atan2(a_path[1].y() - a_path[0].y(), a_path[1].x() - a_path[0].x());
       a.start = {a_start.x(), a_start.y(), rounded(a_theta, 1e-4)};
-      a.goals = {rounded(a_path.back())};
+      a.goals = a_goals;
       a.filter_init = scenarios::FilterInit::kTracking;
       b.name = "B";
       b.start = {b_start.x(), b_start.y(), rounded(rng.uniform(-M_PI, M_PI), 1e-4)};
-      b.goals = {rounded(b_leg->waypoints_m.back())};
+      b.goals = b_goals;
       b.filter_init = scenarios::FilterInit::kDelocalized;
       b.camera_enabled = false;  // as in the paper, only A observes
       s.robots = {a, b};
-      if (!space.passable(a.goals[0]) || !space.passable(b.goals[0])) continue;  // rounding left the free space
 
       // Keep it only if the simulated run has A detect B often enough and both arrive.
       const SimWorld world(s, map);

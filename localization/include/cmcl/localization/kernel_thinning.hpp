@@ -169,6 +169,10 @@ IndexList compresspp_kt(const PointsRef& points, const CompressPPConfig& config,
 /// §4c KT-Compress++ seeded, with a temporary workspace.
 IndexList compresspp_kt(const PointsRef& points, const CompressPPConfig& config, std::uint64_t seed);
 
+/// For each row p_i: (1/m) sum_j exp(-|p_i - q_j|^2 / lambda2) over the m rows of q (vectorised,
+/// the same bits on every instruction set). Used by the naive and point-set exchange fusions.
+std::vector<double> gaussian_kernel_means(const PointsRef& p, const PointsRef& q, double lambda2);
+
 /// §6 sum_i sum_j w_i v_j exp(-|p_i - q_j|^2 / lambda2): the inner product of the kernel mean
 /// embeddings of the weighted sets (p, w) and (q, v). Empty weights mean uniform 1/n.
 double gaussian_kernel_mean(const PointsRef& p, std::span<const double> p_weights, const PointsRef& q,

@@ -34,6 +34,14 @@ struct RobotSpec {
   bool camera_enabled = true;
 };
 
+/// The radio between the robots, for exchange messages (paper: zero latency, no loss).
+struct ChannelSpec {
+  double latency_s = 0.0;         ///< added to every message's delivery
+  double drop_probability = 0.0;  ///< each message is lost with this probability
+  double bandwidth_bps = 0.0;     ///< bits per second shared by all messages; 0: unlimited
+  bool operator==(const ChannelSpec&) const = default;
+};
+
 struct Scenario {
   std::string file;                 ///< where it was loaded from ("" when built in code)
   std::string name;
@@ -43,6 +51,7 @@ struct Scenario {
   double duration_s = 120.0;        ///< upper bound; the run also ends when every robot is done
   int steps_per_second = 60;        ///< physics rate; sensor rates must divide it
   int particles = 0;                ///< 0: the paper's count for the environment
+  ChannelSpec channel;
   std::vector<RobotSpec> robots;
 };
 

@@ -2,12 +2,16 @@
 /// Runs every robot's particle filter on the event stream (live or replayed) and records the
 /// estimates beside the ground truth, on the same timestamps.
 
+#include "cmcl/localization/exchange.hpp"
 #include "cmcl/localization/particle_filter.hpp"
 #include "cmcl/scenarios/scenario.hpp"
+#include "cmcl/sim/channel.hpp"
 #include "cmcl/sim/recorder.hpp"
 #include "cmcl/world/map.hpp"
 
+#include <map>
 #include <memory>
+#include <optional>
 
 namespace cmcl::sim {
 
@@ -18,6 +22,22 @@ localization::LocalizationMap make_localization_map(const world::OccupancyGrid& 
 struct RunnerConfig {
   localization::FilterConfig filter;  ///< particles set per scenario (paper: 10000, Env3 2000)
   int sample_rate_hz = 10;            ///< estimate and ground-truth sampling
+  localization::ExchangeMethod method = localization::ExchangeMethod::kNone;
+  localization::ExchangeConfig exchange;
+  double gate_distance_m = 1.0;       ///< a new message to a robot after this much observer motion ...
+  double gate_angle_rad = 0.45;       ///< ... or this much turning (paper Sec. III-B)
+};
+
+/// One message of a run, as exchanges.csv reports it.
+struct ExchangeRecord {
+  double sent_s = 0.0;
+  std::optional<double> delivered_s;  ///< nothing when the channel lost it
+  int sender = 0;
+  int receiver = 0;
+  std::size_t bytes = 0;
+  double compress_ms = 0.0;           ///< wall time (not deterministic)
+  double fuse_ms = 0.0;
+  localization::ExchangeMessage message;  ///< what was sent, for pictures
 };
 
 /// One filter per robot, started as the scenario says (global, tracking, or delocalized at the
@@ -41,13 +61,27 @@ class LocalizationRunner : public EventSink {
   const std::vector<TimedDetection>& detections() const { return truth_.detections(); }
   /// Sim time of the robot's delocalization (first detection of it), or a negative value.
   double delocalized_at_s(int robot) const { return delocalized_at_s_[static_cast<std::size_t>(robot)]; }
+  /// t0 of the paper's metrics: arrival of the robot's first message (for single-robot MCL, when
+  /// it would have arrived); nothing when the robot never got or would have got one.
+  std::optional<double> first_message_s(int robot) const { return first_message_s_[static_cast<std::size_t>(robot)]; }
+  const std::vector<ExchangeRecord>& exchanges() const { return exchanges_; }
 
  private:
+  void exchange(std::int64_t step, const Detection& d);
+  void deliver(double now_s);
+
   const scenarios::Scenario& scenario_;
+  RunnerConfig config_;
   std::vector<std::unique_ptr<localization::ParticleFilter>> filters_;
   GroundTruthRecorder truth_;
   std::vector<std::vector<TimedPose>> estimates_;
   std::vector<double> delocalized_at_s_;
+  std::vector<std::optional<double>> first_message_s_;
+  std::vector<localization::Pose2> odometry_;
+  std::vector<localization::Rng> exchange_rngs_;
+  std::map<std::pair<int, int>, localization::Pose2> last_sent_from_;  ///< (observer, target): observer odometry at the last send
+  Channel channel_;
+  std::vector<ExchangeRecord> exchanges_;
 };
 
 }  // namespace cmcl::sim

@@ -1,0 +1,299 @@
+#include "cmcl/localization/clustering.hpp"
+#include "cmcl/localization/det_tree.hpp"
+#include "cmcl/localization/exchange.hpp"
+#include "cmcl/localization/exchange_codec.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace cmcl::localization {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+const ExchangeMethod kAll[] = {ExchangeMethod::kNaive, ExchangeMethod::kThinning, ExchangeMethod::kFox,
+                               ExchangeMethod::kProrok, ExchangeMethod::kKMeans, ExchangeMethod::kCompressPP};
+
+/// Observer particles in two clusters with random headings, weights uneven.
+ParticleSet observer_set(std::size_t n, std::uint64_t seed) {
+  Rng rng(seed);
+  ParticleSet p(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool left = i % 3 == 0;
+    p.set(i, {(left ? -2.0 : 1.5) + 0.3 * rng.normal(), 0.5 + 0.4 * rng.normal(), (left ? 0.3 : -0.5) + 0.1 * rng.normal()});
+    p.weight[i] = 0.5 + rng.uniform01();
+  }
+  p.normalize();
+  return p;
+}
+
+ParticleSet receiver_set(std::size_t n, std::uint64_t seed) {
+  Rng rng(seed);
+  ParticleSet p(n);
+  for (std::size_t i = 0; i < n; ++i) p.set(i, {rng.uniform(-4, 6), rng.uniform(-3, 5), rng.uniform(-3, 3)});
+  return p;
+}
+
+TEST(Exchange, MethodNamesRoundTrip) {
+  for (const ExchangeMethod m : kAll) {
+    ExchangeMethod parsed;
+    ASSERT_TRUE(parse_method(method_name(m), parsed));
+    EXPECT_EQ(parsed, m);
+  }
+  ExchangeMethod none;
+  EXPECT_TRUE(parse_method("mcl", none));
+  EXPECT_EQ(none, ExchangeMethod::kNone);
+  EXPECT_FALSE(parse_method("foxy", none));
+}
+
+TEST(Exchange, HypothesesFollowTheDetectionTransform) {
+  ParticleSet p(1);
+  p.set(0, {1.0, 2.0, std::numbers::pi / 2});
+  const auto h = detection_hypotheses(p, 2.0, -std::numbers::pi / 2);  // straight along +x
+  EXPECT_NEAR(h[0].x(), 3.0, 1e-12);
+  EXPECT_NEAR(h[0].y(), 2.0, 1e-12);
+}
+
+TEST(Exchange, PointFusionMatchesBruteForce) {
+  const ParticleSet a = observer_set(2000, 1), b = receiver_set(500, 2);
+  const ExchangeConfig config;
+  for (const ExchangeMethod m : {ExchangeMethod::kNaive, ExchangeMethod::kThinning, ExchangeMethod::kCompressPP}) {
+    Rng rng(3);
+    const auto msg = compress_belief(m, a, 2.5, 0.4, 0, 1, 1.0, config, rng);
+    const auto& pts = std::get<PointsPayload>(msg.payload).points;
+    EXPECT_EQ(pts.size(), m == ExchangeMethod::kNaive ? 2000u : m == ExchangeMethod::kThinning ? 64u : 32u);
+    const auto f = message_likelihood(msg, b, config);
+    const double var = std::pow(0.05 * 2.5, 2) + std::pow(2.5 * 0.03, 2);
+    for (std::size_t i = 0; i < b.size(); i += 7) {
+      double oracle = 0.0;
+      for (const auto& d : pts) {
+        const double dx = b.x[i] - d.x(), dy = b.y[i] - d.y();
+        oracle += std::exp(-(dx * dx + dy * dy) / (2 * var)) / (kTwoPi * var);
+      }
+      oracle /= static_cast<double>(pts.size());
+      EXPECT_NEAR(f[i], oracle, 1e-9 * (1 + oracle)) << method_name(m) << " " << i;
+    }
+  }
+}
+
+TEST(Exchange, ProrokFusionMatchesBruteForce) {
+  const ParticleSet a = observer_set(3000, 4), b = receiver_set(400, 5);
+  const ExchangeConfig config;
+  Rng rng(6);
+  const auto msg = compress_belief(ExchangeMethod::kProrok, a, 3.0, -0.2, 0, 1, 0.0, config, rng);
+  const auto& clusters = std::get<ProrokPayload>(msg.payload).clusters;
+  ASSERT_EQ(clusters.size(), 8u);
+  double total = 0;
+  for (const auto& c : clusters) total += c.weight;
+  EXPECT_NEAR(total, 1.0, 1e-5);
+  const auto f = message_likelihood(msg, b, config);
+  for (std::size_t i = 0; i < b.size(); i += 5) {
+    double oracle = 0.0;
+    for (const auto& c : clusters) {
+      const double dx = b.x[i] - c.centroid.x(), dy = b.y[i] - c.centroid.y();
+      const double rho = std::hypot(dx, dy);
+      double db = std::atan2(dy, dx) - c.centroid.z() - c.mean.y();
+      while (db >= std::numbers::pi) db -= kTwoPi;
+      while (db < -std::numbers::pi) db += kTwoPi;
+      const double dr = rho - c.mean.x();
+      oracle += c.weight * std::exp(-0.5 * (dr * dr / c.variance.x() + db * db / c.variance.y())) /
+                (kTwoPi * std::sqrt(double(c.variance.x()) * c.variance.y()));
+    }
+    EXPECT_NEAR(f[i], oracle, 1e-9 * (1 + oracle)) << i;
+  }
+}
+
+TEST(Exchange, ProrokSplitsTheLargestSingleAxisVarianceAtTheMean) {
+  // Points spread along x from -5 to 5 and tightly in y: the first split is x at 0.
+  ParticleSet p(100);
+  for (std::size_t i = 0; i < 100; ++i) p.set(i, {-4.95 + 0.1 * static_cast<double>(i), 0.001 * static_cast<double>(i % 3), 0.0});
+  const auto h = detection_hypotheses(p, 1.0, 0.0);
+  const auto two = prorok_clusters(p, h, 2, 0.01, 0.001);
+  ASSERT_EQ(two.clusters.size(), 2u);
+  EXPECT_NEAR(two.clusters[0].centroid.x(), -2.5, 1e-4);
+  EXPECT_NEAR(two.clusters[1].centroid.x(), 2.5, 1e-4);
+  EXPECT_NEAR(two.clusters[0].weight, 0.5, 1e-6);
+  // Seen from the centroid (heading 0), the hypotheses lie 1 m ahead on average: range ~ 1 + spread.
+  EXPECT_NEAR(two.clusters[0].mean.y(), 0.0, 0.05);
+}
+
+TEST(Exchange, KMeansFusionMatchesBruteForceAndFindsBlobs) {
+  std::vector<Eigen::Vector2d> pts;
+  Rng rng(7);
+  const Eigen::Vector2d centres[4] = {{0, 3}, {3, 0}, {0, -3}, {-3, 0}};
+  for (int i = 0; i < 800; ++i) pts.push_back(centres[i % 4] + 0.2 * Eigen::Vector2d(rng.normal(), rng.normal()));
+  const auto clusters = kmeans_clusters(pts, 4, 5, rng).clusters;
+  ASSERT_EQ(clusters.size(), 4u);
+  for (const auto& c : centres) {
+    double best = 1e9;
+    for (const auto& k : clusters) best = std::min(best, (k.mean_m.cast<double>() - c).norm());
+    EXPECT_LT(best, 0.1);
+  }
+  // Identical points: one cluster, no NaN.
+  const std::vector<Eigen::Vector2d> same(50, Eigen::Vector2d(1, 1));
+  const auto one = kmeans_clusters(same, 8, 5, rng).clusters;
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_FLOAT_EQ(one[0].weight, 1.0f);
+
+  const ParticleSet a = observer_set(2000, 8), b = receiver_set(300, 9);
+  const ExchangeConfig config;
+  Rng r2(10);
+  const auto msg = compress_belief(ExchangeMethod::kKMeans, a, 2.0, 0.1, 0, 1, 0.0, config, r2);
+  const auto& km = std::get<KMeansPayload>(msg.payload).clusters;
+  EXPECT_EQ(km.size(), 8u);
+  const double var = config.noise.isotropic_variance_m2(2.0);
+  const auto f = message_likelihood(msg, b, config);
+  for (std::size_t i = 0; i < b.size(); i += 3) {
+    double oracle = 0.0;
+    for (const auto& c : km) {
+      const double sxx = c.covariance_m2.x() + var, sxy = c.covariance_m2.y(), syy = c.covariance_m2.z() + var;
+      const double det = sxx * syy - sxy * sxy;
+      const double dx = b.x[i] - c.mean_m.x(), dy = b.y[i] - c.mean_m.y();
+      const double q = (syy * dx * dx - 2 * sxy * dx * dy + sxx * dy * dy) / det;
+      oracle += c.weight * std::exp(-0.5 * q) / (kTwoPi * std::sqrt(det));
+    }
+    EXPECT_NEAR(f[i], oracle, 1e-9 * (1 + oracle)) << i;
+  }
+}
+
+TEST(Exchange, DensityTreeIsANormalisedPartition) {
+  Rng rng(11);
+  std::vector<Eigen::Vector2d> pts;
+  for (int i = 0; i < 5000; ++i) pts.push_back(i % 2 ? Eigen::Vector2d(rng.normal(), rng.normal()) : Eigen::Vector2d(rng.uniform(3, 6), rng.uniform(-1, 1)));
+  const auto tree = build_density_tree(pts, 20, 50);
+  ASSERT_LE(tree.leaves.size(), 20u);
+  EXPECT_GE(tree.leaves.size(), 10u);
+  double mass = 0.0;
+  for (const auto& l : tree.leaves) {
+    const double v = double(l.max_m.x() - l.min_m.x()) * (l.max_m.y() - l.min_m.y());
+    mass += l.density * v;
+    // Brute force: the leaf's density is its share of the points over its volume, >= 50 points.
+    int inside = 0;
+    for (const auto& p : pts) inside += p.x() >= l.min_m.x() && p.x() < l.max_m.x() && p.y() >= l.min_m.y() && p.y() < l.max_m.y();
+    EXPECT_GE(inside, 45);  // float box edges may move a boundary point or two
+    EXPECT_NEAR(l.density, inside / (5000.0 * v), 0.02 * l.density + 1e-6);
+  }
+  EXPECT_NEAR(mass, 1.0, 1e-3);
+  // The density at a point is that of its leaf, 0 outside the root box.
+  EXPECT_GT(tree_density(tree, {0.0, 0.0}), tree_density(tree, {2.0, 3.0}));
+  EXPECT_EQ(tree_density(tree, {100.0, 0.0}), 0.0);
+}
+
+TEST(Exchange, FuseReweightsResamplesAndReciprocalSamples) {
+  const ParticleSet a = observer_set(4000, 12);
+  const ExchangeConfig config;
+  Rng rng(13);
+  const auto msg = compress_belief(ExchangeMethod::kThinning, a, 2.0, 0.0, 0, 1, 0.0, config, rng);
+  // A receiver filter spread uniformly: after fusion most particles sit near the hypotheses.
+  GridGeometry g{200, 200, 0.05, {-5, -5}};
+  LocalizationMap map(g, std::vector<float>(40000, 1.0f), std::vector<std::uint8_t>(40000, 1));
+  FilterConfig fc;
+  fc.particles = 20000;
+  ParticleFilter filter(map, fc, Rng(14));
+  filter.init_global();
+  fuse_belief(msg, filter, config);
+  const auto& p = filter.particles();
+  for (double w : p.weight) ASSERT_DOUBLE_EQ(w, 1.0 / 20000);
+  const auto f = message_likelihood(msg, p, config);
+  double max_f = 0;
+  for (double v : f) max_f = std::max(max_f, v);
+  int near = 0;
+  for (double v : f) near += v > 1e-3 * max_f;
+  EXPECT_GT(near, 19000);
+}
+
+TEST(Exchange, ReciprocalFractionIsAlpha) {
+  const ExchangeConfig config;
+  ExchangeMessage msg;
+  msg.method = ExchangeMethod::kThinning;
+  msg.range_m = 1.0f;
+  msg.payload = PointsPayload{{Eigen::Vector2f(100.0f, 100.0f)}};  // far from everything: a replaced particle is obvious
+  GridGeometry g{10, 10, 1.0, {0, 0}};
+  LocalizationMap map(g, std::vector<float>(100, 1.0f), std::vector<std::uint8_t>(100, 1));
+  FilterConfig fc;
+  fc.particles = 50000;
+  ParticleFilter filter(map, fc, Rng(15));
+  filter.init_global();
+  fuse_belief(msg, filter, config);
+  int replaced = 0;
+  for (double x : filter.particles().x) replaced += x > 50.0;
+  EXPECT_NEAR(replaced / 50000.0, 0.06, 4 * std::sqrt(0.06 * 0.94 / 50000));
+}
+
+TEST(ExchangeCodec, DecodeOfEncodeIsTheIdentity) {
+  const ParticleSet a = observer_set(10000, 16);
+  const ExchangeConfig config;
+  for (const ExchangeMethod m : kAll) {
+    Rng rng(17);
+    const auto msg = compress_belief(m, a, 4.0, 0.7, 3, 9, 12.25, config, rng);
+    const auto bytes = encode_message(msg);
+    const auto back = decode_message(bytes);
+    EXPECT_EQ(back.method, m);
+    EXPECT_EQ(back.sender, 3);
+    EXPECT_EQ(back.receiver, 9);
+    EXPECT_EQ(back.time_s, 12.25);
+    EXPECT_EQ(encode_message(back), bytes) << method_name(m);
+    // Message sizes: float32 payload plus the 32-byte header and trailer.
+    const std::size_t expected_payload = m == ExchangeMethod::kNaive ? 10000u * 8 : m == ExchangeMethod::kKMeans ? 8u * 24 : m == ExchangeMethod::kProrok ? 8u * 32 : m == ExchangeMethod::kFox ? (bytes.size() - kMessageOverheadBytes) : 64u * 8;
+    EXPECT_EQ(bytes.size(), expected_payload + kMessageOverheadBytes) << method_name(m);
+    // Fusing the decoded message gives exactly what fusing the original gives.
+    const ParticleSet b = receiver_set(200, 18);
+    EXPECT_EQ(message_likelihood(back, b, config), message_likelihood(msg, b, config));
+  }
+}
+
+TEST(ExchangeCodec, MalformedBytesAreRejected) {
+  const ParticleSet a = observer_set(1000, 19);
+  Rng rng(20);
+  const auto bytes = encode_message(compress_belief(ExchangeMethod::kKMeans, a, 2.0, 0.0, 0, 1, 0.0, {}, rng));
+  EXPECT_THROW(decode_message(std::span(bytes).first(bytes.size() - 1)), MessageError);
+  EXPECT_THROW(decode_message({}), MessageError);
+  auto version = bytes;
+  version[2] = 2;
+  EXPECT_THROW(decode_message(version), MessageError);
+  auto corrupt = bytes;
+  corrupt[40] ^= 0x10;
+  EXPECT_THROW(decode_message(corrupt), MessageError);
+}
+
+TEST(ExchangeCodec, RandomAndMutatedBuffersNeverCrash) {
+  const ParticleSet a = observer_set(500, 21);
+  std::vector<std::vector<std::uint8_t>> valid;
+  for (const ExchangeMethod m : kAll) {
+    Rng rng(22);
+    valid.push_back(encode_message(compress_belief(m, a, 3.0, 0.2, 0, 1, 0.0, {}, rng)));
+  }
+  Rng rng(23);
+  int rejected = 0, accepted = 0;
+  for (int trial = 0; trial < 10000; ++trial) {
+    std::vector<std::uint8_t> buffer;
+    if (trial % 2 == 0) {
+      buffer.resize(rng.uniform_index(600));
+      for (auto& b : buffer) b = static_cast<std::uint8_t>(rng());
+      if (trial % 4 == 0 && buffer.size() >= 3) buffer[0] = 'C', buffer[1] = 'X', buffer[2] = 1;
+    } else {
+      buffer = valid[rng.uniform_index(valid.size())];
+      const auto edits = 1 + rng.uniform_index(4);
+      for (std::uint64_t e = 0; e < edits; ++e) {
+        switch (rng.uniform_index(3)) {
+          case 0: buffer[rng.uniform_index(buffer.size())] ^= static_cast<std::uint8_t>(1u << rng.uniform_index(8)); break;
+          case 1: buffer.resize(rng.uniform_index(buffer.size() + 1)); break;
+          default: buffer.push_back(static_cast<std::uint8_t>(rng())); break;
+        }
+        if (buffer.empty()) break;
+      }
+    }
+    try {
+      decode_message(buffer);
+      ++accepted;
+    } catch (const MessageError&) {
+      ++rejected;
+    }
+  }
+  EXPECT_GT(rejected, 9900);  // with a CRC-32 a mutated buffer passes only by chance
+  EXPECT_EQ(accepted + rejected, 10000);
+}
+
+}  // namespace
+}  // namespace cmcl::localization
