@@ -138,19 +138,22 @@ KMeansPayload kmeans_clusters(std::span<const Eigen::Vector2d> points, int k, in
     }
   }
   assign();
+  std::vector<Eigen::Vector2d> means(kc, Eigen::Vector2d::Zero());
+  std::vector<std::size_t> counts(kc, 0);
+  for (std::size_t i = 0; i < n; ++i) means[label[i]] += points[i], ++counts[label[i]];
+  std::vector<Eigen::Matrix2d> covs(kc, Eigen::Matrix2d::Zero());
   for (std::size_t c = 0; c < kc; ++c) {
-    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
-    std::size_t count = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (label[i] == c) mean += points[i], ++count;
-    }
+    if (counts[c]) means[c] /= static_cast<double>(counts[c]);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d d = points[i] - means[label[i]];
+    covs[label[i]] += d * d.transpose();
+  }
+  for (std::size_t c = 0; c < kc; ++c) {
+    const std::size_t count = counts[c];
     if (count == 0) continue;
-    mean /= static_cast<double>(count);
-    Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
-    for (std::size_t i = 0; i < n; ++i) {
-      if (label[i] == c) cov += (points[i] - mean) * (points[i] - mean).transpose();
-    }
-    cov /= static_cast<double>(count);
+    const Eigen::Vector2d mean = means[c];
+    const Eigen::Matrix2d cov = covs[c] / static_cast<double>(count);
     out.clusters.push_back({mean.cast<float>(), Eigen::Vector3f(static_cast<float>(cov(0, 0)), static_cast<float>(cov(0, 1)),
                                                                 static_cast<float>(cov(1, 1))),
                             static_cast<float>(static_cast<double>(count) / static_cast<double>(n))});

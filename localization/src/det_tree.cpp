@@ -1,15 +1,15 @@
 #include "cmcl/localization/det_tree.hpp"
 
 #include <algorithm>
+#include <array>
 #include <numeric>
-#include <queue>
 
 namespace cmcl::localization {
 namespace {
 
 struct Node {
   Eigen::Vector2d lo, hi;
-  std::vector<std::size_t> members;
+  std::array<std::vector<std::size_t>, 2> members;  ///< the node's points, sorted by x and by y
   // Best split found for this node.
   double gain = 0.0;
   int axis = -1;
@@ -23,14 +23,13 @@ double volume(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) { return (hi
 void find_split(Node& node, std::span<const Eigen::Vector2d> points, int min_leaf) {
   node.gain = 0.0;
   node.axis = -1;
-  const std::size_t n = node.members.size();
+  const std::size_t n = node.members[0].size();
   if (n < static_cast<std::size_t>(2 * min_leaf)) return;
   const double v = volume(node.lo, node.hi);
   const double base = static_cast<double>(n) * static_cast<double>(n) / v;
   std::vector<double> values(n);
   for (int axis = 0; axis < 2; ++axis) {
-    for (std::size_t i = 0; i < n; ++i) values[i] = points[node.members[i]][axis];
-    std::sort(values.begin(), values.end());
+    for (std::size_t i = 0; i < n; ++i) values[i] = points[node.members[static_cast<std::size_t>(axis)][i]][axis];
     const double lo = node.lo[axis], hi = node.hi[axis];
     for (std::size_t left = static_cast<std::size_t>(min_leaf); left + static_cast<std::size_t>(min_leaf) <= n; ++left) {
       if (values[left - 1] == values[left]) continue;  // split between distinct values only
@@ -67,8 +66,12 @@ DetPayload build_density_tree(std::span<const Eigen::Vector2d> points, int max_l
       root.hi[axis] = c + 0.5 * kMinExtent_m;
     }
   }
-  root.members.resize(points.size());
-  std::iota(root.members.begin(), root.members.end(), std::size_t{0});
+  for (int axis = 0; axis < 2; ++axis) {
+    auto& order = root.members[static_cast<std::size_t>(axis)];
+    order.resize(points.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return points[a][axis] < points[b][axis]; });
+  }
   find_split(root, points, std::max(min_leaf, 1));
 
   // Best-first growth: always split the leaf whose split gains most (ties: the older leaf).
@@ -85,7 +88,10 @@ DetPayload build_density_tree(std::span<const Eigen::Vector2d> points, int max_l
     left.hi = right.hi = parent.hi;
     left.hi[parent.axis] = parent.at;
     right.lo[parent.axis] = parent.at;
-    for (std::size_t m : parent.members) (points[m][parent.axis] < parent.at ? left : right).members.push_back(m);
+    // Partitioning each sorted list keeps both children's lists sorted.
+    for (std::size_t axis = 0; axis < 2; ++axis) {
+      for (std::size_t m : parent.members[axis]) (points[m][parent.axis] < parent.at ? left : right).members[axis].push_back(m);
+    }
     find_split(left, points, std::max(min_leaf, 1));
     find_split(right, points, std::max(min_leaf, 1));
     leaves[best] = std::move(left);
@@ -94,7 +100,7 @@ DetPayload build_density_tree(std::span<const Eigen::Vector2d> points, int max_l
   const double total = static_cast<double>(points.size());
   for (const Node& leaf : leaves) {
     out.leaves.push_back({leaf.lo.cast<float>(), leaf.hi.cast<float>(),
-                          static_cast<float>(static_cast<double>(leaf.members.size()) / (total * volume(leaf.lo, leaf.hi)))});
+                          static_cast<float>(static_cast<double>(leaf.members[0].size()) / (total * volume(leaf.lo, leaf.hi)))});
   }
   return out;
 }

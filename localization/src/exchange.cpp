@@ -14,6 +14,9 @@ namespace cmcl::localization {
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
+/// Mahalanobis distance^2 beyond which a Gaussian term (< e^-32 of its peak) is left out; far
+/// below the epsilon that every fused factor gets.
+constexpr double kCutoff = 64.0;
 
 struct MethodName {
   ExchangeMethod method;
@@ -155,13 +158,16 @@ std::vector<double> message_likelihood(const ExchangeMessage& message, const Par
   } else if (const auto* det = std::get_if<DetPayload>(&message.payload)) {
     for (std::size_t i = 0; i < n; ++i) factor[i] = tree_density(*det, {receiver.x[i], receiver.y[i]});
   } else if (const auto* prorok = std::get_if<ProrokPayload>(&message.payload)) {
-    // sum_k W_k N((rho, beta)(x; C_k); mu_k, Sigma_k), bearing differences wrapped.
+    // sum_k W_k N((rho, beta)(x; C_k); mu_k, Sigma_k), bearing differences wrapped. A cluster
+    // whose range term alone exceeds kCutoff contributes < exp(-kCutoff / 2) of its peak: skipped.
     for (std::size_t i = 0; i < n; ++i) {
       double f = 0.0;
       for (const auto& c : prorok->clusters) {
-        const Eigen::Vector2d rb = polar_from(c.centroid, {receiver.x[i], receiver.y[i]});
-        const double dr = rb.x() - c.mean.x(), db = wrap_angle(rb.y() - c.mean.y());
         const double vr = c.variance.x(), vb = c.variance.y();
+        const double dx = receiver.x[i] - c.centroid.x(), dy = receiver.y[i] - c.centroid.y();
+        const double dr = std::sqrt(dx * dx + dy * dy) - c.mean.x();
+        if (dr * dr / vr > kCutoff) continue;
+        const double db = wrap_angle(std::atan2(dy, dx) - c.centroid.z() - c.mean.y());
         f += c.weight * std::exp(-0.5 * (dr * dr / vr + db * db / vb)) / (kTwoPi * std::sqrt(vr * vb));
       }
       factor[i] = f;
@@ -175,7 +181,8 @@ std::vector<double> message_likelihood(const ExchangeMessage& message, const Par
       const double norm = c.weight / (kTwoPi * std::sqrt(s.determinant()));
       for (std::size_t i = 0; i < n; ++i) {
         const Eigen::Vector2d d(receiver.x[i] - c.mean_m.x(), receiver.y[i] - c.mean_m.y());
-        factor[i] += norm * std::exp(-0.5 * d.dot(inv * d));
+        const double q = d.dot(inv * d);
+        if (q <= kCutoff) factor[i] += norm * std::exp(-0.5 * q);
       }
     }
   }

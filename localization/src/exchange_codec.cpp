@@ -108,6 +108,13 @@ bool payload_matches(const ExchangeMessage& m) {
 std::vector<std::uint8_t> encode_message(const ExchangeMessage& m) {
   if (!payload_matches(m)) throw std::invalid_argument("encode_message: the payload does not match the method");
   Writer w;
+  const std::size_t count = std::visit([](const auto& p) {
+    using T = std::decay_t<decltype(p)>;
+    if constexpr (std::is_same_v<T, PointsPayload>) return p.points.size();
+    else if constexpr (std::is_same_v<T, DetPayload>) return p.leaves.size();
+    else return p.clusters.size();
+  }, m.payload);
+  w.out.reserve(kMessageOverheadBytes + count * element_floats(m.method) * 4);
   w.u8(kMagic[0]);
   w.u8(kMagic[1]);
   w.u8(kMessageVersion);

@@ -1,0 +1,163 @@
+#include "cli.hpp"
+#include "commands.hpp"
+#include "json.hpp"
+
+#include "cmcl/localization/exchange.hpp"
+#include "cmcl/localization/exchange_codec.hpp"
+#include "cmcl/world/map_error.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace cmcl::apps {
+namespace {
+
+/// Points of a CSV file: `x,y` or `x,y,w` per line, an optional header line, '#' comments.
+localization::ParticleSet read_points(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw world::InputError(path, "", "cannot open file");
+  localization::ParticleSet set;
+  std::string line;
+  int number = 0;
+  std::size_t columns = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> fields;
+    std::stringstream fs(line);
+    for (std::string f; std::getline(fs, f, ',');) fields.push_back(f);
+    std::vector<double> values;
+    bool numeric = true;
+    for (const auto& f : fields) {
+      try {
+        std::size_t used = 0;
+        values.push_back(std::stod(f, &used));
+        numeric = numeric && used == f.size() && std::isfinite(values.back());
+      } catch (const std::exception&) {
+        numeric = false;
+      }
+    }
+    if (!numeric) {
+      if (set.size() == 0 && columns == 0) {  // a header line
+        columns = fields.size();
+        continue;
+      }
+      throw world::InputError(path, number, "", "expected numbers x,y or x,y,w, got '" + line + "'");
+    }
+    if (values.size() != 2 && values.size() != 3) {
+      throw world::InputError(path, number, "", "expected 2 or 3 columns (x,y or x,y,w), got " + std::to_string(values.size()));
+    }
+    if (values.size() == 3 && !(values[2] >= 0.0)) throw world::InputError(path, number, "w", "expected a weight >= 0");
+    set.x.push_back(values[0]);
+    set.y.push_back(values[1]);
+    set.theta.push_back(0.0);
+    set.weight.push_back(values.size() == 3 ? values[2] : 1.0);
+  }
+  if (set.size() == 0) throw world::InputError(path, "", "no points");
+  double total = 0.0;
+  for (double w : set.weight) total += w;
+  if (!(total > 0.0)) throw world::InputError(path, "w", "the weights sum to 0");
+  return set;
+}
+
+/// The message as weighted representative points, for the output file and the MMD.
+void representatives(const localization::ExchangeMessage& m, std::vector<Eigen::Vector2d>& points, std::vector<double>& weights) {
+  if (const auto* p = std::get_if<localization::PointsPayload>(&m.payload)) {
+    for (const auto& q : p->points) points.push_back(q.cast<double>()), weights.push_back(1.0);
+  } else if (const auto* det = std::get_if<localization::DetPayload>(&m.payload)) {
+    for (const auto& l : det->leaves) {
+      const Eigen::Vector2d e = (l.max_m - l.min_m).cast<double>();
+      points.push_back(0.5 * (l.min_m + l.max_m).cast<double>());
+      weights.push_back(l.density * e.x() * e.y());  // the leaf's probability mass
+    }
+  } else if (const auto* pr = std::get_if<localization::ProrokPayload>(&m.payload)) {
+    for (const auto& c : pr->clusters) {
+      const double a = c.centroid.z() + c.mean.y();
+      points.push_back(c.centroid.head<2>().cast<double>() + c.mean.x() * Eigen::Vector2d(std::cos(a), std::sin(a)));
+      weights.push_back(c.weight);
+    }
+  } else if (const auto* km = std::get_if<localization::KMeansPayload>(&m.payload)) {
+    for (const auto& c : km->clusters) points.push_back(c.mean_m.cast<double>()), weights.push_back(c.weight);
+  }
+  double total = 0.0;
+  for (double w : weights) total += w;
+  for (double& w : weights) w /= total;
+}
+
+}  // namespace
+
+int compress_command(const std::vector<std::string>& argv) {
+  const CommandSpec spec{"cmcl compress POINTS.csv --method M -o OUT.csv [--seed S] [--k K] [--lambda2 L]",
+                         "Compresses a 2-D point set (CSV x,y or x,y,w; header optional) with an exchange method, writes\n"
+                         "the representatives as OUT.csv (x,y,w) and prints one JSON line: method, n_in, n_out, bytes\n"
+                         "(the encoded message), mmd (output with its weights against the input, Gaussian kernel\n"
+                         "exp(-|x-y|^2 / L)) and compress_ms. M: naive thinning fox prorok kmeans compresspp.",
+                         {"POINTS.csv"},
+                         {{"--method", "M", "exchange method (required)"},
+                          {"-o", "OUT.csv", "output file (required)"},
+                          {"--output", "OUT.csv", "same as -o"},
+                          {"--seed", "S", "seed (default 0)"},
+                          {"--k", "K", "points (thinning), clusters (prorok, kmeans) or leaves (fox); defaults 64, 8, 8, 20"},
+                          {"--lambda2", "L", "kernel bandwidth lambda^2 for the MMD and Compress++, m^2 (default 1)"}}};
+  return run_command(spec, with_short_output_option(argv), [](const Args& args) {
+    const auto method_name = args.value("--method");
+    if (!method_name) throw UsageError("missing --method M");
+    localization::ExchangeMethod method;
+    if (!localization::parse_method(*method_name, method) || method == localization::ExchangeMethod::kNone) {
+      throw UsageError("--method: expected one of naive thinning fox prorok kmeans compresspp, got '" + *method_name + "'");
+    }
+    const auto out_path = args.value("--output");
+    if (!out_path) throw UsageError("missing -o OUT.csv");
+    const double lambda2 = args.number("--lambda2").value_or(1.0);
+    if (!(lambda2 > 0.0)) throw UsageError("--lambda2: expected a positive number");
+    localization::ExchangeConfig config;
+    config.compresspp.lambda2 = lambda2;
+    if (const auto k = args.integer("--k")) {
+      if (*k < 1 || *k > 1000000) throw UsageError("--k: expected 1 to 1000000");
+      if (method == localization::ExchangeMethod::kCompressPP || method == localization::ExchangeMethod::kNaive) {
+        throw UsageError("--k: " + *method_name + " decides its own output size");
+      }
+      config.thinning_k = config.prorok_k = config.kmeans_k = config.fox_max_leaves = static_cast<int>(*k);
+    }
+    const localization::ParticleSet input = read_points(args.positional(0));
+    localization::Rng rng(args.seed("--seed").value_or(0));
+
+    // The points are the hypotheses themselves: a detection at range 0 maps each point onto itself.
+    const auto start = std::chrono::steady_clock::now();
+    const auto message = localization::compress_belief(method, input, 0.0, 0.0, 0, 1, 0.0, config, rng);
+    const double compress_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const auto bytes = localization::encode_message(message);
+
+    std::vector<Eigen::Vector2d> points;
+    std::vector<double> weights;
+    representatives(message, points, weights);
+    std::ofstream out(*out_path);
+    if (!out) throw world::InputError(*out_path, "-o", "cannot write file");
+    out << "x,y,w\n";
+    char line[128];
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g\n", points[i].x(), points[i].y(), weights[i]);
+      out << line;
+    }
+    localization::PointSet2 p(static_cast<Eigen::Index>(points.size()), 2), q(static_cast<Eigen::Index>(input.size()), 2);
+    for (std::size_t i = 0; i < points.size(); ++i) p.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
+    for (std::size_t i = 0; i < input.size(); ++i) q.row(static_cast<Eigen::Index>(i)) << input.x[i], input.y[i];
+    std::vector<double> input_weights = input.weight;
+    double total = 0.0;
+    for (double w : input_weights) total += w;
+    for (double& w : input_weights) w /= total;
+    const double mmd = localization::mmd(p, weights, q, input_weights, lambda2);
+
+    JsonWriter j;
+    j.begin_object().key("method").string(*method_name).key("n_in").unsigned_integer(input.size());
+    j.key("n_out").unsigned_integer(points.size()).key("bytes").unsigned_integer(bytes.size());
+    j.key("mmd").number(mmd).key("compress_ms").number(compress_ms).end_object();
+    std::cout << j.str() << "\n";
+    return 0;
+  });
+}
+
+}  // namespace cmcl::apps
