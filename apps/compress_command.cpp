@@ -63,30 +63,6 @@ localization::ParticleSet read_points(const std::string& path) {
   return set;
 }
 
-/// The message as weighted representative points, for the output file and the MMD.
-void representatives(const localization::ExchangeMessage& m, std::vector<Eigen::Vector2d>& points, std::vector<double>& weights) {
-  if (const auto* p = std::get_if<localization::PointsPayload>(&m.payload)) {
-    for (const auto& q : p->points) points.push_back(q.cast<double>()), weights.push_back(1.0);
-  } else if (const auto* det = std::get_if<localization::DetPayload>(&m.payload)) {
-    for (const auto& l : det->leaves) {
-      const Eigen::Vector2d e = (l.max_m - l.min_m).cast<double>();
-      points.push_back(0.5 * (l.min_m + l.max_m).cast<double>());
-      weights.push_back(l.density * e.x() * e.y());  // the leaf's probability mass
-    }
-  } else if (const auto* pr = std::get_if<localization::ProrokPayload>(&m.payload)) {
-    for (const auto& c : pr->clusters) {
-      const double a = c.centroid.z() + c.mean.y();
-      points.push_back(c.centroid.head<2>().cast<double>() + c.mean.x() * Eigen::Vector2d(std::cos(a), std::sin(a)));
-      weights.push_back(c.weight);
-    }
-  } else if (const auto* km = std::get_if<localization::KMeansPayload>(&m.payload)) {
-    for (const auto& c : km->clusters) points.push_back(c.mean_m.cast<double>()), weights.push_back(c.weight);
-  }
-  double total = 0.0;
-  for (double w : weights) total += w;
-  for (double& w : weights) w /= total;
-}
-
 }  // namespace
 
 int compress_command(const std::vector<std::string>& argv) {
@@ -133,7 +109,7 @@ int compress_command(const std::vector<std::string>& argv) {
 
     std::vector<Eigen::Vector2d> points;
     std::vector<double> weights;
-    representatives(message, points, weights);
+    localization::message_representatives(message, points, weights);
     std::ofstream out(*out_path);
     if (!out) throw world::InputError(*out_path, "-o", "cannot write file");
     out << "x,y,w\n";

@@ -17,6 +17,7 @@ constexpr const char* kUsage =
     "  sim SCENARIO -o DIR      simulate without localization\n"
     "  run SCENARIO --method M -o DIR   run the filters in the loop\n"
     "  compress POINTS.csv --method M -o OUT.csv   compress a 2-D point set\n"
+    "  figure clustering -o DIR the paper's Fig. 6 experiment\n"
     "  --version                print the version and source revision\n\n"
     "Every command has --help.\n";
 
@@ -43,6 +44,7 @@ int main(int argc, char** argv) {
   if (command == "sim") return cmcl::apps::sim_command(rest);
   if (command == "run") return cmcl::apps::run_command(rest);
   if (command == "compress") return cmcl::apps::compress_command(rest);
+  if (command == "figure") return cmcl::apps::figure_command(rest);
   std::cerr << "error: unknown command '" << command << "'\n\n" << kUsage;
   return 2;
 }

@@ -235,6 +235,29 @@ bool sample_proposal(const ExchangeMessage& message, const ExchangeConfig& confi
   return false;
 }
 
+void message_representatives(const ExchangeMessage& m, std::vector<Eigen::Vector2d>& points, std::vector<double>& weights) {
+  if (const auto* p = std::get_if<PointsPayload>(&m.payload)) {
+    for (const auto& q : p->points) points.push_back(q.cast<double>()), weights.push_back(1.0);
+  } else if (const auto* det = std::get_if<DetPayload>(&m.payload)) {
+    for (const auto& l : det->leaves) {
+      const Eigen::Vector2d e = (l.max_m - l.min_m).cast<double>();
+      points.push_back(0.5 * (l.min_m + l.max_m).cast<double>());
+      weights.push_back(l.density * e.x() * e.y());  // the leaf's probability mass
+    }
+  } else if (const auto* pr = std::get_if<ProrokPayload>(&m.payload)) {
+    for (const auto& c : pr->clusters) {
+      const double a = c.centroid.z() + c.mean.y();
+      points.push_back(c.centroid.head<2>().cast<double>() + c.mean.x() * Eigen::Vector2d(std::cos(a), std::sin(a)));
+      weights.push_back(c.weight);
+    }
+  } else if (const auto* km = std::get_if<KMeansPayload>(&m.payload)) {
+    for (const auto& c : km->clusters) points.push_back(c.mean_m.cast<double>()), weights.push_back(c.weight);
+  }
+  double total = 0.0;
+  for (double w : weights) total += w;
+  for (double& w : weights) w /= total;
+}
+
 void fuse_belief(const ExchangeMessage& message, ParticleFilter& receiver, const ExchangeConfig& config) {
   ParticleSet& particles = receiver.particles_mut();
   const auto factor = message_likelihood(message, particles, config);

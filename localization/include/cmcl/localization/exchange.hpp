@@ -50,6 +50,10 @@ std::vector<double> message_likelihood(const ExchangeMessage& message, const Par
 /// One position from the method's proposal for reciprocal sampling; false when it has none.
 bool sample_proposal(const ExchangeMessage& message, const ExchangeConfig& config, Rng& rng, Eigen::Vector2d& position);
 
+/// The message as weighted representative points (weights sum to 1): the points themselves, DET
+/// leaf centres with their mass, Prorok clusters' mean hypotheses, K-means means.
+void message_representatives(const ExchangeMessage& message, std::vector<Eigen::Vector2d>& points, std::vector<double>& weights);
+
 /// Receiver side, the whole step: w *= p(x | M) + epsilon, normalise, resample, then reciprocal
 /// sampling (each particle replaced with probability alpha by a proposal sample, uniform heading,
 /// weight 1/N). Uses the filter's own random stream.

@@ -1,0 +1,81 @@
+#include "cli.hpp"
+#include "commands.hpp"
+
+#include "cmcl/eval/clustering_figure.hpp"
+#include "cmcl/world/map_error.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <fstream>
+#include <iostream>
+
+namespace cmcl::apps {
+namespace {
+
+int clustering(const std::vector<std::string>& argv) {
+  const CommandSpec spec{"cmcl figure clustering -o DIR [--seed S] [--seeds N]",
+                         "The paper's Fig. 6 experiment: four blobs on a diamond, with and without a centre blob,\n"
+                         "summarised by 8 representatives per method. Writes DIR/clustering_with_centre.png,\n"
+                         "DIR/clustering_without_centre.png and DIR/clustering_points.csv for seed S, and\n"
+                         "DIR/clustering_coverage.md with each method's blob coverage over N seeds.",
+                         {},
+                         {{"-o", "DIR", "output folder (required)"},
+                          {"--output", "DIR", "same as -o"},
+                          {"--seed", "S", "seed of the pictured sets (default 0)"},
+                          {"--seeds", "N", "seeds for the coverage table (default 20)"}}};
+  return run_command(spec, with_short_output_option(argv), [](const Args& args) {
+    const auto dir = prepare_output_dir(args);
+    const std::uint64_t seed = args.seed("--seed").value_or(0);
+    const auto seeds = args.integer("--seeds").value_or(20);
+    if (seeds < 1 || seeds > 100000) throw UsageError("--seeds: expected 1 to 100000");
+    std::ofstream csv(dir / "clustering_points.csv");
+    csv << "case,set,x,y\n";
+    std::string table =
+        "# Fig. 6: blobs covered by 8 representatives\n\nSeeds: " + std::to_string(seeds) +
+        ". A blob is covered when a representative lies within 0.25 m of its 1 x 1 m square.\n\n"
+        "| method | case | runs covering every blob | mean blobs covered |\n|---|---|---|---|\n";
+    for (const bool with_centre : {true, false}) {
+      const std::string name = with_centre ? "with_centre" : "without_centre";
+      const auto input = eval::make_clustering_case(with_centre, seed);
+      const std::string png = (dir / ("clustering_" + name + ".png")).string();
+      if (!cv::imwrite(png, eval::draw_clustering_case(input, seed))) throw world::InputError(png, "-o", "cannot write file");
+      for (const auto& p : input.points) csv << name << ",input," << p.x() << "," << p.y() << "\n";
+      for (const auto method : eval::kFigureMethods) {
+        for (const auto& p : eval::clustering_representatives(method, input, seed)) {
+          csv << name << "," << localization::method_name(method) << "," << p.x() << "," << p.y() << "\n";
+        }
+        int full = 0;
+        double mean = 0;
+        for (std::uint64_t s = 0; s < static_cast<std::uint64_t>(seeds); ++s) {
+          const auto c = eval::make_clustering_case(with_centre, s);
+          const int covered = eval::covered_blobs(c, eval::clustering_representatives(method, c, s));
+          full += covered == static_cast<int>(c.blob_centres.size());
+          mean += covered;
+        }
+        char row[160];
+        std::snprintf(row, sizeof row, "| %s | %s | %d of %lld | %.2f of %zu |\n", localization::method_name(method), name.c_str(), full,
+                      static_cast<long long>(seeds), mean / static_cast<double>(seeds), input.blob_centres.size());
+        table += row;
+      }
+      std::cout << png << "\n";
+    }
+    std::ofstream(dir / "clustering_coverage.md") << table;
+    std::cout << table;
+    return 0;
+  });
+}
+
+}  // namespace
+
+int figure_command(const std::vector<std::string>& args) {
+  static const char* kUsage = "usage: cmcl figure clustering -o DIR   (the paper's Fig. 6; see --help)\n";
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    (args.empty() ? std::cerr : std::cout) << kUsage;
+    return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "clustering") return clustering({args.begin() + 1, args.end()});
+  std::cerr << "error: unknown figure '" << args[0] << "'\n" << kUsage;
+  return 2;
+}
+
+}  // namespace cmcl::apps
