@@ -53,7 +53,10 @@ target_compile_definitions(cmcl_world PRIVATE CMCL_MAPS_DIR="${CMAKE_CURRENT_SOU
 cmcl_module(robots cmcl::world cmcl::localization box2d::box2d)
 cmcl_module(scenarios cmcl::world cmcl::robots yaml-cpp)
 cmcl_module(sim cmcl::world cmcl::robots cmcl::scenarios cmcl::localization box2d::box2d)
-cmcl_module(eval cmcl::localization cmcl::sim)
+cmcl_module(eval cmcl::localization cmcl::sim cmcl::render opencv_core opencv_imgproc opencv_imgcodecs)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+cmcl_module(render PkgConfig::OSMESA opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 
 add_subdirectory(apps)
 

@@ -15,6 +15,7 @@ int sim_command(const std::vector<std::string>& args);
 int run_command(const std::vector<std::string>& args);
 int compress_command(const std::vector<std::string>& args);
 int figure_command(const std::vector<std::string>& args);
+int eval_command(const std::vector<std::string>& args);
 
 /// Creates the folder named by -o/--output (a UsageError when missing, an InputError when it cannot be made).
 std::filesystem::path prepare_output_dir(const Args& args);

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages cmcl needs, only those that are missing.
 set -euo pipefail
-packages=(cmake g++ make pkg-config libbox2d-dev libeigen3-dev libopencv-dev libosmesa6-dev
+packages=(cmake g++ make pkg-config libbox2d-dev libeigen3-dev libopencv-dev libosmesa6-dev libgl-dev
           libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev)
 missing=()
 for p in "${packages[@]}"; do

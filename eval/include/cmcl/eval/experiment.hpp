@@ -1,0 +1,65 @@
+#pragma once
+/// The paper's experiment (Sec. V-E): every scenario x method x repeat, the repeats using
+/// different localization seeds on the same recorded sensor data.
+
+#include "cmcl/eval/metrics.hpp"
+#include "cmcl/localization/exchange_message.hpp"
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cmcl::eval {
+
+/// One evaluation to run.
+struct EvaluationTask {
+  std::string scenario_file;
+  std::string scenario;       ///< its name
+  std::string environment;    ///< env1, env2, env3 or the map file's stem
+  localization::ExchangeMethod method = localization::ExchangeMethod::kNone;
+  int repeat = 0;
+  /// Unique name, also the file name of its result: scenario__method__rK.
+  std::string key() const;
+};
+
+/// The result of one evaluated robot (the delocalized one, robot B in the paper).
+struct EvaluationResult {
+  EvaluationTask task;
+  std::string robot;
+  std::uint64_t seed = 0;            ///< localization seed of this repeat
+  RobotMetrics metrics;
+  bool received_message = false;
+  std::size_t exchanges = 0;         ///< messages received
+  std::size_t bytes_total = 0;
+  std::string within_per_second;     ///< '1' / '0' within the thresholds at t0 + 0, 1, 2 ... s, to the run's end
+  double wall_s = 0.0;
+  std::string revision;
+};
+
+/// Seconds after t0 covered by the convergence curve.
+inline constexpr int kCurveSeconds = 120;
+
+/// Scenario files of a suite: "paper" (the bundled suite), a folder (its *.yaml files but
+/// index.yaml, and those of its subfolders), or an index.yaml file. Sorted. Throws world::InputError.
+std::vector<std::string> suite_files(const std::string& suite, const std::string& paper_suite_dir);
+
+/// Tasks for the files: every method and repeat; `quick` keeps one scenario per environment and
+/// one repeat; a shard (index in [0, count)) keeps every count-th task.
+std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, const std::vector<localization::ExchangeMethod>& methods,
+                                       int repeats, bool quick, int shard_index, int shard_count);
+
+/// Records the scenario's event log (simulating once) into `log_path` unless it exists.
+void record_log(const std::string& scenario_file, const std::string& log_path);
+
+/// Replays the scenario's log with one method and repeat. Results are byte-identical whatever
+/// runs beside it.
+std::vector<EvaluationResult> evaluate(const EvaluationTask& task, const std::string& log_path, const std::string& revision);
+
+/// CSV of results: a header and one line per result (the per-second curve in the last column).
+std::string results_csv_header();
+std::string results_csv_row(const EvaluationResult& r);
+/// Parses rows written by results_csv_row; throws std::runtime_error naming `file` on bad rows.
+std::vector<EvaluationResult> parse_results_csv(const std::string& text, const std::string& file);
+
+}  // namespace cmcl::eval

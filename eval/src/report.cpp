@@ -1,0 +1,238 @@
+#include "cmcl/eval/report.hpp"
+
+#include "cmcl/render/plot.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+namespace cmcl::eval {
+namespace {
+
+using localization::ExchangeMethod;
+
+/// Paper Table III (simulated environments): success rate % and convergence time s.
+struct PaperCell {
+  double success_pct;
+  double convergence_s;  ///< NaN where the paper has none
+};
+const std::map<std::string, std::map<std::string, PaperCell>> kPaperTable = {
+    {"mcl", {{"env1", {17.8, 11.2}}, {"env2", {16.7, 7.8}}, {"env3", {0.0, NAN}}}},
+    {"thinning", {{"env1", {51.1, 32.4}}, {"env2", {90.0, 24.5}}, {"env3", {100.0, 45.6}}}},
+    {"naive", {{"env1", {51.1, 29.7}}, {"env2", {90.0, 24.6}}, {"env3", {90.0, 53.1}}}},
+    {"fox", {{"env1", {46.7, 34.8}}, {"env2", {76.7, 17.4}}, {"env3", {10.0, 91.1}}}},
+    {"prorok", {{"env1", {40.0, 43.3}}, {"env2", {93.3, 18.3}}, {"env3", {95.0, 41.0}}}},
+    {"kmeans", {{"env1", {33.3, 51.9}}, {"env2", {70.0, 16.5}}, {"env3", {0.0, NAN}}}},
+    {"compresspp", {{"env1", {60.0, 34.2}}, {"env2", {100.0, 23.1}}, {"env3", {100.0, 47.9}}}},
+};
+/// Paper's message sizes for 10000 particles, bytes (Sec. VI-B).
+const std::map<std::string, std::string> kPaperBytes = {
+    {"naive", "120 kB"}, {"thinning", "-"}, {"fox", "about 1 kB"}, {"prorok", "256 B"}, {"kmeans", "192 B"}, {"compresspp", "512 B"}};
+
+const char* kMethodOrder[] = {"mcl", "thinning", "naive", "fox", "prorok", "kmeans", "compresspp"};
+
+struct Cell {
+  int runs = 0;
+  int successes = 0;
+  double convergence_sum = 0.0;
+  double ate_pos_sum = 0.0;
+  double ate_head_sum = 0.0;
+  std::size_t messages = 0;
+  std::size_t bytes = 0;
+  double success_rate() const { return runs ? static_cast<double>(successes) / runs : NAN; }
+};
+
+struct Aggregate {
+  std::vector<std::string> environments;
+  std::vector<std::string> methods;
+  std::map<std::pair<std::string, std::string>, Cell> cells;  ///< (method, environment)
+};
+
+Aggregate aggregate(const std::vector<EvaluationResult>& results) {
+  Aggregate a;
+  std::set<std::string> envs, methods;
+  for (const auto& r : results) {
+    const std::string m = localization::method_name(r.task.method);
+    envs.insert(r.task.environment);
+    methods.insert(m);
+    Cell& c = a.cells[{m, r.task.environment}];
+    ++c.runs;
+    c.messages += r.exchanges;
+    c.bytes += r.bytes_total;
+    if (r.metrics.success) {
+      ++c.successes;
+      c.convergence_sum += r.metrics.convergence_s.value_or(0.0);
+      c.ate_pos_sum += r.metrics.ate_position_m.value_or(0.0);
+      c.ate_head_sum += r.metrics.ate_heading_rad.value_or(0.0);
+    }
+  }
+  a.environments.assign(envs.begin(), envs.end());
+  for (const char* m : kMethodOrder) {
+    if (methods.count(m)) a.methods.push_back(m);
+  }
+  return a;
+}
+
+std::string format(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+}  // namespace
+
+std::string success_table_markdown(const std::vector<EvaluationResult>& results) {
+  const Aggregate a = aggregate(results);
+  std::string out = "## Success rate (mean convergence time after t0, s)\n\nOurs, then the paper's Table III in brackets.\n\n| method |";
+  for (const auto& e : a.environments) out += " " + e + " |";
+  out += " average |\n|---|";
+  for (std::size_t i = 0; i <= a.environments.size(); ++i) out += "---|";
+  out += "\n";
+  for (const auto& m : a.methods) {
+    out += "| " + m + " |";
+    double sum = 0;
+    int count = 0;
+    for (const auto& e : a.environments) {
+      const auto it = a.cells.find({m, e});
+      if (it == a.cells.end() || it->second.runs == 0) {
+        out += " - |";
+        continue;
+      }
+      const Cell& c = it->second;
+      out += " " + format("%.1f%%", 100.0 * c.success_rate());
+      if (c.successes) out += format(" (%.1f)", c.convergence_sum / c.successes);
+      out += " [" + std::to_string(c.runs) + " runs]";
+      if (const auto p = kPaperTable.find(m); p != kPaperTable.end()) {
+        if (const auto pe = p->second.find(e); pe != p->second.end()) {
+          out += format(" [paper %.1f%%", pe->second.success_pct);
+          if (!std::isnan(pe->second.convergence_s)) out += format(" (%.1f)", pe->second.convergence_s);
+          out += "]";
+        }
+      }
+      out += " |";
+      sum += c.success_rate();
+      ++count;
+    }
+    out += count ? format(" %.1f%% |\n", 100.0 * sum / count) : " - |\n";
+  }
+  out += "\n## ATE after convergence (rad/m), successful runs\n\n| method |";
+  for (const auto& e : a.environments) out += " " + e + " |";
+  out += "\n|---|";
+  for (std::size_t i = 0; i < a.environments.size(); ++i) out += "---|";
+  out += "\n";
+  for (const auto& m : a.methods) {
+    out += "| " + m + " |";
+    for (const auto& e : a.environments) {
+      const auto it = a.cells.find({m, e});
+      if (it == a.cells.end() || it->second.successes == 0) {
+        out += " - |";
+      } else {
+        const Cell& c = it->second;
+        out += format(" %.3f", c.ate_head_sum / c.successes) + format("/%.3f |", c.ate_pos_sum / c.successes);
+      }
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string bandwidth_markdown(const std::vector<EvaluationResult>& results) {
+  const Aggregate a = aggregate(results);
+  std::string out = "## Bytes per message (encoded, header and checksum included)\n\n| method |";
+  for (const auto& e : a.environments) out += " " + e + " |";
+  out += " paper (10000 particles) |\n|---|";
+  for (std::size_t i = 0; i <= a.environments.size(); ++i) out += "---|";
+  out += "\n";
+  for (const auto& m : a.methods) {
+    if (m == "mcl") continue;
+    out += "| " + m + " |";
+    for (const auto& e : a.environments) {
+      const auto it = a.cells.find({m, e});
+      out += it == a.cells.end() || it->second.messages == 0
+                 ? std::string(" - |")
+                 : format(" %.0f B", static_cast<double>(it->second.bytes) / static_cast<double>(it->second.messages)) +
+                       format(" (%.0f msgs) |", static_cast<double>(it->second.messages));
+    }
+    const auto p = kPaperBytes.find(m);
+    out += " " + (p == kPaperBytes.end() ? std::string("-") : p->second) + " |\n";
+  }
+  return out;
+}
+
+void write_report(const std::vector<EvaluationResult>& results, const std::string& dir) {
+  namespace fs = std::filesystem;
+  const fs::path d(dir);
+  std::vector<EvaluationResult> sorted = results;
+  std::sort(sorted.begin(), sorted.end(), [](const auto& x, const auto& y) { return x.task.key() + x.robot < y.task.key() + y.robot; });
+  {
+    std::ofstream csv(d / "results.csv");
+    csv << results_csv_header() << "\n";
+    for (const auto& r : sorted) csv << results_csv_row(r) << "\n";
+    if (!csv) throw std::runtime_error((d / "results.csv").string() + ": cannot write file");
+  }
+  std::ofstream(d / "table.md") << "# Localization of the delocalized robot\n\n" << success_table_markdown(sorted);
+  std::ofstream(d / "bandwidth.md") << "# Bandwidth\n\n" << bandwidth_markdown(sorted);
+
+  // Fig. 7: success rate per environment and method.
+  const Aggregate a = aggregate(sorted);
+  render::BarChart bars;
+  bars.title = "Success rate of the delocalized robot";
+  bars.x_label = "environment";
+  bars.y_label = "success rate";
+  bars.groups = a.environments;
+  bars.series = a.methods;
+  for (const auto& m : a.methods) {
+    std::vector<double> row;
+    for (const auto& e : a.environments) {
+      const auto it = a.cells.find({m, e});
+      row.push_back(it == a.cells.end() ? NAN : it->second.success_rate());
+    }
+    bars.values.push_back(row);
+  }
+  if (!cv::imwrite((d / "success_rate.png").string(), render::bar_chart(bars, {1000, 520}))) {
+    throw std::runtime_error((d / "success_rate.png").string() + ": cannot write file");
+  }
+
+  // Fig. 9: fraction of runs within the thresholds against time since the first message, per environment.
+  std::vector<cv::Mat> panels;
+  for (const auto& e : a.environments) {
+    render::LineChart chart;
+    chart.title = e;
+    chart.x_label = "time since the first message, s";
+    chart.y_label = "fraction within 0.3 m / 0.3 rad";
+    chart.y_range = std::pair{0.0, 1.0};
+    chart.x_range = std::pair{0.0, static_cast<double>(kCurveSeconds)};
+    chart.markers = false;
+    for (const auto& m : a.methods) {
+      render::LineSeries s;
+      s.name = m;
+      for (int tau = 0; tau <= kCurveSeconds; ++tau) {
+        int runs = 0, within_count = 0;
+        for (const auto& r : sorted) {
+          if (r.task.environment != e || localization::method_name(r.task.method) != m || r.within_per_second.empty()) continue;
+          ++runs;
+          // A run that has ended counts as it was at its last sample.
+          const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(tau), r.within_per_second.size() - 1);
+          within_count += r.within_per_second[k] == '1';
+        }
+        s.x.push_back(tau);
+        s.y.push_back(runs ? static_cast<double>(within_count) / runs : NAN);
+      }
+      chart.series.push_back(std::move(s));
+    }
+    panels.push_back(render::line_chart(chart, {560, 420}));
+  }
+  if (!panels.empty()) {
+    cv::Mat all;
+    cv::hconcat(panels, all);
+    if (!cv::imwrite((d / "convergence.png").string(), all)) throw std::runtime_error((d / "convergence.png").string() + ": cannot write file");
+  }
+}
+
+}  // namespace cmcl::eval

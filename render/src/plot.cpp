@@ -1,0 +1,281 @@
+#include "cmcl/render/plot.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace cmcl::render {
+namespace {
+
+const cv::Scalar kWhite(255, 255, 255);
+const cv::Scalar kBlack(0, 0, 0);
+const cv::Scalar kGrid(225, 225, 225);
+constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+constexpr double kTitleScale = 0.6;
+constexpr double kLabelScale = 0.45;
+constexpr double kTickScale = 0.4;
+constexpr int kPad = 8;
+
+enum class HAlign { kLeft, kCenter, kRight };
+enum class VAlign { kTop, kMiddle, kBottom };
+
+cv::Size text_size(const std::string& s, double scale) {
+  int baseline = 0;
+  return cv::getTextSize(s, kFont, scale, 1, &baseline);
+}
+
+// Text anchored at `at` by the given alignment of its box (the box excludes descenders).
+void put(cv::Mat& img, const std::string& s, cv::Point at, double scale, HAlign h, VAlign v,
+         const cv::Scalar& color = kBlack) {
+  if (s.empty()) return;
+  const cv::Size ts = text_size(s, scale);
+  int x = at.x;
+  if (h == HAlign::kCenter) x -= ts.width / 2;
+  if (h == HAlign::kRight) x -= ts.width;
+  int y = at.y;  // putText wants the baseline
+  if (v == VAlign::kTop) y += ts.height;
+  if (v == VAlign::kMiddle) y += ts.height / 2;
+  cv::putText(img, s, {x, y}, kFont, scale, color, 1, cv::LINE_AA);
+}
+
+// The y-axis label, rotated a quarter turn anticlockwise, centred on `center`.
+void put_vertical(cv::Mat& img, const std::string& s, cv::Point center, double scale) {
+  if (s.empty()) return;
+  int baseline = 0;
+  const cv::Size ts = cv::getTextSize(s, kFont, scale, 1, &baseline);
+  cv::Mat strip(ts.height + baseline + 4, ts.width + 4, CV_8UC3, kWhite);
+  cv::putText(strip, s, {2, ts.height + 2}, kFont, scale, kBlack, 1, cv::LINE_AA);
+  cv::Mat turned;
+  cv::rotate(strip, turned, cv::ROTATE_90_COUNTERCLOCKWISE);
+  cv::Rect target(center.x - turned.cols / 2, center.y - turned.rows / 2, turned.cols, turned.rows);
+  const cv::Rect clipped = target & cv::Rect(0, 0, img.cols, img.rows);
+  if (clipped.empty()) return;
+  turned(cv::Rect(clipped.x - target.x, clipped.y - target.y, clipped.width, clipped.height)).copyTo(img(clipped));
+}
+
+double nice_step(double lo, double hi, int target) {
+  const double raw = (hi - lo) / std::max(1, target);
+  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+  const double f = raw / decade;
+  const double nice = f < 1.5 ? 1 : f < 3 ? 2 : f < 7 ? 5 : 10;
+  return nice * decade;
+}
+
+std::string tick_label(double value, double step) {
+  const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
+  char text[48];
+  std::snprintf(text, sizeof text, "%.*f", decimals, value);
+  return text;
+}
+
+void check_size(cv::Size size, const char* what) {
+  if (size.width < 200 || size.height < 150) {
+    throw std::invalid_argument(std::string(what) + ": image size " + std::to_string(size.width) + " x " +
+                                std::to_string(size.height) + " is below 200 x 150");
+  }
+}
+
+// Title, legend, y axis with ticks and grid, the plot frame. Returns the plot area.
+cv::Rect draw_frame(cv::Mat& img, const std::string& title, const std::string& x_label, const std::string& y_label,
+                    const std::vector<std::string>& legend, const std::vector<double>& y_ticks, double y_lo,
+                    double y_hi) {
+  const int w = img.cols, h = img.rows;
+  int top = kPad;
+  if (!title.empty()) {
+    put(img, title, {w / 2, top}, kTitleScale, HAlign::kCenter, VAlign::kTop);
+    top += text_size(title, kTitleScale).height + kPad + 2;
+  }
+  // Legend entries in rows that wrap at the image width: a swatch, then the name.
+  const int swatch = 12, row_h = 18;
+  int x = kPad;
+  bool row_used = false;
+  for (std::size_t i = 0; i < legend.size(); ++i) {
+    const int entry_w = swatch + 4 + text_size(legend[i], kLabelScale).width + 16;
+    if (row_used && x + entry_w > w - kPad) {
+      x = kPad;
+      top += row_h;
+    }
+    cv::rectangle(img, cv::Rect(x, top + 1, swatch, swatch), series_color(i), cv::FILLED);
+    put(img, legend[i], {x + swatch + 4, top + 1 + swatch / 2}, kLabelScale, HAlign::kLeft, VAlign::kMiddle);
+    x += entry_w;
+    row_used = true;
+  }
+  if (row_used) top += row_h + 4;
+
+  const double step = y_ticks.size() > 1 ? y_ticks[1] - y_ticks[0] : (y_hi - y_lo);
+  int tick_w = 0;
+  for (double t : y_ticks) tick_w = std::max(tick_w, text_size(tick_label(t, step), kTickScale).width);
+  const int label_h = text_size("Ay", kLabelScale).height;
+  const int tick_h = text_size("0", kTickScale).height;
+  const int left = kPad + (y_label.empty() ? 0 : label_h + 10) + tick_w + 8;
+  const int bottom = kPad + tick_h + 10 + (x_label.empty() ? 0 : label_h + 8);
+  const int right = 16;
+  const cv::Rect plot(left, top + 4, std::max(20, w - left - right), std::max(20, h - bottom - top - 4));
+
+  // Horizontal grid and tick labels of the value axis.
+  for (double t : y_ticks) {
+    const int py = plot.y + plot.height - 1 - static_cast<int>(std::lround((t - y_lo) / (y_hi - y_lo) * (plot.height - 1)));
+    cv::line(img, {plot.x, py}, {plot.x + plot.width - 1, py}, kGrid, 1);
+    cv::line(img, {plot.x - 4, py}, {plot.x, py}, kBlack, 1);
+    put(img, tick_label(t, step), {plot.x - 7, py}, kTickScale, HAlign::kRight, VAlign::kMiddle);
+  }
+  cv::rectangle(img, plot, kBlack, 1);
+  put_vertical(img, y_label, {kPad + label_h / 2 + 2, plot.y + plot.height / 2}, kLabelScale);
+  put(img, x_label, {plot.x + plot.width / 2, h - kPad}, kLabelScale, HAlign::kCenter, VAlign::kBottom);
+  return plot;
+}
+
+// Pixel row of value v in the plot (the top row is hi).
+double row_of(double v, double lo, double hi, const cv::Rect& plot) {
+  return plot.y + (plot.height - 1) * (1 - (v - lo) / (hi - lo));
+}
+double col_of(double v, double lo, double hi, const cv::Rect& plot) {
+  return plot.x + (plot.width - 1) * (v - lo) / (hi - lo);
+}
+
+// A data range rounded out to whole tick steps; a flat range is widened by one half each side.
+std::pair<double, double> auto_range(double lo, double hi) {
+  if (!(lo <= hi)) return {0, 1};
+  if (lo == hi) {
+    lo -= 0.5;
+    hi += 0.5;
+  }
+  const double step = nice_step(lo, hi, 5);
+  return {std::floor(lo / step + 1e-9) * step, std::ceil(hi / step - 1e-9) * step};
+}
+
+}  // namespace
+
+cv::Scalar series_color(std::size_t i) {
+  // A 10-colour qualitative palette (BGR): blue, orange, green, red, purple, brown, pink, grey, olive, cyan.
+  static const cv::Scalar kPalette[10] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44},   {40, 39, 214},
+                                          {189, 103, 148}, {75, 86, 140},  {194, 119, 227}, {127, 127, 127},
+                                          {34, 189, 188},  {207, 190, 23}};
+  return kPalette[i % 10];
+}
+
+std::vector<double> nice_ticks(double lo, double hi, int target) {
+  std::vector<double> ticks;
+  if (!(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi)) return ticks;
+  const double step = nice_step(lo, hi, target);
+  for (double k = std::ceil(lo / step - 1e-9); k * step <= hi + 1e-9 * step; k += 1) {
+    ticks.push_back(k == 0 ? 0.0 : k * step);
+  }
+  return ticks;
+}
+
+cv::Mat bar_chart(const BarChart& chart, cv::Size size) {
+  check_size(size, "bar_chart");
+  if (!(chart.y_min < chart.y_max)) throw std::invalid_argument("bar_chart: y_min must be below y_max");
+  if (chart.values.size() != chart.series.size()) {
+    throw std::invalid_argument("bar_chart: " + std::to_string(chart.values.size()) + " value rows for " +
+                                std::to_string(chart.series.size()) + " series");
+  }
+  for (std::size_t s = 0; s < chart.values.size(); ++s) {
+    if (chart.values[s].size() != chart.groups.size()) {
+      throw std::invalid_argument("bar_chart: series '" + chart.series[s] + "' has " +
+                                  std::to_string(chart.values[s].size()) + " values for " +
+                                  std::to_string(chart.groups.size()) + " groups");
+    }
+  }
+  cv::Mat img(size, CV_8UC3, kWhite);
+  const double lo = chart.y_min, hi = chart.y_max;
+  const cv::Rect plot =
+      draw_frame(img, chart.title, chart.x_label, chart.y_label, chart.series, nice_ticks(lo, hi), lo, hi);
+  if (chart.groups.empty()) return img;
+
+  // Each group takes an equal slot; its bars fill the middle 80 % side by side.
+  const double slot = static_cast<double>(plot.width) / static_cast<double>(chart.groups.size());
+  const double bar_w = chart.series.empty() ? 0 : 0.8 * slot / static_cast<double>(chart.series.size());
+  const int base = static_cast<int>(std::lround(row_of(lo, lo, hi, plot)));
+  for (std::size_t g = 0; g < chart.groups.size(); ++g) {
+    const double slot_x = plot.x + slot * static_cast<double>(g);
+    for (std::size_t s = 0; s < chart.series.size(); ++s) {
+      const double v = chart.values[s][g];
+      if (!std::isfinite(v)) continue;
+      const int x0 = static_cast<int>(std::lround(slot_x + 0.1 * slot + bar_w * static_cast<double>(s)));
+      const int x1 = std::max(x0 + 1, static_cast<int>(std::lround(slot_x + 0.1 * slot + bar_w * static_cast<double>(s + 1))));
+      const int top = static_cast<int>(std::lround(row_of(std::clamp(v, lo, hi), lo, hi, plot)));
+      if (top < base) cv::rectangle(img, cv::Rect(x0, top, x1 - x0, base - top), series_color(s), cv::FILLED);
+      if (chart.value_labels) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.2f", v);
+        if (text_size(text, kTickScale * 0.8).width <= x1 - x0 + 4) {
+          put(img, text, {(x0 + x1) / 2, top - 3}, kTickScale * 0.8, HAlign::kCenter, VAlign::kBottom);
+        }
+      }
+    }
+    const int cx = static_cast<int>(std::lround(slot_x + 0.5 * slot));
+    put(img, chart.groups[g], {cx, plot.y + plot.height + 6}, kTickScale, HAlign::kCenter, VAlign::kTop);
+  }
+  cv::rectangle(img, plot, kBlack, 1);
+  return img;
+}
+
+cv::Mat line_chart(const LineChart& chart, cv::Size size) {
+  check_size(size, "line_chart");
+  double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
+  std::vector<std::string> names;
+  for (const LineSeries& s : chart.series) {
+    if (s.x.size() != s.y.size()) {
+      throw std::invalid_argument("line_chart: series '" + s.name + "' has " + std::to_string(s.x.size()) +
+                                  " x and " + std::to_string(s.y.size()) + " y values");
+    }
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
+      x_lo = std::min(x_lo, s.x[i]);
+      x_hi = std::max(x_hi, s.x[i]);
+      y_lo = std::min(y_lo, s.y[i]);
+      y_hi = std::max(y_hi, s.y[i]);
+    }
+    names.push_back(s.name);
+  }
+  const auto [xl, xh] = chart.x_range.value_or(auto_range(x_lo, x_hi));
+  const auto [yl, yh] = chart.y_range.value_or(auto_range(y_lo, y_hi));
+  if (!(xl < xh) || !(yl < yh)) throw std::invalid_argument("line_chart: an axis range is empty or reversed");
+
+  cv::Mat img(size, CV_8UC3, kWhite);
+  const cv::Rect plot = draw_frame(img, chart.title, chart.x_label, chart.y_label, names, nice_ticks(yl, yh), yl, yh);
+  const std::vector<double> x_ticks = nice_ticks(xl, xh);
+  const double x_step = x_ticks.size() > 1 ? x_ticks[1] - x_ticks[0] : xh - xl;
+  for (double t : x_ticks) {
+    const int px = static_cast<int>(std::lround(col_of(t, xl, xh, plot)));
+    cv::line(img, {px, plot.y}, {px, plot.y + plot.height - 1}, kGrid, 1);
+    cv::line(img, {px, plot.y + plot.height - 1}, {px, plot.y + plot.height + 3}, kBlack, 1);
+    put(img, tick_label(t, x_step), {px, plot.y + plot.height + 6}, kTickScale, HAlign::kCenter, VAlign::kTop);
+  }
+
+  // Lines drawn inside the plot area only (a view into the image clips them), 4 bits of subpixel.
+  cv::Mat area = img(plot);
+  constexpr int kShift = 4;
+  const auto to_area = [&](double x, double y) {
+    return cv::Point(static_cast<int>(std::lround((col_of(x, xl, xh, plot) - plot.x) * (1 << kShift))),
+                     static_cast<int>(std::lround((row_of(y, yl, yh, plot) - plot.y) * (1 << kShift))));
+  };
+  for (std::size_t s = 0; s < chart.series.size(); ++s) {
+    const LineSeries& line = chart.series[s];
+    const cv::Scalar color = series_color(s);
+    bool have_previous = false;
+    cv::Point previous;
+    for (std::size_t i = 0; i < line.x.size(); ++i) {
+      if (!std::isfinite(line.x[i]) || !std::isfinite(line.y[i])) {
+        have_previous = false;
+        continue;
+      }
+      const cv::Point p = to_area(line.x[i], line.y[i]);
+      if (have_previous) cv::line(area, previous, p, color, 2, cv::LINE_AA, kShift);
+      if (chart.markers) cv::circle(area, p, 3 << kShift, color, cv::FILLED, cv::LINE_AA, kShift);
+      previous = p;
+      have_previous = true;
+    }
+  }
+  cv::rectangle(img, plot, kBlack, 1);
+  return img;
+}
+
+}  // namespace cmcl::render

@@ -1,0 +1,92 @@
+#include "cmcl/render/video.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+
+namespace cmcl::render {
+namespace {
+
+std::string with_extension(const std::string& path, const char* extension) {
+  return std::filesystem::path(path).replace_extension(extension).string();
+}
+
+std::string size_text(cv::Size s) { return std::to_string(s.width) + " x " + std::to_string(s.height); }
+
+}  // namespace
+
+void save_png(const std::string& path, const cv::Mat& image) {
+  if (image.empty() || image.depth() != CV_8U) {
+    throw std::runtime_error("save_png: " + path + ": expected a non-empty 8-bit image");
+  }
+  bool written = false;
+  try {
+    written = cv::imwrite(path, image);
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error("save_png: " + path + ": " + e.what());
+  }
+  if (!written) throw std::runtime_error("save_png: cannot write " + path);
+}
+
+std::string VideoWriter::open(const std::string& path, double fps, cv::Size frame_size) {
+  if (!(fps > 0) || frame_size.width <= 0 || frame_size.height <= 0) {
+    throw std::invalid_argument("VideoWriter: " + path + ": frame rate " + std::to_string(fps) + " and size " +
+                                size_text(frame_size) + " must be positive");
+  }
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty() && !std::filesystem::is_directory(parent)) {
+    throw std::runtime_error("VideoWriter: " + path + ": the folder " + parent.string() + " does not exist");
+  }
+  close();
+  frame_size_ = frame_size;
+  encoded_size_ = {frame_size.width + frame_size.width % 2, frame_size.height + frame_size.height % 2};
+  frames_ = 0;
+
+  // MPEG-4 part 2 in an MP4 container first, Motion-JPEG in AVI (OpenCV's own encoder) second.
+  const std::string mp4 = with_extension(path, ".mp4");
+  if (writer_.open(mp4, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, encoded_size_, true)) {
+    path_ = mp4;
+    return path_;
+  }
+  const std::string avi = with_extension(path, ".avi");
+  std::cerr << "VideoWriter: cannot encode MP4 ('mp4v') to " << mp4 << ", the codec is probably missing; writing Motion-JPEG to "
+            << avi << " instead\n";
+  if (writer_.open(avi, cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, encoded_size_, true)) {
+    path_ = avi;
+    return path_;
+  }
+  throw std::runtime_error("VideoWriter: cannot open " + mp4 + " (mp4v) nor " + avi + " (MJPG) for writing");
+}
+
+void VideoWriter::write(const cv::Mat& frame) {
+  if (!writer_.isOpened()) throw std::logic_error("VideoWriter::write: no video is open");
+  if (frame.size() != frame_size_ || (frame.type() != CV_8UC3 && frame.type() != CV_8UC1)) {
+    throw std::invalid_argument("VideoWriter: " + path_ + ": frame " + size_text(frame.size()) + " of type " +
+                                std::to_string(frame.type()) + ", expected " + size_text(frame_size_) +
+                                " CV_8UC3 or CV_8UC1");
+  }
+  const cv::Mat* out = &frame;
+  if (frame.type() == CV_8UC1) {
+    cv::cvtColor(frame, padded_, cv::COLOR_GRAY2BGR);
+    out = &padded_;
+  }
+  if (encoded_size_ != frame_size_) {
+    cv::Mat bordered;
+    cv::copyMakeBorder(*out, bordered, 0, encoded_size_.height - frame_size_.height, 0,
+                       encoded_size_.width - frame_size_.width, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+    padded_ = bordered;
+    out = &padded_;
+  }
+  writer_.write(*out);
+  ++frames_;
+}
+
+void VideoWriter::close() {
+  if (writer_.isOpened()) writer_.release();
+}
+
+}  // namespace cmcl::render
