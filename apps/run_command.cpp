@@ -2,6 +2,7 @@
 #include "commands.hpp"
 #include "json.hpp"
 #include "progress.hpp"
+#include "run_scene.hpp"
 
 #include "cmcl/eval/metrics.hpp"
 #include "cmcl/scenarios/scenario_io.hpp"
@@ -93,20 +94,25 @@ void write_metrics(const std::filesystem::path& path, const scenarios::Scenario&
 }  // namespace
 
 int run_command(const std::vector<std::string>& argv) {
-  const CommandSpec spec{"cmcl run SCENARIO --method M -o DIR [--seed S] [--particles N] [--threads T] [--from-log LOG]",
-                         "Runs SCENARIO with every robot's particle filter in the loop and writes DIR/<robot>_gt.tum and\n"
-                         "DIR/<robot>_est.tum (TUM, 10 Hz, same timestamps), DIR/exchanges.csv, DIR/events.log and\n"
-                         "DIR/metrics.json. M is one of: mcl naive thinning fox prorok kmeans compresspp.\n"
-                         "With --from-log the sensor data come from a saved event log instead of\n"
-                         "the simulator, and --seed then seeds the filters only.",
-                         {"SCENARIO"},
-                         {{"--method", "M", "exchange method (required)"},
-                          {"-o", "DIR", "output folder (required)"},
-                          {"--output", "DIR", "same as -o"},
-                          {"--seed", "S", "run seed (default: the scenario's, or the log's)"},
-                          {"--particles", "N", "particles per filter (default: 10000, 2000 in env3)"},
-                          {"--threads", "T", "weighting threads per filter (default 1; results do not depend on it)"},
-                          {"--from-log", "LOG", "replay this event log instead of simulating"}}};
+  CommandSpec spec{"cmcl run SCENARIO --method M -o DIR [--seed S] [--particles N] [--threads T]\n"
+                   "                [--from-log LOG] [--frames] [--video] [--fps F] [--speed X]",
+                   "Runs SCENARIO with every robot's particle filter in the loop and writes DIR/<robot>_gt.tum and\n"
+                   "DIR/<robot>_est.tum (TUM, 10 Hz, same timestamps), DIR/exchanges.csv, DIR/events.log and\n"
+                   "DIR/metrics.json. M is one of: mcl naive thinning fox prorok kmeans compresspp.\n"
+                   "It also draws DIR/summary.png (every robot's ground truth and estimate, the detections, the\n"
+                   "final particles) and DIR/first_detection.png (the moment of the first message sent, with what\n"
+                   "was sent; for mcl, of the first detection). --frames and --video film the run.\n"
+                   "With --from-log the sensor data come from a saved event log instead of\n"
+                   "the simulator, and --seed then seeds the filters only.",
+                   {"SCENARIO"},
+                   {{"--method", "M", "exchange method (required)"},
+                    {"-o", "DIR", "output folder (required)"},
+                    {"--output", "DIR", "same as -o"},
+                    {"--seed", "S", "run seed (default: the scenario's, or the log's)"},
+                    {"--particles", "N", "particles per filter (default: 10000, 2000 in env3)"},
+                    {"--threads", "T", "weighting threads per filter (default 1; results do not depend on it)"},
+                    {"--from-log", "LOG", "replay this event log instead of simulating"}}};
+  for (auto& o : film_option_specs()) spec.options.push_back(std::move(o));
   return run_command(spec, with_short_output_option(argv), [](const Args& args) {
     const auto method = args.value("--method");
     if (!method) throw UsageError("missing --method M");
@@ -134,6 +140,7 @@ int run_command(const std::vector<std::string>& argv) {
     }
     const std::uint64_t seed = args.seed("--seed").value_or(log ? log->header().seed : scenario.seed);
     const int particles = particles_option ? static_cast<int>(*particles_option) : scenarios::particle_count(scenario);
+    const FilmOptions film = film_options(args, scenario.steps_per_second);
 
     const sim::SimWorld world(scenario);
     const auto map = sim::make_localization_map(world.map().grid);
@@ -144,14 +151,18 @@ int run_command(const std::vector<std::string>& argv) {
     sim::LocalizationRunner runner(scenario, map, config, seed);
 
     Progress progress("run " + scenario.name + " " + *method);
+    std::optional<RunPictures> pictures;
     if (log) {
-      log->replay(runner);
+      pictures.emplace(scenario, world.map().grid, planned_paths(world), &runner, *method, dir, film, true);
+      sim::FanOut sinks({&runner, &*pictures});
+      log->replay(sinks);
     } else {
       std::vector<std::string> names;
       for (const auto& r : scenario.robots) names.push_back(r.name);
       sim::EventLogWriter writer((dir / "events.log").string(), {1, static_cast<std::uint32_t>(scenario.steps_per_second), seed, names});
-      sim::FanOut sinks({&runner, &writer});
       sim::Simulation simulation(world, seed);
+      pictures.emplace(scenario, world.map().grid, planned_paths(simulation), &runner, *method, dir, film, true);
+      sim::FanOut sinks({&runner, &writer, &*pictures});
       simulation.start(sinks);
       while (simulation.step(sinks)) {
         if (simulation.current_step() % scenario.steps_per_second == 0) {
@@ -160,6 +171,7 @@ int run_command(const std::vector<std::string>& argv) {
       }
       writer.close();
     }
+    pictures->finish();
     progress.finish();
 
     for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
@@ -169,6 +181,8 @@ int run_command(const std::vector<std::string>& argv) {
     }
     write_exchanges(dir / "exchanges.csv", scenario, *method, runner);
     write_metrics(dir / "metrics.json", scenario, *method, seed, particles, progress.elapsed_s(), runner);
+    if (film.frames) std::cout << "wrote " << pictures->frames() << " frames to " << (dir / "frames").string() << "\n";
+    if (film.video) std::cout << "wrote " << pictures->video_path() << " (" << pictures->frames() << " frames)\n";
     std::cout << "wrote " << (dir / "metrics.json").string() << "\n";
     return 0;
   });

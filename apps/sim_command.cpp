@@ -2,6 +2,7 @@
 #include "commands.hpp"
 #include "json.hpp"
 #include "progress.hpp"
+#include "run_scene.hpp"
 
 #include "cmcl/scenarios/scenario_io.hpp"
 #include "cmcl/world/map_error.hpp"
@@ -56,18 +57,22 @@ std::vector<std::string> with_short_output_option(std::vector<std::string> args)
 }
 
 int sim_command(const std::vector<std::string>& argv) {
-  const CommandSpec spec{"cmcl sim SCENARIO -o DIR [--seed S]",
-                         "Simulates SCENARIO without localization and writes DIR/<robot>_gt.tum (TUM, 10 Hz),\n"
-                         "DIR/detections.csv, DIR/events.log (the replayable event stream) and DIR/sim.json.",
-                         {"SCENARIO"},
-                         {{"-o", "DIR", "output folder (required)"},
-                          {"--output", "DIR", "same as -o"},
-                          {"--seed", "S", "run seed (default: the scenario's)"}}};
+  CommandSpec spec{"cmcl sim SCENARIO -o DIR [--seed S] [--frames] [--video] [--fps F] [--speed X]",
+                   "Simulates SCENARIO without localization and writes DIR/<robot>_gt.tum (TUM, 10 Hz),\n"
+                   "DIR/detections.csv, DIR/events.log (the replayable event stream), DIR/sim.json and\n"
+                   "DIR/summary.png (every robot's ground truth and the detections). --frames and --video film\n"
+                   "the run: robots, planned paths, LiDAR beams, camera fields of view, detections.",
+                   {"SCENARIO"},
+                   {{"-o", "DIR", "output folder (required)"},
+                    {"--output", "DIR", "same as -o"},
+                    {"--seed", "S", "run seed (default: the scenario's)"}}};
+  for (auto& o : film_option_specs()) spec.options.push_back(std::move(o));
   return run_command(spec, with_short_output_option(argv), [](const Args& args) {
     const auto seed_override = args.seed("--seed");
     const auto dir = prepare_output_dir(args);
     const scenarios::Scenario scenario = scenarios::load_scenario(args.positional(0));
     const std::uint64_t seed = seed_override.value_or(scenario.seed);
+    const FilmOptions film = film_options(args, scenario.steps_per_second);
     const sim::SimWorld world(scenario);
     sim::Simulation simulation(world, seed);
 
@@ -78,9 +83,11 @@ int sim_command(const std::vector<std::string>& argv) {
                             {1, static_cast<std::uint32_t>(scenario.steps_per_second), seed, names});
     Progress progress("sim " + scenario.name);
     SimProgress reporter(progress, scenario.duration_s, scenario.steps_per_second);
-    sim::FanOut sinks({&recorder, &log, &reporter});
+    RunPictures pictures(scenario, world.map().grid, planned_paths(simulation), nullptr, "", dir, film, false);
+    sim::FanOut sinks({&recorder, &log, &reporter, &pictures});
     simulation.run(sinks);
     log.close();
+    pictures.finish();
     progress.finish();
     const double wall_s = progress.elapsed_s();
 
@@ -100,6 +107,8 @@ int sim_command(const std::vector<std::string>& argv) {
     j.end_object();
     std::ofstream((dir / "sim.json").string()) << j.str() << "\n";
     std::cout << j.str() << "\n";
+    if (film.frames) std::cerr << "wrote " << pictures.frames() << " frames to " << (dir / "frames").string() << "\n";
+    if (film.video) std::cerr << "wrote " << pictures.video_path() << " (" << pictures.frames() << " frames)\n";
     return 0;
   });
 }

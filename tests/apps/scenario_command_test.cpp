@@ -1,5 +1,7 @@
 #include "run_binary.hpp"
 
+#include "invalid_corpus.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -63,18 +65,12 @@ TEST(ScenarioCommand, PathLengthIsAtLeastTheStraightLine) {
 
 TEST(ScenarioCommand, InvalidCorpusExitsTwoWithTheMessageOnOneLine) {
   int cases = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(kScenarios / "invalid")) {
-    if (entry.path().extension() != ".yaml") continue;
-    std::ifstream in(entry.path());
-    std::string first;
-    std::getline(in, first);
-    const std::string tag = "# expect: ";
-    const std::string expected = first.rfind(tag, 0) == 0 ? first.substr(tag.size()) : "empty file";
-    const auto r = run_cmcl("scenario check " + entry.path().string());
-    SCOPED_TRACE(entry.path().filename().string());
+  for (const auto& [path, expected] : testing::invalid_corpus(kScenarios / "invalid")) {
+    const auto r = run_cmcl("scenario check " + path.string());
+    SCOPED_TRACE(path.filename().string());
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_EQ(r.out, "");
-    EXPECT_EQ(r.err.rfind("error: " + entry.path().string() + ":", 0), 0u) << r.err;
+    EXPECT_EQ(r.err.rfind("error: " + path.string() + ":", 0), 0u) << r.err;
     EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_EQ(r.err.back(), '\n');

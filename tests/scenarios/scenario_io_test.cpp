@@ -2,6 +2,8 @@
 #include "cmcl/world/map_error.hpp"
 #include "temp_dir.hpp"
 
+#include "invalid_corpus.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -81,20 +83,14 @@ void expect_identical(const Scenario& expected, const Scenario& actual) {
 // ("# expect: key: problem"); the message must also start with the file's path and be one line.
 TEST(ScenarioIo, InvalidCorpusGivesOneLineMessagesNamingFileAndKey) {
   int cases = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(kData / "invalid")) {
-    if (entry.path().extension() != ".yaml") continue;
-    std::ifstream in(entry.path());
-    std::string first;
-    std::getline(in, first);
-    const std::string tag = "# expect: ";
-    const std::string expected = first.rfind(tag, 0) == 0 ? first.substr(tag.size()) : "empty file";
-    SCOPED_TRACE(entry.path().filename().string());
+  for (const auto& [path, expected] : testing::invalid_corpus(kData / "invalid")) {
+    SCOPED_TRACE(path.filename().string());
     try {
-      load_scenario(entry.path().string());
+      load_scenario(path.string());
       ADD_FAILURE() << "no error";
     } catch (const world::InputError& e) {
       const std::string message = e.what();
-      EXPECT_EQ(message.rfind(entry.path().string() + ":", 0), 0u) << message;
+      EXPECT_EQ(message.rfind(path.string() + ":", 0), 0u) << message;
       EXPECT_NE(message.find(expected), std::string::npos) << message;
       EXPECT_EQ(message.find('\n'), std::string::npos) << message;
     }

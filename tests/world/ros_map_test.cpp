@@ -3,6 +3,8 @@
 #include "cmcl/world/ros_map.hpp"
 #include "temp_dir.hpp"
 
+#include "invalid_corpus.hpp"
+
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
@@ -133,20 +135,14 @@ TEST(RosMap, ExportWritesMapSaverValuesAndReadsBack) {
 TEST(RosMap, InvalidCorpusGivesMessagesNamingFileAndKey) {
   const std::filesystem::path dir = std::filesystem::path(CMCL_TEST_DATA_DIR) / "maps" / "invalid";
   int cases = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    if (entry.path().extension() != ".yaml") continue;
-    std::ifstream in(entry.path());
-    std::string first;
-    std::getline(in, first);
-    const std::string tag = "# expect: ";
-    const std::string expected = first.rfind(tag, 0) == 0 ? first.substr(tag.size()) : "empty file";
-    SCOPED_TRACE(entry.path().filename().string());
+  for (const auto& [path, expected] : testing::invalid_corpus(dir)) {
+    SCOPED_TRACE(path.filename().string());
     try {
-      load_map(entry.path().string());
+      load_map(path.string());
       ADD_FAILURE() << "no error";
     } catch (const InputError& e) {
       const std::string message = e.what();
-      EXPECT_EQ(message.rfind(entry.path().string(), 0), 0u) << message;
+      EXPECT_EQ(message.rfind(path.string(), 0), 0u) << message;
       EXPECT_NE(message.find(expected), std::string::npos) << message;
       EXPECT_EQ(message.find('\n'), std::string::npos) << message;
     }

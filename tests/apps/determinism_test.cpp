@@ -1,0 +1,56 @@
+// Same scenario and seed give byte-identical outputs in two processes, whatever the thread count
+// (DESIGN.md, determinism contract). Timing fields (sim.json wall time, exchanges.csv *_ms) are
+// the only outputs allowed to differ.
+
+#include "run_binary.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace cmcl::apps {
+namespace {
+
+using testing::run_cmcl;
+
+std::string bytes_of(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const std::string kScenario = std::string(CMCL_SOURCE_DIR) + "/scenarios/suites/paper/env3/env3_00.yaml";
+
+TEST(Determinism, SimOutputsAreByteIdenticalAcrossProcesses) {
+  testing::TempDir a, b, c;
+  ASSERT_EQ(run_cmcl("sim " + kScenario + " -o " + a.path().string()).exit_code, 0);
+  ASSERT_EQ(run_cmcl("sim " + kScenario + " -o " + b.path().string()).exit_code, 0);
+  ASSERT_EQ(run_cmcl("sim " + kScenario + " --seed 99 -o " + c.path().string()).exit_code, 0);
+  for (const char* f : {"A_gt.tum", "B_gt.tum", "detections.csv", "events.log"}) {
+    const std::string x = bytes_of(a.file(f));
+    EXPECT_FALSE(x.empty()) << f;
+    EXPECT_EQ(x, bytes_of(b.file(f))) << f;
+  }
+  // Another seed changes the noise (detections, the log) but not the ground truth.
+  EXPECT_EQ(bytes_of(a.file("A_gt.tum")), bytes_of(c.file("A_gt.tum")));
+  EXPECT_NE(bytes_of(a.file("events.log")), bytes_of(c.file("events.log")));
+}
+
+TEST(Determinism, RunOutputsDoNotDependOnThreadsOrReplay) {
+  testing::TempDir one, two, replay;
+  const std::string run = "run " + kScenario + " --method compresspp --particles 1000 ";
+  ASSERT_EQ(run_cmcl(run + "--threads 1 -o " + one.path().string()).exit_code, 0);
+  ASSERT_EQ(run_cmcl(run + "--threads 2 -o " + two.path().string()).exit_code, 0);
+  ASSERT_EQ(run_cmcl(run + "--from-log " + one.file("events.log") + " -o " + replay.path().string()).exit_code, 0);
+  for (const char* f : {"A_gt.tum", "A_est.tum", "B_gt.tum", "B_est.tum"}) {
+    const std::string x = bytes_of(one.file(f));
+    EXPECT_FALSE(x.empty()) << f;
+    EXPECT_EQ(x, bytes_of(two.file(f))) << f;
+    EXPECT_EQ(x, bytes_of(replay.file(f))) << f;
+  }
+}
+
+}  // namespace
+}  // namespace cmcl::apps
