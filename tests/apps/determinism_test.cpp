@@ -6,20 +6,12 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <sstream>
 
 namespace cmcl::apps {
 namespace {
 
 using testing::run_cmcl;
 
-std::string bytes_of(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 const std::string kScenario = std::string(CMCL_SOURCE_DIR) + "/scenarios/suites/paper/env3/env3_00.yaml";
 
@@ -29,13 +21,13 @@ TEST(Determinism, SimOutputsAreByteIdenticalAcrossProcesses) {
   ASSERT_EQ(run_cmcl("sim " + kScenario + " -o " + b.path().string()).exit_code, 0);
   ASSERT_EQ(run_cmcl("sim " + kScenario + " --seed 99 -o " + c.path().string()).exit_code, 0);
   for (const char* f : {"A_gt.tum", "B_gt.tum", "detections.csv", "events.log"}) {
-    const std::string x = bytes_of(a.file(f));
+    const std::string x = testing::file_bytes(a.file(f));
     EXPECT_FALSE(x.empty()) << f;
-    EXPECT_EQ(x, bytes_of(b.file(f))) << f;
+    EXPECT_EQ(x, testing::file_bytes(b.file(f))) << f;
   }
   // Another seed changes the noise (detections, the log) but not the ground truth.
-  EXPECT_EQ(bytes_of(a.file("A_gt.tum")), bytes_of(c.file("A_gt.tum")));
-  EXPECT_NE(bytes_of(a.file("events.log")), bytes_of(c.file("events.log")));
+  EXPECT_EQ(testing::file_bytes(a.file("A_gt.tum")), testing::file_bytes(c.file("A_gt.tum")));
+  EXPECT_NE(testing::file_bytes(a.file("events.log")), testing::file_bytes(c.file("events.log")));
 }
 
 TEST(Determinism, RunOutputsDoNotDependOnThreadsOrReplay) {
@@ -45,10 +37,10 @@ TEST(Determinism, RunOutputsDoNotDependOnThreadsOrReplay) {
   ASSERT_EQ(run_cmcl(run + "--threads 2 -o " + two.path().string()).exit_code, 0);
   ASSERT_EQ(run_cmcl(run + "--from-log " + one.file("events.log") + " -o " + replay.path().string()).exit_code, 0);
   for (const char* f : {"A_gt.tum", "A_est.tum", "B_gt.tum", "B_est.tum"}) {
-    const std::string x = bytes_of(one.file(f));
+    const std::string x = testing::file_bytes(one.file(f));
     EXPECT_FALSE(x.empty()) << f;
-    EXPECT_EQ(x, bytes_of(two.file(f))) << f;
-    EXPECT_EQ(x, bytes_of(replay.file(f))) << f;
+    EXPECT_EQ(x, testing::file_bytes(two.file(f))) << f;
+    EXPECT_EQ(x, testing::file_bytes(replay.file(f))) << f;
   }
 }
 

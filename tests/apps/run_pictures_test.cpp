@@ -5,6 +5,7 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 
 #include <gtest/gtest.h>
 
@@ -45,12 +46,6 @@ constexpr int kFramesAt10Fps = 41;  // floor(4 s * 10) + 1
 constexpr int kPanelPx = 320;       // the text panel right of the map
 constexpr int kMapPx = 800;         // the longer side of the map's part of a picture
 
-std::string bytes_of(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 int png_count(const std::filesystem::path& dir) {
   int n = 0;
@@ -64,7 +59,7 @@ std::string frame_name(int n) {
   return name;
 }
 
-// What a video file's headers say: frame count, frame size, frames per second.
+// What OpenCV's VideoCapture reads back from a video file: frame count, frame size, frames per second.
 struct VideoInfo {
   int frames = 0;
   int width = 0;
@@ -72,60 +67,15 @@ struct VideoInfo {
   double fps = 0;
 };
 
-std::uint32_t be32(const std::string& b, std::size_t at) {
-  return (std::uint32_t(std::uint8_t(b[at])) << 24) | (std::uint32_t(std::uint8_t(b[at + 1])) << 16) |
-         (std::uint32_t(std::uint8_t(b[at + 2])) << 8) | std::uint32_t(std::uint8_t(b[at + 3]));
-}
-std::uint32_t le32(const std::string& b, std::size_t at) {
-  return std::uint32_t(std::uint8_t(b[at])) | (std::uint32_t(std::uint8_t(b[at + 1])) << 8) |
-         (std::uint32_t(std::uint8_t(b[at + 2])) << 16) | (std::uint32_t(std::uint8_t(b[at + 3])) << 24);
-}
-
-// The body [first, second) of the box `type` directly inside [begin, end) of an MP4 (ISO BMFF) file.
-std::optional<std::pair<std::size_t, std::size_t>> mp4_box(const std::string& b, std::size_t begin, std::size_t end, const char* type) {
-  for (std::size_t at = begin; at + 8 <= end;) {
-    std::uint64_t size = be32(b, at);
-    std::size_t header = 8;
-    if (size == 1) size = (std::uint64_t(be32(b, at + 8)) << 32) | be32(b, at + 12), header = 16;
-    if (size == 0) size = end - at;
-    if (size < header || at + size > end) return std::nullopt;
-    if (b.compare(at + 4, 4, type) == 0) return std::pair{at + header, at + static_cast<std::size_t>(size)};
-    at += static_cast<std::size_t>(size);
-  }
-  return std::nullopt;
-}
-
-// Reads the sample table of an MP4's first track (stsz, stts, mdhd, tkhd), or the main header of
-// an AVI (avih). The test programs do not link OpenCV's videoio; these headers are what a player reads.
 std::optional<VideoInfo> video_info(const std::filesystem::path& path) {
-  const std::string b = bytes_of(path);
+  cv::VideoCapture capture(path.string());
+  if (!capture.isOpened()) return std::nullopt;
   VideoInfo info;
-  if (path.extension() == ".avi") {
-    const auto at = b.find("avih");
-    if (at == std::string::npos || at + 48 > b.size()) return std::nullopt;
-    const std::size_t h = at + 8;
-    info.fps = 1e6 / le32(b, h);
-    info.frames = static_cast<int>(le32(b, h + 16));
-    info.width = static_cast<int>(le32(b, h + 32));
-    info.height = static_cast<int>(le32(b, h + 36));
-    return info;
-  }
-  using Span = std::optional<std::pair<std::size_t, std::size_t>>;
-  auto box = [&](Span in, const char* type) -> Span { return in ? mp4_box(b, in->first, in->second, type) : std::nullopt; };
-  const auto trak = box(mp4_box(b, 0, b.size(), "moov"), "trak");
-  const auto tkhd = box(trak, "tkhd");
-  const auto mdia = box(trak, "mdia");
-  const auto mdhd = box(mdia, "mdhd");
-  const auto stbl = box(box(mdia, "minf"), "stbl");
-  const auto stsz = box(stbl, "stsz");
-  const auto stts = box(stbl, "stts");
-  if (!tkhd || !mdhd || !stsz || !stts || b[mdhd->first] != 0) return std::nullopt;
-  info.frames = static_cast<int>(be32(b, stsz->first + 8));  // version+flags, sample size, sample count
-  info.width = static_cast<int>(be32(b, tkhd->second - 8) >> 16);  // 16.16 fixed point, the box's last 8 bytes
-  info.height = static_cast<int>(be32(b, tkhd->second - 4) >> 16);
-  const double timescale = be32(b, mdhd->first + 12);               // version 0: after creation and modification times
-  const double delta = be32(b, stts->first + 12);                   // the first entry's sample delta
-  info.fps = delta > 0 ? timescale / delta : 0;
+  info.width = static_cast<int>(capture.get(cv::CAP_PROP_FRAME_WIDTH));
+  info.height = static_cast<int>(capture.get(cv::CAP_PROP_FRAME_HEIGHT));
+  info.fps = capture.get(cv::CAP_PROP_FPS);
+  // Count by decoding, not from the container's claim.
+  for (cv::Mat frame; capture.read(frame);) ++info.frames;
   return info;
 }
 
@@ -206,15 +156,15 @@ TEST_F(RunPictures, FramesRepeatByteForByteLiveAndReplayed) {
   const cv::Mat summary = cv::imread(one.file("summary.png"));
   for (int n : {0, 1, 17, kFramesAt10Fps - 1}) {
     SCOPED_TRACE(frame_name(n));
-    const std::string bytes = bytes_of(one.path() / "frames" / frame_name(n));
+    const std::string bytes = testing::file_bytes(one.path() / "frames" / frame_name(n));
     ASSERT_FALSE(bytes.empty());
-    EXPECT_EQ(bytes, bytes_of(two.path() / "frames" / frame_name(n)));
-    EXPECT_EQ(bytes, bytes_of(replay.path() / "frames" / frame_name(n)));
+    EXPECT_EQ(bytes, testing::file_bytes(two.path() / "frames" / frame_name(n)));
+    EXPECT_EQ(bytes, testing::file_bytes(replay.path() / "frames" / frame_name(n)));
     EXPECT_EQ(cv::imread((one.path() / "frames" / frame_name(n)).string()).size(), summary.size());
   }
-  EXPECT_NE(bytes_of(one.path() / "frames" / frame_name(0)), bytes_of(one.path() / "frames" / frame_name(30)));
-  EXPECT_EQ(bytes_of(one.file("summary.png")), bytes_of(two.file("summary.png")));
-  EXPECT_EQ(bytes_of(one.file("first_detection.png")), bytes_of(replay.file("first_detection.png")));
+  EXPECT_NE(testing::file_bytes(one.path() / "frames" / frame_name(0)), testing::file_bytes(one.path() / "frames" / frame_name(30)));
+  EXPECT_EQ(testing::file_bytes(one.file("summary.png")), testing::file_bytes(two.file("summary.png")));
+  EXPECT_EQ(testing::file_bytes(one.file("first_detection.png")), testing::file_bytes(replay.file("first_detection.png")));
 }
 
 // Centre of the pixels of exactly `rgb` in the map's part of `image` (the robot's footprint and

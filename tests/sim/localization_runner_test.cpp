@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 
 namespace cmcl::sim {
 namespace {
@@ -79,6 +81,47 @@ TEST(LocalizationRunner, SameResultsForOneAndTwoThreads) {
   for (std::size_t k = 0; k < one.estimate.size(); ++k) {
     EXPECT_EQ(one.estimate[k].pose.x, two.estimate[k].pose.x);
     EXPECT_EQ(one.estimate[k].pose.theta, two.estimate[k].pose.theta);
+  }
+}
+
+}  // namespace
+}  // namespace cmcl::sim
+
+namespace cmcl::sim {
+namespace {
+
+TEST(LocalizationRunner, ExchangesFlowBothWaysBetweenThreeRobots) {
+  auto scenario = testing::two_robots_env1(8, 25.0);
+  for (auto& r : scenario.robots) r.camera_enabled = true;
+  // B waits ahead of A, facing it; C looks north at A's goal: everyone sees someone.
+  scenario.robots[1].start = {4.0, 2.6, 3.141592653589793};
+  scenario.robots[1].goals = {{3.4, 2.6}};
+  scenarios::RobotSpec c = scenario.robots[1];
+  c.name = "C";
+  c.start = {3.0, -3.0, 1.5707963267948966};
+  c.goals = {{3.0, -2.5}};
+  scenario.robots.push_back(c);
+  const SimWorld world(scenario);
+  const auto map = make_localization_map(world.map().grid);
+  RunnerConfig config;
+  config.filter.particles = 1000;
+  config.method = localization::ExchangeMethod::kThinning;
+  LocalizationRunner runner(scenario, map, config, 8);
+  Simulation simulation(world, 8);
+  simulation.run(runner);
+  std::set<std::pair<int, int>> pairs;
+  for (const auto& e : runner.exchanges()) {
+    pairs.insert({e.sender, e.receiver});
+    EXPECT_NE(e.sender, e.receiver);
+    EXPECT_EQ(e.message.receiver, e.receiver);
+    EXPECT_TRUE(e.delivered_s.has_value());
+  }
+  EXPECT_GE(pairs.size(), 3u);
+  EXPECT_TRUE(std::any_of(pairs.begin(), pairs.end(), [](const auto& p) { return p.first != 0; }));  // not only A sends
+  EXPECT_TRUE(std::any_of(pairs.begin(), pairs.end(), [](const auto& p) { return p.second == 0; }));  // A receives too
+  for (int r = 0; r < 3; ++r) {
+    const bool got = std::any_of(pairs.begin(), pairs.end(), [r](const auto& p) { return p.second == r; });
+    EXPECT_EQ(runner.first_message_s(r).has_value(), got) << r;
   }
 }
 

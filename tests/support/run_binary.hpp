@@ -2,8 +2,6 @@
 // Runs the cmcl binary in a shell and captures its exit code, stdout and stderr.
 
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <sys/wait.h>
 
@@ -23,13 +21,7 @@ inline CommandResult run_cmcl(const std::string& args) {
   const std::string out = capture.file("out"), err = capture.file("err");
   const std::string command = std::string(CMCL_BINARY) + " " + args + " >" + out + " 2>" + err + " </dev/null";
   const int status = std::system(command.c_str());
-  const auto slurp = [](const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-  };
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, file_bytes(out), file_bytes(err)};
 }
 
 }  // namespace cmcl::testing
