@@ -30,12 +30,11 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
-# Source revision, recorded in results.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE CMCL_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT CMCL_REVISION)
-  set(CMCL_REVISION unknown)
-endif()
+# Source revision, recorded in results: regenerated at every build (scripts/revision.cmake).
+add_custom_target(cmcl_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/cmcl_revision.hpp
+          -P ${CMAKE_SOURCE_DIR}/scripts/revision.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/cmcl_revision.hpp)
 
 # cmcl_module(NAME DEPS...): one library per top-level folder, sources in NAME/src,
 # public headers in NAME/include/cmcl/NAME, alias cmcl::NAME.

@@ -1,5 +1,6 @@
 /// cmcl: the command-line interface of the testbed (docs/cli.md).
 
+#include "cmcl_revision.hpp"
 #include "commands.hpp"
 
 #include <iostream>

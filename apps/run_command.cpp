@@ -1,3 +1,4 @@
+#include "cmcl_revision.hpp"
 #include "cli.hpp"
 #include "commands.hpp"
 #include "json.hpp"
