@@ -2,6 +2,7 @@
 
 #include "cmcl/world/map_error.hpp"
 
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -123,6 +124,24 @@ std::optional<std::pair<double, double>> Args::pair(const std::string& name) con
   } catch (const std::exception&) {
   }
   throw UsageError(name + ": expected X,Y (two numbers, comma-separated), got '" + *v + "'");
+}
+
+std::filesystem::path prepare_output_dir(const Args& args) {
+  const auto out = args.value("--output");
+  if (!out) throw UsageError("missing -o DIR");
+  std::error_code error;
+  std::filesystem::create_directories(*out, error);
+  if (error || !std::filesystem::is_directory(*out)) {
+    throw world::InputError(*out, "-o", "cannot create the output folder: " + error.message());
+  }
+  return *out;
+}
+
+std::vector<std::string> with_short_output_option(std::vector<std::string> args) {
+  for (auto& a : args) {
+    if (a == "-o") a = "--output";
+  }
+  return args;
 }
 
 int run_command(const CommandSpec& spec, const std::vector<std::string>& argv, const std::function<int(const Args&)>& body) {

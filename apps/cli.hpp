@@ -1,6 +1,7 @@
 #pragma once
 /// Command-line parsing shared by the cmcl subcommands.
 
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <optional>
@@ -54,6 +55,11 @@ class Args {
   std::vector<std::string> positionals_;
   std::map<std::string, std::string> values_;
 };
+
+/// Creates the folder named by -o/--output (a UsageError when missing, an InputError when it cannot be made).
+std::filesystem::path prepare_output_dir(const Args& args);
+/// Rewrites "-o" as "--output" (the parser knows only long options).
+std::vector<std::string> with_short_output_option(std::vector<std::string> args);
 
 /// Runs `body` and maps errors to exit codes: usage and input errors print one line and give 2.
 int run_command(const CommandSpec& spec, const std::vector<std::string>& argv, const std::function<int(const Args&)>& body);

@@ -39,24 +39,6 @@ class SimProgress final : public sim::EventSink {
 
 }  // namespace
 
-std::filesystem::path prepare_output_dir(const Args& args) {
-  const auto out = args.value("--output");
-  if (!out) throw UsageError("missing -o DIR");
-  std::error_code error;
-  std::filesystem::create_directories(*out, error);
-  if (error || !std::filesystem::is_directory(*out)) {
-    throw world::InputError(*out, "-o", "cannot create the output folder: " + error.message());
-  }
-  return *out;
-}
-
-std::vector<std::string> with_short_output_option(std::vector<std::string> args) {
-  for (auto& a : args) {
-    if (a == "-o") a = "--output";
-  }
-  return args;
-}
-
 int sim_command(const std::vector<std::string>& argv) {
   CommandSpec spec{"cmcl sim SCENARIO -o DIR [--seed S] [--frames] [--video] [--fps F] [--speed X]",
                    "Simulates SCENARIO without localization and writes DIR/<robot>_gt.tum (TUM, 10 Hz),\n"
