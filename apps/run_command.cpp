@@ -5,6 +5,7 @@
 #include "progress.hpp"
 #include "run_scene.hpp"
 
+#include "cmcl/eval/experiment.hpp"
 #include "cmcl/eval/metrics.hpp"
 #include "cmcl/scenarios/scenario_io.hpp"
 #include "cmcl/sim/event_log.hpp"
@@ -17,14 +18,6 @@
 
 namespace cmcl::apps {
 namespace {
-
-std::vector<eval::Sample> samples_of(const sim::LocalizationRunner& runner, int robot) {
-  const auto& truth = runner.ground_truth(robot);
-  const auto& estimate = runner.estimates(robot);
-  std::vector<eval::Sample> out;
-  for (std::size_t k = 0; k < truth.size(); ++k) out.push_back({truth[k].t_s, truth[k].pose, estimate[k].pose});
-  return out;
-}
 
 void write_exchanges(const std::filesystem::path& path, const scenarios::Scenario& scenario, const std::string& method,
                      const sim::LocalizationRunner& runner) {
@@ -56,7 +49,7 @@ void write_metrics(const std::filesystem::path& path, const scenarios::Scenario&
     const int r = static_cast<int>(i);
     // t0: arrival of the robot's first message (paper Sec. VI-A); from the start for a robot that never gets one.
     const double t0 = runner.first_message_s(r).value_or(0.0);
-    const auto m = eval::compute_metrics(samples_of(runner, r), t0);
+    const auto m = eval::compute_metrics(eval::run_samples(runner, r), t0);
     std::size_t received = 0, received_bytes = 0, sent = 0, sent_bytes = 0;
     for (const auto& e : runner.exchanges()) {
       if (e.receiver == r && e.delivered_s) ++received, received_bytes += e.bytes;

@@ -84,6 +84,15 @@ void record_log(const std::string& scenario_file, const std::string& log_path) {
   fs::rename(partial, log_path);  // complete logs only, so an interrupted run resumes cleanly
 }
 
+std::vector<Sample> run_samples(const sim::LocalizationRunner& runner, int robot) {
+  const auto& truth = runner.ground_truth(robot);
+  const auto& estimate = runner.estimates(robot);
+  std::vector<Sample> out;
+  out.reserve(truth.size());
+  for (std::size_t k = 0; k < truth.size(); ++k) out.push_back({truth[k].t_s, truth[k].pose, estimate[k].pose});
+  return out;
+}
+
 std::vector<EvaluationResult> evaluate(const EvaluationTask& task, const std::string& log_path, const std::string& revision) {
   const auto start = std::chrono::steady_clock::now();
   const scenarios::Scenario scenario = scenarios::load_scenario(task.scenario_file);
@@ -107,10 +116,7 @@ std::vector<EvaluationResult> evaluate(const EvaluationTask& task, const std::st
     r.robot = scenario.robots[i].name;
     r.seed = seed;
     r.revision = revision;
-    const auto& truth = runner.ground_truth(robot);
-    const auto& estimate = runner.estimates(robot);
-    std::vector<Sample> samples;
-    for (std::size_t k = 0; k < truth.size(); ++k) samples.push_back({truth[k].t_s, truth[k].pose, estimate[k].pose});
+    const std::vector<Sample> samples = run_samples(runner, robot);
     r.received_message = runner.first_message_s(robot).has_value();
     r.metrics = compute_metrics(samples, runner.first_message_s(robot).value_or(0.0));
     for (const auto& e : runner.exchanges()) {

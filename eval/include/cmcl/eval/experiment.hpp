@@ -4,6 +4,7 @@
 
 #include "cmcl/eval/metrics.hpp"
 #include "cmcl/localization/exchange_message.hpp"
+#include "cmcl/sim/localization_runner.hpp"
 
 #include <functional>
 #include <optional>
@@ -36,6 +37,9 @@ struct EvaluationResult {
   double wall_s = 0.0;
   std::string revision;
 };
+
+/// Ground truth and estimate of `robot` paired per sample time, for the metrics.
+std::vector<Sample> run_samples(const sim::LocalizationRunner& runner, int robot);
 
 /// Seconds after t0 covered by the convergence curve.
 inline constexpr int kCurveSeconds = 120;
