@@ -1,3 +1,6 @@
+// Kernel thinning and KT-Compress++; the section marks (§1a, §4c, ...) refer to
+// docs/compress-plus-plus.md.
+
 #include "cmcl/localization/kernel_thinning.hpp"
 
 #include <algorithm>

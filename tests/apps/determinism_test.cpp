@@ -1,6 +1,6 @@
 // Same scenario and seed give byte-identical outputs in two processes, whatever the thread count
-// (DESIGN.md, determinism contract). Timing fields (sim.json wall time, exchanges.csv *_ms) are
-// the only outputs allowed to differ.
+// (the determinism contract, docs/determinism.md). Timing fields (sim.json wall time,
+// exchanges.csv *_ms) are the only outputs allowed to differ.
 
 #include "run_binary.hpp"
 

@@ -1,3 +1,7 @@
+// Tests of kernel thinning and Compress++; the section marks (§6, §8 item 8, ...) refer to
+// docs/compress-plus-plus.md, whose §8 lists the tested properties and where the golden vectors
+// and the reference statistics come from.
+
 #include "cmcl/localization/kernel_thinning.hpp"
 
 #include <gtest/gtest.h>
@@ -495,8 +499,8 @@ TEST(KernelThinning, GoldenFourPointHalving) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// §8 items 9-13: statistics over the spec's seeds 0 ... 19, n = 4096 i.i.d. points, 64-point
-// coresets, MMD to the input set (the spec's MMD_in). Each scenario is measured once and shared by
+// §8 items 9-13: statistics over seeds 0 ... 19, n = 4096 i.i.d. points, 64-point coresets, MMD
+// to the input set (MMD_in of §6). Each scenario is measured once and shared by
 // the tests that read it; all three take about 4 s in Release.
 
 constexpr std::uint64_t kSeeds = 20;
@@ -576,14 +580,14 @@ const Measured& mog_cmcl() {
   return measured;
 }
 
-// Item 9 (spec: g3 0.0112, iid/g3 9.9).
+// Item 9 (reference, §8: g3 0.0112, iid/g3 9.9).
 TEST(KernelThinningStatistics, MogWideKernelIsFarBetterThanIid) {
   const Measured& m = mog_wide();
   EXPECT_LE(m.g3, 0.016);
   EXPECT_GE(m.iid / m.g3, 5.0);
 }
 
-// Item 10 (spec: ratios 13 and 3.4).
+// Item 10 (reference, §8: ratios 13 and 3.4).
 TEST(KernelThinningStatistics, GaussianAndCmclKernelBeatIid) {
   const Measured& gaussian = gaussian_wide();
   EXPECT_GE(gaussian.iid / gaussian.g3, 6.0);
@@ -591,13 +595,13 @@ TEST(KernelThinningStatistics, GaussianAndCmclKernelBeatIid) {
   EXPECT_GE(cmcl.iid / cmcl.g3, 2.5);
 }
 
-// Item 11 (spec: 0.0112 vs 0.0318).
+// Item 11 (reference, §8: 0.0112 vs 0.0318).
 TEST(KernelThinningStatistics, LargerGIsBetterOnAverage) {
   const Measured& m = mog_wide();
   EXPECT_LT(m.g3, m.g0);
 }
 
-// Item 12 (spec: g4 within 1.4 % (MoG) and 2 % (Gaussian) of full KT).
+// Item 12 (reference, §8: g4 within 1.4 % (MoG) and 2 % (Gaussian) of full KT).
 TEST(KernelThinningStatistics, G4IsWithinFifteenPercentOfFullKt) {
   for (const Measured* m : {&mog_wide(), &gaussian_wide()}) {
     EXPECT_LE(m->g4, 1.15 * m->kt);
@@ -605,7 +609,7 @@ TEST(KernelThinningStatistics, G4IsWithinFifteenPercentOfFullKt) {
   }
 }
 
-// Item 13 (spec: 62.8 and 63.5 distinct of 64 at g = 3, 55 at g = 0).
+// Item 13 (reference, §8: 62.8 and 63.5 distinct of 64 at g = 3, 55 at g = 0).
 TEST(KernelThinningStatistics, FinalStageDuplicatesAreRare) {
   EXPECT_GE(mog_wide().distinct_g3, 60.0);
   EXPECT_GE(mog_cmcl().distinct_g3, 60.0);

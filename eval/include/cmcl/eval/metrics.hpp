@@ -1,5 +1,5 @@
 #pragma once
-/// Localization metrics of the paper (Sec. V-D, ALGORITHMS.md §5): convergence time, success,
+/// Localization metrics of the paper (Sec. V-D, docs/metrics.md): convergence time, success,
 /// ATE after convergence, and the convergence curve.
 
 #include "cmcl/localization/pose.hpp"

@@ -4,8 +4,8 @@
 ///
 /// Papers: Dwivedi & Mackey, "Kernel Thinning" (JMLR 2024) and "Generalized Kernel Thinning"
 /// (ICLR 2022); Shetty, Dwivedi & Mackey, "Distribution Compression in Near-linear Time" (ICLR 2022).
-/// Section marks (§1a, §2, ...) refer to the project's implementation spec of these algorithms
-/// (compress-plus-plus.md), which follows goodpoints' `compresspp_kt`, the call CMCL makes.
+/// Section marks (§1a, §2, ...) refer to the project's description of these algorithms
+/// (docs/compress-plus-plus.md), which follows goodpoints' `compresspp_kt`, the call CMCL makes.
 ///
 /// Kernel matrices are indexed by position (0 ... n-1); every function returns positions into the
 /// kernel matrix it was given, except `compress` and `compresspp_kt`, which return row indices of

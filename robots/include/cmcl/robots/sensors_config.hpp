@@ -1,6 +1,6 @@
 #pragma once
 /// Plain configuration of a robot's body, drive and sensors, with the paper's defaults
-/// (ALGORITHMS.md §1). Units are in the names.
+/// (docs/models.md). Units are in the names.
 
 #include <array>
 
