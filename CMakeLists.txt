@@ -39,7 +39,7 @@ add_custom_target(cmcl_revision
 # cmcl_module(NAME DEPS...): one library per top-level folder, sources in NAME/src,
 # public headers in NAME/include/cmcl/NAME, alias cmcl::NAME.
 function(cmcl_module name)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/src/*.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/src/*.cpp)
   add_library(cmcl_${name} STATIC ${sources})
   add_library(cmcl::${name} ALIAS cmcl_${name})
   target_include_directories(cmcl_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${name}/include)

@@ -1,5 +1,7 @@
 #include "cli.hpp"
 
+#include "cmcl/localization/exchange/registry.hpp"
+
 #include "cmcl/world/map_error.hpp"
 
 #include <filesystem>
@@ -162,6 +164,18 @@ int run_command(const CommandSpec& spec, const std::vector<std::string>& argv, c
     std::cerr << "error: " << e.what() << "\n";
     return 1;
   }
+}
+
+std::string methods_help(bool with_mcl) {
+  std::string out;
+  if (with_mcl) out += "  mcl          single-robot MCL: nothing is sent\n";
+  for (const auto id : localization::MethodId::all()) {
+    if (id.is_mcl()) continue;
+    std::string name(id.name());
+    name.resize(std::max<std::size_t>(name.size() + 1, 12), ' ');
+    out += "  " + name + " " + std::string(id.info()->summary) + "\n";
+  }
+  return out;
 }
 
 }  // namespace cmcl::apps

@@ -56,6 +56,9 @@ class Args {
   std::map<std::string, std::string> values_;
 };
 
+/// The exchange methods from the registry, one per line with its summary (MCL first when `with_mcl`).
+std::string methods_help(bool with_mcl);
+
 /// Creates the folder named by -o/--output (a UsageError when missing, an InputError when it cannot be made).
 std::filesystem::path prepare_output_dir(const Args& args);
 /// Rewrites "-o" as "--output" (the parser knows only long options).

@@ -63,6 +63,16 @@ localization::ParticleSet read_points(const std::string& path) {
   return set;
 }
 
+/// What --k means for each method that has it.
+std::string k_help() {
+  std::string out;
+  for (const auto id : localization::MethodId::all()) {
+    if (id.is_mcl() || id.info()->size_meaning.empty()) continue;
+    out += (out.empty() ? "" : "; ") + std::string(id.name()) + ": " + std::string(id.info()->size_meaning);
+  }
+  return out;
+}
+
 }  // namespace
 
 int compress_command(const std::vector<std::string>& argv) {
@@ -70,46 +80,44 @@ int compress_command(const std::vector<std::string>& argv) {
                          "Compresses a 2-D point set (CSV x,y or x,y,w; header optional) with an exchange method, writes\n"
                          "the representatives as OUT.csv (x,y,w) and prints one JSON line: method, n_in, n_out, bytes\n"
                          "(the encoded message), mmd (output with its weights against the input, Gaussian kernel\n"
-                         "exp(-|x-y|^2 / L)) and compress_ms. M: naive thinning fox prorok kmeans compresspp.",
+                         "exp(-|x-y|^2 / L)) and compress_ms. M is one of:\n" + methods_help(false),
                          {"POINTS.csv"},
                          {{"--method", "M", "exchange method (required)"},
                           {"-o", "OUT.csv", "output file (required)"},
                           {"--output", "OUT.csv", "same as -o"},
                           {"--seed", "S", "seed (default 0)"},
-                          {"--k", "K", "points (thinning), clusters (prorok, kmeans) or leaves (fox); defaults 64, 8, 8, 20"},
+                          {"--k", "K", "the method's size: " + k_help()},
                           {"--lambda2", "L", "kernel bandwidth lambda^2 for the MMD and Compress++, m^2 (default 1)"}}};
   return run_command(spec, with_short_output_option(argv), [](const Args& args) {
     const auto method_name = args.value("--method");
     if (!method_name) throw UsageError("missing --method M");
-    localization::ExchangeMethod method;
-    if (!localization::parse_method(*method_name, method) || method == localization::ExchangeMethod::kNone) {
-      throw UsageError("--method: expected one of naive thinning fox prorok kmeans compresspp, got '" + *method_name + "'");
+    const auto method = localization::MethodId::parse(*method_name);
+    if (!method || method->is_mcl()) {
+      throw UsageError("--method: expected one of " + localization::method_names(" ", false) + ", got '" + *method_name + "'");
     }
     const auto out_path = args.value("--output");
     if (!out_path) throw UsageError("missing -o OUT.csv");
     const double lambda2 = args.number("--lambda2").value_or(1.0);
     if (!(lambda2 > 0.0)) throw UsageError("--lambda2: expected a positive number");
     localization::ExchangeConfig config;
-    config.compresspp.lambda2 = lambda2;
+    config.of<localization::CompressPP>().lambda2 = lambda2;
     if (const auto k = args.integer("--k")) {
       if (*k < 1 || *k > 1000000) throw UsageError("--k: expected 1 to 1000000");
-      if (method == localization::ExchangeMethod::kCompressPP || method == localization::ExchangeMethod::kNaive) {
-        throw UsageError("--k: " + *method_name + " decides its own output size");
-      }
-      config.thinning_k = config.prorok_k = config.kmeans_k = config.fox_max_leaves = static_cast<int>(*k);
+      if (method->info()->size_meaning.empty()) throw UsageError("--k: " + *method_name + " decides its own output size");
+      config.set_size(static_cast<int>(*k));
     }
     const localization::ParticleSet input = read_points(args.positional(0));
     localization::Rng rng(args.seed("--seed").value_or(0));
 
     // The points are the hypotheses themselves: a detection at range 0 maps each point onto itself.
     const auto start = std::chrono::steady_clock::now();
-    const auto message = localization::compress_belief(method, input, 0.0, 0.0, 0, 1, 0.0, config, rng);
+    const auto message = localization::compress_belief(*method, input, 0.0, 0.0, 0, 1, 0.0, config, rng);
     const double compress_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     const auto bytes = localization::encode_message(message);
 
-    std::vector<Eigen::Vector2d> points;
-    std::vector<double> weights;
-    localization::message_representatives(message, points, weights);
+    const auto geometry = localization::message_geometry(message);
+    const auto& points = geometry.points;
+    const auto& weights = geometry.weights;
     std::ofstream out(*out_path);
     if (!out) throw world::InputError(*out_path, "-o", "cannot write file");
     out << "x,y,w\n";

@@ -24,21 +24,18 @@ namespace cmcl::apps {
 namespace {
 
 namespace fs = std::filesystem;
-using localization::ExchangeMethod;
+using localization::MethodId;
 
-std::vector<ExchangeMethod> parse_methods(const std::string& list) {
-  if (list == "all") {
-    return {ExchangeMethod::kNone, ExchangeMethod::kNaive, ExchangeMethod::kThinning, ExchangeMethod::kFox,
-            ExchangeMethod::kProrok, ExchangeMethod::kKMeans, ExchangeMethod::kCompressPP};
-  }
-  std::vector<ExchangeMethod> methods;
+std::vector<MethodId> parse_methods(const std::string& list) {
+  if (list == "all") return MethodId::all();
+  std::vector<MethodId> methods;
   std::stringstream s(list);
   for (std::string name; std::getline(s, name, ',');) {
-    ExchangeMethod m;
-    if (!localization::parse_method(name, m)) {
-      throw UsageError("--methods: expected all or a comma-separated list of mcl naive thinning fox prorok kmeans compresspp, got '" + name + "'");
+    const auto m = MethodId::parse(name);
+    if (!m) {
+      throw UsageError("--methods: expected all or a comma-separated list of " + localization::method_names() + ", got '" + name + "'");
     }
-    methods.push_back(m);
+    methods.push_back(*m);
   }
   if (methods.empty()) throw UsageError("--methods: expected at least one method");
   return methods;

@@ -40,9 +40,9 @@ int clustering(const std::vector<std::string>& argv) {
       const std::string png = (dir / ("clustering_" + name + ".png")).string();
       if (!cv::imwrite(png, eval::draw_clustering_case(input, seed))) throw world::InputError(png, "-o", "cannot write file");
       for (const auto& p : input.points) csv << name << ",input," << p.x() << "," << p.y() << "\n";
-      for (const auto method : eval::kFigureMethods) {
+      for (const auto method : eval::figure_methods()) {
         for (const auto& p : eval::clustering_representatives(method, input, seed)) {
-          csv << name << "," << localization::method_name(method) << "," << p.x() << "," << p.y() << "\n";
+          csv << name << "," << method.name() << "," << p.x() << "," << p.y() << "\n";
         }
         int full = 0;
         double mean = 0;
@@ -53,7 +53,7 @@ int clustering(const std::vector<std::string>& argv) {
           mean += covered;
         }
         char row[160];
-        std::snprintf(row, sizeof row, "| %s | %s | %d of %lld | %.2f of %zu |\n", localization::method_name(method), name.c_str(), full,
+        std::snprintf(row, sizeof row, "| %s | %s | %d of %lld | %.2f of %zu |\n", std::string(method.name()).c_str(), name.c_str(), full,
                       static_cast<long long>(seeds), mean / static_cast<double>(seeds), input.blob_centres.size());
         table += row;
       }

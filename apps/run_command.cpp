@@ -92,7 +92,7 @@ int run_command(const std::vector<std::string>& argv) {
                    "                [--from-log LOG] [--frames] [--video] [--fps F] [--speed X]",
                    "Runs SCENARIO with every robot's particle filter in the loop and writes DIR/<robot>_gt.tum and\n"
                    "DIR/<robot>_est.tum (TUM, 10 Hz, same timestamps), DIR/exchanges.csv, DIR/events.log and\n"
-                   "DIR/metrics.json. M is one of: mcl naive thinning fox prorok kmeans compresspp.\n"
+                   "DIR/metrics.json. M is one of:\n" + methods_help(true) +
                    "It also draws DIR/summary.png (every robot's ground truth and estimate, the detections, the\n"
                    "final particles) and DIR/first_detection.png (the moment of the first message sent, with what\n"
                    "was sent; for mcl, of the first detection). --frames and --video film the run.\n"
@@ -110,10 +110,8 @@ int run_command(const std::vector<std::string>& argv) {
   return run_command(spec, with_short_output_option(argv), [](const Args& args) {
     const auto method = args.value("--method");
     if (!method) throw UsageError("missing --method M");
-    localization::ExchangeMethod exchange_method;
-    if (!localization::parse_method(*method, exchange_method)) {
-      throw UsageError("--method: expected one of mcl naive thinning fox prorok kmeans compresspp, got '" + *method + "'");
-    }
+    const auto exchange_method = localization::MethodId::parse(*method);
+    if (!exchange_method) throw UsageError("--method: expected one of " + localization::method_names() + ", got '" + *method + "'");
     const auto particles_option = args.integer("--particles");
     if (particles_option && (*particles_option < 1 || *particles_option > 10000000)) throw UsageError("--particles: expected 1 to 10000000");
     const auto threads = args.integer("--threads").value_or(1);
@@ -141,13 +139,13 @@ int run_command(const std::vector<std::string>& argv) {
     sim::RunnerConfig config;
     config.filter.particles = particles;
     config.filter.threads = static_cast<int>(threads);
-    config.method = exchange_method;
+    config.method = *exchange_method;
     sim::LocalizationRunner runner(scenario, map, config, seed);
 
     Progress progress("run " + scenario.name + " " + *method);
     std::optional<RunPictures> pictures;
     if (log) {
-      pictures.emplace(scenario, world.map().grid, planned_paths(world), &runner, *method, dir, film, true);
+      pictures.emplace(scenario, world.map().grid, planned_paths(world), &runner, *exchange_method, dir, film, true);
       sim::FanOut sinks({&runner, &*pictures});
       log->replay(sinks);
     } else {
@@ -155,7 +153,7 @@ int run_command(const std::vector<std::string>& argv) {
       for (const auto& r : scenario.robots) names.push_back(r.name);
       sim::EventLogWriter writer((dir / "events.log").string(), {1, static_cast<std::uint32_t>(scenario.steps_per_second), seed, names});
       sim::Simulation simulation(world, seed);
-      pictures.emplace(scenario, world.map().grid, planned_paths(simulation), &runner, *method, dir, film, true);
+      pictures.emplace(scenario, world.map().grid, planned_paths(simulation), &runner, *exchange_method, dir, film, true);
       sim::FanOut sinks({&runner, &writer, &*pictures});
       simulation.start(sinks);
       while (simulation.step(sinks)) {

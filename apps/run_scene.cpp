@@ -90,48 +90,45 @@ void label(render::Scene& scene, const std::string& text, int x_px, int y_px, Co
   scene.hud.push_back({text, x_px, y_px, color, scale, 2});
 }
 
-// The message's representatives: points as dots, K-means clusters as 2-sigma ellipses, DET leaves
-// as boxes shaded by density, Prorok clusters as dots at their mean hypotheses sized by weight.
+// The message drawn from its geometry: DET boxes shaded by density, Gaussians as 2-sigma ellipses
+// with their centres, equal-weight points as dots, other representatives as dots sized by weight.
 void add_message(render::Scene& scene, const localization::ExchangeMessage& message) {
-  if (const auto* p = std::get_if<localization::PointsPayload>(&message.payload)) {
+  const localization::MessageGeometry g = localization::message_geometry(message);
+  if (!g.boxes.empty()) {
+    double densest = 0.0;
+    for (const auto& b : g.boxes) densest = std::max(densest, b.density);
+    for (const auto& b : g.boxes) {
+      const float shade = densest > 0 ? static_cast<float>(b.density) / static_cast<float>(densest) : 0.0f;
+      scene.add(render::Boxes{{{b.min_m.x(), b.min_m.y(), b.max_m.x(), b.max_m.y()}},
+                              render::with_alpha(kMessage, 0.05f + 0.45f * shade),
+                              darker(kMessage),
+                              1.5f});
+    }
+  } else if (!g.gaussians.empty()) {
+    render::Markers centres{{}, render::MarkerShape::kCircle, kMessage, 6, true, 1};
+    for (const auto& c : g.gaussians) {
+      scene.add(render::Ellipse{vec(c.mean_m), c.covariance_m2(0, 0), c.covariance_m2(0, 1), c.covariance_m2(1, 1), 2.0, render::with_alpha(kMessage, 0.18f), darker(kMessage), 2});
+      centres.positions_m.push_back(vec(c.mean_m));
+    }
+    scene.add(std::move(centres));
+  } else if (std::adjacent_find(g.weights.begin(), g.weights.end(), std::not_equal_to<>()) == g.weights.end()) {
     // A few points get a dark ring each; a dense set is drawn as plain dots (rings would merge).
-    const bool many = p->points.size() > 512;
+    const bool many = g.points.size() > 512;
     render::Markers dots{{}, many ? render::MarkerShape::kSquare : render::MarkerShape::kCircle, render::with_alpha(kMessage, 0.9f),
                          many ? 3.0f : 5.0f, true, 1};
-    dots.positions_m.reserve(p->points.size());
-    for (const auto& q : p->points) dots.positions_m.push_back({q.x(), q.y()});
+    dots.positions_m.reserve(g.points.size());
+    for (const auto& q : g.points) dots.positions_m.push_back(vec(q));
     render::Markers rings = dots;
     rings.color = darker(kMessage, 0.5f);
     rings.filled = false;
     rings.size_px += 1;
     scene.add(std::move(dots));
-    if (p->points.size() <= 24) scene.add(std::move(rings));
-  } else if (const auto* det = std::get_if<localization::DetPayload>(&message.payload)) {
-    float densest = 0.0f;
-    for (const auto& l : det->leaves) densest = std::max(densest, l.density);
-    for (const auto& l : det->leaves) {
-      const float shade = densest > 0 ? l.density / densest : 0.0f;
-      scene.add(render::Boxes{{{l.min_m.x(), l.min_m.y(), l.max_m.x(), l.max_m.y()}},
-                              render::with_alpha(kMessage, 0.05f + 0.45f * shade),
-                              darker(kMessage),
-                              1.5f});
-    }
-  } else if (const auto* km = std::get_if<localization::KMeansPayload>(&message.payload)) {
-    render::Markers centres{{}, render::MarkerShape::kCircle, kMessage, 6, true, 1};
-    for (const auto& c : km->clusters) {
-      scene.add(render::Ellipse{{c.mean_m.x(), c.mean_m.y()}, c.covariance_m2.x(), c.covariance_m2.y(), c.covariance_m2.z(), 2.0,
-                                render::with_alpha(kMessage, 0.18f), darker(kMessage), 2});
-      centres.positions_m.push_back({c.mean_m.x(), c.mean_m.y()});
-    }
-    scene.add(std::move(centres));
+    if (g.points.size() <= 24) scene.add(std::move(rings));
   } else {
-    std::vector<Eigen::Vector2d> points;
-    std::vector<double> weights;
-    localization::message_representatives(message, points, weights);
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      const float size = static_cast<float>(5.0 + 14.0 * std::sqrt(weights[i]));
-      scene.add(render::Markers{{vec(points[i])}, render::MarkerShape::kCircle, render::with_alpha(kMessage, 0.85f), size, true, 1});
-      scene.add(render::Markers{{vec(points[i])}, render::MarkerShape::kCircle, kBlack, size + 1, false, 1});
+    for (std::size_t i = 0; i < g.points.size(); ++i) {
+      const float size = static_cast<float>(5.0 + 14.0 * std::sqrt(g.weights[i]));
+      scene.add(render::Markers{{vec(g.points[i])}, render::MarkerShape::kCircle, render::with_alpha(kMessage, 0.85f), size, true, 1});
+      scene.add(render::Markers{{vec(g.points[i])}, render::MarkerShape::kCircle, kBlack, size + 1, false, 1});
     }
   }
 }
@@ -140,30 +137,6 @@ std::string printed(const char* pattern, double a) {
   char buffer[96];
   std::snprintf(buffer, sizeof buffer, pattern, a);
   return buffer;
-}
-
-const char* message_kind(const localization::ExchangeMessage& m) {
-  switch (m.payload.index()) {
-    case 0: return "points";
-    case 1: return "DET leaves";
-    case 2: return "clusters";
-    default: return "Gaussians";
-  }
-}
-
-std::size_t message_size(const localization::ExchangeMessage& m) {
-  return std::visit(
-      [](const auto& payload) -> std::size_t {
-        using T = std::decay_t<decltype(payload)>;
-        if constexpr (std::is_same_v<T, localization::PointsPayload>) {
-          return payload.points.size();
-        } else if constexpr (std::is_same_v<T, localization::DetPayload>) {
-          return payload.leaves.size();
-        } else {
-          return payload.clusters.size();
-        }
-      },
-      m.payload);
 }
 
 // The panel: title, time, per-robot errors, traffic, then a legend whose swatches are drawn as
@@ -216,7 +189,7 @@ void add_panel(render::Scene& scene, const PictureLayout& layout, const RunView&
       const auto& m = *run.message;
       line("last: " + std::string(run.robots[m.sender].name) + " -> " + std::string(run.robots[m.receiver].name) +
            printed(" at %.1f s", run.message_sent_s), kMessage);
-      line("  " + std::to_string(message_size(m)) + " " + message_kind(m) + ", " + std::to_string(run.message_bytes) + " bytes",
+      line("  " + std::to_string(m.size()) + " " + std::string(m.method().info()->element) + ", " + std::to_string(run.message_bytes) + " bytes",
            kMessage);
     }
   } else {
@@ -470,12 +443,12 @@ std::vector<std::vector<Eigen::Vector2d>> planned_paths(const sim::SimWorld& wor
 }
 
 RunPictures::RunPictures(const scenarios::Scenario& scenario, const world::OccupancyGrid& grid,
-                         std::vector<std::vector<Eigen::Vector2d>> paths, const sim::LocalizationRunner* runner, std::string method,
+                         std::vector<std::vector<Eigen::Vector2d>> paths, const sim::LocalizationRunner* runner, localization::MethodId method,
                          std::filesystem::path dir, const FilmOptions& film, bool first_detection)
     : scenario_(scenario),
       paths_(std::move(paths)),
       runner_(runner),
-      method_(std::move(method)),
+      method_(method),
       dir_(std::move(dir)),
       film_(film),
       first_detection_pending_(first_detection),
@@ -521,7 +494,7 @@ void RunPictures::on_step_end(std::int64_t step) {
   truth_.on_step_end(step);
   step_ = step;
   if (first_detection_pending_) {
-    const bool sends = runner_ != nullptr && method_ != "mcl";
+    const bool sends = runner_ != nullptr && !method_.is_mcl();
     if (sends ? !runner_->exchanges().empty() : !detections_.empty()) {
       first_detection_pending_ = false;
       draw_still("first_detection.png", PictureKind::kFrame, sends ? "first exchange" : "first detection");
@@ -538,7 +511,7 @@ void RunPictures::finish() {
   video_.close();
   if (first_detection_pending_) {
     first_detection_pending_ = false;
-    draw_still("first_detection.png", PictureKind::kFrame, runner_ != nullptr && method_ != "mcl" ? "no exchange" : "no detection");
+    draw_still("first_detection.png", PictureKind::kFrame, runner_ != nullptr && !method_.is_mcl() ? "no exchange" : "no detection");
   }
   draw_still("summary.png", PictureKind::kSummary, "summary");
 }
@@ -549,7 +522,7 @@ RunView RunPictures::view(PictureKind kind, std::string title) {
   RunView v;
   v.kind = kind;
   v.scenario = scenario_.name;
-  v.method = runner_ != nullptr ? std::string_view(method_) : std::string_view();
+  v.method = runner_ != nullptr ? method_.name() : std::string_view();
   v.title = std::move(title);
   v.t_s = now_s();
   for (std::size_t i = 0; i < scenario_.robots.size(); ++i) {

@@ -136,11 +136,11 @@ std::vector<std::vector<Eigen::Vector2d>> planned_paths(const sim::SimWorld& wor
 class RunPictures final : public sim::EventSink {
  public:
   /// `paths` are the robots' planned paths; `runner` gives particles, estimates and messages (null
-  /// in `cmcl sim`); `method` is the exchange method's name (empty in `cmcl sim`). With
+  /// in `cmcl sim`); `method` is the exchange method (unused in `cmcl sim`). With
   /// `first_detection`, DIR/first_detection.png is drawn at the first message sent (for mcl, at the
   /// first detection). Throws std::runtime_error when the video or the frames folder cannot be made.
   RunPictures(const scenarios::Scenario& scenario, const world::OccupancyGrid& grid,
-              std::vector<std::vector<Eigen::Vector2d>> paths, const sim::LocalizationRunner* runner, std::string method,
+              std::vector<std::vector<Eigen::Vector2d>> paths, const sim::LocalizationRunner* runner, localization::MethodId method,
               std::filesystem::path dir, const FilmOptions& film, bool first_detection);
   ~RunPictures() override;
   RunPictures(const RunPictures&) = delete;
@@ -169,7 +169,7 @@ class RunPictures final : public sim::EventSink {
   const scenarios::Scenario& scenario_;
   std::vector<std::vector<Eigen::Vector2d>> paths_;
   const sim::LocalizationRunner* runner_;
-  std::string method_;
+  localization::MethodId method_;
   std::filesystem::path dir_;
   FilmOptions film_;
   bool first_detection_pending_;

@@ -66,7 +66,7 @@ int sim_command(const std::vector<std::string>& argv) {
                             {1, static_cast<std::uint32_t>(scenario.steps_per_second), seed, names});
     Progress progress("sim " + scenario.name);
     SimProgress reporter(progress, scenario.duration_s, scenario.steps_per_second);
-    RunPictures pictures(scenario, world.map().grid, planned_paths(simulation), nullptr, "", dir, film, false);
+    RunPictures pictures(scenario, world.map().grid, planned_paths(simulation), nullptr, localization::MethodId(), dir, film, false);
     sim::FanOut sinks({&recorder, &log, &reporter, &pictures});
     simulation.run(sinks);
     log.close();

@@ -23,16 +23,16 @@ const LocalizationMap& open_map() {
   return map;
 }
 
-/// Budgets: 64 elements for every method (the paper's protocol), and the paper's K = 8.
-ExchangeConfig config_for(int budget) {
+/// The method's defaults (the paper's K = 8, 20 DET leaves), or `size` elements where it has a size.
+ExchangeConfig config_for(std::optional<int> size) {
   ExchangeConfig c;
-  c.thinning_k = c.prorok_k = c.kmeans_k = budget;
+  if (size) c.set_size(*size);
   return c;
 }
 
-void BM_Compress(benchmark::State& state, ExchangeMethod method, int budget) {
+void BM_Compress(benchmark::State& state, MethodId method, std::optional<int> size) {
   const ParticleSet a = observer(10000);
-  const ExchangeConfig config = config_for(budget);
+  const ExchangeConfig config = config_for(size);
   Rng rng(2);
   std::size_t bytes = 0;
   for (auto _ : state) {
@@ -43,9 +43,9 @@ void BM_Compress(benchmark::State& state, ExchangeMethod method, int budget) {
   state.counters["bytes"] = static_cast<double>(bytes);
 }
 
-void BM_Fuse(benchmark::State& state, ExchangeMethod method, int budget) {
+void BM_Fuse(benchmark::State& state, MethodId method, std::optional<int> size) {
   const ParticleSet a = observer(10000);
-  const ExchangeConfig config = config_for(budget);
+  const ExchangeConfig config = config_for(size);
   Rng rng(3);
   const auto message = compress_belief(method, a, 3.0, 0.2, 0, 1, 0.0, config, rng);
   FilterConfig fc;
@@ -62,19 +62,22 @@ void BM_Fuse(benchmark::State& state, ExchangeMethod method, int budget) {
   }
 }
 
-#define CMCL_EXCHANGE_BENCH(name, method, budget)                                                       \
-  BENCHMARK_CAPTURE(BM_Compress, name, method, budget)->Unit(benchmark::kMillisecond);                 \
-  BENCHMARK_CAPTURE(BM_Fuse, name, method, budget)->Unit(benchmark::kMillisecond)
-
-CMCL_EXCHANGE_BENCH(naive, ExchangeMethod::kNaive, 64);
-CMCL_EXCHANGE_BENCH(thinning_64, ExchangeMethod::kThinning, 64);
-CMCL_EXCHANGE_BENCH(fox_20_leaves, ExchangeMethod::kFox, 64);
-CMCL_EXCHANGE_BENCH(prorok_64, ExchangeMethod::kProrok, 64);
-CMCL_EXCHANGE_BENCH(prorok_8, ExchangeMethod::kProrok, 8);
-CMCL_EXCHANGE_BENCH(kmeans_64, ExchangeMethod::kKMeans, 64);
-CMCL_EXCHANGE_BENCH(kmeans_8, ExchangeMethod::kKMeans, 8);
-CMCL_EXCHANGE_BENCH(compresspp_64, ExchangeMethod::kCompressPP, 64);
-
 }  // namespace
 
-BENCHMARK_MAIN();
+// Every method of the registry at its defaults, and at 64 elements (the paper's budget) where it
+// has a size: BM_Compress/<method> and BM_Compress/<method>_64, the same for BM_Fuse.
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  for (const MethodId method : MethodId::all()) {
+    if (method.is_mcl()) continue;
+    std::vector<std::pair<std::string, std::optional<int>>> variants{{std::string(method.name()), std::nullopt}};
+    if (!method.info()->size_meaning.empty()) variants.emplace_back(std::string(method.name()) + "_64", 64);
+    for (const auto& [name, size] : variants) {
+      benchmark::RegisterBenchmark(("BM_Compress/" + name).c_str(), BM_Compress, method, size)->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("BM_Fuse/" + name).c_str(), BM_Fuse, method, size)->Unit(benchmark::kMillisecond);
+    }
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -20,7 +20,7 @@ namespace cmcl::eval {
 namespace fs = std::filesystem;
 
 std::string EvaluationTask::key() const {
-  return scenario + "__" + localization::method_name(method) + "__r" + std::to_string(repeat);
+  return scenario + "__" + std::string(method.name()) + "__r" + std::to_string(repeat);
 }
 
 std::vector<std::string> suite_files(const std::string& suite, const std::string& paper_suite_dir) {
@@ -48,7 +48,7 @@ std::vector<std::string> suite_files(const std::string& suite, const std::string
   return files;
 }
 
-std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, const std::vector<localization::ExchangeMethod>& methods,
+std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, const std::vector<localization::MethodId>& methods,
                                        int repeats, bool quick, int shard_index, int shard_count) {
   std::vector<EvaluationTask> tasks;
   std::set<std::string> environments_seen;
@@ -155,7 +155,7 @@ std::string results_csv_header() {
 
 std::string results_csv_row(const EvaluationResult& r) {
   std::ostringstream s;
-  s << r.task.scenario << "," << r.task.environment << "," << localization::method_name(r.task.method) << "," << r.task.repeat << ","
+  s << r.task.scenario << "," << r.task.environment << "," << r.task.method.name() << "," << r.task.repeat << ","
     << r.robot << "," << r.seed << "," << (r.received_message ? 1 : 0) << "," << (r.metrics.success ? 1 : 0) << ","
     << number(r.metrics.t0_s) << "," << optional_number(r.metrics.convergence_s) << "," << optional_number(r.metrics.ate_position_m)
     << "," << optional_number(r.metrics.ate_heading_rad) << "," << number(r.metrics.mean_position_error_m) << ","
@@ -181,7 +181,9 @@ std::vector<EvaluationResult> parse_results_csv(const std::string& text, const s
       EvaluationResult r;
       r.task.scenario = f[0];
       r.task.environment = f[1];
-      if (!localization::parse_method(f[2], r.task.method)) throw std::runtime_error("unknown method " + f[2]);
+      const auto method = localization::MethodId::parse(f[2]);
+      if (!method) throw std::runtime_error("unknown method " + f[2]);
+      r.task.method = *method;
       r.task.repeat = std::stoi(f[3]);
       r.robot = f[4];
       r.seed = std::stoull(f[5]);

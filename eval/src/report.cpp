@@ -15,8 +15,6 @@
 namespace cmcl::eval {
 namespace {
 
-using localization::ExchangeMethod;
-
 /// Paper Table III (simulated environments): success rate % and convergence time s.
 struct PaperCell {
   double success_pct;
@@ -34,8 +32,6 @@ const std::map<std::string, std::map<std::string, PaperCell>> kPaperTable = {
 /// Paper's message sizes for 10000 particles, bytes (Sec. VI-B).
 const std::map<std::string, std::string> kPaperBytes = {
     {"naive", "120 kB"}, {"thinning", "-"}, {"fox", "about 1 kB"}, {"prorok", "256 B"}, {"kmeans", "192 B"}, {"compresspp", "512 B"}};
-
-const char* kMethodOrder[] = {"mcl", "thinning", "naive", "fox", "prorok", "kmeans", "compresspp"};
 
 struct Cell {
   int runs = 0;
@@ -58,7 +54,7 @@ Aggregate aggregate(const std::vector<EvaluationResult>& results) {
   Aggregate a;
   std::set<std::string> envs, methods;
   for (const auto& r : results) {
-    const std::string m = localization::method_name(r.task.method);
+    const std::string m(r.task.method.name());
     envs.insert(r.task.environment);
     methods.insert(m);
     Cell& c = a.cells[{m, r.task.environment}];
@@ -73,8 +69,8 @@ Aggregate aggregate(const std::vector<EvaluationResult>& results) {
     }
   }
   a.environments.assign(envs.begin(), envs.end());
-  for (const char* m : kMethodOrder) {
-    if (methods.count(m)) a.methods.push_back(m);
+  for (const auto id : localization::MethodId::all()) {  // registry order, MCL first
+    if (methods.count(std::string(id.name()))) a.methods.push_back(std::string(id.name()));
   }
   return a;
 }
@@ -215,7 +211,7 @@ void write_report(const std::vector<EvaluationResult>& results, const std::strin
       for (int tau = 0; tau <= kCurveSeconds; ++tau) {
         int runs = 0, within_count = 0;
         for (const auto& r : sorted) {
-          if (r.task.environment != e || localization::method_name(r.task.method) != m || r.within_per_second.empty()) continue;
+          if (r.task.environment != e || r.task.method.name() != m || r.within_per_second.empty()) continue;
           ++runs;
           // A run that has ended counts as it was at its last sample.
           const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(tau), r.within_per_second.size() - 1);

@@ -24,8 +24,8 @@ std::optional<RangeBearing> detect(const b2World& world, const b2Body* observer,
                                    const CameraConfig& config, localization::Rng& rng) {
   if (!can_see(world, observer, target, map_T_observer, map_T_target, config)) return std::nullopt;
   const RangeBearing truth = relative_range_bearing(map_T_observer, map_T_target);
-  const double range = truth.range_m + config.sigma_range_rel * truth.range_m * rng.normal();
-  const double bearing = localization::wrap_angle(truth.bearing_rad + config.sigma_bearing_rad * rng.normal());
+  const double range = truth.range_m + config.noise.sigma_range_rel * truth.range_m * rng.normal();
+  const double bearing = localization::wrap_angle(truth.bearing_rad + config.noise.sigma_bearing_rad * rng.normal());
   return RangeBearing{std::max(range, 0.0), bearing};
 }
 

@@ -175,8 +175,8 @@ RobotSpec read_robot(const YamlNode& node, int steps_per_second) {
     read_fov(*camera, c.fov_rad);
     read(*camera, "range_max_m", Bound::kPositive, c.range_max_m);
     read_rate(*camera, "rate_hz", c.rate_hz);
-    read(*camera, "sigma_range_rel", Bound::kNonNegative, c.sigma_range_rel);
-    read(*camera, "sigma_bearing_rad", Bound::kNonNegative, c.sigma_bearing_rad);
+    read(*camera, "sigma_range_rel", Bound::kNonNegative, c.noise.sigma_range_rel);
+    read(*camera, "sigma_bearing_rad", Bound::kNonNegative, c.noise.sigma_bearing_rad);
   }
   if (const auto odometry = node.find("odometry")) {
     odometry->expect_keys({"alpha"});
@@ -414,8 +414,8 @@ void write_robot(std::ostream& out, const RobotSpec& r) {
       << ", rate_hz: " << l.rate_hz << ", noise_m: " << n(l.noise_m) << "}\n";
   const auto& c = r.camera;
   out << "    camera: {enabled: " << (r.camera_enabled ? "true" : "false") << ", " << fov_text(c.fov_rad)
-      << ", range_max_m: " << n(c.range_max_m) << ", rate_hz: " << c.rate_hz << ", sigma_range_rel: " << n(c.sigma_range_rel)
-      << ", sigma_bearing_rad: " << n(c.sigma_bearing_rad) << "}\n";
+      << ", range_max_m: " << n(c.range_max_m) << ", rate_hz: " << c.rate_hz << ", sigma_range_rel: " << n(c.noise.sigma_range_rel)
+      << ", sigma_bearing_rad: " << n(c.noise.sigma_bearing_rad) << "}\n";
   const auto& a = r.odometry.alpha;
   out << "    odometry: {alpha: " << list_text({a[0], a[1], a[2]}) << "}\n";
 }

@@ -26,6 +26,8 @@ LocalizationRunner::LocalizationRunner(const scenarios::Scenario& scenario, cons
       odometry_(scenario.robots.size()),
       channel_(scenario.channel, localization::Rng::stream(seed, "channel")) {
   for (const auto& spec : scenario.robots) {
+    exchange_configs_.push_back(config.exchange);
+    exchange_configs_.back().noise = spec.camera.noise;
     exchange_rngs_.push_back(localization::Rng::stream(seed, spec.name + "/exchange"));
     auto filter = std::make_unique<localization::ParticleFilter>(map, config.filter,
                                                                  localization::Rng::stream(seed, spec.name + "/filter"));
@@ -76,7 +78,7 @@ void LocalizationRunner::exchange(std::int64_t step, const Detection& d) {
   last_sent_from_[key] = now;
   const double t = step_time_s(step, scenario_.steps_per_second);
   auto& first = first_message_s_[static_cast<std::size_t>(d.target)];
-  if (config_.method == localization::ExchangeMethod::kNone) {
+  if (config_.method.is_mcl()) {
     // Single-robot MCL sends nothing; t0 is when the first message would have arrived.
     if (!first) first = channel_.delivery_time(t, 0);
     return;
@@ -86,7 +88,7 @@ void LocalizationRunner::exchange(std::int64_t step, const Detection& d) {
   auto message = localization::compress_belief(config_.method, filters_[static_cast<std::size_t>(d.observer)]->particles(),
                                                d.measurement.range_m, d.measurement.bearing_rad,
                                                static_cast<std::uint16_t>(d.observer), static_cast<std::uint16_t>(d.target), t,
-                                               config_.exchange, exchange_rngs_[static_cast<std::size_t>(d.observer)]);
+                                               exchange_config(d.observer), exchange_rngs_[static_cast<std::size_t>(d.observer)]);
   auto bytes = localization::encode_message(message);
   const double compress_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   ExchangeRecord record{t, std::nullopt, d.observer, d.target, bytes.size(), compress_ms, 0.0, std::move(message)};
@@ -99,7 +101,7 @@ void LocalizationRunner::deliver(double now_s) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     const auto message = localization::decode_message(packet.bytes);
-    localization::fuse_belief(message, *filters_[static_cast<std::size_t>(packet.receiver)], config_.exchange);
+    localization::fuse_belief(message, *filters_[static_cast<std::size_t>(packet.receiver)], exchange_config(message.sender));
     const double fuse_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     auto& first = first_message_s_[static_cast<std::size_t>(packet.receiver)];
     if (!first) first = packet.deliver_s;

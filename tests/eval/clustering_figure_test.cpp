@@ -14,7 +14,11 @@ TEST(ClusteringFigure, CasesHaveTwentyPointsPerBlob) {
 
 TEST(ClusteringFigure, EveryMethodGivesEightRepresentatives) {
   const auto c = make_clustering_case(true, 2);
-  for (const auto method : kFigureMethods) EXPECT_EQ(clustering_representatives(method, c, 2).size(), 8u) << method_name(method);
+  for (const auto method : figure_methods()) {
+    // DET leaves need 50 hypotheses each: 100 points make at most 2.
+    const std::size_t expected = method == localization::MethodId::of<localization::Fox>() ? 2u : 8u;
+    EXPECT_EQ(clustering_representatives(method, c, 2).size(), expected) << method.name();
+  }
 }
 
 // Paper Fig. 6: Compress++ keeps a representative on every blob.
@@ -23,7 +27,7 @@ TEST(ClusteringFigure, CompressPlusPlusCoversEveryBlobInAtLeast18Of20Seeds) {
     int full = 0;
     for (std::uint64_t seed = 0; seed < 20; ++seed) {
       const auto c = make_clustering_case(with_centre, seed);
-      full += covered_blobs(c, clustering_representatives(localization::ExchangeMethod::kCompressPP, c, seed)) ==
+      full += covered_blobs(c, clustering_representatives(localization::MethodId::of<localization::CompressPP>(), c, seed)) ==
               static_cast<int>(c.blob_centres.size());
     }
     EXPECT_GE(full, 18) << (with_centre ? "with centre" : "without centre");

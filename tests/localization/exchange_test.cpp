@@ -1,5 +1,6 @@
-#include "cmcl/localization/clustering.hpp"
-#include "cmcl/localization/det_tree.hpp"
+// Method-specific behaviour of the exchange; the checks every method shares are in
+// exchange_methods_test.cpp.
+
 #include "cmcl/localization/exchange.hpp"
 #include "cmcl/localization/exchange_codec.hpp"
 
@@ -11,9 +12,6 @@
 namespace cmcl::localization {
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
-const ExchangeMethod kAll[] = {ExchangeMethod::kNaive, ExchangeMethod::kThinning, ExchangeMethod::kFox,
-                               ExchangeMethod::kProrok, ExchangeMethod::kKMeans, ExchangeMethod::kCompressPP};
 
 /// Observer particles in two clusters with random headings, weights uneven.
 ParticleSet observer_set(std::size_t n, std::uint64_t seed) {
@@ -35,73 +33,12 @@ ParticleSet receiver_set(std::size_t n, std::uint64_t seed) {
   return p;
 }
 
-TEST(Exchange, MethodNamesRoundTrip) {
-  for (const ExchangeMethod m : kAll) {
-    ExchangeMethod parsed;
-    ASSERT_TRUE(parse_method(method_name(m), parsed));
-    EXPECT_EQ(parsed, m);
-  }
-  ExchangeMethod none;
-  EXPECT_TRUE(parse_method("mcl", none));
-  EXPECT_EQ(none, ExchangeMethod::kNone);
-  EXPECT_FALSE(parse_method("foxy", none));
-}
-
 TEST(Exchange, HypothesesFollowTheDetectionTransform) {
   ParticleSet p(1);
   p.set(0, {1.0, 2.0, std::numbers::pi / 2});
   const auto h = detection_hypotheses(p, 2.0, -std::numbers::pi / 2);  // straight along +x
   EXPECT_NEAR(h[0].x(), 3.0, 1e-12);
   EXPECT_NEAR(h[0].y(), 2.0, 1e-12);
-}
-
-TEST(Exchange, PointFusionMatchesBruteForce) {
-  const ParticleSet a = observer_set(2000, 1), b = receiver_set(500, 2);
-  const ExchangeConfig config;
-  for (const ExchangeMethod m : {ExchangeMethod::kNaive, ExchangeMethod::kThinning, ExchangeMethod::kCompressPP}) {
-    Rng rng(3);
-    const auto msg = compress_belief(m, a, 2.5, 0.4, 0, 1, 1.0, config, rng);
-    const auto& pts = std::get<PointsPayload>(msg.payload).points;
-    EXPECT_EQ(pts.size(), m == ExchangeMethod::kNaive ? 2000u : m == ExchangeMethod::kThinning ? 64u : 32u);
-    const auto f = message_likelihood(msg, b, config);
-    const double var = std::pow(0.05 * 2.5, 2) + std::pow(2.5 * 0.03, 2);
-    for (std::size_t i = 0; i < b.size(); i += 7) {
-      double oracle = 0.0;
-      for (const auto& d : pts) {
-        const double dx = b.x[i] - d.x(), dy = b.y[i] - d.y();
-        oracle += std::exp(-(dx * dx + dy * dy) / (2 * var)) / (kTwoPi * var);
-      }
-      oracle /= static_cast<double>(pts.size());
-      EXPECT_NEAR(f[i], oracle, 1e-9 * (1 + oracle)) << method_name(m) << " " << i;
-    }
-  }
-}
-
-TEST(Exchange, ProrokFusionMatchesBruteForce) {
-  const ParticleSet a = observer_set(3000, 4), b = receiver_set(400, 5);
-  const ExchangeConfig config;
-  Rng rng(6);
-  const auto msg = compress_belief(ExchangeMethod::kProrok, a, 3.0, -0.2, 0, 1, 0.0, config, rng);
-  const auto& clusters = std::get<ProrokPayload>(msg.payload).clusters;
-  ASSERT_EQ(clusters.size(), 8u);
-  double total = 0;
-  for (const auto& c : clusters) total += c.weight;
-  EXPECT_NEAR(total, 1.0, 1e-5);
-  const auto f = message_likelihood(msg, b, config);
-  for (std::size_t i = 0; i < b.size(); i += 5) {
-    double oracle = 0.0;
-    for (const auto& c : clusters) {
-      const double dx = b.x[i] - c.centroid.x(), dy = b.y[i] - c.centroid.y();
-      const double rho = std::hypot(dx, dy);
-      double db = std::atan2(dy, dx) - c.centroid.z() - c.mean.y();
-      while (db >= std::numbers::pi) db -= kTwoPi;
-      while (db < -std::numbers::pi) db += kTwoPi;
-      const double dr = rho - c.mean.x();
-      oracle += c.weight * std::exp(-0.5 * (dr * dr / c.variance.x() + db * db / c.variance.y())) /
-                (kTwoPi * std::sqrt(double(c.variance.x()) * c.variance.y()));
-    }
-    EXPECT_NEAR(f[i], oracle, 1e-9 * (1 + oracle)) << i;
-  }
 }
 
 TEST(Exchange, ProrokSplitsTheLargestSingleAxisVarianceAtTheMean) {
@@ -118,7 +55,7 @@ TEST(Exchange, ProrokSplitsTheLargestSingleAxisVarianceAtTheMean) {
   EXPECT_NEAR(two.clusters[0].mean.y(), 0.0, 0.05);
 }
 
-TEST(Exchange, KMeansFusionMatchesBruteForceAndFindsBlobs) {
+TEST(Exchange, KMeansFindsBlobs) {
   std::vector<Eigen::Vector2d> pts;
   Rng rng(7);
   const Eigen::Vector2d centres[4] = {{0, 3}, {3, 0}, {0, -3}, {-3, 0}};
@@ -136,25 +73,10 @@ TEST(Exchange, KMeansFusionMatchesBruteForceAndFindsBlobs) {
   ASSERT_EQ(one.size(), 1u);
   EXPECT_FLOAT_EQ(one[0].weight, 1.0f);
 
-  const ParticleSet a = observer_set(2000, 8), b = receiver_set(300, 9);
-  const ExchangeConfig config;
+  const ParticleSet a = observer_set(2000, 8);
   Rng r2(10);
-  const auto msg = compress_belief(ExchangeMethod::kKMeans, a, 2.0, 0.1, 0, 1, 0.0, config, r2);
-  const auto& km = std::get<KMeansPayload>(msg.payload).clusters;
-  EXPECT_EQ(km.size(), 8u);
-  const double var = config.noise.isotropic_variance_m2(2.0);
-  const auto f = message_likelihood(msg, b, config);
-  for (std::size_t i = 0; i < b.size(); i += 3) {
-    double oracle = 0.0;
-    for (const auto& c : km) {
-      const double sxx = c.covariance_m2.x() + var, sxy = c.covariance_m2.y(), syy = c.covariance_m2.z() + var;
-      const double det = sxx * syy - sxy * sxy;
-      const double dx = b.x[i] - c.mean_m.x(), dy = b.y[i] - c.mean_m.y();
-      const double q = (syy * dx * dx - 2 * sxy * dx * dy + sxx * dy * dy) / det;
-      oracle += c.weight * std::exp(-0.5 * q) / (kTwoPi * std::sqrt(det));
-    }
-    EXPECT_NEAR(f[i], oracle, 1e-9 * (1 + oracle)) << i;
-  }
+  const auto msg = compress_belief(MethodId::of<KMeans>(), a, 2.0, 0.1, 0, 1, 0.0, {}, r2);
+  EXPECT_EQ(msg.size(), 8u);
 }
 
 TEST(Exchange, DensityTreeIsANormalisedPartition) {
@@ -184,7 +106,7 @@ TEST(Exchange, FuseReweightsResamplesAndReciprocalSamples) {
   const ParticleSet a = observer_set(4000, 12);
   const ExchangeConfig config;
   Rng rng(13);
-  const auto msg = compress_belief(ExchangeMethod::kThinning, a, 2.0, 0.0, 0, 1, 0.0, config, rng);
+  const auto msg = compress_belief(MethodId::of<Thinning>(), a, 2.0, 0.0, 0, 1, 0.0, config, rng);
   // A receiver filter spread uniformly: after fusion most particles sit near the hypotheses.
   GridGeometry g{200, 200, 0.05, {-5, -5}};
   LocalizationMap map(g, std::vector<float>(40000, 1.0f), std::vector<std::uint8_t>(40000, 1));
@@ -206,9 +128,8 @@ TEST(Exchange, FuseReweightsResamplesAndReciprocalSamples) {
 TEST(Exchange, ReciprocalFractionIsAlpha) {
   const ExchangeConfig config;
   ExchangeMessage msg;
-  msg.method = ExchangeMethod::kThinning;
   msg.range_m = 1.0f;
-  msg.payload = PointsPayload{{Eigen::Vector2f(100.0f, 100.0f)}};  // far from everything: a replaced particle is obvious
+  msg.payload = MethodPayload<Thinning>{{{Eigen::Vector2f(100.0f, 100.0f)}}};  // far from everything: a replaced particle is obvious
   GridGeometry g{10, 10, 1.0, {0, 0}};
   LocalizationMap map(g, std::vector<float>(100, 1.0f), std::vector<std::uint8_t>(100, 1));
   FilterConfig fc;
@@ -221,32 +142,10 @@ TEST(Exchange, ReciprocalFractionIsAlpha) {
   EXPECT_NEAR(replaced / 50000.0, 0.06, 4 * std::sqrt(0.06 * 0.94 / 50000));
 }
 
-TEST(ExchangeCodec, DecodeOfEncodeIsTheIdentity) {
-  const ParticleSet a = observer_set(10000, 16);
-  const ExchangeConfig config;
-  for (const ExchangeMethod m : kAll) {
-    Rng rng(17);
-    const auto msg = compress_belief(m, a, 4.0, 0.7, 3, 9, 12.25, config, rng);
-    const auto bytes = encode_message(msg);
-    const auto back = decode_message(bytes);
-    EXPECT_EQ(back.method, m);
-    EXPECT_EQ(back.sender, 3);
-    EXPECT_EQ(back.receiver, 9);
-    EXPECT_EQ(back.time_s, 12.25);
-    EXPECT_EQ(encode_message(back), bytes) << method_name(m);
-    // Message sizes: float32 payload plus the 32-byte header and trailer.
-    const std::size_t expected_payload = m == ExchangeMethod::kNaive ? 10000u * 8 : m == ExchangeMethod::kKMeans ? 8u * 24 : m == ExchangeMethod::kProrok ? 8u * 32 : m == ExchangeMethod::kFox ? (bytes.size() - kMessageOverheadBytes) : 64u * 8;
-    EXPECT_EQ(bytes.size(), expected_payload + kMessageOverheadBytes) << method_name(m);
-    // Fusing the decoded message gives exactly what fusing the original gives.
-    const ParticleSet b = receiver_set(200, 18);
-    EXPECT_EQ(message_likelihood(back, b, config), message_likelihood(msg, b, config));
-  }
-}
-
 TEST(ExchangeCodec, MalformedBytesAreRejected) {
   const ParticleSet a = observer_set(1000, 19);
   Rng rng(20);
-  const auto bytes = encode_message(compress_belief(ExchangeMethod::kKMeans, a, 2.0, 0.0, 0, 1, 0.0, {}, rng));
+  const auto bytes = encode_message(compress_belief(MethodId::of<KMeans>(), a, 2.0, 0.0, 0, 1, 0.0, {}, rng));
   EXPECT_THROW(decode_message(std::span(bytes).first(bytes.size() - 1)), MessageError);
   EXPECT_THROW(decode_message({}), MessageError);
   auto version = bytes;
@@ -260,7 +159,8 @@ TEST(ExchangeCodec, MalformedBytesAreRejected) {
 TEST(ExchangeCodec, RandomAndMutatedBuffersNeverCrash) {
   const ParticleSet a = observer_set(500, 21);
   std::vector<std::vector<std::uint8_t>> valid;
-  for (const ExchangeMethod m : kAll) {
+  for (const MethodId m : MethodId::all()) {
+    if (m.is_mcl()) continue;
     Rng rng(22);
     valid.push_back(encode_message(compress_belief(m, a, 3.0, 0.2, 0, 1, 0.0, {}, rng)));
   }

@@ -70,8 +70,8 @@ void expect_identical(const Scenario& expected, const Scenario& actual) {
     EXPECT_EQ(a.camera.fov_rad, e.camera.fov_rad);
     EXPECT_EQ(a.camera.range_max_m, e.camera.range_max_m);
     EXPECT_EQ(a.camera.rate_hz, e.camera.rate_hz);
-    EXPECT_EQ(a.camera.sigma_range_rel, e.camera.sigma_range_rel);
-    EXPECT_EQ(a.camera.sigma_bearing_rad, e.camera.sigma_bearing_rad);
+    EXPECT_EQ(a.camera.noise.sigma_range_rel, e.camera.noise.sigma_range_rel);
+    EXPECT_EQ(a.camera.noise.sigma_bearing_rad, e.camera.noise.sigma_bearing_rad);
     EXPECT_EQ(a.odometry.alpha, e.odometry.alpha);
     EXPECT_EQ(a.filter_init, e.filter_init);
     EXPECT_EQ(a.tracking_sigma, e.tracking_sigma);
@@ -176,7 +176,7 @@ TEST(ScenarioIo, ValuesAreReadAsWritten) {
   EXPECT_EQ(a.camera.fov_rad, std::numbers::pi / 2);  // fov_deg: 90
   EXPECT_EQ(a.camera.range_max_m, 8.0);
   EXPECT_EQ(a.camera.rate_hz, 12);
-  EXPECT_EQ(a.camera.sigma_range_rel, defaults.camera.sigma_range_rel);
+  EXPECT_EQ(a.camera.noise.sigma_range_rel, defaults.camera.noise.sigma_range_rel);
   EXPECT_TRUE(a.camera_enabled);
 
   const RobotSpec& b = s.robots[1];

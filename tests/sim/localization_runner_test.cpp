@@ -105,7 +105,7 @@ TEST(LocalizationRunner, ExchangesFlowBothWaysBetweenThreeRobots) {
   const auto map = make_localization_map(world.map().grid);
   RunnerConfig config;
   config.filter.particles = 1000;
-  config.method = localization::ExchangeMethod::kThinning;
+  config.method = localization::MethodId::of<localization::Thinning>();
   LocalizationRunner runner(scenario, map, config, 8);
   Simulation simulation(world, 8);
   simulation.run(runner);

@@ -23,13 +23,11 @@ struct ClusteringCase {
 ClusteringCase make_clustering_case(bool with_centre, std::uint64_t seed);
 
 /// Methods compared in the figure, in drawing order.
-inline const localization::ExchangeMethod kFigureMethods[] = {localization::ExchangeMethod::kCompressPP,
-                                                             localization::ExchangeMethod::kThinning,
-                                                             localization::ExchangeMethod::kProrok,
-                                                             localization::ExchangeMethod::kKMeans};
+/// Every method that compresses (all but naive), in registry order.
+std::vector<localization::MethodId> figure_methods();
 
 /// The 8 representatives of `method` (Compress++ gives 8 from 64 pre-thinned points).
-std::vector<Eigen::Vector2d> clustering_representatives(localization::ExchangeMethod method, const ClusteringCase& input,
+std::vector<Eigen::Vector2d> clustering_representatives(localization::MethodId method, const ClusteringCase& input,
                                                         std::uint64_t seed);
 
 /// Blobs with at least one representative within 0.25 m of their square.

@@ -18,7 +18,7 @@ struct EvaluationTask {
   std::string scenario_file;
   std::string scenario;       ///< its name
   std::string environment;    ///< env1, env2, env3 or the map file's stem
-  localization::ExchangeMethod method = localization::ExchangeMethod::kNone;
+  localization::MethodId method;  ///< single-robot MCL unless set
   int repeat = 0;
   /// Unique name, also the file name of its result: scenario__method__rK.
   std::string key() const;
@@ -50,7 +50,7 @@ std::vector<std::string> suite_files(const std::string& suite, const std::string
 
 /// Tasks for the files: every method and repeat; `quick` keeps one scenario per environment and
 /// one repeat; a shard (index in [0, count)) keeps every count-th task.
-std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, const std::vector<localization::ExchangeMethod>& methods,
+std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, const std::vector<localization::MethodId>& methods,
                                        int repeats, bool quick, int shard_index, int shard_count);
 
 /// Records the scenario's event log (simulating once) into `log_path` unless it exists.

@@ -6,16 +6,9 @@
 
 #include <cstdint>
 #include <span>
-#include <stdexcept>
 #include <vector>
 
 namespace cmcl::localization {
-
-/// Bytes that are not a valid message: truncated, corrupt, of an unknown version or method.
-class MessageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 inline constexpr std::uint8_t kMessageVersion = 1;
 /// Bytes of header and trailer around the payload.

@@ -2,6 +2,8 @@
 /// Plain configuration of a robot's body, drive and sensors, with the paper's defaults
 /// (docs/models.md). Units are in the names.
 
+#include "cmcl/localization/detection_noise.hpp"
+
 #include <array>
 
 namespace cmcl::robots {
@@ -43,8 +45,7 @@ struct CameraConfig {
   double fov_rad = 1.780235837034216; ///< 102 deg horizontal
   double range_max_m = 10.0;
   int rate_hz = 5;
-  double sigma_range_rel = 0.05;      ///< sigma_r = 0.05 r
-  double sigma_bearing_rad = 0.03;
+  localization::DetectionNoise noise;  ///< sigma_r = 0.05 r, sigma_bearing = 0.03 rad; fusion models the same
 };
 
 /// Odometry integrated from the body's true motion with noise proportional to it: each

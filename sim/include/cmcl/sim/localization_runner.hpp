@@ -22,8 +22,8 @@ localization::LocalizationMap make_localization_map(const world::OccupancyGrid& 
 struct RunnerConfig {
   localization::FilterConfig filter;  ///< particles set per scenario (paper: 10000, Env3 2000)
   int sample_rate_hz = 10;            ///< estimate and ground-truth sampling
-  localization::ExchangeMethod method = localization::ExchangeMethod::kNone;
-  localization::ExchangeConfig exchange;
+  localization::MethodId method;      ///< single-robot MCL unless set
+  localization::ExchangeConfig exchange;  ///< its detection noise is replaced by each observer camera's
   double gate_distance_m = 1.0;       ///< a new message to a robot after this much observer motion ...
   double gate_angle_rad = 0.45;       ///< ... or this much turning (paper Sec. III-B)
 };
@@ -69,6 +69,8 @@ class LocalizationRunner : public EventSink {
  private:
   void exchange(std::int64_t step, const Detection& d);
   void deliver(double now_s);
+  /// The exchange configuration with the detection noise of `observer`'s camera.
+  const localization::ExchangeConfig& exchange_config(int observer) const { return exchange_configs_[static_cast<std::size_t>(observer)]; }
 
   const scenarios::Scenario& scenario_;
   RunnerConfig config_;
@@ -79,6 +81,7 @@ class LocalizationRunner : public EventSink {
   std::vector<std::optional<double>> first_message_s_;
   std::vector<localization::Pose2> odometry_;
   std::vector<localization::Rng> exchange_rngs_;
+  std::vector<localization::ExchangeConfig> exchange_configs_;  ///< per observer
   std::map<std::pair<int, int>, localization::Pose2> last_sent_from_;  ///< (observer, target): observer odometry at the last send
   Channel channel_;
   std::vector<ExchangeRecord> exchanges_;

@@ -1,9 +1,9 @@
-#include "cmcl/localization/clustering.hpp"
+#include "cmcl/localization/exchange/prorok.hpp"
 
 #include "cmcl/localization/pose.hpp"
 
 #include <cmath>
-#include <limits>
+#include <numbers>
 
 namespace cmcl::localization {
 
@@ -90,75 +90,70 @@ ProrokPayload prorok_clusters(const ParticleSet& observer, std::span<const Eigen
   return out;
 }
 
-KMeansPayload kmeans_clusters(std::span<const Eigen::Vector2d> points, int k, int iterations, Rng& rng) {
-  KMeansPayload out;
-  const std::size_t n = points.size();
-  if (n == 0 || k < 1) return out;
-  // k-means++ seeding: the first centre uniformly, each next with probability proportional to the
-  // squared distance to the nearest centre so far; stop early when every point is a centre.
-  std::vector<Eigen::Vector2d> centres{points[rng.uniform_index(n)]};
-  std::vector<double> d2(n, std::numeric_limits<double>::infinity());
-  while (static_cast<int>(centres.size()) < k) {
-    double total = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      d2[i] = std::min(d2[i], (points[i] - centres.back()).squaredNorm());
-      total += d2[i];
+ProrokPayload Prorok::compress(const CompressInput& input, const Config& config, Rng&) {
+  return prorok_clusters(input.resampled, input.hypotheses, config.k, input.noise.range_variance_m2(input.range_m),
+                         input.noise.bearing_variance_rad2());
+}
+
+std::vector<double> Prorok::likelihood(const Payload& payload, const ParticleSet& receiver, double) {
+  // A cluster whose range term alone exceeds the cutoff contributes < exp(-cutoff / 2) of its
+  // peak: skipped.
+  std::vector<double> factor(receiver.size());
+  for (std::size_t i = 0; i < receiver.size(); ++i) {
+    double f = 0.0;
+    for (const auto& c : payload.clusters) {
+      const double vr = c.variance.x(), vb = c.variance.y();
+      const double dx = receiver.x[i] - c.centroid.x(), dy = receiver.y[i] - c.centroid.y();
+      const double dr = std::sqrt(dx * dx + dy * dy) - c.mean.x();
+      if (dr * dr / vr > kGaussianCutoff) continue;
+      const double db = wrap_angle(std::atan2(dy, dx) - c.centroid.z() - c.mean.y());
+      f += c.weight * std::exp(-0.5 * (dr * dr / vr + db * db / vb)) / (2.0 * std::numbers::pi * std::sqrt(vr * vb));
     }
-    if (!(total > 0.0)) break;
-    double u = rng.uniform01() * total;
-    std::size_t pick = n - 1;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (u < d2[i]) {
-        pick = i;
-        break;
-      }
-      u -= d2[i];
-    }
-    centres.push_back(points[pick]);
+    factor[i] = f;
   }
-  // Lloyd iterations; an empty cluster keeps its centre (and is dropped at the end if still empty).
-  const std::size_t kc = centres.size();
-  std::vector<std::size_t> label(n, 0);
-  const auto assign = [&] {
-    for (std::size_t i = 0; i < n; ++i) {
-      double best = std::numeric_limits<double>::infinity();
-      for (std::size_t c = 0; c < kc; ++c) {
-        const double d = (points[i] - centres[c]).squaredNorm();
-        if (d < best) best = d, label[i] = c;
-      }
-    }
-  };
-  for (int it = 0; it < iterations; ++it) {
-    assign();
-    std::vector<Eigen::Vector2d> sum(kc, Eigen::Vector2d::Zero());
-    std::vector<std::size_t> count(kc, 0);
-    for (std::size_t i = 0; i < n; ++i) sum[label[i]] += points[i], ++count[label[i]];
-    for (std::size_t c = 0; c < kc; ++c) {
-      if (count[c]) centres[c] = sum[c] / static_cast<double>(count[c]);
-    }
+  return factor;
+}
+
+std::optional<Eigen::Vector2d> Prorok::sample_proposal(const Payload& payload, double, Rng& rng) {
+  if (payload.clusters.empty()) return std::nullopt;
+  const auto& clusters = payload.clusters;
+  const auto& c = clusters[pick_by_weight(clusters.size(), [&](std::size_t i) { return double(clusters[i].weight); }, rng)];
+  const double rho = c.mean.x() + std::sqrt(c.variance.x()) * rng.normal();
+  const double beta = c.mean.y() + std::sqrt(c.variance.y()) * rng.normal();
+  const double a = c.centroid.z() + beta;
+  return c.centroid.head<2>().cast<double>() + rho * Eigen::Vector2d(std::cos(a), std::sin(a));
+}
+
+MessageGeometry Prorok::geometry(const Payload& payload) {
+  // Each cluster's mean hypothesis: the centroid moved by the mean range along the mean bearing.
+  MessageGeometry g;
+  double total = 0.0;
+  for (const auto& c : payload.clusters) {
+    const double a = c.centroid.z() + c.mean.y();
+    g.points.push_back(c.centroid.head<2>().cast<double>() + c.mean.x() * Eigen::Vector2d(std::cos(a), std::sin(a)));
+    g.weights.push_back(c.weight);
+    total += g.weights.back();
   }
-  assign();
-  std::vector<Eigen::Vector2d> means(kc, Eigen::Vector2d::Zero());
-  std::vector<std::size_t> counts(kc, 0);
-  for (std::size_t i = 0; i < n; ++i) means[label[i]] += points[i], ++counts[label[i]];
-  std::vector<Eigen::Matrix2d> covs(kc, Eigen::Matrix2d::Zero());
-  for (std::size_t c = 0; c < kc; ++c) {
-    if (counts[c]) means[c] /= static_cast<double>(counts[c]);
+  for (double& w : g.weights) w /= total;
+  return g;
+}
+
+void Prorok::encode(const Payload& payload, ByteWriter& w) {
+  for (const auto& c : payload.clusters) {
+    w.f32(c.centroid.x()), w.f32(c.centroid.y()), w.f32(c.centroid.z()), w.f32(c.weight);
+    w.f32(c.mean.x()), w.f32(c.mean.y()), w.f32(c.variance.x()), w.f32(c.variance.y());
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d d = points[i] - means[label[i]];
-    covs[label[i]] += d * d.transpose();
+}
+
+ProrokPayload Prorok::decode(ByteReader& r, std::size_t count) {
+  ProrokPayload p;
+  p.clusters.resize(count);
+  for (auto& c : p.clusters) {
+    c.centroid.x() = r.f32(), c.centroid.y() = r.f32(), c.centroid.z() = r.f32(), c.weight = r.f32();
+    c.mean.x() = r.f32(), c.mean.y() = r.f32(), c.variance.x() = r.f32(), c.variance.y() = r.f32();
+    require_valid(c.weight >= 0.0f && c.variance.x() > 0.0f && c.variance.y() > 0.0f, "invalid Prorok cluster");
   }
-  for (std::size_t c = 0; c < kc; ++c) {
-    const std::size_t count = counts[c];
-    if (count == 0) continue;
-    const Eigen::Vector2d mean = means[c];
-    const Eigen::Matrix2d cov = covs[c] / static_cast<double>(count);
-    out.clusters.push_back({mean.cast<float>(), Eigen::Vector3f(static_cast<float>(cov(0, 0)), static_cast<float>(cov(0, 1)),
-                                                                static_cast<float>(cov(1, 1))),
-                            static_cast<float>(static_cast<double>(count) / static_cast<double>(n))});
-  }
-  return out;
+  return p;
 }
 
 }  // namespace cmcl::localization

@@ -1,4 +1,4 @@
-#include "cmcl/localization/det_tree.hpp"
+#include "cmcl/localization/exchange/fox.hpp"
 
 #include <algorithm>
 #include <array>
@@ -112,6 +112,59 @@ double tree_density(const DetPayload& tree, const Eigen::Vector2d& p) {
     }
   }
   return 0.0;
+}
+
+namespace {
+double leaf_mass(const DetLeaf& l) {
+  const Eigen::Vector2f e = l.max_m - l.min_m;
+  return static_cast<double>(l.density) * e.x() * e.y();
+}
+}  // namespace
+
+DetPayload Fox::compress(const CompressInput& input, const Config& config, Rng&) {
+  return build_density_tree(input.hypotheses, config.max_leaves, config.min_leaf);
+}
+
+std::vector<double> Fox::likelihood(const Payload& payload, const ParticleSet& receiver, double) {
+  std::vector<double> factor(receiver.size());
+  for (std::size_t i = 0; i < receiver.size(); ++i) factor[i] = tree_density(payload, {receiver.x[i], receiver.y[i]});
+  return factor;
+}
+
+std::optional<Eigen::Vector2d> Fox::sample_proposal(const Payload& payload, double, Rng& rng) {
+  const auto& leaves = payload.leaves;
+  if (leaves.empty()) return std::nullopt;
+  const std::size_t k = pick_by_weight(leaves.size(), [&](std::size_t i) { return leaf_mass(leaves[i]); }, rng);
+  const double u = rng.uniform01(), v = rng.uniform01();
+  return leaves[k].min_m.cast<double>() + Eigen::Vector2d(u, v).cwiseProduct((leaves[k].max_m - leaves[k].min_m).cast<double>());
+}
+
+MessageGeometry Fox::geometry(const Payload& payload) {
+  MessageGeometry g;
+  double total = 0.0;
+  for (const auto& l : payload.leaves) {
+    const Eigen::Vector2d e = (l.max_m - l.min_m).cast<double>();
+    g.points.push_back(0.5 * (l.min_m + l.max_m).cast<double>());
+    g.weights.push_back(l.density * e.x() * e.y());  // the leaf's probability mass
+    total += g.weights.back();
+    g.boxes.push_back({l.min_m.cast<double>(), l.max_m.cast<double>(), l.density});
+  }
+  for (double& w : g.weights) w /= total;
+  return g;
+}
+
+void Fox::encode(const Payload& payload, ByteWriter& w) {
+  for (const auto& l : payload.leaves) w.f32(l.min_m.x()), w.f32(l.min_m.y()), w.f32(l.max_m.x()), w.f32(l.max_m.y()), w.f32(l.density);
+}
+
+DetPayload Fox::decode(ByteReader& r, std::size_t count) {
+  DetPayload p;
+  p.leaves.resize(count);
+  for (auto& l : p.leaves) {
+    l.min_m.x() = r.f32(), l.min_m.y() = r.f32(), l.max_m.x() = r.f32(), l.max_m.y() = r.f32(), l.density = r.f32();
+    require_valid(l.min_m.x() <= l.max_m.x() && l.min_m.y() <= l.max_m.y() && l.density >= 0.0f, "invalid DET leaf");
+  }
+  return p;
 }
 
 }  // namespace cmcl::localization

@@ -1,0 +1,24 @@
+#pragma once
+/// The camera's detection noise, one definition for the simulated camera and for the fusion that
+/// models it (paper Sec. V-A; docs/models.md, docs/exchange-methods.md).
+
+namespace cmcl::localization {
+
+/// Zero-mean noise on a detection at range r: sigma_range = rel * r, sigma_bearing. In the map
+/// frame fusion takes it as isotropic with variance (rel r)^2 + (r sigma_bearing)^2.
+struct DetectionNoise {
+  double sigma_range_rel = 0.05;
+  double sigma_bearing_rad = 0.03;
+
+  double range_variance_m2(double range_m) const {
+    const double s = sigma_range_rel * range_m;
+    return s * s;
+  }
+  double bearing_variance_rad2() const { return sigma_bearing_rad * sigma_bearing_rad; }
+  double isotropic_variance_m2(double range_m) const {
+    const double a = sigma_range_rel * range_m, b = range_m * sigma_bearing_rad;
+    return a * a + b * b;
+  }
+};
+
+}  // namespace cmcl::localization

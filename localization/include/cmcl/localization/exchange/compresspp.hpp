@@ -1,0 +1,17 @@
+#pragma once
+/// Compress++ (docs/exchange-methods.md#compresspp, docs/compress-plus-plus.md): a kernel-thinning
+/// coreset of about sqrt(n) hypotheses, the paper's method (Sec. III-D, Alg. 1).
+
+#include "cmcl/localization/exchange/point_sample.hpp"
+#include "cmcl/localization/kernel_thinning.hpp"
+
+namespace cmcl::localization {
+
+struct CompressPP : PointSampleMethod {
+  static constexpr MethodInfo kInfo{"compresspp", "Compress++ kernel-thinning coreset of about sqrt(n) points (the paper's)", 6, 2,
+                                    "points", ""};
+  using Config = CompressPPConfig;  ///< g = 3, lambda^2 = 1 m^2, delta = 0.5, 4 bins
+  static Payload compress(const CompressInput& input, const Config& config, Rng& rng);
+};
+
+}  // namespace cmcl::localization

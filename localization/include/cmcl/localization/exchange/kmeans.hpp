@@ -1,0 +1,57 @@
+#pragma once
+/// K-means exchange (docs/exchange-methods.md#kmeans): Lloyd's algorithm on the hypotheses from a
+/// seeded k-means++ start; each cluster sent as its mean, full covariance and weight, fused as a
+/// Gaussian mixture with the detection noise added.
+
+#include "cmcl/localization/exchange/method.hpp"
+
+namespace cmcl::localization {
+
+/// A Gaussian component: mean, full covariance (xx, xy, yy) and weight.
+struct GaussianCluster {
+  Eigen::Vector2f mean_m;
+  Eigen::Vector3f covariance_m2;  ///< xx, xy, yy (without detection noise)
+  float weight = 0.0f;
+};
+struct GaussianMixturePayload {
+  std::vector<GaussianCluster> clusters;
+};
+
+/// k-means++ seeding: the first centre uniformly, each next with probability proportional to the
+/// squared distance to the nearest centre so far; stops early when every point is a centre. One
+/// index draw, then one uniform draw per further centre.
+std::vector<Eigen::Vector2d> kmeans_plus_plus(std::span<const Eigen::Vector2d> points, int k, Rng& rng);
+
+/// K-means of equal-weight points: k-means++ start, `iterations` Lloyd iterations; empty clusters
+/// are dropped. Weights are the clusters' shares of the points.
+GaussianMixturePayload kmeans_clusters(std::span<const Eigen::Vector2d> points, int k, int iterations, Rng& rng);
+
+/// What K-means and the Gaussian mixture share: the likelihood sum_k W_k N(x; c_k, Sigma_k +
+/// sigma^2 I), its proposal, its geometry and its encoding (6 float32 per component).
+struct GaussianMixtureMethod {
+  using Payload = GaussianMixturePayload;
+  static std::vector<double> likelihood(const Payload& payload, const ParticleSet& receiver, double noise_variance_m2);
+  template <class Config>
+  static bool proposes(const Config&) {
+    return true;
+  }
+  /// A component chosen by weight, then a sample of it with the detection noise added.
+  static std::optional<Eigen::Vector2d> sample_proposal(const Payload& payload, double noise_variance_m2, Rng& rng);
+  static MessageGeometry geometry(const Payload& payload);
+  static std::size_t size(const Payload& payload) { return payload.clusters.size(); }
+  static void encode(const Payload& payload, ByteWriter& writer);
+  static Payload decode(ByteReader& reader, std::size_t count);
+};
+
+struct KMeans : GaussianMixtureMethod {
+  static constexpr MethodInfo kInfo{"kmeans", "K-means clusters as Gaussians (mean, covariance, weight)", 5, 6, "Gaussians",
+                                    "clusters (default 8)"};
+  struct Config {
+    int k = 8;           ///< clusters (paper K = 8)
+    int iterations = 5;  ///< Lloyd iterations
+  };
+  static Payload compress(const CompressInput& input, const Config& config, Rng& rng);
+  static void set_size(Config& config, int k) { config.k = k; }
+};
+
+}  // namespace cmcl::localization
