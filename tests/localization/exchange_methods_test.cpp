@@ -177,7 +177,13 @@ class ExchangeMethodTest : public ::testing::Test {
   }
   static const typename M::Payload& payload(const ExchangeMessage& m) { return std::get<MethodPayload<M>>(m.payload).value; }
 };
-TYPED_TEST_SUITE(ExchangeMethodTest, AsTestTypes<Methods>::type);
+struct MethodNames {
+  template <class M>
+  static std::string GetName(int) {
+    return std::string(M::kInfo.name);
+  }
+};
+TYPED_TEST_SUITE(ExchangeMethodTest, AsTestTypes<Methods>::type, MethodNames);
 
 TYPED_TEST(ExchangeMethodTest, CodecRoundTripIsTheIdentity) {
   const auto msg = this->message();
