@@ -79,6 +79,47 @@ TEST(Exchange, KMeansFindsBlobs) {
   EXPECT_EQ(msg.size(), 8u);
 }
 
+TEST(Exchange, GaussianMixtureRecoversBlobsAndTheirCovariances) {
+  // Four anisotropic blobs of different weights: EM with K = 4 finds each mean, covariance, weight.
+  Rng rng(31);
+  const Eigen::Vector2d centres[4] = {{0, 3}, {3, 0}, {0, -3}, {-3, 0}};
+  const double share[4] = {0.4, 0.3, 0.2, 0.1};
+  std::vector<Eigen::Vector2d> pts;
+  for (int b = 0; b < 4; ++b) {
+    for (int i = 0; i < static_cast<int>(4000 * share[b]); ++i) pts.push_back(centres[b] + Eigen::Vector2d(0.3 * rng.normal(), 0.1 * rng.normal()));
+  }
+  const std::vector<double> counts(pts.size(), 1.0);
+  Gmm::Config config;
+  config.k = 4;
+  const auto fit = fit_gaussian_mixture(pts, counts, config, rng).clusters;
+  ASSERT_EQ(fit.size(), 4u);
+  for (int b = 0; b < 4; ++b) {
+    const GaussianCluster* nearest = &fit[0];
+    for (const auto& c : fit) {
+      if ((c.mean_m.cast<double>() - centres[b]).norm() < (nearest->mean_m.cast<double>() - centres[b]).norm()) nearest = &c;
+    }
+    EXPECT_LT((nearest->mean_m.cast<double>() - centres[b]).norm(), 0.05) << b;
+    EXPECT_NEAR(nearest->weight, share[b], 0.01) << b;
+    EXPECT_NEAR(nearest->covariance_m2.x(), 0.09 + 1e-4, 0.015) << b;
+    EXPECT_NEAR(nearest->covariance_m2.z(), 0.01 + 1e-4, 0.003) << b;
+    EXPECT_NEAR(nearest->covariance_m2.y(), 0.0, 0.005) << b;
+  }
+}
+
+TEST(Exchange, GaussianMixtureOfOnePointKeepsTheFloor) {
+  // A belief collapsed to one particle: one component, covariance the floor, no NaN.
+  ParticleSet a(500);
+  for (std::size_t i = 0; i < a.size(); ++i) a.set(i, {1.0, 2.0, 0.5});
+  Rng rng(32);
+  const auto msg = compress_belief(MethodId::of<Gmm>(), a, 2.0, 0.0, 0, 1, 0.0, {}, rng);
+  const auto& c = std::get<MethodPayload<Gmm>>(msg.payload).value.clusters;
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_FLOAT_EQ(c[0].weight, 1.0f);
+  EXPECT_FLOAT_EQ(c[0].covariance_m2.x(), 1e-4f);
+  EXPECT_FLOAT_EQ(c[0].covariance_m2.z(), 1e-4f);
+  EXPECT_FLOAT_EQ(c[0].covariance_m2.y(), 0.0f);
+}
+
 TEST(Exchange, DensityTreeIsANormalisedPartition) {
   Rng rng(11);
   std::vector<Eigen::Vector2d> pts;

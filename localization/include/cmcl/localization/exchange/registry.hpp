@@ -5,6 +5,7 @@
 
 #include "cmcl/localization/exchange/compresspp.hpp"
 #include "cmcl/localization/exchange/fox.hpp"
+#include "cmcl/localization/exchange/gmm.hpp"
 #include "cmcl/localization/exchange/kmeans.hpp"
 #include "cmcl/localization/exchange/naive.hpp"
 #include "cmcl/localization/exchange/prorok.hpp"
@@ -57,7 +58,8 @@ using Methods = MethodList<
     Fox,
     Prorok,
     KMeans,
-    CompressPP>;
+    CompressPP,
+    Gmm>;
 // clang-format on
 
 /// A payload tagged with the method that made it: the alternatives of a message's variant.
