@@ -29,6 +29,8 @@ find_package(box2d REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
+find_package(nlohmann_json 3.2 REQUIRED)
+find_package(CLI11 REQUIRED)
 
 # Source revision, recorded in results: regenerated at every build (scripts/revision.cmake).
 add_custom_target(cmcl_revision
@@ -52,7 +54,7 @@ target_compile_definitions(cmcl_world PRIVATE CMCL_MAPS_DIR="${CMAKE_CURRENT_SOU
 cmcl_module(robots cmcl::world cmcl::localization box2d::box2d)
 cmcl_module(scenarios cmcl::world cmcl::robots yaml-cpp)
 cmcl_module(sim cmcl::world cmcl::robots cmcl::scenarios cmcl::localization box2d::box2d)
-cmcl_module(eval cmcl::localization cmcl::sim cmcl::render opencv_core opencv_imgproc opencv_imgcodecs)
+cmcl_module(eval cmcl::localization cmcl::sim cmcl::render nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 cmcl_module(render PkgConfig::OSMESA opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)

@@ -3,16 +3,11 @@
 #include "commands.hpp"
 #include "progress.hpp"
 
-#include "cmcl/eval/experiment.hpp"
 #include "cmcl/eval/report.hpp"
-#include "cmcl/localization/exchange.hpp"
-#include "cmcl/world/map_error.hpp"
+#include "cmcl/eval/suite.hpp"
 
-#include <atomic>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <mutex>
 #include <sstream>
 #include <thread>
 
@@ -41,53 +36,6 @@ std::vector<MethodId> parse_methods(const std::string& list) {
   return methods;
 }
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// Every result stored under `dir`/evaluations.
-std::vector<eval::EvaluationResult> stored_results(const fs::path& dir) {
-  std::vector<eval::EvaluationResult> all;
-  const fs::path folder = dir / "evaluations";
-  if (!fs::is_directory(folder)) throw world::InputError(dir.string(), "", "no evaluations folder: not an output of cmcl eval");
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(folder)) {
-    if (e.path().extension() == ".csv") files.push_back(e.path());
-  }
-  std::sort(files.begin(), files.end());
-  for (const auto& f : files) {
-    auto rows = eval::parse_results_csv(slurp(f), f.string());
-    all.insert(all.end(), rows.begin(), rows.end());
-  }
-  return all;
-}
-
-/// Runs `work(i)` for i in [0, n) on `jobs` threads, taking items in order.
-void parallel_for(std::size_t n, int jobs, const std::function<void(std::size_t)>& work) {
-  std::atomic<std::size_t> next{0};
-  std::mutex error_mutex;
-  std::exception_ptr error;
-  const auto worker = [&] {
-    for (std::size_t i; (i = next++) < n;) {
-      try {
-        work(i);
-      } catch (...) {
-        const std::lock_guard lock(error_mutex);
-        if (!error) error = std::current_exception();
-        next = n;
-      }
-    }
-  };
-  std::vector<std::thread> threads;
-  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
-  worker();
-  for (auto& t : threads) t.join();
-  if (error) std::rethrow_exception(error);
-}
-
 int run_eval(const std::vector<std::string>& argv) {
   const CommandSpec spec{
       "cmcl eval --suite paper -o DIR [--methods all|LIST] [--repeats R] [--jobs J] [--quick] [--shard I/N]",
@@ -103,6 +51,7 @@ int run_eval(const std::vector<std::string>& argv) {
        {"--methods", "LIST", "all (default) or e.g. mcl,compresspp"},
        {"--repeats", "R", "repeats per scenario and method (default 5)"},
        {"--jobs", "J", "parallel workers (default: the number of cores)"},
+       {"--threads", "T", "weighting threads per filter (default 1; results do not depend on it)"},
        {"--quick", "", "one scenario per environment, one repeat"},
        {"--shard", "I/N", "run only the I-th of N disjoint parts (1 <= I <= N)"}}};
   return run_command(spec, with_short_output_option(argv), [](const Args& args) {
@@ -125,54 +74,24 @@ int run_eval(const std::vector<std::string>& argv) {
       }
       if (shard_count < 1 || shard_index < 0 || shard_index >= shard_count) throw UsageError("--shard: expected 1 <= I <= N, got '" + *shard + "'");
     }
-    const fs::path dir = prepare_output_dir(args);
-    fs::create_directories(dir / "evaluations");
-    fs::create_directories(dir / "logs");
-
-    const auto files = eval::suite_files(*suite, CMCL_PAPER_SUITE_DIR);
-    const auto tasks = eval::make_tasks(files, methods, static_cast<int>(repeats), args.flag("--quick"), shard_index, shard_count);
-    std::vector<eval::EvaluationTask> todo;
-    for (const auto& t : tasks) {
-      if (!fs::exists(dir / "evaluations" / (t.key() + ".csv"))) todo.push_back(t);
-    }
-    std::cerr << tasks.size() << " evaluations, " << tasks.size() - todo.size() << " already done, " << jobs << " jobs\n";
-
-    // The sensor data of each scenario, recorded once.
-    std::vector<std::string> needed;
-    for (const auto& t : todo) {
-      if (std::find(needed.begin(), needed.end(), t.scenario_file) == needed.end()) needed.push_back(t.scenario_file);
-    }
-    const auto log_of = [&](const std::string& file) { return (dir / "logs" / (fs::path(file).stem().string() + ".log")).string(); };
-    parallel_for(needed.size(), static_cast<int>(jobs), [&](std::size_t i) { eval::record_log(needed[i], log_of(needed[i])); });
-
+    const auto threads = args.integer("--threads").value_or(1);
+    if (threads < 1 || threads > 256) throw UsageError("--threads: expected 1 to 256");
+    eval::SuiteSpec suite_spec{*suite, CMCL_PAPER_SUITE_DIR, prepare_output_dir(args).string(), methods, static_cast<int>(repeats),
+                               args.flag("--quick"), static_cast<int>(jobs), static_cast<int>(threads), shard_index, shard_count,
+                               CMCL_REVISION};
     Progress progress("eval");
-    std::mutex progress_mutex;
-    std::size_t done = 0;
-    parallel_for(todo.size(), static_cast<int>(jobs), [&](std::size_t i) {
-      const auto& task = todo[i];
-      const auto results = eval::evaluate(task, log_of(task.scenario_file), CMCL_REVISION);
-      std::string text = eval::results_csv_header() + "\n";
-      for (const auto& r : results) text += eval::results_csv_row(r) + "\n";
-      const fs::path file = dir / "evaluations" / (task.key() + ".csv");
-      std::ofstream((file.string() + ".partial")) << text;
-      fs::rename(file.string() + ".partial", file);  // complete results only, for resuming
-      const std::lock_guard lock(progress_mutex);
-      ++done;
-      progress.update(static_cast<double>(done), static_cast<double>(todo.size()),
-                      std::to_string(done) + "/" + std::to_string(todo.size()) + " " + task.key() + ",");
+    const auto results = eval::run_suite(suite_spec, [&](const eval::SuiteProgress& p) {
+      if (p.done == 0) {
+        std::cerr << p.tasks << " evaluations, " << p.already_done << " already done, " << jobs << " jobs\n";
+        return;
+      }
+      const std::size_t todo = p.tasks - p.already_done;
+      progress.update(static_cast<double>(p.done), static_cast<double>(todo),
+                      std::to_string(p.done) + "/" + std::to_string(todo) + " " + p.last + ",");
     });
     progress.finish();
-
-    // The report covers the tasks of this run (a shard covers its part only).
-    std::vector<eval::EvaluationResult> results;
-    for (const auto& t : tasks) {
-      const fs::path f = dir / "evaluations" / (t.key() + ".csv");
-      auto rows = eval::parse_results_csv(slurp(f), f.string());
-      results.insert(results.end(), rows.begin(), rows.end());
-    }
-    eval::write_report(results, dir.string());
-    std::cout << eval::success_table_markdown(results) << "\nwrote " << (dir / "table.md").string() << " in " << progress.elapsed_s()
-              << " s\n";
+    std::cout << eval::success_table_markdown(results) << "\nwrote " << (fs::path(suite_spec.output_dir) / "table.md").string() << " in "
+              << progress.elapsed_s() << " s\n";
     return 0;
   });
 }
@@ -198,20 +117,7 @@ int merge(const std::vector<std::string>& argv) {
   return run_command(spec, options, [&](const Args& args) {
     if (inputs.empty()) throw UsageError("missing DIR... to merge");
     const fs::path dir = prepare_output_dir(args);
-    fs::create_directories(dir / "evaluations");
-    std::vector<eval::EvaluationResult> all;
-    for (const auto& in : inputs) {
-      for (auto& r : stored_results(in)) all.push_back(std::move(r));
-    }
-    // One file per task, as cmcl eval writes them, so the merged folder resumes like any other.
-    std::map<std::string, std::string> by_task;
-    for (const auto& r : all) {
-      auto& text = by_task[r.task.key()];
-      if (text.empty()) text = eval::results_csv_header() + "\n";
-      text += eval::results_csv_row(r) + "\n";
-    }
-    for (const auto& [key, text] : by_task) std::ofstream(dir / "evaluations" / (key + ".csv")) << text;
-    eval::write_report(all, dir.string());
+    const auto all = eval::merge_suites(inputs, dir.string());
     std::cout << eval::success_table_markdown(all) << "\nwrote " << (dir / "table.md").string() << "\n";
     return 0;
   });

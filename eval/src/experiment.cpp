@@ -1,10 +1,6 @@
 #include "cmcl/eval/experiment.hpp"
 
-#include "cmcl/localization/exchange.hpp"
 #include "cmcl/scenarios/scenario_io.hpp"
-#include "cmcl/sim/event_log.hpp"
-#include "cmcl/sim/localization_runner.hpp"
-#include "cmcl/sim/simulation.hpp"
 #include "cmcl/world/map_error.hpp"
 
 #include <algorithm>
@@ -70,101 +66,104 @@ std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, co
 
 void record_log(const std::string& scenario_file, const std::string& log_path) {
   if (fs::exists(log_path)) return;
-  const scenarios::Scenario s = scenarios::load_scenario(scenario_file);
-  const sim::SimWorld world(s);
-  sim::Simulation simulation(world, s.seed);
-  std::vector<std::string> names;
-  for (const auto& r : s.robots) names.push_back(r.name);
   const std::string partial = log_path + ".partial";
-  {
-    sim::EventLogWriter log(partial, {1, static_cast<std::uint32_t>(s.steps_per_second), s.seed, names});
-    simulation.run(log);
-    log.close();
-  }
+  RunSpec spec;
+  spec.scenario = scenarios::load_scenario(scenario_file);
+  spec.localize = false;
+  spec.record_log = partial;
+  Run(std::move(spec)).execute();
   fs::rename(partial, log_path);  // complete logs only, so an interrupted run resumes cleanly
 }
 
-std::vector<Sample> run_samples(const sim::LocalizationRunner& runner, int robot) {
-  const auto& truth = runner.ground_truth(robot);
-  const auto& estimate = runner.estimates(robot);
-  std::vector<Sample> out;
-  out.reserve(truth.size());
-  for (std::size_t k = 0; k < truth.size(); ++k) out.push_back({truth[k].t_s, truth[k].pose, estimate[k].pose});
-  return out;
-}
-
-std::vector<EvaluationResult> evaluate(const EvaluationTask& task, const std::string& log_path, const std::string& revision) {
-  const auto start = std::chrono::steady_clock::now();
-  const scenarios::Scenario scenario = scenarios::load_scenario(task.scenario_file);
-  const sim::EventLogReader log(log_path);
-  const world::Map map = world::load_map(scenario.map_path);
-  const auto localization_map = sim::make_localization_map(map.grid);
-  sim::RunnerConfig config;
-  config.filter.particles = scenarios::particle_count(scenario);
-  config.method = task.method;
+std::vector<EvaluationResult> evaluate(const EvaluationTask& task, const std::string& log_path, const std::string& revision, int threads) {
+  RunSpec spec;
+  spec.scenario = scenarios::load_scenario(task.scenario_file);
+  spec.method = task.method;
+  spec.replay_log = log_path;
+  spec.threads = threads;
   // Repeats differ in the localization seed only; the sensor data are the recorded ones.
-  const std::uint64_t seed = localization::derive_seed(scenario.seed, "repeat", static_cast<std::uint64_t>(task.repeat));
-  sim::LocalizationRunner runner(scenario, localization_map, config, seed);
-  log.replay(runner);
-
+  spec.seed = localization::derive_seed(spec.scenario.seed, "repeat", static_cast<std::uint64_t>(task.repeat));
+  Run run(std::move(spec));
+  const RunOutcome outcome = run.execute();
   std::vector<EvaluationResult> out;
-  for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
-    if (scenario.robots[i].filter_init != scenarios::FilterInit::kDelocalized) continue;
-    const int robot = static_cast<int>(i);
-    EvaluationResult r;
-    r.task = task;
-    r.robot = scenario.robots[i].name;
-    r.seed = seed;
-    r.revision = revision;
-    const std::vector<Sample> samples = run_samples(runner, robot);
-    r.received_message = runner.first_message_s(robot).has_value();
-    r.metrics = compute_metrics(samples, runner.first_message_s(robot).value_or(0.0));
-    for (const auto& e : runner.exchanges()) {
-      if (e.receiver == robot && e.delivered_s) ++r.exchanges, r.bytes_total += e.bytes;
-    }
-    // Within the thresholds once per second after t0.
-    std::size_t k = 0;
-    for (int tau = 0; tau <= kCurveSeconds && !samples.empty(); ++tau) {
-      const double t = r.metrics.t0_s + tau;
-      if (t > samples.back().t_s + 1e-9) break;
-      while (k + 1 < samples.size() && samples[k + 1].t_s <= t + 1e-9) ++k;
-      r.within_per_second += within(samples[k], {}) ? '1' : '0';
-    }
-    out.push_back(std::move(r));
+  for (std::size_t i = 0; i < outcome.robots.size(); ++i) {
+    if (!scored(outcome.robots[i], run.scenario().robots[i])) continue;
+    out.push_back({task, outcome.seed, outcome.robots[i], outcome.wall_s, revision});
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (auto& r : out) r.wall_s = wall;
   return out;
 }
 
 namespace {
 
-std::string number(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", v);
-  return b;
+/// CSV text of a summary field: numbers as %.6g, nothing for none, booleans as 1 / 0.
+std::string csv_text(const SummaryField::Value& value) {
+  const auto number = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.6g", v);
+    return std::string(b);
+  };
+  return std::visit(
+      [&](const auto& v) -> std::string {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, bool>) return v ? "1" : "0";
+        else if constexpr (std::is_same_v<T, std::size_t>) return std::to_string(v);
+        else if constexpr (std::is_same_v<T, double>) return number(v);
+        else if constexpr (std::is_same_v<T, std::optional<double>>) return v ? number(*v) : std::string();
+        else return v;
+      },
+      value);
 }
-std::string optional_number(const std::optional<double>& v) { return v ? number(*v) : std::string(); }
+
+/// Columns before and after the summary's own: the task, and the run's timing and revision. The
+/// columns of the first results files come first, in their order; later fields follow.
+const std::vector<std::string>& csv_columns() {
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> c = {"scenario", "environment", "method", "repeat", "robot", "seed", "received_message", "success", "t0_s",
+                                  "convergence_time_s", "ate_position_m", "ate_heading_rad", "mean_position_error_m",
+                                  "final_position_error_m", "exchanges", "bytes_total", "wall_s", "revision", "within_per_second"};
+    for (const auto& f : summary_fields()) {
+      if (std::find(c.begin(), c.end(), f.name) == c.end()) c.emplace_back(f.name);
+    }
+    return c;
+  }();
+  return columns;
+}
+
+const SummaryField* field_named(const std::string& name) {
+  for (const auto& f : summary_fields()) {
+    if (f.name == name) return &f;
+  }
+  return nullptr;
+}
 
 }  // namespace
 
 std::string results_csv_header() {
-  return "scenario,environment,method,repeat,robot,seed,received_message,success,t0_s,convergence_time_s,ate_position_m,"
-         "ate_heading_rad,mean_position_error_m,final_position_error_m,exchanges,bytes_total,wall_s,revision,within_per_second";
+  std::string out;
+  for (const auto& c : csv_columns()) out += (out.empty() ? "" : ",") + c;
+  return out;
 }
 
 std::string results_csv_row(const EvaluationResult& r) {
-  std::ostringstream s;
-  s << r.task.scenario << "," << r.task.environment << "," << r.task.method.name() << "," << r.task.repeat << ","
-    << r.robot << "," << r.seed << "," << (r.received_message ? 1 : 0) << "," << (r.metrics.success ? 1 : 0) << ","
-    << number(r.metrics.t0_s) << "," << optional_number(r.metrics.convergence_s) << "," << optional_number(r.metrics.ate_position_m)
-    << "," << optional_number(r.metrics.ate_heading_rad) << "," << number(r.metrics.mean_position_error_m) << ","
-    << number(r.metrics.final_position_error_m) << "," << r.exchanges << "," << r.bytes_total << "," << number(r.wall_s) << ","
-    << r.revision << "," << r.within_per_second;
-  return s.str();
+  std::string out;
+  for (const auto& c : csv_columns()) {
+    std::string v;
+    if (const SummaryField* f = field_named(c)) v = csv_text(f->get(r.summary));
+    else if (c == "scenario") v = r.task.scenario;
+    else if (c == "environment") v = r.task.environment;
+    else if (c == "method") v = r.task.method.name();
+    else if (c == "repeat") v = std::to_string(r.task.repeat);
+    else if (c == "robot") v = r.summary.robot;
+    else if (c == "seed") v = std::to_string(r.seed);
+    else if (c == "wall_s") v = csv_text(r.wall_s);
+    else if (c == "revision") v = r.revision;
+    out += (out.empty() ? "" : ",") + v;
+  }
+  return out;
 }
 
 std::vector<EvaluationResult> parse_results_csv(const std::string& text, const std::string& file) {
+  const auto& columns = csv_columns();
   std::vector<EvaluationResult> out;
   std::istringstream in(text);
   std::string line;
@@ -175,36 +174,33 @@ std::vector<EvaluationResult> parse_results_csv(const std::string& text, const s
     std::vector<std::string> f;
     std::stringstream fs_(line);
     for (std::string x; std::getline(fs_, x, ',');) f.push_back(x);
-    if (!line.empty() && line.back() == ',') f.push_back("");
-    if (f.size() != 19) throw std::runtime_error(file + ":" + std::to_string(number_of_line) + ": expected 19 columns, got " + std::to_string(f.size()));
-    try {
-      EvaluationResult r;
-      r.task.scenario = f[0];
-      r.task.environment = f[1];
-      const auto method = localization::MethodId::parse(f[2]);
-      if (!method) throw std::runtime_error("unknown method " + f[2]);
-      r.task.method = *method;
-      r.task.repeat = std::stoi(f[3]);
-      r.robot = f[4];
-      r.seed = std::stoull(f[5]);
-      r.received_message = f[6] == "1";
-      r.metrics.success = f[7] == "1";
-      r.metrics.t0_s = std::stod(f[8]);
-      const auto opt = [](const std::string& v) { return v.empty() ? std::optional<double>() : std::optional<double>(std::stod(v)); };
-      r.metrics.convergence_s = opt(f[9]);
-      r.metrics.ate_position_m = opt(f[10]);
-      r.metrics.ate_heading_rad = opt(f[11]);
-      r.metrics.mean_position_error_m = std::stod(f[12]);
-      r.metrics.final_position_error_m = std::stod(f[13]);
-      r.exchanges = std::stoull(f[14]);
-      r.bytes_total = std::stoull(f[15]);
-      r.wall_s = std::stod(f[16]);
-      r.revision = f[17];
-      r.within_per_second = f[18];
-      out.push_back(std::move(r));
-    } catch (const std::exception& e) {
-      throw std::runtime_error(file + ":" + std::to_string(number_of_line) + ": " + e.what());
+    if (line.back() == ',') f.push_back("");
+    if (f.size() != columns.size()) {
+      throw std::runtime_error(file + ":" + std::to_string(number_of_line) + ": expected " + std::to_string(columns.size()) +
+                               " columns, got " + std::to_string(f.size()));
     }
+    EvaluationResult r;
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+      const std::string& c = columns[i];
+      try {
+        if (const SummaryField* field = field_named(c)) field->set(r.summary, f[i]);
+        else if (c == "scenario") r.task.scenario = f[i];
+        else if (c == "environment") r.task.environment = f[i];
+        else if (c == "repeat") r.task.repeat = std::stoi(f[i]);
+        else if (c == "robot") r.summary.robot = f[i];
+        else if (c == "seed") r.seed = std::stoull(f[i]);
+        else if (c == "wall_s") r.wall_s = std::stod(f[i]);
+        else if (c == "revision") r.revision = f[i];
+        else if (c == "method") {
+          const auto method = localization::MethodId::parse(f[i]);
+          if (!method) throw std::invalid_argument("unknown method '" + f[i] + "'");
+          r.task.method = *method;
+        }
+      } catch (const std::exception& e) {
+        throw std::runtime_error(file + ":" + std::to_string(number_of_line) + ": " + c + ": " + e.what());
+      }
+    }
+    out.push_back(std::move(r));
   }
   return out;
 }

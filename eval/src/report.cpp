@@ -59,13 +59,13 @@ Aggregate aggregate(const std::vector<EvaluationResult>& results) {
     methods.insert(m);
     Cell& c = a.cells[{m, r.task.environment}];
     ++c.runs;
-    c.messages += r.exchanges;
-    c.bytes += r.bytes_total;
-    if (r.metrics.success) {
+    c.messages += r.summary.exchanges;
+    c.bytes += r.summary.bytes_total;
+    if (r.summary.metrics.success) {
       ++c.successes;
-      c.convergence_sum += r.metrics.convergence_s.value_or(0.0);
-      c.ate_pos_sum += r.metrics.ate_position_m.value_or(0.0);
-      c.ate_head_sum += r.metrics.ate_heading_rad.value_or(0.0);
+      c.convergence_sum += r.summary.metrics.convergence_s.value_or(0.0);
+      c.ate_pos_sum += r.summary.metrics.ate_position_m.value_or(0.0);
+      c.ate_head_sum += r.summary.metrics.ate_heading_rad.value_or(0.0);
     }
   }
   a.environments.assign(envs.begin(), envs.end());
@@ -165,7 +165,7 @@ void write_report(const std::vector<EvaluationResult>& results, const std::strin
   namespace fs = std::filesystem;
   const fs::path d(dir);
   std::vector<EvaluationResult> sorted = results;
-  std::sort(sorted.begin(), sorted.end(), [](const auto& x, const auto& y) { return x.task.key() + x.robot < y.task.key() + y.robot; });
+  std::sort(sorted.begin(), sorted.end(), [](const auto& x, const auto& y) { return x.task.key() + x.summary.robot < y.task.key() + y.summary.robot; });
   {
     std::ofstream csv(d / "results.csv");
     csv << results_csv_header() << "\n";
@@ -211,11 +211,11 @@ void write_report(const std::vector<EvaluationResult>& results, const std::strin
       for (int tau = 0; tau <= kCurveSeconds; ++tau) {
         int runs = 0, within_count = 0;
         for (const auto& r : sorted) {
-          if (r.task.environment != e || r.task.method.name() != m || r.within_per_second.empty()) continue;
+          if (r.task.environment != e || r.task.method.name() != m || r.summary.within_per_second.empty()) continue;
           ++runs;
           // A run that has ended counts as it was at its last sample.
-          const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(tau), r.within_per_second.size() - 1);
-          within_count += r.within_per_second[k] == '1';
+          const std::size_t k = std::min<std::size_t>(static_cast<std::size_t>(tau), r.summary.within_per_second.size() - 1);
+          within_count += r.summary.within_per_second[k] == '1';
         }
         s.x.push_back(tau);
         s.y.push_back(runs ? static_cast<double>(within_count) / runs : NAN);

@@ -2,7 +2,7 @@
 /// The paper's experiment (Sec. V-E): every scenario x method x repeat, the repeats using
 /// different localization seeds on the same recorded sensor data.
 
-#include "cmcl/eval/metrics.hpp"
+#include "cmcl/eval/run.hpp"
 #include "cmcl/localization/exchange_message.hpp"
 #include "cmcl/sim/localization_runner.hpp"
 
@@ -24,25 +24,15 @@ struct EvaluationTask {
   std::string key() const;
 };
 
-/// The result of one evaluated robot (the delocalized one, robot B in the paper).
+/// The result of one evaluated robot: every robot delocalized or sent a message (robot B in the
+/// paper's scenarios).
 struct EvaluationResult {
   EvaluationTask task;
-  std::string robot;
   std::uint64_t seed = 0;            ///< localization seed of this repeat
-  RobotMetrics metrics;
-  bool received_message = false;
-  std::size_t exchanges = 0;         ///< messages received
-  std::size_t bytes_total = 0;
-  std::string within_per_second;     ///< '1' / '0' within the thresholds at t0 + 0, 1, 2 ... s, to the run's end
+  RobotSummary summary;
   double wall_s = 0.0;
   std::string revision;
 };
-
-/// Ground truth and estimate of `robot` paired per sample time, for the metrics.
-std::vector<Sample> run_samples(const sim::LocalizationRunner& runner, int robot);
-
-/// Seconds after t0 covered by the convergence curve.
-inline constexpr int kCurveSeconds = 120;
 
 /// Scenario files of a suite: "paper" (the bundled suite), a folder (its *.yaml files but
 /// index.yaml, and those of its subfolders), or an index.yaml file. Sorted. Throws world::InputError.
@@ -56,9 +46,10 @@ std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, co
 /// Records the scenario's event log (simulating once) into `log_path` unless it exists.
 void record_log(const std::string& scenario_file, const std::string& log_path);
 
-/// Replays the scenario's log with one method and repeat. Results are byte-identical whatever
-/// runs beside it.
-std::vector<EvaluationResult> evaluate(const EvaluationTask& task, const std::string& log_path, const std::string& revision);
+/// Replays the scenario's log with one method and repeat, `threads` weighting threads per filter.
+/// Results are byte-identical whatever runs beside it and whatever the thread count.
+std::vector<EvaluationResult> evaluate(const EvaluationTask& task, const std::string& log_path, const std::string& revision,
+                                       int threads = 1);
 
 /// CSV of results: a header and one line per result (the per-second curve in the last column).
 std::string results_csv_header();

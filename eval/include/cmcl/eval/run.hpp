@@ -1,0 +1,119 @@
+#pragma once
+/// One run of a scenario, the single path that `cmcl run`, `cmcl sim` and `cmcl eval` take: the
+/// scenario's world, the simulator or a recorded event log as the source of sensor data, every
+/// robot's particle filter with the exchange in the loop (unless only simulating), extra event
+/// sinks (pictures, progress), and one summary per robot.
+
+#include "cmcl/eval/metrics.hpp"
+#include "cmcl/localization/exchange/registry.hpp"
+#include "cmcl/scenarios/scenario.hpp"
+#include "cmcl/sim/event_log.hpp"
+#include "cmcl/sim/localization_runner.hpp"
+#include "cmcl/sim/recorder.hpp"
+#include "cmcl/sim/simulation.hpp"
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <span>
+#include <variant>
+#include <string>
+#include <vector>
+
+namespace cmcl::eval {
+
+/// What to run.
+struct RunSpec {
+  scenarios::Scenario scenario;
+  localization::MethodId method;           ///< single-robot MCL unless set
+  bool localize = true;                    ///< false: simulation only (no filters, no exchange)
+  std::optional<std::uint64_t> seed;       ///< default: the scenario's (or, replaying, the log's)
+  std::optional<int> particles;            ///< per filter; default: the scenario's
+  int threads = 1;                         ///< weighting threads per filter; results do not depend on it
+  std::optional<std::string> replay_log;   ///< the sensor data from this event log instead of the simulator
+  std::optional<std::string> record_log;   ///< write the simulated event stream here (live runs)
+  int sample_rate_hz = 10;                 ///< ground truth and estimates, for the metrics; divides the step rate
+};
+
+/// How one robot did: the fields of `metrics.json` and of a results row, with the same names.
+struct RobotSummary {
+  std::string robot;
+  bool received_message = false;   ///< t0 is its first message's arrival (else when it would have arrived, or 0)
+  RobotMetrics metrics;
+  std::size_t exchanges = 0;       ///< messages received
+  std::size_t bytes_total = 0;     ///< bytes received
+  std::size_t exchanges_sent = 0;
+  std::size_t bytes_sent = 0;
+  std::optional<double> delocalized_at_s;
+  std::string within_per_second;   ///< '1' / '0' within the thresholds at t0 + 0, 1, 2 ... s, to the run's end
+};
+
+/// One field of a summary, by the name `metrics.json` and the results rows both use.
+struct SummaryField {
+  using Value = std::variant<bool, std::size_t, double, std::optional<double>, std::string>;
+  std::string_view name;
+  Value (*get)(const RobotSummary&);
+  /// Sets the field from its CSV text; throws std::invalid_argument or std::out_of_range.
+  void (*set)(RobotSummary&, const std::string&);
+};
+
+/// Every field of RobotSummary but the robot's name, in the order of `metrics.json`.
+std::span<const SummaryField> summary_fields();
+
+/// Seconds after t0 covered by the within-per-second curve.
+inline constexpr int kCurveSeconds = 120;
+
+/// What a run produced.
+struct RunOutcome {
+  std::uint64_t seed = 0;
+  int particles = 0;
+  double sim_time_s = 0.0;
+  double wall_s = 0.0;                                  ///< not deterministic
+  std::vector<std::vector<sim::TimedPose>> ground_truth;  ///< per robot, at the sample rate
+  std::vector<std::vector<sim::TimedPose>> estimates;     ///< per robot (empty without localization)
+  std::vector<sim::TimedDetection> detections;
+  std::vector<sim::ExchangeRecord> exchanges;
+  std::vector<RobotSummary> robots;                     ///< per robot (empty without localization)
+};
+
+/// A prepared run: built from its specification (map, filters, source of sensor data), so extra
+/// sinks can look at it (`runner()`, `planned_paths()`) before `execute` streams the events.
+class Run {
+ public:
+  /// Throws world::InputError for a log that cannot be read or does not match the scenario.
+  explicit Run(RunSpec spec);
+  ~Run();
+  Run(const Run&) = delete;
+  Run& operator=(const Run&) = delete;
+
+  const RunSpec& spec() const { return spec_; }
+  const scenarios::Scenario& scenario() const { return spec_.scenario; }
+  const sim::SimWorld& world() const { return world_; }
+  std::uint64_t seed() const { return seed_; }
+  int particles() const { return particles_; }
+  /// The filters and exchanges; null without localization.
+  const sim::LocalizationRunner* runner() const { return runner_.get(); }
+  /// Every robot's planned path (A* on its inflated map), as the simulator drives it.
+  std::vector<std::vector<Eigen::Vector2d>> planned_paths() const;
+
+  /// Streams the run's events into the filters and `sinks`; `progress(sim_time_s, duration_s)`
+  /// is called once per simulated second of a live run. Call once.
+  RunOutcome execute(const std::vector<sim::EventSink*>& sinks = {}, const std::function<void(double, double)>& progress = {});
+
+ private:
+  RunSpec spec_;
+  sim::SimWorld world_;
+  std::optional<sim::EventLogReader> log_;
+  std::uint64_t seed_ = 0;
+  int particles_ = 0;
+  std::optional<localization::LocalizationMap> map_;
+  std::unique_ptr<sim::LocalizationRunner> runner_;
+};
+
+/// The summary of `robot` after a run.
+RobotSummary summarize_robot(const sim::LocalizationRunner& runner, const scenarios::Scenario& scenario, int robot);
+
+/// Whether a robot is scored in an evaluation: delocalized by the scenario or sent a message.
+bool scored(const RobotSummary& summary, const scenarios::RobotSpec& spec);
+
+}  // namespace cmcl::eval

@@ -1,0 +1,27 @@
+#pragma once
+/// The files of a run folder (docs/cli.md): trajectories as TUM, exchanges.csv and metrics.json for
+/// a run with localization, detections.csv and sim.json for a simulation only.
+
+#include "cmcl/eval/run.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+
+namespace cmcl::eval {
+
+/// A summary's fields as a JSON object (the names of `summary_fields`).
+nlohmann::ordered_json summary_json(const RobotSummary& summary);
+
+/// metrics.json: scenario, method, seed, particles, revision, wall_time_s, and robots by name.
+nlohmann::ordered_json metrics_json(const Run& run, const RunOutcome& outcome, const std::string& revision);
+
+/// sim.json: scenario, seed, sim and wall time, real-time factor, detections, revision.
+nlohmann::ordered_json sim_json(const Run& run, const RunOutcome& outcome, const std::string& revision);
+
+/// Writes the run's files into `dir` (which exists). Throws std::runtime_error naming a file that
+/// cannot be written.
+void write_run_folder(const std::filesystem::path& dir, const Run& run, const RunOutcome& outcome, const std::string& revision);
+
+}  // namespace cmcl::eval

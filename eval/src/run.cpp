@@ -1,0 +1,193 @@
+#include "cmcl/eval/run.hpp"
+
+#include "cmcl/scenarios/scenario_io.hpp"
+#include "cmcl/world/map_error.hpp"
+
+#include <chrono>
+
+namespace cmcl::eval {
+namespace {
+
+/// Ground truth and estimate of `robot` paired per sample time, for the metrics.
+std::vector<Sample> run_samples(const sim::LocalizationRunner& runner, int robot) {
+  const auto& truth = runner.ground_truth(robot);
+  const auto& estimate = runner.estimates(robot);
+  std::vector<Sample> out;
+  out.reserve(truth.size());
+  for (std::size_t k = 0; k < truth.size(); ++k) out.push_back({truth[k].t_s, truth[k].pose, estimate[k].pose});
+  return out;
+}
+
+/// '1' / '0': within the thresholds at t0 + 0, 1, 2 ... s (the sample at or before), to the end.
+std::string within_per_second(const std::vector<Sample>& samples, double t0_s) {
+  std::string out;
+  std::size_t k = 0;
+  for (int tau = 0; tau <= kCurveSeconds && !samples.empty(); ++tau) {
+    const double t = t0_s + tau;
+    if (t > samples.back().t_s + 1e-9) break;
+    while (k + 1 < samples.size() && samples[k + 1].t_s <= t + 1e-9) ++k;
+    out += within(samples[k], {}) ? '1' : '0';
+  }
+  return out;
+}
+
+double parse_double(const std::string& text) {
+  std::size_t used = 0;
+  const double v = std::stod(text, &used);
+  if (used != text.size()) throw std::invalid_argument("not a number: '" + text + "'");
+  return v;
+}
+std::optional<double> parse_optional(const std::string& text) {
+  return text.empty() ? std::nullopt : std::optional<double>(parse_double(text));
+}
+std::size_t parse_count(const std::string& text) {
+  std::size_t used = 0;
+  const auto v = std::stoull(text, &used);
+  if (used != text.size() || text.find('-') != std::string::npos) throw std::invalid_argument("not a count: '" + text + "'");
+  return v;
+}
+std::string parse_curve(const std::string& text) {
+  if (text.find_first_not_of("01") != std::string::npos) throw std::invalid_argument("expected 0s and 1s, got '" + text + "'");
+  return text;
+}
+bool parse_bool(const std::string& text) {
+  if (text != "0" && text != "1") throw std::invalid_argument("expected 0 or 1, got '" + text + "'");
+  return text == "1";
+}
+
+// One row per field: its name, how to read it from a summary and how to set it from CSV text.
+#define CMCL_FIELD(name, member, parse) \
+  SummaryField{name, [](const RobotSummary& s) -> SummaryField::Value { return s.member; }, \
+               [](RobotSummary& s, const std::string& t) { s.member = parse(t); }}
+const SummaryField kSummaryFields[] = {
+    CMCL_FIELD("received_message", received_message, parse_bool),
+    CMCL_FIELD("success", metrics.success, parse_bool),
+    CMCL_FIELD("t0_s", metrics.t0_s, parse_double),
+    CMCL_FIELD("convergence_time_s", metrics.convergence_s, parse_optional),
+    CMCL_FIELD("ate_position_m", metrics.ate_position_m, parse_optional),
+    CMCL_FIELD("ate_heading_rad", metrics.ate_heading_rad, parse_optional),
+    CMCL_FIELD("final_position_error_m", metrics.final_position_error_m, parse_double),
+    CMCL_FIELD("final_heading_error_rad", metrics.final_heading_error_rad, parse_double),
+    CMCL_FIELD("mean_position_error_m", metrics.mean_position_error_m, parse_double),
+    CMCL_FIELD("mean_heading_error_rad", metrics.mean_heading_error_rad, parse_double),
+    CMCL_FIELD("exchanges", exchanges, parse_count),
+    CMCL_FIELD("bytes_total", bytes_total, parse_count),
+    CMCL_FIELD("exchanges_sent", exchanges_sent, parse_count),
+    CMCL_FIELD("bytes_sent", bytes_sent, parse_count),
+    CMCL_FIELD("delocalized_at_s", delocalized_at_s, parse_optional),
+    CMCL_FIELD("within_per_second", within_per_second, parse_curve),
+};
+#undef CMCL_FIELD
+
+}  // namespace
+
+std::span<const SummaryField> summary_fields() { return kSummaryFields; }
+
+RobotSummary summarize_robot(const sim::LocalizationRunner& runner, const scenarios::Scenario& scenario, int robot) {
+  RobotSummary s;
+  s.robot = scenario.robots[static_cast<std::size_t>(robot)].name;
+  const std::vector<Sample> samples = run_samples(runner, robot);
+  // t0: arrival of the robot's first message (paper Sec. VI-A); from the start for a robot that never gets one.
+  s.received_message = runner.first_message_s(robot).has_value();
+  s.metrics = compute_metrics(samples, runner.first_message_s(robot).value_or(0.0));
+  for (const auto& e : runner.exchanges()) {
+    if (e.receiver == robot && e.delivered_s) ++s.exchanges, s.bytes_total += e.bytes;
+    if (e.sender == robot) ++s.exchanges_sent, s.bytes_sent += e.bytes;
+  }
+  if (runner.delocalized_at_s(robot) >= 0.0) s.delocalized_at_s = runner.delocalized_at_s(robot);
+  s.within_per_second = within_per_second(samples, s.metrics.t0_s);
+  return s;
+}
+
+bool scored(const RobotSummary& summary, const scenarios::RobotSpec& spec) {
+  return spec.filter_init == scenarios::FilterInit::kDelocalized || summary.received_message;
+}
+
+Run::Run(RunSpec spec) : spec_(std::move(spec)), world_(spec_.scenario) {
+  const auto& scenario = spec_.scenario;
+  if (spec_.replay_log) {
+    try {
+      log_.emplace(*spec_.replay_log);
+    } catch (const sim::LogError& e) {
+      throw world::InputError(*spec_.replay_log, "event log", e.what());
+    }
+    if (log_->header().robot_names.size() != scenario.robots.size()) {
+      throw world::InputError(*spec_.replay_log, "event log",
+                              "the log has " + std::to_string(log_->header().robot_names.size()) + " robots, the scenario " +
+                                  std::to_string(scenario.robots.size()));
+    }
+  }
+  seed_ = spec_.seed.value_or(log_ ? log_->header().seed : scenario.seed);
+  particles_ = spec_.particles.value_or(scenarios::particle_count(scenario));
+  if (!spec_.localize) return;
+  map_.emplace(sim::make_localization_map(world_.map().grid));
+  sim::RunnerConfig config;
+  config.filter.particles = particles_;
+  config.filter.threads = spec_.threads;
+  config.method = spec_.method;
+  config.sample_rate_hz = spec_.sample_rate_hz;
+  runner_ = std::make_unique<sim::LocalizationRunner>(scenario, *map_, config, seed_);
+}
+
+Run::~Run() = default;
+
+std::vector<std::vector<Eigen::Vector2d>> Run::planned_paths() const {
+  std::vector<std::vector<Eigen::Vector2d>> paths;
+  for (const auto& spec : scenario().robots) {
+    paths.push_back(robots::PathFollower(spec.drive, world_.space(spec.drive.clearance_m), spec.start.translation(), spec.goals).path());
+  }
+  return paths;
+}
+
+RunOutcome Run::execute(const std::vector<sim::EventSink*>& sinks, const std::function<void(double, double)>& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto& scenario = spec_.scenario;
+  std::optional<sim::GroundTruthRecorder> recorder;
+  std::vector<sim::EventSink*> all;
+  if (runner_) {
+    all.push_back(runner_.get());
+  } else {
+    recorder.emplace(scenario.robots.size(), scenario.steps_per_second, spec_.sample_rate_hz);
+    all.push_back(&*recorder);
+  }
+  std::optional<sim::EventLogWriter> writer;
+  if (spec_.record_log && !log_) {
+    std::vector<std::string> names;
+    for (const auto& r : scenario.robots) names.push_back(r.name);
+    writer.emplace(*spec_.record_log, sim::LogHeader{1, static_cast<std::uint32_t>(scenario.steps_per_second), seed_, names});
+    all.push_back(&*writer);
+  }
+  all.insert(all.end(), sinks.begin(), sinks.end());
+  sim::FanOut fan_out(all);
+
+  RunOutcome out;
+  if (log_) {
+    log_->replay(fan_out);
+    out.sim_time_s = scenario.duration_s;
+  } else {
+    sim::Simulation simulation(world_, seed_);
+    simulation.start(fan_out);
+    while (simulation.step(fan_out)) {
+      if (progress && simulation.current_step() % scenario.steps_per_second == 0) progress(simulation.time_s(), scenario.duration_s);
+    }
+    out.sim_time_s = simulation.time_s();
+    if (writer) writer->close();
+  }
+
+  out.seed = seed_;
+  out.particles = particles_;
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
+    const int r = static_cast<int>(i);
+    out.ground_truth.push_back(runner_ ? runner_->ground_truth(r) : recorder->trajectory(r));
+    if (runner_) {
+      out.estimates.push_back(runner_->estimates(r));
+      out.robots.push_back(summarize_robot(*runner_, scenario, r));
+    }
+  }
+  out.detections = runner_ ? runner_->detections() : recorder->detections();
+  if (runner_) out.exchanges = runner_->exchanges();
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace cmcl::eval

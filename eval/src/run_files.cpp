@@ -1,0 +1,84 @@
+#include "cmcl/eval/run_files.hpp"
+
+#include <cstdio>
+#include <fstream>
+
+namespace cmcl::eval {
+namespace {
+
+void write_text(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error(path.string() + ": cannot write file");
+}
+
+std::string exchanges_csv(const Run& run, const RunOutcome& outcome) {
+  const auto& robots = run.scenario().robots;
+  std::string out = "time_s,sender,receiver,method,bytes,delivered_s,compress_ms,fuse_ms\n";
+  char line[256];
+  for (const auto& e : outcome.exchanges) {
+    const std::string delivered = e.delivered_s ? std::to_string(*e.delivered_s) : std::string("lost");
+    std::snprintf(line, sizeof line, "%.3f,%s,%s,%s,%zu,%s,%.3f,%.3f\n", e.sent_s, robots[static_cast<std::size_t>(e.sender)].name.c_str(),
+                  robots[static_cast<std::size_t>(e.receiver)].name.c_str(), std::string(run.spec().method.name()).c_str(), e.bytes,
+                  delivered.c_str(), e.compress_ms, e.fuse_ms);
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace
+
+nlohmann::ordered_json summary_json(const RobotSummary& summary) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& field : summary_fields()) {
+    std::visit(
+        [&](const auto& v) {
+          using T = std::decay_t<decltype(v)>;
+          if constexpr (std::is_same_v<T, std::optional<double>>) {
+            j[std::string(field.name)] = v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+          } else {
+            j[std::string(field.name)] = v;
+          }
+        },
+        field.get(summary));
+  }
+  return j;
+}
+
+nlohmann::ordered_json metrics_json(const Run& run, const RunOutcome& outcome, const std::string& revision) {
+  nlohmann::ordered_json robots = nlohmann::ordered_json::object();
+  for (const auto& r : outcome.robots) robots[r.robot] = summary_json(r);
+  return {{"scenario", run.scenario().name}, {"method", std::string(run.spec().method.name())},
+          {"seed", outcome.seed},            {"particles", outcome.particles},
+          {"revision", revision},            {"wall_time_s", outcome.wall_s},
+          {"robots", robots}};
+}
+
+nlohmann::ordered_json sim_json(const Run& run, const RunOutcome& outcome, const std::string& revision) {
+  return {{"scenario", run.scenario().name},
+          {"seed", outcome.seed},
+          {"sim_time_s", outcome.sim_time_s},
+          {"wall_time_s", outcome.wall_s},
+          {"real_time_factor", outcome.wall_s > 0 ? outcome.sim_time_s / outcome.wall_s : 0.0},
+          {"detections", outcome.detections.size()},
+          {"revision", revision}};
+}
+
+void write_run_folder(const std::filesystem::path& dir, const Run& run, const RunOutcome& outcome, const std::string& revision) {
+  const auto& robots = run.scenario().robots;
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    names.push_back(robots[i].name);
+    sim::write_tum((dir / (robots[i].name + "_gt.tum")).string(), outcome.ground_truth[i]);
+    if (run.runner()) sim::write_tum((dir / (robots[i].name + "_est.tum")).string(), outcome.estimates[i]);
+  }
+  if (run.runner()) {
+    write_text(dir / "exchanges.csv", exchanges_csv(run, outcome));
+    write_text(dir / "metrics.json", metrics_json(run, outcome, revision).dump() + "\n");
+  } else {
+    sim::write_detections_csv((dir / "detections.csv").string(), outcome.detections, names);
+    write_text(dir / "sim.json", sim_json(run, outcome, revision).dump() + "\n");
+  }
+}
+
+}  // namespace cmcl::eval

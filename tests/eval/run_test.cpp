@@ -1,0 +1,114 @@
+// The single run path: live and replayed runs agree, one summary feeds metrics.json and the
+// results rows under the same names, evaluations score every delocalized or informed robot.
+
+#include "cmcl/eval/experiment.hpp"
+#include "cmcl/eval/run.hpp"
+#include "cmcl/eval/run_files.hpp"
+#include "cmcl/scenarios/scenario_io.hpp"
+
+#include <gtest/gtest.h>
+
+#include "scenario_fixtures.hpp"
+#include "temp_dir.hpp"
+
+namespace cmcl::eval {
+namespace {
+
+RunSpec spec_of(const scenarios::Scenario& scenario, localization::MethodId method) {
+  RunSpec spec;
+  spec.scenario = scenario;
+  spec.method = method;
+  spec.particles = 800;
+  return spec;
+}
+
+/// Three robots that all see each other (the runner's three-robot layout).
+scenarios::Scenario three_robots() {
+  auto scenario = testing::two_robots_env1(8, 25.0);
+  for (auto& r : scenario.robots) r.camera_enabled = true;
+  scenario.robots[1].start = {4.0, 2.6, 3.141592653589793};
+  scenario.robots[1].goals = {{3.4, 2.6}};
+  scenarios::RobotSpec c = scenario.robots[1];
+  c.name = "C";
+  c.start = {3.0, -3.0, 1.5707963267948966};
+  c.goals = {{3.0, -2.5}};
+  c.filter_init = scenarios::FilterInit::kTracking;
+  scenario.robots.push_back(c);
+  scenario.particles = 800;
+  return scenario;
+}
+
+TEST(Run, ReplayOfTheRecordedLogGivesTheLiveOutcome) {
+  testing::TempDir dir;
+  const auto method = localization::MethodId::of<localization::CompressPP>();
+  auto live_spec = spec_of(testing::two_robots_env1(3, 20.0), method);
+  live_spec.record_log = dir.file("events.log");
+  eval::Run live(live_spec);
+  const RunOutcome a = live.execute();
+  auto replay_spec = spec_of(testing::two_robots_env1(3, 20.0), method);
+  replay_spec.replay_log = dir.file("events.log");
+  eval::Run replay(replay_spec);
+  EXPECT_EQ(replay.seed(), 3u);  // the log's seed
+  const RunOutcome b = replay.execute();
+  ASSERT_EQ(a.robots.size(), 2u);
+  ASSERT_FALSE(a.exchanges.empty());
+  EXPECT_EQ(summary_json(a.robots[1]).dump(), summary_json(b.robots[1]).dump());
+  EXPECT_EQ(a.exchanges.size(), b.exchanges.size());
+  for (std::size_t r = 0; r < 2; ++r) {
+    ASSERT_EQ(a.estimates[r].size(), b.estimates[r].size());
+    for (std::size_t k = 0; k < a.estimates[r].size(); ++k) EXPECT_EQ(a.estimates[r][k].pose.x, b.estimates[r][k].pose.x);
+  }
+}
+
+TEST(Run, SimulationOnlyRecordsTruthAndDetections) {
+  auto spec = spec_of(testing::two_robots_env1(3, 10.0), {});
+  spec.localize = false;
+  eval::Run run(spec);
+  EXPECT_EQ(run.runner(), nullptr);
+  const RunOutcome out = run.execute();
+  EXPECT_TRUE(out.robots.empty());
+  ASSERT_EQ(out.ground_truth.size(), 2u);
+  EXPECT_EQ(out.ground_truth[0].size(), 101u);  // 10 Hz for 10 s, both ends
+  EXPECT_FALSE(out.detections.empty());
+}
+
+TEST(Run, OneSummaryFeedsMetricsJsonAndResultsRowsByTheSameNames) {
+  eval::Run run(spec_of(testing::two_robots_env1(4, 15.0), localization::MethodId::of<localization::Thinning>()));
+  const RunOutcome out = run.execute();
+  const auto metrics = metrics_json(run, out, "test");
+  const std::string header = results_csv_header();
+  for (const auto& field : summary_fields()) {
+    EXPECT_TRUE(metrics["robots"]["B"].contains(std::string(field.name))) << field.name;
+    EXPECT_NE(("," + header + ",").find("," + std::string(field.name) + ","), std::string::npos) << field.name;
+  }
+  // A row written and parsed back is the same row.
+  const EvaluationResult r{{"file", "s", "env1", run.spec().method, 0}, out.seed, out.robots[1], 1.5, "rev"};
+  const auto back = parse_results_csv(header + "\n" + results_csv_row(r) + "\n", "results.csv");
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(results_csv_row(back[0]), results_csv_row(r));
+  EXPECT_EQ(metrics["robots"]["B"]["success"].get<bool>(), out.robots[1].metrics.success);
+  EXPECT_EQ(metrics["robots"]["B"]["bytes_total"].get<std::size_t>(), out.robots[1].bytes_total);
+}
+
+TEST(Run, EvaluationScoresEveryDelocalizedOrInformedRobot) {
+  testing::TempDir dir;
+  const std::string file = dir.file("three.yaml"), log = dir.file("three.log");
+  scenarios::save_scenario(three_robots(), file);
+  record_log(file, log);
+  const EvaluationTask task{file, "three", "env1", localization::MethodId::of<localization::Thinning>(), 0};
+  const auto rows = evaluate(task, log, "rev");
+  // B is delocalized; A and C track but receive messages from the others.
+  ASSERT_EQ(rows.size(), 3u);
+  for (const auto& r : rows) EXPECT_TRUE(r.summary.received_message) << r.summary.robot;
+  // Results do not depend on the filters' thread count.
+  const auto threaded = evaluate(task, log, "rev", 2);
+  ASSERT_EQ(threaded.size(), rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    auto a = rows[i], b = threaded[i];
+    a.wall_s = b.wall_s = 0.0;
+    EXPECT_EQ(results_csv_row(a), results_csv_row(b));
+  }
+}
+
+}  // namespace
+}  // namespace cmcl::eval
