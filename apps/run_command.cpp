@@ -2,7 +2,7 @@
 #include "cli.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
-#include "run_scene.hpp"
+#include "film_options.hpp"
 
 #include "cmcl/eval/run.hpp"
 #include "cmcl/eval/run_files.hpp"
@@ -52,11 +52,11 @@ int run_command(const std::vector<std::string>& argv) {
     run_spec.threads = static_cast<int>(threads);
     run_spec.replay_log = args.value("--from-log");
     if (!run_spec.replay_log) run_spec.record_log = (dir / "events.log").string();
-    const FilmOptions film = film_options(args, scenario.steps_per_second);
+    const viz::FilmOptions film = film_options(args, scenario.steps_per_second);
     eval::Run run(std::move(run_spec));
 
     Progress progress("run " + scenario.name + " " + *method);
-    RunPictures pictures(scenario, run.world().map().grid, run.planned_paths(), run.runner(), *exchange_method, dir, film, true);
+    viz::RunPictures pictures(scenario, run.world().map().grid, run.planned_paths(), run.runner(), *exchange_method, dir, film, true);
     const auto outcome = run.execute({&pictures}, [&](double t, double duration) {
       progress.update(t, duration, "sim " + std::to_string(static_cast<int>(t)) + " s,");
     });

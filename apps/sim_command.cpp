@@ -2,7 +2,7 @@
 #include "cli.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
-#include "run_scene.hpp"
+#include "film_options.hpp"
 
 #include "cmcl/eval/run.hpp"
 #include "cmcl/eval/run_files.hpp"
@@ -34,10 +34,10 @@ int sim_command(const std::vector<std::string>& argv) {
     run_spec.localize = false;
     run_spec.seed = seed_override;
     run_spec.record_log = (dir / "events.log").string();
-    const FilmOptions film = film_options(args, scenario.steps_per_second);
+    const viz::FilmOptions film = film_options(args, scenario.steps_per_second);
     eval::Run run(std::move(run_spec));
     Progress progress("sim " + scenario.name);
-    RunPictures pictures(scenario, run.world().map().grid, run.planned_paths(), nullptr, localization::MethodId(), dir, film, false);
+    viz::RunPictures pictures(scenario, run.world().map().grid, run.planned_paths(), nullptr, localization::MethodId(), dir, film, false);
     const auto outcome = run.execute({&pictures}, [&](double t, double duration) {
       char detail[64];
       std::snprintf(detail, sizeof detail, "sim %.0f / %.0f s,", t, duration);

@@ -4,7 +4,6 @@
 ///
 /// The renderer knows nothing of the simulator; this is the one place that knows both.
 
-#include "cli.hpp"
 
 #include "cmcl/localization/exchange_message.hpp"
 #include "cmcl/localization/particles.hpp"
@@ -27,7 +26,7 @@
 #include <string_view>
 #include <vector>
 
-namespace cmcl::apps {
+namespace cmcl::viz {
 
 /// Colour of robot `i` in every picture: A blue, B orange, then purple, brown, pink, cyan, olive,
 /// grey, repeating (green is kept for messages, red for detections).
@@ -116,16 +115,6 @@ struct FilmOptions {
   double speed = 1.0;       ///< the video plays this many times faster than real time
 };
 
-/// The options --frames, --video, --fps F and --speed X, for a command's help.
-std::vector<OptionSpec> film_option_specs();
-/// Their values; a UsageError when fps is not in (0, steps_per_second] or speed is not positive.
-FilmOptions film_options(const Args& args, int steps_per_second);
-
-/// The robots' planned paths in a live run.
-std::vector<std::vector<Eigen::Vector2d>> planned_paths(const sim::Simulation& simulation);
-/// The same paths planned again from the scenario (a replayed run has no simulator).
-std::vector<std::vector<Eigen::Vector2d>> planned_paths(const sim::SimWorld& world);
-
 /// Builds pictures of a run from its event stream; add it to the run's FanOut AFTER the
 /// LocalizationRunner, if any, so that it sees every step's filters updated.
 ///
@@ -192,4 +181,4 @@ class RunPictures final : public sim::EventSink {
   int frames_ = 0;
 };
 
-}  // namespace cmcl::apps
+}  // namespace cmcl::viz

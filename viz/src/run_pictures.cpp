@@ -1,4 +1,4 @@
-#include "run_scene.hpp"
+#include "cmcl/viz/run_pictures.hpp"
 
 #include "cmcl/localization/exchange.hpp"
 
@@ -11,7 +11,7 @@
 #include <type_traits>
 #include <variant>
 
-namespace cmcl::apps {
+namespace cmcl::viz {
 namespace {
 
 using render::Color;
@@ -408,40 +408,6 @@ render::Scene build_scene(const PictureLayout& layout, const render::MapImage& m
   return scene;
 }
 
-std::vector<OptionSpec> film_option_specs() {
-  return {{"--frames", "", "also write DIR/frames/NNNNNN.png, one frame every 1/F simulated seconds"},
-          {"--video", "", "also write DIR/run.mp4 of the same frames (DIR/run.avi where MP4 cannot be written)"},
-          {"--fps", "F", "frames per simulated second (default 10): floor(T * F) + 1 frames for a run of T s"},
-          {"--speed", "X", "the video plays X times faster than real time, at F * X frames per second (default 1)"}};
-}
-
-FilmOptions film_options(const Args& args, int steps_per_second) {
-  FilmOptions film;
-  film.frames = args.flag("--frames");
-  film.video = args.flag("--video");
-  film.fps = args.number("--fps").value_or(10.0);
-  film.speed = args.number("--speed").value_or(1.0);
-  if (!(film.fps > 0.0) || film.fps > steps_per_second) {
-    throw UsageError("--fps: expected more than 0 and at most the scenario's " + std::to_string(steps_per_second) + " steps per second");
-  }
-  if (!(film.speed > 0.0) || film.fps * film.speed > 1000.0) throw UsageError("--speed: expected more than 0, with F * X at most 1000");
-  return film;
-}
-
-std::vector<std::vector<Eigen::Vector2d>> planned_paths(const sim::Simulation& simulation) {
-  std::vector<std::vector<Eigen::Vector2d>> paths;
-  for (std::size_t i = 0; i < simulation.robot_count(); ++i) paths.push_back(simulation.follower(static_cast<int>(i)).path());
-  return paths;
-}
-
-std::vector<std::vector<Eigen::Vector2d>> planned_paths(const sim::SimWorld& world) {
-  std::vector<std::vector<Eigen::Vector2d>> paths;
-  for (const auto& spec : world.scenario().robots) {
-    paths.push_back(robots::PathFollower(spec.drive, world.space(spec.drive.clearance_m), spec.start.translation(), spec.goals).path());
-  }
-  return paths;
-}
-
 RunPictures::RunPictures(const scenarios::Scenario& scenario, const world::OccupancyGrid& grid,
                          std::vector<std::vector<Eigen::Vector2d>> paths, const sim::LocalizationRunner* runner, localization::MethodId method,
                          std::filesystem::path dir, const FilmOptions& film, bool first_detection)
@@ -598,4 +564,4 @@ void RunPictures::take_frame() {
   ++frames_;
 }
 
-}  // namespace cmcl::apps
+}  // namespace cmcl::viz

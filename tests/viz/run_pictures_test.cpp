@@ -1,0 +1,97 @@
+// Scene building in process: each method's message drawn from its geometry, and the stills of a
+// short run with the robots' colours in them.
+
+#include "cmcl/eval/run.hpp"
+#include "cmcl/localization/exchange.hpp"
+#include "cmcl/viz/run_pictures.hpp"
+
+#include <gtest/gtest.h>
+#include <opencv2/imgcodecs.hpp>
+
+#include "scenario_fixtures.hpp"
+#include "temp_dir.hpp"
+
+namespace cmcl::viz {
+namespace {
+
+/// Layers of type T in a scene.
+template <class T>
+std::size_t count_layers(const render::Scene& scene) {
+  std::size_t n = 0;
+  for (const auto& layer : scene.layers) n += std::holds_alternative<T>(layer);
+  return n;
+}
+
+localization::ExchangeMessage message_of(localization::MethodId method) {
+  localization::Rng rng(1);
+  localization::ParticleSet observer(2000);
+  for (std::size_t i = 0; i < observer.size(); ++i) {
+    observer.set(i, {(i % 2 ? -1.0 : 1.0) + 0.3 * rng.normal(), 0.3 * rng.normal(), 0.1 * rng.normal()});
+  }
+  return localization::compress_belief(method, observer, 2.0, 0.0, 0, 1, 1.0, {}, rng);
+}
+
+/// The scene of a frame that shows `message`, and the same frame without it.
+std::pair<render::Scene, render::Scene> frames_with_and_without(const localization::ExchangeMessage& message) {
+  const world::OccupancyGrid grid(100, 100, 0.1, {-5.0, -5.0}, world::Cell::kFree);
+  const auto layout = PictureLayout::of(grid);
+  const auto map = map_image(grid, layout.map_m);
+  static const robots::BodyConfig body;
+  RunView view;
+  view.method = message.method().name();
+  for (const char* name : {"A", "B"}) view.robots.push_back(RobotView{name, {}, &body});
+  view.message = &message;
+  const render::Scene with = build_scene(layout, map, view);
+  view.message = nullptr;
+  return {with, build_scene(layout, map, view)};
+}
+
+TEST(BuildScene, EveryMethodsMessageIsDrawnFromItsGeometry) {
+  for (const auto method : localization::MethodId::all()) {
+    if (method.is_mcl()) continue;
+    const auto message = message_of(method);
+    const auto geometry = localization::message_geometry(message);
+    const auto [with, without] = frames_with_and_without(message);
+    EXPECT_GT(with.layers.size(), without.layers.size()) << method.name();
+    if (!geometry.boxes.empty()) {
+      EXPECT_EQ(count_layers<render::Boxes>(with) - count_layers<render::Boxes>(without), geometry.boxes.size()) << method.name();
+    } else if (!geometry.gaussians.empty()) {
+      EXPECT_EQ(count_layers<render::Ellipse>(with) - count_layers<render::Ellipse>(without), geometry.gaussians.size()) << method.name();
+    } else {
+      EXPECT_GT(count_layers<render::Markers>(with), count_layers<render::Markers>(without)) << method.name();
+    }
+    // The panel names the elements as the registry does.
+    bool named = false;
+    for (const auto& t : with.hud) named = named || t.text.find(std::string(method.info()->element)) != std::string::npos;
+    EXPECT_TRUE(named) << method.name();
+  }
+}
+
+TEST(RunPictures, StillsOfAShortRunShowEveryRobotsColour) {
+  testing::TempDir dir;
+  eval::RunSpec spec;
+  spec.scenario = testing::two_robots_env1(2, 12.0);
+  spec.method = localization::MethodId::of<localization::Gmm>();
+  spec.particles = 500;
+  eval::Run run(spec);
+  RunPictures pictures(run.scenario(), run.world().map().grid, run.planned_paths(), run.runner(), spec.method, dir.path(), {}, true);
+  run.execute({&pictures});
+  pictures.finish();
+  for (const char* still : {"summary.png", "first_detection.png"}) {
+    const cv::Mat image = cv::imread((dir.path() / still).string());
+    ASSERT_FALSE(image.empty()) << still;
+    for (std::size_t robot = 0; robot < 2; ++robot) {
+      const render::Color c = robot_color(robot);
+      const cv::Vec3b bgr(static_cast<std::uint8_t>(c.b * 255 + 0.5), static_cast<std::uint8_t>(c.g * 255 + 0.5),
+                          static_cast<std::uint8_t>(c.r * 255 + 0.5));
+      int pixels = 0;
+      for (int y = 0; y < image.rows; ++y) {
+        for (int x = 0; x < image.cols; ++x) pixels += cv::norm(image.at<cv::Vec3b>(y, x), bgr, cv::NORM_INF) <= 3;
+      }
+      EXPECT_GT(pixels, 50) << still << " robot " << robot;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace cmcl::viz
