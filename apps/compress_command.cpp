@@ -1,6 +1,7 @@
 #include "cli.hpp"
 #include "commands.hpp"
-#include "json.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include "cmcl/localization/exchange.hpp"
 #include "cmcl/localization/exchange_codec.hpp"
@@ -135,11 +136,9 @@ int compress_command(const std::vector<std::string>& argv) {
     for (double& w : input_weights) w /= total;
     const double mmd = localization::mmd(p, weights, q, input_weights, lambda2);
 
-    JsonWriter j;
-    j.begin_object().key("method").string(*method_name).key("n_in").unsigned_integer(input.size());
-    j.key("n_out").unsigned_integer(points.size()).key("bytes").unsigned_integer(bytes.size());
-    j.key("mmd").number(mmd).key("compress_ms").number(compress_ms).end_object();
-    std::cout << j.str() << "\n";
+    const nlohmann::ordered_json j = {{"method", *method_name}, {"n_in", input.size()}, {"n_out", points.size()},
+                                      {"bytes", bytes.size()},   {"mmd", mmd},           {"compress_ms", compress_ms}};
+    std::cout << j.dump() << "\n";
     return 0;
   });
 }

@@ -1,6 +1,7 @@
 #include "cli.hpp"
 #include "commands.hpp"
-#include "json.hpp"
+
+#include <nlohmann/json.hpp>
 
 #include "cmcl/world/map.hpp"
 #include "cmcl/world/planner.hpp"
@@ -35,21 +36,18 @@ int info(const std::vector<std::string>& argv) {
     const auto unknown = g.count(world::Cell::kUnknown);
     const auto free = g.count(world::Cell::kFree);
     if (args.flag("--json")) {
-      JsonWriter j;
-      j.begin_object();
-      j.key("file").string(map.path);
-      j.key("kind").string(map.vector ? "cmcl-world" : "ros");
-      j.key("width").integer(g.width);
-      j.key("height").integer(g.height);
-      j.key("resolution").number(g.resolution_m);
-      j.key("origin").begin_array().number(g.origin_m.x()).number(g.origin_m.y()).number(0.0).end_array();
-      j.key("free_area_m2").number(g.free_area_m2());
-      j.key("free_cells").unsigned_integer(free);
-      j.key("occupied_cells").unsigned_integer(occupied);
-      j.key("unknown_cells").unsigned_integer(unknown);
-      j.key("other_cells").unsigned_integer(g.size() - free - occupied - unknown);
-      j.end_object();
-      std::cout << j.str() << "\n";
+      const nlohmann::ordered_json j = {{"file", map.path},
+                                        {"kind", map.vector ? "cmcl-world" : "ros"},
+                                        {"width", g.width},
+                                        {"height", g.height},
+                                        {"resolution", g.resolution_m},
+                                        {"origin", {g.origin_m.x(), g.origin_m.y(), 0.0}},
+                                        {"free_area_m2", g.free_area_m2()},
+                                        {"free_cells", free},
+                                        {"occupied_cells", occupied},
+                                        {"unknown_cells", unknown},
+                                        {"other_cells", g.size() - free - occupied - unknown}};
+      std::cout << j.dump() << "\n";
     } else {
       std::cout << std::fixed << std::setprecision(3) << map.path << " (" << (map.vector ? "cmcl-world" : "ROS map") << ")\n"
                 << "  size        " << g.width << " x " << g.height << " cells, " << g.width * g.resolution_m << " x "
@@ -113,12 +111,10 @@ int plan(const std::vector<std::string>& argv) {
       return 1;
     }
     if (args.flag("--json")) {
-      JsonWriter j;
-      j.begin_object().key("length_m").number(path->length_m).key("cells").unsigned_integer(path->cells);
-      j.key("waypoints").begin_array();
-      for (const auto& w : path->waypoints_m) j.begin_array().number(w.x()).number(w.y()).end_array();
-      j.end_array().end_object();
-      std::cout << j.str() << "\n";
+      nlohmann::ordered_json waypoints = nlohmann::ordered_json::array();
+      for (const auto& w : path->waypoints_m) waypoints.push_back({w.x(), w.y()});
+      const nlohmann::ordered_json j = {{"length_m", path->length_m}, {"cells", path->cells}, {"waypoints", waypoints}};
+      std::cout << j.dump() << "\n";
     } else {
       std::cout << std::fixed << std::setprecision(3) << "length " << path->length_m << " m, " << path->waypoints_m.size()
                 << " waypoints\n";

@@ -5,7 +5,7 @@
 #include "run_binary.hpp"
 
 #include <gtest/gtest.h>
-
+#include <nlohmann/json.hpp>
 
 namespace cmcl::apps {
 namespace {
@@ -42,6 +42,18 @@ TEST(Determinism, RunOutputsDoNotDependOnThreadsOrReplay) {
     EXPECT_EQ(x, testing::file_bytes(two.file(f))) << f;
     EXPECT_EQ(x, testing::file_bytes(replay.file(f))) << f;
   }
+  // metrics.json, parsed, is the same but for its wall time; its seed is the log's.
+  const auto metrics = [](const testing::TempDir& dir) {
+    auto j = nlohmann::json::parse(testing::file_bytes(dir.file("metrics.json")));
+    j.erase("wall_time_s");
+    return j;
+  };
+  const auto m = metrics(one);
+  EXPECT_EQ(m["method"], "compresspp");
+  EXPECT_EQ(m["particles"], 1000);
+  EXPECT_TRUE(m["robots"]["B"]["received_message"].get<bool>());
+  EXPECT_EQ(m, metrics(two));
+  EXPECT_EQ(m, metrics(replay));
 }
 
 }  // namespace

@@ -1,6 +1,9 @@
 #include "run_binary.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <filesystem>
@@ -23,10 +26,15 @@ TEST(MapCommand, HelpForEverySubcommand) {
 TEST(MapCommand, InfoJsonHasTheContractKeys) {
   const auto r = run_cmcl("map info env3 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* key : {"\"width\":400", "\"height\":400", "\"resolution\":0.05", "\"origin\":[-10,-10,0]", "\"free_area_m2\"",
-                          "\"occupied_cells\"", "\"unknown_cells\""}) {
-    EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
-  }
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["width"], 400);
+  EXPECT_EQ(j["height"], 400);
+  EXPECT_EQ(j["resolution"], 0.05);
+  EXPECT_EQ(j["origin"], nlohmann::json::parse("[-10, -10, 0]"));
+  EXPECT_NEAR(j["free_area_m2"].get<double>(), 139.03, 0.01);
+  EXPECT_EQ(j["free_cells"].get<std::size_t>() + j["occupied_cells"].get<std::size_t>() + j["unknown_cells"].get<std::size_t>() +
+                j["other_cells"].get<std::size_t>(),
+            400u * 400u);
 }
 
 TEST(MapCommand, ExportThenInfoKeepsTheCellCounts) {
@@ -36,14 +44,16 @@ TEST(MapCommand, ExportThenInfoKeepsTheCellCounts) {
   EXPECT_TRUE(std::filesystem::exists(dir.file("env1.pgm")));
   const auto a = run_cmcl("map info env1 --json");
   const auto b = run_cmcl("map info " + dir.file("env1.yaml") + " --json");
-  const auto counts = [](const std::string& json) { return json.substr(json.find("\"free_area_m2\"")); };
-  EXPECT_EQ(counts(a.out), counts(b.out));
+  auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  for (const char* key : {"free_area_m2", "free_cells", "occupied_cells", "unknown_cells", "other_cells"}) EXPECT_EQ(ja[key], jb[key]) << key;
 }
 
 TEST(MapCommand, PlanFindsAPathOrExitsOne) {
   const auto ok = run_cmcl("map plan env1 --from -13,-7 --to 10,7 --json");
   ASSERT_EQ(ok.exit_code, 0) << ok.err;
-  EXPECT_NE(ok.out.find("\"length_m\""), std::string::npos);
+  const auto plan = nlohmann::json::parse(ok.out);
+  EXPECT_GT(plan["length_m"].get<double>(), std::hypot(23.0, 14.0) - 1e-9);
+  EXPECT_GE(plan["waypoints"].size(), 2u);
   // Env3's rooms have no doors between them.
   const auto none = run_cmcl("map plan env3 --from 5,5 --to 5,-5");
   EXPECT_EQ(none.exit_code, 1);
