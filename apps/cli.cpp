@@ -1,161 +1,63 @@
 #include "cli.hpp"
 
 #include "cmcl/localization/exchange/registry.hpp"
-
 #include "cmcl/world/map_error.hpp"
 
-#include <filesystem>
+#include <algorithm>
 #include <iostream>
-#include <sstream>
 
 namespace cmcl::apps {
+namespace {
 
-std::string CommandSpec::help_text() const {
-  std::ostringstream out;
-  out << "usage: " << usage << "\n\n" << summary << "\n";
-  if (!options.empty()) {
-    out << "\noptions:\n";
-    for (const auto& o : options) {
-      std::string left = "  " + o.name + (o.value_name.empty() ? "" : " " + o.value_name);
-      if (left.size() < 24) left.resize(24, ' ');
-      out << left << " " << o.help << "\n";
-    }
+/// CLI11's help with cmcl's usage line in place of CLI11's own.
+class UsageFormatter final : public CLI::Formatter {
+ public:
+  explicit UsageFormatter(std::string usage) : usage_(std::move(usage)) { column_width(26); }
+  std::string make_usage(const CLI::App*, std::string) const override { return "usage: " + usage_ + "\n\n"; }
+  /// Usage first, then what the command does, then its arguments.
+  std::string make_help(const CLI::App* app, std::string name, CLI::AppFormatMode mode) const override {
+    return make_usage(app, name) + make_description(app) + make_positionals(app) + make_groups(app, mode);
   }
-  out << "  --help                 show this help\n";
-  return out.str();
+
+ private:
+  std::string usage_;
+};
+
+}  // namespace
+
+Command::Command(std::string usage, std::string description) : usage_(std::move(usage)), app_(std::move(description)) {
+  app_.formatter(std::make_shared<UsageFormatter>(usage_));
+  app_.option_defaults()->disable_flag_override();  // a flag takes no value: --frames=1 is a usage error
+  app_.get_formatter()->label("OPTIONS", "options");
+  app_.get_formatter()->label("REQUIRED", "(required)");
 }
 
-Args::Args(const CommandSpec& spec, const std::vector<std::string>& argv) {
-  for (std::size_t i = 0; i < argv.size(); ++i) {
-    const std::string& a = argv[i];
-    if (a == "--help" || a == "-h") {
-      help_ = true;
-      return;
-    }
-    if (a.rfind("--", 0) == 0) {
-      std::string name = a;
-      std::optional<std::string> inline_value;
-      if (const auto eq = a.find('='); eq != std::string::npos) {
-        name = a.substr(0, eq);
-        inline_value = a.substr(eq + 1);
-      }
-      const OptionSpec* option = nullptr;
-      for (const auto& o : spec.options) {
-        if (o.name == name) option = &o;
-      }
-      if (!option) throw UsageError("unknown option " + name);
-      if (option->value_name.empty()) {
-        if (inline_value) throw UsageError(name + " takes no value");
-        values_[name] = "";
-      } else if (inline_value) {
-        values_[name] = *inline_value;
-      } else {
-        if (i + 1 >= argv.size()) throw UsageError(name + " needs a value " + option->value_name);
-        values_[name] = argv[++i];
-      }
-    } else {
-      positionals_.push_back(a);
-    }
-  }
-  if (positionals_.size() < spec.positionals.size()) {
-    throw UsageError("missing argument " + spec.positionals[positionals_.size()]);
-  }
-  if (positionals_.size() > spec.positionals.size()) throw UsageError("unexpected argument '" + positionals_.back() + "'");
+CLI::Option* Command::add_output_dir(std::filesystem::path& dir) {
+  output_dir_ = &dir;
+  return app_.add_option("-o,--output", dir, "output folder")->type_name("DIR")->required();
 }
 
-std::optional<std::string> Args::value(const std::string& name) const {
-  const auto it = values_.find(name);
-  if (it == values_.end()) return std::nullopt;
-  return it->second;
-}
-
-std::string Args::value_or(const std::string& name, const std::string& fallback) const {
-  return value(name).value_or(fallback);
-}
-
-std::optional<double> Args::number(const std::string& name) const {
-  const auto v = value(name);
-  if (!v) return std::nullopt;
+int Command::run(const std::vector<std::string>& argv, const std::function<int()>& body) {
   try {
-    std::size_t used = 0;
-    const double d = std::stod(*v, &used);
-    if (used == v->size()) return d;
-  } catch (const std::exception&) {
-  }
-  throw UsageError(name + ": expected a number, got '" + *v + "'");
-}
-
-std::optional<long long> Args::integer(const std::string& name) const {
-  const auto v = value(name);
-  if (!v) return std::nullopt;
-  try {
-    std::size_t used = 0;
-    const long long i = std::stoll(*v, &used);
-    if (used == v->size()) return i;
-  } catch (const std::exception&) {
-  }
-  throw UsageError(name + ": expected an integer, got '" + *v + "'");
-}
-
-std::optional<std::uint64_t> Args::seed(const std::string& name) const {
-  const auto v = value(name);
-  if (!v) return std::nullopt;
-  try {
-    std::size_t used = 0;
-    if (!v->empty() && (*v)[0] != '-') {
-      const unsigned long long s = std::stoull(*v, &used);
-      if (used == v->size()) return s;
-    }
-  } catch (const std::exception&) {
-  }
-  throw UsageError(name + ": expected a non-negative integer seed, got '" + *v + "'");
-}
-
-std::optional<std::pair<double, double>> Args::pair(const std::string& name) const {
-  const auto v = value(name);
-  if (!v) return std::nullopt;
-  const auto comma = v->find(',');
-  try {
-    if (comma != std::string::npos) {
-      std::size_t used_x = 0, used_y = 0;
-      const std::string xs = v->substr(0, comma), ys = v->substr(comma + 1);
-      const double x = std::stod(xs, &used_x);
-      const double y = std::stod(ys, &used_y);
-      if (used_x == xs.size() && used_y == ys.size()) return std::pair{x, y};
-    }
-  } catch (const std::exception&) {
-  }
-  throw UsageError(name + ": expected X,Y (two numbers, comma-separated), got '" + *v + "'");
-}
-
-std::filesystem::path prepare_output_dir(const Args& args) {
-  const auto out = args.value("--output");
-  if (!out) throw UsageError("missing -o DIR");
-  std::error_code error;
-  std::filesystem::create_directories(*out, error);
-  if (error || !std::filesystem::is_directory(*out)) {
-    throw world::InputError(*out, "-o", "cannot create the output folder: " + error.message());
-  }
-  return *out;
-}
-
-std::vector<std::string> with_short_output_option(std::vector<std::string> args) {
-  for (auto& a : args) {
-    if (a == "-o") a = "--output";
-  }
-  return args;
-}
-
-int run_command(const CommandSpec& spec, const std::vector<std::string>& argv, const std::function<int(const Args&)>& body) {
-  try {
-    const Args args(spec, argv);
-    if (args.help()) {
-      std::cout << spec.help_text();
+    try {
+      std::vector<std::string> reversed(argv.rbegin(), argv.rend());  // CLI11 takes them last first
+      app_.parse(reversed);
+    } catch (const CLI::CallForHelp&) {
+      std::cout << app_.help();
       return 0;
+    } catch (const CLI::ParseError& e) {
+      throw UsageError(e.what());
     }
-    return body(args);
+    if (output_dir_) {
+      std::error_code error;
+      std::filesystem::create_directories(*output_dir_, error);
+      if (error || !std::filesystem::is_directory(*output_dir_)) {
+        throw world::InputError(output_dir_->string(), "-o", "cannot create the output folder: " + error.message());
+      }
+    }
+    return body();
   } catch (const UsageError& e) {
-    std::cerr << "error: " << e.what() << "\nusage: " << spec.usage << "\n(see --help)\n";
+    std::cerr << "error: " << e.what() << "\nusage: " << usage_ << "\n(see --help)\n";
     return 2;
   } catch (const world::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
@@ -164,6 +66,26 @@ int run_command(const CommandSpec& spec, const std::vector<std::string>& argv, c
     std::cerr << "error: " << e.what() << "\n";
     return 1;
   }
+}
+
+const CLI::Validator& seed_check() {
+  static const CLI::Validator check(
+      [](const std::string& value) {
+        const bool digits = !value.empty() && std::all_of(value.begin(), value.end(), [](char c) { return c >= '0' && c <= '9'; });
+        return digits ? std::string() : "expected a non-negative integer seed, got '" + value + "'";
+      },
+      "");
+  return check;
+}
+
+CLI::Validator method_check(bool with_mcl) {
+  return CLI::Validator(
+      [with_mcl](const std::string& value) {
+        const auto method = localization::MethodId::parse(value);
+        if (method && (with_mcl || !method->is_mcl())) return std::string();
+        return "expected one of " + localization::method_names(" ", with_mcl) + ", got '" + value + "'";
+      },
+      "");
 }
 
 std::string methods_help(bool with_mcl) {

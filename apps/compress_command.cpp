@@ -77,38 +77,34 @@ std::string k_help() {
 }  // namespace
 
 int compress_command(const std::vector<std::string>& argv) {
-  const CommandSpec spec{"cmcl compress POINTS.csv --method M -o OUT.csv [--seed S] [--k K] [--lambda2 L]",
-                         "Compresses a 2-D point set (CSV x,y or x,y,w; header optional) with an exchange method, writes\n"
-                         "the representatives as OUT.csv (x,y,w) and prints one JSON line: method, n_in, n_out, bytes\n"
-                         "(the encoded message), mmd (output with its weights against the input, Gaussian kernel\n"
-                         "exp(-|x-y|^2 / L)) and compress_ms. M is one of:\n" + methods_help(false),
-                         {"POINTS.csv"},
-                         {{"--method", "M", "exchange method (required)"},
-                          {"-o", "OUT.csv", "output file (required)"},
-                          {"--output", "OUT.csv", "same as -o"},
-                          {"--seed", "S", "seed (default 0)"},
-                          {"--k", "K", "the method's size: " + k_help()},
-                          {"--lambda2", "L", "kernel bandwidth lambda^2 for the MMD and Compress++, m^2 (default 1)"}}};
-  return run_command(spec, with_short_output_option(argv), [](const Args& args) {
-    const auto method_name = args.value("--method");
-    if (!method_name) throw UsageError("missing --method M");
-    const auto method = localization::MethodId::parse(*method_name);
-    if (!method || method->is_mcl()) {
-      throw UsageError("--method: expected one of " + localization::method_names(" ", false) + ", got '" + *method_name + "'");
-    }
-    const auto out_path = args.value("--output");
-    if (!out_path) throw UsageError("missing -o OUT.csv");
-    const double lambda2 = args.number("--lambda2").value_or(1.0);
-    if (!(lambda2 > 0.0)) throw UsageError("--lambda2: expected a positive number");
+  Command command("cmcl compress POINTS.csv --method M -o OUT.csv [--seed S] [--k K] [--lambda2 L]",
+                  "Compresses a 2-D point set (CSV x,y or x,y,w; header optional) with an exchange method, writes\n"
+                  "the representatives as OUT.csv (x,y,w) and prints one JSON line: method, n_in, n_out, bytes\n"
+                  "(the encoded message), mmd (output with its weights against the input, Gaussian kernel\n"
+                  "exp(-|x-y|^2 / L)) and compress_ms. M is one of:\n" +
+                      methods_help(false));
+  std::string points_file, method_name, out_path;
+  std::uint64_t seed = 0;
+  int k = 0;
+  double lambda2 = 1.0;
+  command->add_option("POINTS.csv", points_file, "input points")->type_name("")->required();
+  command->add_option("--method", method_name, "exchange method")->type_name("M")->required()->check(method_check(false));
+  command->add_option("-o,--output", out_path, "output file")->type_name("OUT.csv")->required();
+  command->add_option("--seed", seed, "seed (default 0)")->type_name("S")->check(seed_check());
+  auto* k_option = command->add_option("--k", k, "the method's size: " + k_help())->type_name("K")->check(CLI::Range(1, 1000000));
+  command->add_option("--lambda2", lambda2, "kernel bandwidth lambda^2 for the MMD and Compress++, m^2 (default 1)")
+      ->type_name("L")
+      ->check(CLI::PositiveNumber);
+  return command.run(argv, [&] {
+    const auto method = localization::MethodId::parse(method_name);
     localization::ExchangeConfig config;
     config.of<localization::CompressPP>().lambda2 = lambda2;
-    if (const auto k = args.integer("--k")) {
-      if (*k < 1 || *k > 1000000) throw UsageError("--k: expected 1 to 1000000");
-      if (method->info()->size_meaning.empty()) throw UsageError("--k: " + *method_name + " decides its own output size");
-      config.set_size(static_cast<int>(*k));
+    if (*k_option) {
+      if (method->info()->size_meaning.empty()) throw UsageError("--k: " + method_name + " decides its own output size");
+      config.set_size(k);
     }
-    const localization::ParticleSet input = read_points(args.positional(0));
-    localization::Rng rng(args.seed("--seed").value_or(0));
+    const localization::ParticleSet input = read_points(points_file);
+    localization::Rng rng(seed);
 
     // The points are the hypotheses themselves: a detection at range 0 maps each point onto itself.
     const auto start = std::chrono::steady_clock::now();
@@ -119,8 +115,8 @@ int compress_command(const std::vector<std::string>& argv) {
     const auto geometry = localization::message_geometry(message);
     const auto& points = geometry.points;
     const auto& weights = geometry.weights;
-    std::ofstream out(*out_path);
-    if (!out) throw world::InputError(*out_path, "-o", "cannot write file");
+    std::ofstream out(out_path);
+    if (!out) throw world::InputError(out_path, "-o", "cannot write file");
     out << "x,y,w\n";
     char line[128];
     for (std::size_t i = 0; i < points.size(); ++i) {
@@ -136,7 +132,7 @@ int compress_command(const std::vector<std::string>& argv) {
     for (double& w : input_weights) w /= total;
     const double mmd = localization::mmd(p, weights, q, input_weights, lambda2);
 
-    const nlohmann::ordered_json j = {{"method", *method_name}, {"n_in", input.size()}, {"n_out", points.size()},
+    const nlohmann::ordered_json j = {{"method", method_name}, {"n_in", input.size()}, {"n_out", points.size()},
                                       {"bytes", bytes.size()},   {"mmd", mmd},           {"compress_ms", compress_ms}};
     std::cout << j.dump() << "\n";
     return 0;

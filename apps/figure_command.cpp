@@ -13,21 +13,18 @@ namespace cmcl::apps {
 namespace {
 
 int clustering(const std::vector<std::string>& argv) {
-  const CommandSpec spec{"cmcl figure clustering -o DIR [--seed S] [--seeds N]",
-                         "The paper's Fig. 6 experiment: four blobs on a diamond, with and without a centre blob,\n"
-                         "summarised by 8 representatives per method. Writes DIR/clustering_with_centre.png,\n"
-                         "DIR/clustering_without_centre.png and DIR/clustering_points.csv for seed S, and\n"
-                         "DIR/clustering_coverage.md with each method's blob coverage over N seeds.",
-                         {},
-                         {{"-o", "DIR", "output folder (required)"},
-                          {"--output", "DIR", "same as -o"},
-                          {"--seed", "S", "seed of the pictured sets (default 0)"},
-                          {"--seeds", "N", "seeds for the coverage table (default 20)"}}};
-  return run_command(spec, with_short_output_option(argv), [](const Args& args) {
-    const auto dir = prepare_output_dir(args);
-    const std::uint64_t seed = args.seed("--seed").value_or(0);
-    const auto seeds = args.integer("--seeds").value_or(20);
-    if (seeds < 1 || seeds > 100000) throw UsageError("--seeds: expected 1 to 100000");
+  Command command("cmcl figure clustering -o DIR [--seed S] [--seeds N]",
+                  "The paper's Fig. 6 experiment: four blobs on a diamond, with and without a centre blob,\n"
+                  "summarised by 8 representatives per method. Writes DIR/clustering_with_centre.png,\n"
+                  "DIR/clustering_without_centre.png and DIR/clustering_points.csv for seed S, and\n"
+                  "DIR/clustering_coverage.md with each method's blob coverage over N seeds.");
+  std::filesystem::path dir;
+  std::uint64_t seed = 0;
+  int seeds = 20;
+  command.add_output_dir(dir);
+  command->add_option("--seed", seed, "seed of the pictured sets (default 0)")->type_name("S")->check(seed_check());
+  command->add_option("--seeds", seeds, "seeds for the coverage table (default 20)")->type_name("N")->check(CLI::Range(1, 100000));
+  return command.run(argv, [&] {
     std::ofstream csv(dir / "clustering_points.csv");
     csv << "case,set,x,y\n";
     std::string table =

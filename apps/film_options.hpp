@@ -5,13 +5,11 @@
 
 #include "cmcl/viz/run_pictures.hpp"
 
-#include <vector>
-
 namespace cmcl::apps {
 
-/// The options, for a command's help.
-std::vector<OptionSpec> film_option_specs();
-/// Their values; a UsageError when fps is not in (0, steps_per_second] or speed is not positive.
-viz::FilmOptions film_options(const Args& args, int steps_per_second);
+/// Declares the options into `film`.
+void add_film_options(Command& command, viz::FilmOptions& film);
+/// A UsageError when fps is above the scenario's step rate or fps * speed above 1000.
+void check_film_options(const viz::FilmOptions& film, int steps_per_second);
 
 }  // namespace cmcl::apps

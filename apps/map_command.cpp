@@ -13,29 +13,38 @@
 namespace cmcl::apps {
 namespace {
 
-const OptionSpec kResolution{"--resolution", "R", "rasterize a vector world at R m per cell (default: its own)"};
-
-world::Map load(const Args& args) {
-  const double resolution = args.number("--resolution").value_or(0.0);
-  if (args.value("--resolution") && !(resolution > 0.0)) throw UsageError("--resolution: expected a positive number");
-  world::Map map = world::load_map(world::resolve_map_path(args.positional(0)), resolution);
-  for (const auto& w : map.warnings) std::cerr << "warning: " << w << "\n";
-  return map;
-}
+/// MAP and --resolution R, which every map subcommand takes.
+struct MapArguments {
+  std::string map;
+  double resolution = 0.0;  ///< 0: the map's own
+  void add_to(Command& command) {
+    command->add_option("MAP", map, "a ROS map_server YAML, a cmcl-world file, or env1, env2, env3")->type_name("")->required();
+    command->add_option("--resolution", resolution, "rasterize a vector world at R m per cell (default: its own)")
+        ->type_name("R")
+        ->check(CLI::PositiveNumber);
+  }
+  world::Map load() const {
+    world::Map loaded = world::load_map(world::resolve_map_path(map), resolution);
+    for (const auto& w : loaded.warnings) std::cerr << "warning: " << w << "\n";
+    return loaded;
+  }
+};
 
 int info(const std::vector<std::string>& argv) {
-  const CommandSpec spec{"cmcl map info MAP [--json] [--resolution R]",
-                         "Loads a ROS map_server YAML or a cmcl-world file (or env1, env2, env3) and prints its size,\n"
-                         "resolution, origin, free area and cell counts.",
-                         {"MAP"},
-                         {{"--json", "", "print one JSON object"}, kResolution}};
-  return run_command(spec, argv, [](const Args& args) {
-    const world::Map map = load(args);
+  Command command("cmcl map info MAP [--json] [--resolution R]",
+                  "Loads a ROS map_server YAML or a cmcl-world file (or env1, env2, env3) and prints its size,\n"
+                  "resolution, origin, free area and cell counts.");
+  MapArguments arguments;
+  bool json = false;
+  arguments.add_to(command);
+  command->add_flag("--json", json, "print one JSON object");
+  return command.run(argv, [&] {
+    const world::Map map = arguments.load();
     const auto& g = map.grid;
     const auto occupied = g.count(world::Cell::kOccupied);
     const auto unknown = g.count(world::Cell::kUnknown);
     const auto free = g.count(world::Cell::kFree);
-    if (args.flag("--json")) {
+    if (json) {
       const nlohmann::ordered_json j = {{"file", map.path},
                                         {"kind", map.vector ? "cmcl-world" : "ros"},
                                         {"width", g.width},
@@ -63,40 +72,39 @@ int info(const std::vector<std::string>& argv) {
 }
 
 int export_map(const std::vector<std::string>& argv) {
-  const CommandSpec spec{"cmcl map export MAP -o OUT.yaml [--resolution R]",
-                         "Rasterizes MAP and writes it as a ROS map: OUT.yaml and OUT.pgm (map_saver values 0 / 205 / 254).",
-                         {"MAP"},
-                         {{"-o", "OUT.yaml", "output YAML path (required)"}, {"--output", "OUT.yaml", "same as -o"}, kResolution}};
-  return run_command(spec, with_short_output_option(argv), [](const Args& a) {
-    const auto out = a.value("--output");
-    if (!out) throw UsageError("missing -o OUT.yaml");
-    const world::Map map = load(a);
-    const std::string pgm = world::save_ros_map(map.grid, *out);
-    std::cout << "wrote " << *out << " and " << pgm << " (" << map.grid.width << " x " << map.grid.height << " cells)\n";
+  Command command("cmcl map export MAP -o OUT.yaml [--resolution R]",
+                  "Rasterizes MAP and writes it as a ROS map: OUT.yaml and OUT.pgm (map_saver values 0 / 205 / 254).");
+  MapArguments arguments;
+  std::string out;
+  arguments.add_to(command);
+  command->add_option("-o,--output", out, "output YAML path")->type_name("OUT.yaml")->required();
+  return command.run(argv, [&] {
+    const world::Map map = arguments.load();
+    const std::string pgm = world::save_ros_map(map.grid, out);
+    std::cout << "wrote " << out << " and " << pgm << " (" << map.grid.width << " x " << map.grid.height << " cells)\n";
     return 0;
   });
 }
 
 int plan(const std::vector<std::string>& argv) {
-  const CommandSpec spec{"cmcl map plan MAP --from X,Y --to X,Y [--clearance R] [--json]",
-                         "Shortest path (A*, 8-connected, octile costs, no corner cutting) on the grid inflated by the\n"
-                         "clearance radius; unknown and occupied cells block. Exit 1 when no path exists.",
-                         {"MAP"},
-                         {{"--from", "X,Y", "start, m (required)"},
-                          {"--to", "X,Y", "goal, m (required)"},
-                          {"--clearance", "R", "clearance radius, m (default 0.2, the robot's circumscribed radius)"},
-                          {"--json", "", "print one JSON object"},
-                          kResolution}};
-  return run_command(spec, argv, [](const Args& args) {
-    const auto from = args.pair("--from");
-    const auto to = args.pair("--to");
-    if (!from) throw UsageError("missing --from X,Y");
-    if (!to) throw UsageError("missing --to X,Y");
-    const double clearance = args.number("--clearance").value_or(0.2);
-    if (clearance < 0.0) throw UsageError("--clearance: expected a radius >= 0");
-    const world::Map map = load(args);
+  Command command("cmcl map plan MAP --from X,Y --to X,Y [--clearance R] [--json]",
+                  "Shortest path (A*, 8-connected, octile costs, no corner cutting) on the grid inflated by the\n"
+                  "clearance radius; unknown and occupied cells block. Exit 1 when no path exists.");
+  MapArguments arguments;
+  std::pair<double, double> from, to;
+  double clearance = 0.2;
+  bool json = false;
+  arguments.add_to(command);
+  command->add_option("--from", from, "start, m")->type_name("X,Y")->delimiter(',')->required();
+  command->add_option("--to", to, "goal, m")->type_name("X,Y")->delimiter(',')->required();
+  command->add_option("--clearance", clearance, "clearance radius, m (default 0.2, the robot's circumscribed radius)")
+      ->type_name("R")
+      ->check(CLI::NonNegativeNumber);
+  command->add_flag("--json", json, "print one JSON object");
+  return command.run(argv, [&] {
+    const world::Map map = arguments.load();
     const world::Traversability space(map.grid, clearance);
-    const Eigen::Vector2d a(from->first, from->second), b(to->first, to->second);
+    const Eigen::Vector2d a(from.first, from.second), b(to.first, to.second);
     for (const auto& [name, p] : {std::pair{"--from", a}, std::pair{"--to", b}}) {
       if (!space.passable(p)) {
         std::cerr << "no path: " << name << " (" << p.x() << ", " << p.y() << ") is not in free space with clearance "
@@ -110,7 +118,7 @@ int plan(const std::vector<std::string>& argv) {
                 << clearance << " m\n";
       return 1;
     }
-    if (args.flag("--json")) {
+    if (json) {
       nlohmann::ordered_json waypoints = nlohmann::ordered_json::array();
       for (const auto& w : path->waypoints_m) waypoints.push_back({w.x(), w.y()});
       const nlohmann::ordered_json j = {{"length_m", path->length_m}, {"cells", path->cells}, {"waypoints", waypoints}};

@@ -26,14 +26,14 @@ const char* filter_name(scenarios::FilterInit init) {
 }
 
 int check(const std::vector<std::string>& argv) {
-  const CommandSpec spec{"cmcl scenario check FILE",
-                         "Validates a scenario file (docs/scenario-format.md) with its map, starts and goals, and prints\n"
-                         "one line per robot: start, goals and the planned path length through all goals. Exit 2 with\n"
-                         "'error: file:line: key: problem' on the first problem.",
-                         {"FILE"},
-                         {}};
-  return run_command(spec, argv, [](const Args& args) {
-    const scenarios::LoadedScenario loaded = scenarios::load_scenario_and_map(args.positional(0));
+  Command command("cmcl scenario check FILE",
+                  "Validates a scenario file (docs/scenario-format.md) with its map, starts and goals, and prints\n"
+                  "one line per robot: start, goals and the planned path length through all goals. Exit 2 with\n"
+                  "'error: file:line: key: problem' on the first problem.");
+  std::string file;
+  command->add_option("FILE", file, "scenario file")->type_name("")->required();
+  return command.run(argv, [&] {
+    const scenarios::LoadedScenario loaded = scenarios::load_scenario_and_map(file);
     const scenarios::Scenario& s = loaded.scenario;
     std::cout << s.file << ": scenario '" << s.name << "' on " << s.environment << ", seed " << s.seed << ", "
               << s.duration_s << " s at " << s.steps_per_second << " steps/s, " << scenarios::particle_count(s)
@@ -64,49 +64,36 @@ int check(const std::vector<std::string>& argv) {
 }
 
 int generate(const std::vector<std::string>& argv) {
-  const CommandSpec spec{"cmcl scenario generate --env E --count N --seed S -o DIR [options]",
-                         "Generates scenarios by the paper's procedure (Sec. V-E): A gets a random start and goal and its\n"
-                         "shortest path; B a start from which A sees B along that path, and a random goal. Each\n"
-                         "candidate is simulated and kept only if A detects B often enough. E is env1, env2, env3 or a\n"
-                         "map file. Writes DIR/<name>.yaml for each and DIR/index.yaml listing them.",
-                         {},
-                         {{"--env", "E", "environment: env1, env2, env3 or a map path (required)"},
-                          {"--count", "N", "number of scenarios (required, >= 1)"},
-                          {"--seed", "S", "generator seed (required)"},
-                          {"-o", "DIR", "output folder (required)"},
-                          {"--output", "DIR", "same as -o"},
-                          {"--name", "PREFIX", "scenario names PREFIX_NN (default: the map's name)"},
-                          {"--min-detections", "K", "keep candidates where A detects B at least K times (default 3)"},
-                          {"--min-path", "M", "each of A's legs at least M metres (default 6)"},
-                          {"--b-min-path", "M", "each of B's legs at least M metres (default 3)"},
-                          {"--goals", "K", "goals per robot (default 1)"}}};
-  return run_command(spec, with_short_output_option(argv), [&argv](const Args& args) {
-    sim::GeneratorConfig config;
-    const auto env = args.value("--env");
-    const auto count = args.integer("--count");
-    const auto seed = args.seed("--seed");
-    if (!env) throw UsageError("missing --env E");
-    if (!count) throw UsageError("missing --count N");
-    if (!seed) throw UsageError("missing --seed S");
-    if (*count < 1 || *count > 10000) throw UsageError("--count: expected 1 to 10000, got " + std::to_string(*count));
-    config.count = static_cast<int>(*count);
-    config.seed = *seed;
-    config.name_prefix = args.value_or("--name", "");
-    config.min_detections = static_cast<int>(args.integer("--min-detections").value_or(config.min_detections));
-    config.min_path_m = args.number("--min-path").value_or(config.min_path_m);
-    config.b_min_path_m = args.number("--b-min-path").value_or(config.b_min_path_m);
-    config.goals = static_cast<int>(args.integer("--goals").value_or(config.goals));
-    if (config.goals < 1 || config.goals > 20) throw UsageError("--goals: expected 1 to 20");
-    if (!(config.b_min_path_m > 0.0)) throw UsageError("--b-min-path: expected a positive length");
-    if (config.min_detections < 1) throw UsageError("--min-detections: expected at least 1");
-    if (!(config.min_path_m > 0.0)) throw UsageError("--min-path: expected a positive length");
-    const auto dir = prepare_output_dir(args);
+  Command command("cmcl scenario generate --env E --count N --seed S -o DIR [options]",
+                  "Generates scenarios by the paper's procedure (Sec. V-E): A gets a random start and goal and its\n"
+                  "shortest path; B a start from which A sees B along that path, and a random goal. Each\n"
+                  "candidate is simulated and kept only if A detects B often enough. E is env1, env2, env3 or a\n"
+                  "map file. Writes DIR/<name>.yaml for each and DIR/index.yaml listing them.");
+  sim::GeneratorConfig config;
+  std::string env;
+  std::filesystem::path dir;
+  command->add_option("--env", env, "environment: env1, env2, env3 or a map path")->type_name("E")->required();
+  command->add_option("--count", config.count, "number of scenarios")->type_name("N")->required()->check(CLI::Range(1, 10000));
+  command->add_option("--seed", config.seed, "generator seed")->type_name("S")->required()->check(seed_check());
+  command.add_output_dir(dir);
+  command->add_option("--name", config.name_prefix, "scenario names PREFIX_NN (default: the map's name)")->type_name("PREFIX");
+  command->add_option("--min-detections", config.min_detections, "keep candidates where A detects B at least K times (default 3)")
+      ->type_name("K")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--min-path", config.min_path_m, "each of A's legs at least M metres (default 6)")
+      ->type_name("M")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--b-min-path", config.b_min_path_m, "each of B's legs at least M metres (default 3)")
+      ->type_name("M")
+      ->check(CLI::PositiveNumber);
+  command->add_option("--goals", config.goals, "goals per robot (default 1)")->type_name("K")->check(CLI::Range(1, 20));
+  return command.run(argv, [&] {
     // A map path is written relative to the output folder, so the files keep working beside it.
-    config.environment = *env;
-    const std::string resolved = world::resolve_map_path(*env);
-    if (resolved == *env && !std::filesystem::exists(*env)) throw world::InputError(*env, "--env", "no such map file");
+    config.environment = env;
+    const std::string resolved = world::resolve_map_path(env);
+    if (resolved == env && !std::filesystem::exists(env)) throw world::InputError(env, "--env", "no such map file");
     const std::string written_env =
-        resolved == *env ? std::filesystem::relative(std::filesystem::absolute(*env), std::filesystem::absolute(dir)).string() : *env;
+        resolved == env ? std::filesystem::relative(std::filesystem::absolute(env), std::filesystem::absolute(dir)).string() : env;
 
     Progress progress("generate");
     const auto scenarios = sim::generate_scenarios(config, [&](int done, int total) {

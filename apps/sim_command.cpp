@@ -1,41 +1,40 @@
 #include "cmcl_revision.hpp"
 #include "cli.hpp"
 #include "commands.hpp"
-#include "progress.hpp"
 #include "film_options.hpp"
+#include "progress.hpp"
 
 #include "cmcl/eval/run.hpp"
 #include "cmcl/eval/run_files.hpp"
 #include "cmcl/scenarios/scenario_io.hpp"
 
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 
 namespace cmcl::apps {
 
 int sim_command(const std::vector<std::string>& argv) {
-  CommandSpec spec{"cmcl sim SCENARIO -o DIR [--seed S] [--frames] [--video] [--fps F] [--speed X]",
-                   "Simulates SCENARIO without localization and writes DIR/<robot>_gt.tum (TUM, 10 Hz),\n"
-                   "DIR/detections.csv, DIR/events.log (the replayable event stream), DIR/sim.json and\n"
-                   "DIR/summary.png (every robot's ground truth and the detections). --frames and --video film\n"
-                   "the run: robots, planned paths, LiDAR beams, camera fields of view, detections.",
-                   {"SCENARIO"},
-                   {{"-o", "DIR", "output folder (required)"},
-                    {"--output", "DIR", "same as -o"},
-                    {"--seed", "S", "run seed (default: the scenario's)"}}};
-  for (auto& o : film_option_specs()) spec.options.push_back(std::move(o));
-  return run_command(spec, with_short_output_option(argv), [](const Args& args) {
-    const auto seed_override = args.seed("--seed");
-    const auto dir = prepare_output_dir(args);
-    const scenarios::Scenario scenario = scenarios::load_scenario(args.positional(0));
-    eval::RunSpec run_spec;
-    run_spec.scenario = scenario;
-    run_spec.localize = false;
-    run_spec.seed = seed_override;
-    run_spec.record_log = (dir / "events.log").string();
-    const viz::FilmOptions film = film_options(args, scenario.steps_per_second);
-    eval::Run run(std::move(run_spec));
+  Command command("cmcl sim SCENARIO -o DIR [--seed S] [--frames] [--video] [--fps F] [--speed X]",
+                  "Simulates SCENARIO without localization and writes DIR/<robot>_gt.tum (TUM, 10 Hz),\n"
+                  "DIR/detections.csv, DIR/events.log (the replayable event stream), DIR/sim.json and\n"
+                  "DIR/summary.png (every robot's ground truth and the detections). --frames and --video film\n"
+                  "the run: robots, planned paths, LiDAR beams, camera fields of view, detections.");
+  std::string scenario_file;
+  std::filesystem::path dir;
+  std::uint64_t seed = 0;
+  viz::FilmOptions film;
+  command->add_option("SCENARIO", scenario_file, "scenario file")->type_name("")->required();
+  command.add_output_dir(dir);
+  auto* seed_option = command->add_option("--seed", seed, "run seed (default: the scenario's)")->type_name("S")->check(seed_check());
+  add_film_options(command, film);
+  return command.run(argv, [&] {
+    const scenarios::Scenario scenario = scenarios::load_scenario(scenario_file);
+    check_film_options(film, scenario.steps_per_second);
+    eval::RunSpec spec;
+    spec.scenario = scenario;
+    spec.localize = false;
+    if (*seed_option) spec.seed = seed;
+    spec.record_log = (dir / "events.log").string();
+    eval::Run run(std::move(spec));
     Progress progress("sim " + scenario.name);
     viz::RunPictures pictures(scenario, run.world().map().grid, run.planned_paths(), nullptr, localization::MethodId(), dir, film, false);
     const auto outcome = run.execute({&pictures}, [&](double t, double duration) {
