@@ -133,7 +133,7 @@ int compress_command(const std::vector<std::string>& argv) {
     const double mmd = localization::mmd(p, weights, q, input_weights, lambda2);
 
     const nlohmann::ordered_json j = {{"method", method_name}, {"n_in", input.size()}, {"n_out", points.size()},
-                                      {"bytes", bytes.size()},   {"mmd", mmd},           {"compress_ms", compress_ms}};
+                                      {"bytes", bytes.size()}, {"mmd", mmd},           {"compress_ms", compress_ms}};
     std::cout << j.dump() << "\n";
     return 0;
   });

@@ -27,7 +27,8 @@ std::vector<MethodId> parse_methods(const std::string& list) {
   std::stringstream s(list);
   for (std::string name; std::getline(s, name, ',');) {
     const auto m = MethodId::parse(name);
-    if (!m) throw UsageError("--methods: expected all or a comma-separated list of " + localization::method_names() + ", got '" + name + "'");
+    if (!m)
+      throw UsageError("--methods: expected all or a comma-separated list of " + localization::method_names() + ", got '" + name + "'");
     methods.push_back(*m);
   }
   if (methods.empty()) throw UsageError("--methods: expected at least one method");

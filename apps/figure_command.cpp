@@ -27,10 +27,9 @@ int clustering(const std::vector<std::string>& argv) {
   return command.run(argv, [&] {
     std::ofstream csv(dir / "clustering_points.csv");
     csv << "case,set,x,y\n";
-    std::string table =
-        "# Fig. 6: blobs covered by 8 representatives\n\nSeeds: " + std::to_string(seeds) +
-        ". A blob is covered when a representative lies within 0.25 m of its 1 x 1 m square.\n\n"
-        "| method | case | runs covering every blob | mean blobs covered |\n|---|---|---|---|\n";
+    std::string table = "# Fig. 6: blobs covered by 8 representatives\n\nSeeds: " + std::to_string(seeds) +
+                        ". A blob is covered when a representative lies within 0.25 m of its 1 x 1 m square.\n\n"
+                        "| method | case | runs covering every blob | mean blobs covered |\n|---|---|---|---|\n";
     for (const bool with_centre : {true, false}) {
       const std::string name = with_centre ? "with_centre" : "without_centre";
       const auto input = eval::make_clustering_case(with_centre, seed);

@@ -107,15 +107,15 @@ int plan(const std::vector<std::string>& argv) {
     const Eigen::Vector2d a(from.first, from.second), b(to.first, to.second);
     for (const auto& [name, p] : {std::pair{"--from", a}, std::pair{"--to", b}}) {
       if (!space.passable(p)) {
-        std::cerr << "no path: " << name << " (" << p.x() << ", " << p.y() << ") is not in free space with clearance "
-                  << clearance << " m\n";
+        std::cerr << "no path: " << name << " (" << p.x() << ", " << p.y() << ") is not in free space with clearance " << clearance
+                  << " m\n";
         return 1;
       }
     }
     const auto path = world::plan_path(space, a, b);
     if (!path) {
-      std::cerr << "no path from (" << a.x() << ", " << a.y() << ") to (" << b.x() << ", " << b.y() << ") with clearance "
-                << clearance << " m\n";
+      std::cerr << "no path from (" << a.x() << ", " << a.y() << ") to (" << b.x() << ", " << b.y() << ") with clearance " << clearance
+                << " m\n";
       return 1;
     }
     if (json) {

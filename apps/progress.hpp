@@ -22,8 +22,8 @@ class Progress {
     last_ = now;
     const double fraction = total > 0 ? done / total : 0.0;
     const double eta = fraction > 0 ? since_start * (1.0 - fraction) / fraction : 0.0;
-    std::fprintf(stderr, "%s%s %5.1f%% %s elapsed %.0f s, eta %.0f s%s", tty_ ? "\r" : "", label_.c_str(), 100.0 * fraction,
-                 detail.c_str(), since_start, eta, tty_ ? "   " : "\n");
+    std::fprintf(stderr, "%s%s %5.1f%% %s elapsed %.0f s, eta %.0f s%s", tty_ ? "\r" : "", label_.c_str(), 100.0 * fraction, detail.c_str(),
+                 since_start, eta, tty_ ? "   " : "\n");
     shown_ = true;
   }
   /// Ends the line (only when something was shown).

@@ -13,17 +13,18 @@
 namespace cmcl::apps {
 
 int run_command(const std::vector<std::string>& argv) {
-  Command command("cmcl run SCENARIO --method M -o DIR [--seed S] [--particles N] [--threads T]\n"
-                  "                [--from-log LOG] [--frames] [--video] [--fps F] [--speed X]",
-                  "Runs SCENARIO with every robot's particle filter in the loop and writes DIR/<robot>_gt.tum and\n"
-                  "DIR/<robot>_est.tum (TUM, 10 Hz, same timestamps), DIR/exchanges.csv, DIR/events.log and\n"
-                  "DIR/metrics.json. M is one of:\n" +
-                      methods_help(true) +
-                      "It also draws DIR/summary.png (every robot's ground truth and estimate, the detections, the\n"
-                      "final particles) and DIR/first_detection.png (the moment of the first message sent, with what\n"
-                      "was sent; for mcl, of the first detection). --frames and --video film the run.\n"
-                      "With --from-log the sensor data come from a saved event log instead of\n"
-                      "the simulator, and --seed then seeds the filters only.");
+  Command command(
+      "cmcl run SCENARIO --method M -o DIR [--seed S] [--particles N] [--threads T]\n"
+      "                [--from-log LOG] [--frames] [--video] [--fps F] [--speed X]",
+      "Runs SCENARIO with every robot's particle filter in the loop and writes DIR/<robot>_gt.tum and\n"
+      "DIR/<robot>_est.tum (TUM, 10 Hz, same timestamps), DIR/exchanges.csv, DIR/events.log and\n"
+      "DIR/metrics.json. M is one of:\n" +
+          methods_help(true) +
+          "It also draws DIR/summary.png (every robot's ground truth and estimate, the detections, the\n"
+          "final particles) and DIR/first_detection.png (the moment of the first message sent, with what\n"
+          "was sent; for mcl, of the first detection). --frames and --video film the run.\n"
+          "With --from-log the sensor data come from a saved event log instead of\n"
+          "the simulator, and --seed then seeds the filters only.");
   std::string scenario_file, method;
   std::filesystem::path dir;
   std::uint64_t seed = 0;
@@ -33,9 +34,11 @@ int run_command(const std::vector<std::string>& argv) {
   command->add_option("SCENARIO", scenario_file, "scenario file")->type_name("")->required();
   command->add_option("--method", method, "exchange method")->type_name("M")->required()->check(method_check(true));
   command.add_output_dir(dir);
-  auto* seed_option = command->add_option("--seed", seed, "run seed (default: the scenario's, or the log's)")->type_name("S")->check(seed_check());
-  auto* particles_option =
-      command->add_option("--particles", particles, "particles per filter (default: 10000, 2000 in env3)")->type_name("N")->check(CLI::Range(1, 10000000));
+  auto* seed_option =
+      command->add_option("--seed", seed, "run seed (default: the scenario's, or the log's)")->type_name("S")->check(seed_check());
+  auto* particles_option = command->add_option("--particles", particles, "particles per filter (default: 10000, 2000 in env3)")
+                               ->type_name("N")
+                               ->check(CLI::Range(1, 10000000));
   command->add_option("--threads", threads, "weighting threads per filter (default 1; results do not depend on it)")
       ->type_name("T")
       ->check(CLI::Range(1, 256));
@@ -50,8 +53,10 @@ int run_command(const std::vector<std::string>& argv) {
     if (*seed_option) spec.seed = seed;
     if (*particles_option) spec.particles = particles;
     spec.threads = threads;
-    if (*log_option) spec.replay_log = from_log;
-    else spec.record_log = (dir / "events.log").string();
+    if (*log_option)
+      spec.replay_log = from_log;
+    else
+      spec.record_log = (dir / "events.log").string();
     eval::Run run(std::move(spec));
 
     Progress progress("run " + scenario.name + " " + method);

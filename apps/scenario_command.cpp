@@ -35,9 +35,9 @@ int check(const std::vector<std::string>& argv) {
   return command.run(argv, [&] {
     const scenarios::LoadedScenario loaded = scenarios::load_scenario_and_map(file);
     const scenarios::Scenario& s = loaded.scenario;
-    std::cout << s.file << ": scenario '" << s.name << "' on " << s.environment << ", seed " << s.seed << ", "
-              << s.duration_s << " s at " << s.steps_per_second << " steps/s, " << scenarios::particle_count(s)
-              << " particles, " << s.robots.size() << (s.robots.size() == 1 ? " robot\n" : " robots\n");
+    std::cout << s.file << ": scenario '" << s.name << "' on " << s.environment << ", seed " << s.seed << ", " << s.duration_s << " s at "
+              << s.steps_per_second << " steps/s, " << scenarios::particle_count(s) << " particles, " << s.robots.size()
+              << (s.robots.size() == 1 ? " robot\n" : " robots\n");
     std::map<double, world::Traversability> spaces;
     for (const scenarios::RobotSpec& robot : s.robots) {
       const double clearance = robot.drive.clearance_m;
@@ -53,10 +53,9 @@ int check(const std::vector<std::string>& argv) {
         length_m += path->length_m;
         from = robot.goals[g];
       }
-      std::cout << std::fixed << std::setprecision(3) << "  " << robot.name << ": start (" << robot.start.x << ", "
-                << robot.start.y << ", " << robot.start.theta << "), " << robot.goals.size()
-                << (robot.goals.size() == 1 ? " goal" : " goals") << ", path " << std::setprecision(2) << length_m
-                << " m, filter " << filter_name(robot.filter_init) << "\n"
+      std::cout << std::fixed << std::setprecision(3) << "  " << robot.name << ": start (" << robot.start.x << ", " << robot.start.y << ", "
+                << robot.start.theta << "), " << robot.goals.size() << (robot.goals.size() == 1 ? " goal" : " goals") << ", path "
+                << std::setprecision(2) << length_m << " m, filter " << filter_name(robot.filter_init) << "\n"
                 << std::defaultfloat;
     }
     return 0;

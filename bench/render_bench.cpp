@@ -127,8 +127,8 @@ void BM_EncodeVideo_120Frames(benchmark::State& state) {
     for (int i = 0; i < 120; ++i) writer.write(frames[static_cast<std::size_t>(i % 10)]);
     writer.close();
   }
-  state.SetLabel(std::filesystem::path(used).extension().string() + ", " +
-                 std::to_string(std::filesystem::file_size(used) / 1024) + " KiB");
+  state.SetLabel(std::filesystem::path(used).extension().string() + ", " + std::to_string(std::filesystem::file_size(used) / 1024) +
+                 " KiB");
   std::filesystem::remove(used);
   state.SetItemsProcessed(state.iterations() * 120);
 }

@@ -18,8 +18,7 @@ ClusteringCase make_clustering_case(bool with_centre, std::uint64_t seed) {
   return c;
 }
 
-std::vector<Eigen::Vector2d> clustering_representatives(localization::MethodId method, const ClusteringCase& input,
-                                                        std::uint64_t seed) {
+std::vector<Eigen::Vector2d> clustering_representatives(localization::MethodId method, const ClusteringCase& input, std::uint64_t seed) {
   localization::ParticleSet set(input.points.size());
   for (std::size_t i = 0; i < input.points.size(); ++i) set.set(i, {input.points[i].x(), input.points[i].y(), 0.0});
   localization::ExchangeConfig config;
@@ -57,13 +56,14 @@ cv::Mat draw_clustering_case(const ClusteringCase& input, std::uint64_t seed) {
                      static_cast<int>(std::lround((kHalfExtent_m - p.y()) / (2 * kHalfExtent_m) * kSize)));
   };
   for (const auto& c : input.blob_centres) {
-    cv::rectangle(image, pixel(c + Eigen::Vector2d(-0.5, 0.5)), pixel(c + Eigen::Vector2d(0.5, -0.5)), cv::Scalar(225, 225, 225), cv::FILLED);
+    cv::rectangle(image, pixel(c + Eigen::Vector2d(-0.5, 0.5)), pixel(c + Eigen::Vector2d(0.5, -0.5)), cv::Scalar(225, 225, 225),
+                  cv::FILLED);
   }
   for (const auto& p : input.points) cv::circle(image, pixel(p), 3, cv::Scalar(150, 150, 150), cv::FILLED, cv::LINE_AA);
   // One colour and marker per method, in registry order.
   const cv::Scalar colours[] = {{0, 150, 0}, {0, 140, 220}, {200, 120, 0}, {160, 0, 160}, {40, 40, 220}, {120, 90, 20}};  // BGR
-  const cv::MarkerTypes markers[] = {cv::MARKER_CROSS, cv::MARKER_DIAMOND, cv::MARKER_SQUARE, cv::MARKER_TRIANGLE_UP,
-                                     cv::MARKER_STAR, cv::MARKER_TILTED_CROSS};
+  const cv::MarkerTypes markers[] = {cv::MARKER_CROSS,       cv::MARKER_DIAMOND, cv::MARKER_SQUARE,
+                                     cv::MARKER_TRIANGLE_UP, cv::MARKER_STAR,    cv::MARKER_TILTED_CROSS};
   const auto methods = figure_methods();
   for (std::size_t k = 0; k < methods.size(); ++k) {
     const cv::Scalar colour = colours[k % std::size(colours)];
@@ -73,8 +73,8 @@ cv::Mat draw_clustering_case(const ClusteringCase& input, std::uint64_t seed) {
                               std::to_string(input.blob_centres.size()) + " blobs";
     cv::putText(image, label, {12, 26 + 24 * static_cast<int>(k)}, cv::FONT_HERSHEY_SIMPLEX, 0.6, colour, 2, cv::LINE_AA);
   }
-  cv::putText(image, input.with_centre ? "4 blobs + centre, 8 representatives" : "4 blobs, 8 representatives",
-              {12, kSize - 16}, cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
+  cv::putText(image, input.with_centre ? "4 blobs + centre, 8 representatives" : "4 blobs, 8 representatives", {12, kSize - 16},
+              cv::FONT_HERSHEY_SIMPLEX, 0.55, cv::Scalar(60, 60, 60), 1, cv::LINE_AA);
   return image;
 }
 

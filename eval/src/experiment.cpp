@@ -15,9 +15,7 @@
 namespace cmcl::eval {
 namespace fs = std::filesystem;
 
-std::string EvaluationTask::key() const {
-  return scenario + "__" + std::string(method.name()) + "__r" + std::to_string(repeat);
-}
+std::string EvaluationTask::key() const { return scenario + "__" + std::string(method.name()) + "__r" + std::to_string(repeat); }
 
 std::vector<std::string> suite_files(const std::string& suite, const std::string& paper_suite_dir) {
   const fs::path root = suite == "paper" ? fs::path(paper_suite_dir) : fs::path(suite);
@@ -50,8 +48,9 @@ std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, co
   std::set<std::string> environments_seen;
   for (const auto& file : files) {
     const scenarios::Scenario s = scenarios::load_scenario(file);
-    const std::string environment =
-        s.environment == "env1" || s.environment == "env2" || s.environment == "env3" ? s.environment : fs::path(s.map_path).stem().string();
+    const std::string environment = s.environment == "env1" || s.environment == "env2" || s.environment == "env3"
+                                        ? s.environment
+                                        : fs::path(s.map_path).stem().string();
     if (quick && !environments_seen.insert(environment).second) continue;
     for (const auto method : methods) {
       for (int r = 0; r < (quick ? 1 : repeats); ++r) tasks.push_back({file, s.name, environment, method, r});
@@ -105,11 +104,16 @@ std::string csv_text(const SummaryField::Value& value) {
   return std::visit(
       [&](const auto& v) -> std::string {
         using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, bool>) return v ? "1" : "0";
-        else if constexpr (std::is_same_v<T, std::size_t>) return std::to_string(v);
-        else if constexpr (std::is_same_v<T, double>) return number(v);
-        else if constexpr (std::is_same_v<T, std::optional<double>>) return v ? number(*v) : std::string();
-        else return v;
+        if constexpr (std::is_same_v<T, bool>)
+          return v ? "1" : "0";
+        else if constexpr (std::is_same_v<T, std::size_t>)
+          return std::to_string(v);
+        else if constexpr (std::is_same_v<T, double>)
+          return number(v);
+        else if constexpr (std::is_same_v<T, std::optional<double>>)
+          return v ? number(*v) : std::string();
+        else
+          return v;
       },
       value);
 }
@@ -118,9 +122,25 @@ std::string csv_text(const SummaryField::Value& value) {
 /// columns of the first results files come first, in their order; later fields follow.
 const std::vector<std::string>& csv_columns() {
   static const std::vector<std::string> columns = [] {
-    std::vector<std::string> c = {"scenario", "environment", "method", "repeat", "robot", "seed", "received_message", "success", "t0_s",
-                                  "convergence_time_s", "ate_position_m", "ate_heading_rad", "mean_position_error_m",
-                                  "final_position_error_m", "exchanges", "bytes_total", "wall_s", "revision", "within_per_second"};
+    std::vector<std::string> c = {"scenario",
+                                  "environment",
+                                  "method",
+                                  "repeat",
+                                  "robot",
+                                  "seed",
+                                  "received_message",
+                                  "success",
+                                  "t0_s",
+                                  "convergence_time_s",
+                                  "ate_position_m",
+                                  "ate_heading_rad",
+                                  "mean_position_error_m",
+                                  "final_position_error_m",
+                                  "exchanges",
+                                  "bytes_total",
+                                  "wall_s",
+                                  "revision",
+                                  "within_per_second"};
     for (const auto& f : summary_fields()) {
       if (std::find(c.begin(), c.end(), f.name) == c.end()) c.emplace_back(f.name);
     }
@@ -148,15 +168,24 @@ std::string results_csv_row(const EvaluationResult& r) {
   std::string out;
   for (const auto& c : csv_columns()) {
     std::string v;
-    if (const SummaryField* f = field_named(c)) v = csv_text(f->get(r.summary));
-    else if (c == "scenario") v = r.task.scenario;
-    else if (c == "environment") v = r.task.environment;
-    else if (c == "method") v = r.task.method.name();
-    else if (c == "repeat") v = std::to_string(r.task.repeat);
-    else if (c == "robot") v = r.summary.robot;
-    else if (c == "seed") v = std::to_string(r.seed);
-    else if (c == "wall_s") v = csv_text(r.wall_s);
-    else if (c == "revision") v = r.revision;
+    if (const SummaryField* f = field_named(c))
+      v = csv_text(f->get(r.summary));
+    else if (c == "scenario")
+      v = r.task.scenario;
+    else if (c == "environment")
+      v = r.task.environment;
+    else if (c == "method")
+      v = r.task.method.name();
+    else if (c == "repeat")
+      v = std::to_string(r.task.repeat);
+    else if (c == "robot")
+      v = r.summary.robot;
+    else if (c == "seed")
+      v = std::to_string(r.seed);
+    else if (c == "wall_s")
+      v = csv_text(r.wall_s);
+    else if (c == "revision")
+      v = r.revision;
     out += (out.empty() ? "" : ",") + v;
   }
   return out;
@@ -183,14 +212,22 @@ std::vector<EvaluationResult> parse_results_csv(const std::string& text, const s
     for (std::size_t i = 0; i < columns.size(); ++i) {
       const std::string& c = columns[i];
       try {
-        if (const SummaryField* field = field_named(c)) field->set(r.summary, f[i]);
-        else if (c == "scenario") r.task.scenario = f[i];
-        else if (c == "environment") r.task.environment = f[i];
-        else if (c == "repeat") r.task.repeat = std::stoi(f[i]);
-        else if (c == "robot") r.summary.robot = f[i];
-        else if (c == "seed") r.seed = std::stoull(f[i]);
-        else if (c == "wall_s") r.wall_s = std::stod(f[i]);
-        else if (c == "revision") r.revision = f[i];
+        if (const SummaryField* field = field_named(c))
+          field->set(r.summary, f[i]);
+        else if (c == "scenario")
+          r.task.scenario = f[i];
+        else if (c == "environment")
+          r.task.environment = f[i];
+        else if (c == "repeat")
+          r.task.repeat = std::stoi(f[i]);
+        else if (c == "robot")
+          r.summary.robot = f[i];
+        else if (c == "seed")
+          r.seed = std::stoull(f[i]);
+        else if (c == "wall_s")
+          r.wall_s = std::stod(f[i]);
+        else if (c == "revision")
+          r.revision = f[i];
         else if (c == "method") {
           const auto method = localization::MethodId::parse(f[i]);
           if (!method) throw std::invalid_argument("unknown method '" + f[i] + "'");

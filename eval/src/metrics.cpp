@@ -8,9 +8,7 @@ double position_error(const Sample& s) { return (s.truth.translation() - s.estim
 
 double heading_error(const Sample& s) { return std::abs(localization::wrap_angle(s.truth.theta - s.estimate.theta)); }
 
-bool within(const Sample& s, const Thresholds& th) {
-  return position_error(s) < th.position_m && heading_error(s) < th.heading_rad;
-}
+bool within(const Sample& s, const Thresholds& th) { return position_error(s) < th.position_m && heading_error(s) < th.heading_rad; }
 
 RobotMetrics compute_metrics(const std::vector<Sample>& samples, double t0_s, const Thresholds& th) {
   RobotMetrics m;

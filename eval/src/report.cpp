@@ -30,8 +30,8 @@ const std::map<std::string, std::map<std::string, PaperCell>> kPaperTable = {
     {"compresspp", {{"env1", {60.0, 34.2}}, {"env2", {100.0, 23.1}}, {"env3", {100.0, 47.9}}}},
 };
 /// Paper's message sizes for 10000 particles, bytes (Sec. VI-B).
-const std::map<std::string, std::string> kPaperBytes = {
-    {"naive", "120 kB"}, {"thinning", "-"}, {"fox", "about 1 kB"}, {"prorok", "256 B"}, {"kmeans", "192 B"}, {"compresspp", "512 B"}};
+const std::map<std::string, std::string> kPaperBytes = {{"naive", "120 kB"}, {"thinning", "-"},   {"fox", "about 1 kB"},
+                                                        {"prorok", "256 B"}, {"kmeans", "192 B"}, {"compresspp", "512 B"}};
 
 struct Cell {
   int runs = 0;
@@ -165,7 +165,8 @@ void write_report(const std::vector<EvaluationResult>& results, const std::strin
   namespace fs = std::filesystem;
   const fs::path d(dir);
   std::vector<EvaluationResult> sorted = results;
-  std::sort(sorted.begin(), sorted.end(), [](const auto& x, const auto& y) { return x.task.key() + x.summary.robot < y.task.key() + y.summary.robot; });
+  std::sort(sorted.begin(), sorted.end(),
+            [](const auto& x, const auto& y) { return x.task.key() + x.summary.robot < y.task.key() + y.summary.robot; });
   {
     std::ofstream csv(d / "results.csv");
     csv << results_csv_header() << "\n";
@@ -227,7 +228,8 @@ void write_report(const std::vector<EvaluationResult>& results, const std::strin
   if (!panels.empty()) {
     cv::Mat all;
     cv::hconcat(panels, all);
-    if (!cv::imwrite((d / "convergence.png").string(), all)) throw std::runtime_error((d / "convergence.png").string() + ": cannot write file");
+    if (!cv::imwrite((d / "convergence.png").string(), all))
+      throw std::runtime_error((d / "convergence.png").string() + ": cannot write file");
   }
 }
 

@@ -56,9 +56,11 @@ bool parse_bool(const std::string& text) {
 }
 
 // One row per field: its name, how to read it from a summary and how to set it from CSV text.
-#define CMCL_FIELD(name, member, parse) \
-  SummaryField{name, [](const RobotSummary& s) -> SummaryField::Value { return s.member; }, \
-               [](RobotSummary& s, const std::string& t) { s.member = parse(t); }}
+#define CMCL_FIELD(name, member, parse)                                          \
+  SummaryField {                                                                 \
+    name, [](const RobotSummary& s) -> SummaryField::Value { return s.member; }, \
+        [](RobotSummary& s, const std::string& t) { s.member = parse(t); }       \
+  }
 const SummaryField kSummaryFields[] = {
     CMCL_FIELD("received_message", received_message, parse_bool),
     CMCL_FIELD("success", metrics.success, parse_bool),

@@ -48,9 +48,12 @@ nlohmann::ordered_json summary_json(const RobotSummary& summary) {
 nlohmann::ordered_json metrics_json(const Run& run, const RunOutcome& outcome, const std::string& revision) {
   nlohmann::ordered_json robots = nlohmann::ordered_json::object();
   for (const auto& r : outcome.robots) robots[r.robot] = summary_json(r);
-  return {{"scenario", run.scenario().name}, {"method", std::string(run.spec().method.name())},
-          {"seed", outcome.seed},            {"particles", outcome.particles},
-          {"revision", revision},            {"wall_time_s", outcome.wall_s},
+  return {{"scenario", run.scenario().name},
+          {"method", std::string(run.spec().method.name())},
+          {"seed", outcome.seed},
+          {"particles", outcome.particles},
+          {"revision", revision},
+          {"wall_time_s", outcome.wall_s},
           {"robots", robots}};
 }
 

@@ -18,9 +18,8 @@ std::uint32_t quantize_squared(double d_m) {
 
 /// Sum over beams of the quantized squared distances for one pose given in cell units:
 /// (px, py) the particle in cells, (cr, sr) its cos and sin divided by the resolution.
-CMCL_VECTOR_CLONES std::uint32_t sum_squared_distances(const float* ex, const float* ey, std::size_t beams, float px, float py,
-                                                       float cr, float sr, const std::uint32_t* field, int width, int height,
-                                                       std::uint32_t off_map) {
+CMCL_VECTOR_CLONES std::uint32_t sum_squared_distances(const float* ex, const float* ey, std::size_t beams, float px, float py, float cr,
+                                                       float sr, const std::uint32_t* field, int width, int height, std::uint32_t off_map) {
   std::uint32_t sum = 0;
   for (std::size_t b = 0; b < beams; ++b) {
     const float gx = px + cr * ex[b] - sr * ey[b];

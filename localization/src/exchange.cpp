@@ -15,7 +15,7 @@ std::size_t ExchangeMessage::size() const {
 
 void ExchangeConfig::set_size(int k) {
   Methods::for_each([&]<class M>(std::type_identity<M>) {
-    if constexpr (requires(typename M::Config& c) { M::set_size(c, k); }) M::set_size(of<M>(), k);
+    if constexpr (requires(typename M::Config & c) { M::set_size(c, k); }) M::set_size(of<M>(), k);
   });
 }
 
@@ -43,9 +43,8 @@ ExchangeMessage compress_belief(MethodId method, const ParticleSet& observer, do
   low_variance_resample(resampled, rng, scratch);
   const auto hypotheses = detection_hypotheses(resampled, range_m, bearing_rad);
   const CompressInput input{resampled, hypotheses, range_m, bearing_rad, config.noise};
-  msg.payload = method.visit([&]<class M>(std::type_identity<M>) -> MessagePayload {
-    return MethodPayload<M>{M::compress(input, config.of<M>(), rng)};
-  });
+  msg.payload = method.visit(
+      [&]<class M>(std::type_identity<M>) -> MessagePayload { return MethodPayload<M>{M::compress(input, config.of<M>(), rng)}; });
   return msg;
 }
 
@@ -56,10 +55,12 @@ std::vector<double> message_likelihood(const ExchangeMessage& message, const Par
 
 std::optional<Eigen::Vector2d> sample_proposal(const ExchangeMessage& message, const ExchangeConfig& config, Rng& rng) {
   const double var = config.noise.isotropic_variance_m2(message.range_m);
-  return std::visit([&]<class M>(const MethodPayload<M>& p) -> std::optional<Eigen::Vector2d> {
-    if (!M::proposes(config.of<M>())) return std::nullopt;
-    return M::sample_proposal(p.value, var, rng);
-  }, message.payload);
+  return std::visit(
+      [&]<class M>(const MethodPayload<M>& p) -> std::optional<Eigen::Vector2d> {
+        if (!M::proposes(config.of<M>())) return std::nullopt;
+        return M::sample_proposal(p.value, var, rng);
+      },
+      message.payload);
 }
 
 MessageGeometry message_geometry(const ExchangeMessage& message) {

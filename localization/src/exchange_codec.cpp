@@ -62,8 +62,9 @@ ExchangeMessage decode_message(std::span<const std::uint8_t> bytes) {
   require_valid(bytes.size() >= kMessageOverheadBytes, "truncated: shorter than the header");
   require_valid(bytes[0] == kMagic[0] && bytes[1] == kMagic[1], "not an exchange message (bad magic)");
   require_valid(bytes[2] == kMessageVersion, "unsupported format version");
-  const std::uint32_t stored = static_cast<std::uint32_t>(bytes[bytes.size() - 4]) | static_cast<std::uint32_t>(bytes[bytes.size() - 3]) << 8 |
-                               static_cast<std::uint32_t>(bytes[bytes.size() - 2]) << 16 | static_cast<std::uint32_t>(bytes[bytes.size() - 1]) << 24;
+  const std::uint32_t stored =
+      static_cast<std::uint32_t>(bytes[bytes.size() - 4]) | static_cast<std::uint32_t>(bytes[bytes.size() - 3]) << 8 |
+      static_cast<std::uint32_t>(bytes[bytes.size() - 2]) << 16 | static_cast<std::uint32_t>(bytes[bytes.size() - 1]) << 24;
   require_valid(crc32(bytes.first(bytes.size() - 4)) == stored, "corrupt (checksum mismatch)");
 
   ByteReader r(bytes.first(bytes.size() - 4));

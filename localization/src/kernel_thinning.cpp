@@ -16,7 +16,6 @@
 #include "cmcl/localization/random.hpp"
 #include "cmcl/localization/vector_clones.hpp"
 
-
 namespace cmcl::localization {
 namespace {
 
@@ -40,8 +39,8 @@ bool exponents_stay_above_min(const double* xs, const double* ys, std::size_t n,
 
 // out[j] = exp(-((xs[j] - xi)^2 + (ys[j] - yi)^2) / lambda2), j < count. With far points, four
 // simple loops instead of one, because each of them vectorises (a select after arithmetic does not).
-CMCL_VECTOR_CLONES void gaussian_row(const double* xs, const double* ys, std::size_t count, double xi, double yi,
-                                        double neg_inv_lambda2, bool clamp, double* exponents, double* out) {
+CMCL_VECTOR_CLONES void gaussian_row(const double* xs, const double* ys, std::size_t count, double xi, double yi, double neg_inv_lambda2,
+                                     bool clamp, double* exponents, double* out) {
   if (!clamp) {
     for (std::size_t j = 0; j < count; ++j) {
       const double dx = xs[j] - xi;
@@ -77,8 +76,7 @@ CMCL_VECTOR_CLONES void accumulate(double* acc, const double* row, std::size_t n
 
 // stat[y] = (stat[y] + coef add[y]) - coef sub[y], y < n: two refine steps' updates in one pass,
 // bit-identical to two passes. add or sub may be null.
-CMCL_VECTOR_CLONES void add_sub_rows(double* stat, const double* add, const double* sub, double coef,
-                                        std::size_t n) {
+CMCL_VECTOR_CLONES void add_sub_rows(double* stat, const double* add, const double* sub, double coef, std::size_t n) {
   if (add != nullptr && sub != nullptr) {
     for (std::size_t y = 0; y < n; ++y) stat[y] = (stat[y] + coef * add[y]) - coef * sub[y];
   } else if (add != nullptr) {
@@ -94,8 +92,7 @@ CMCL_VECTOR_CLONES void add_difference(double* psi, const double* right, const d
 }
 
 // ... and psi[t] += right[at[t]] - left[at[t]] (a KT-SPLIT round after the first).
-CMCL_VECTOR_CLONES void add_difference_at(double* psi, const double* right, const double* left,
-                                             const std::size_t* at, std::size_t n) {
+CMCL_VECTOR_CLONES void add_difference_at(double* psi, const double* right, const double* left, const std::size_t* at, std::size_t n) {
   for (std::size_t t = 0; t < n; ++t) psi[t] += right[at[t]] - left[at[t]];
 }
 
@@ -147,8 +144,7 @@ std::vector<double> coreset_column_sums(const KernelMatrix& kernel, std::span<co
 }
 
 // relative_mmd2_impl from coreset_column_sums.
-double relative_mmd2_from_sums(const KernelMatrix& kernel, std::span<const std::size_t> coreset,
-                               std::span<const double> sums) {
+double relative_mmd2_from_sums(const KernelMatrix& kernel, std::span<const std::size_t> coreset, std::span<const double> sums) {
   const std::span<const double> row_means = kernel.row_means();
   const double s_d = static_cast<double>(coreset.size());
   const double s2 = s_d * s_d;
@@ -167,8 +163,7 @@ std::vector<double> refine_statistic(const KernelMatrix& kernel, std::size_t s, 
 }
 
 // §2 unique refine from a given statistic.
-void refine_unique_impl(const KernelMatrix& kernel, IndexList& coreset, IndexList& complement,
-                        std::vector<double> stat) {
+void refine_unique_impl(const KernelMatrix& kernel, IndexList& coreset, IndexList& complement, std::vector<double> stat) {
   const std::size_t n = kernel.size();
   const double coef = 2.0 / static_cast<double>(coreset.size());
   constexpr std::size_t kNone = static_cast<std::size_t>(-1);
@@ -231,17 +226,16 @@ CMCL_VECTOR_CLONES double lane_sum(const double* v, std::size_t n) {
 }
 
 // §4a COMPRESS on 4^k rows, k >= g; `leaf` = 4^g.
-IndexList compress_recursive(const PointsRef& points, std::span<const std::size_t> indices, std::size_t leaf,
-                             double halve_prob, double lambda2, const UniformSource& uniform01,
-                             KernelMatrix& halve_kernel) {
+IndexList compress_recursive(const PointsRef& points, std::span<const std::size_t> indices, std::size_t leaf, double halve_prob,
+                             double lambda2, const UniformSource& uniform01, KernelMatrix& halve_kernel) {
   const std::size_t n = indices.size();
   if (n <= leaf) return IndexList(indices.begin(), indices.end());
   const std::size_t quarter = n / 4;
   IndexList merged;
   merged.reserve(n);
   for (std::size_t q = 0; q < 4; ++q) {
-    const IndexList part = compress_recursive(points, indices.subspan(q * quarter, quarter), leaf, halve_prob, lambda2,
-                                              uniform01, halve_kernel);
+    const IndexList part =
+        compress_recursive(points, indices.subspan(q * quarter, quarter), leaf, halve_prob, lambda2, uniform01, halve_kernel);
     merged.insert(merged.end(), part.begin(), part.end());
   }
   // §3 Halve on l points with delta_h = halve_prob * l^2.
@@ -267,8 +261,7 @@ void validate(const CompressPPConfig& config) {
     throw std::invalid_argument("compresspp: delta must be in (0, 1], got " + std::to_string(config.delta));
   }
   if (!(config.lambda2 > 0.0 && std::isfinite(config.lambda2))) {
-    throw std::invalid_argument("compresspp: lambda2 must be positive and finite, got " +
-                                std::to_string(config.lambda2));
+    throw std::invalid_argument("compresspp: lambda2 must be positive and finite, got " + std::to_string(config.lambda2));
   }
   if (config.num_bins < 1 || !is_power_of_four(static_cast<std::size_t>(config.num_bins))) {
     throw std::invalid_argument("compresspp: num_bins must be a power of 4, got " + std::to_string(config.num_bins));
@@ -328,8 +321,8 @@ void KernelMatrix::fill_gaussian(double lambda2) {
       // Upper triangle (one exp per pair) and the diagonal exp(0) = 1.
       double* row = data + i * pitch;
       row[i] = 1.0;
-      gaussian_row(xs_.data() + i + 1, ys_.data() + i + 1, n - i - 1, xs_[i], ys_[i], neg_inv_lambda2, clamp,
-                   exponents_.data(), row + i + 1);
+      gaussian_row(xs_.data() + i + 1, ys_.data() + i + 1, n - i - 1, xs_[i], ys_[i], neg_inv_lambda2, clamp, exponents_.data(),
+                   row + i + 1);
       // Row sums while the row is in cache: K[i][j >= i] for row i, K[j][i] = K[i][j] for rows j > i.
       means[i] += lane_sum(row + i, n - i);
       accumulate(means + i + 1, row + i + 1, n - i - 1);
@@ -400,11 +393,9 @@ KernelHalves kernel_halving(const KernelMatrix& kernel, std::span<const std::siz
     const std::size_t first = 2 * i + 2;
     if (contiguous) {
       const std::size_t offset = positions[0] + first;
-      add_difference(psi.data() + first, kernel.row(to_right) + offset, kernel.row(to_left) + offset,
-                     2 * pairs - first);
+      add_difference(psi.data() + first, kernel.row(to_right) + offset, kernel.row(to_left) + offset, 2 * pairs - first);
     } else {
-      add_difference_at(psi.data() + first, kernel.row(to_right), kernel.row(to_left), positions.data() + first,
-                        2 * pairs - first);
+      add_difference_at(psi.data() + first, kernel.row(to_right), kernel.row(to_left), positions.data() + first, 2 * pairs - first);
     }
   }
   return halves;
@@ -485,8 +476,7 @@ void kt_refine(const KernelMatrix& kernel, IndexList& coreset) {
 
 void kt_refine_unique(const KernelMatrix& kernel, IndexList& coreset, IndexList& complement) {
   if (coreset.empty()) return;
-  refine_unique_impl(kernel, coreset, complement,
-                     refine_statistic(kernel, coreset.size(), coreset_column_sums(kernel, coreset)));
+  refine_unique_impl(kernel, coreset, complement, refine_statistic(kernel, coreset.size(), coreset_column_sums(kernel, coreset)));
 }
 
 IndexList kt_thin(const KernelMatrix& kernel, int m, double delta, const UniformSource& uniform01) {
@@ -539,8 +529,7 @@ IndexList symmetrized_halving(const KernelMatrix& kernel, double delta, const Un
   }
   std::vector<double> sums_left = coreset_column_sums(kernel, halves.left);
   std::vector<double> sums_odd = coreset_column_sums(kernel, odd);
-  const bool take_left =
-      relative_mmd2_from_sums(kernel, halves.left, sums_left) < relative_mmd2_from_sums(kernel, odd, sums_odd);
+  const bool take_left = relative_mmd2_from_sums(kernel, halves.left, sums_left) < relative_mmd2_from_sums(kernel, odd, sums_odd);
   IndexList coreset = take_left ? std::move(halves.left) : std::move(odd);
   IndexList complement = take_left ? std::move(halves.right) : std::move(even);
   // §3 step 5: unique refine, starting from the sums already at hand.
@@ -550,8 +539,8 @@ IndexList symmetrized_halving(const KernelMatrix& kernel, double delta, const Un
   return uniform01() > 0.5 ? complement : coreset;
 }
 
-IndexList compress(const PointsRef& points, std::span<const std::size_t> indices, int g, double halve_prob,
-                   double lambda2, const UniformSource& uniform01, KernelMatrix& halve_kernel) {
+IndexList compress(const PointsRef& points, std::span<const std::size_t> indices, int g, double halve_prob, double lambda2,
+                   const UniformSource& uniform01, KernelMatrix& halve_kernel) {
   assert(g >= 0);
   const std::size_t leaf = std::size_t{1} << (2 * g);
   assert(is_power_of_four(indices.size()) && indices.size() >= leaf);
@@ -576,9 +565,8 @@ IndexList power_of_four_subsample(std::size_t n) {
   return kept;
 }
 
-IndexList compresspp_kt(const PointsRef& points, const CompressPPConfig& config,
-                        const UniformSource& compress_uniform01, const UniformSource& thin_uniform01,
-                        CompressPPWorkspace& workspace) {
+IndexList compresspp_kt(const PointsRef& points, const CompressPPConfig& config, const UniformSource& compress_uniform01,
+                        const UniformSource& thin_uniform01, CompressPPWorkspace& workspace) {
   validate(config);
   const auto n = static_cast<std::size_t>(points.rows());
   for (Eigen::Index i = 0; i < points.rows(); ++i) {
@@ -607,13 +595,12 @@ IndexList compresspp_kt(const PointsRef& points, const CompressPPConfig& config,
   // Step 5: bins of B = n' / num_bins consecutive points, each compressed to 2^g sqrt(B).
   const std::size_t bin_size = reduced / static_cast<std::size_t>(config.num_bins);
   const int bin_log4 = log4(bin_size);
-  const double halve_prob = delta_compress / std::ldexp(1.0, 2 * (config.g + 1)) /
-                            static_cast<double>(bin_log4 - config.g) / static_cast<double>(reduced);
+  const double halve_prob =
+      delta_compress / std::ldexp(1.0, 2 * (config.g + 1)) / static_cast<double>(bin_log4 - config.g) / static_cast<double>(reduced);
   IndexList merged;
   for (std::size_t b = 0; b < static_cast<std::size_t>(config.num_bins); ++b) {
     const std::span<const std::size_t> bin(kept.data() + b * bin_size, bin_size);
-    const IndexList part =
-        compress(points, bin, config.g, halve_prob, config.lambda2, compress_uniform01, workspace.halve_kernel);
+    const IndexList part = compress(points, bin, config.g, halve_prob, config.lambda2, compress_uniform01, workspace.halve_kernel);
     merged.insert(merged.end(), part.begin(), part.end());
   }
   // Step 6: KT with m = g + log4(num_bins) halving rounds on the 2^m sqrt(n') merged points.
@@ -621,8 +608,7 @@ IndexList compresspp_kt(const PointsRef& points, const CompressPPConfig& config,
   return map_through(merged, kt_thin(workspace.final_kernel, m, delta_thin, thin_uniform01));
 }
 
-IndexList compresspp_kt(const PointsRef& points, const CompressPPConfig& config, std::uint64_t seed,
-                        CompressPPWorkspace& workspace) {
+IndexList compresspp_kt(const PointsRef& points, const CompressPPConfig& config, std::uint64_t seed, CompressPPWorkspace& workspace) {
   Rng compress_rng(derive_seed(seed, "compresspp/compress"));
   Rng thin_rng(derive_seed(seed, "compresspp/thin"));
   const UniformSource compress_uniform01 = [&compress_rng] { return compress_rng.uniform01(); };
@@ -654,8 +640,8 @@ std::vector<double> gaussian_kernel_means(const PointsRef& p, const PointsRef& q
   return means;
 }
 
-double gaussian_kernel_mean(const PointsRef& p, std::span<const double> p_weights, const PointsRef& q,
-                            std::span<const double> q_weights, double lambda2) {
+double gaussian_kernel_mean(const PointsRef& p, std::span<const double> p_weights, const PointsRef& q, std::span<const double> q_weights,
+                            double lambda2) {
   assert(lambda2 > 0.0);
   const auto np = static_cast<std::size_t>(p.rows());
   const auto nq = static_cast<std::size_t>(q.rows());
@@ -688,8 +674,7 @@ double gaussian_kernel_mean(const PointsRef& p, std::span<const double> p_weight
   return total;
 }
 
-double mmd(const PointsRef& p, std::span<const double> p_weights, const PointsRef& q, std::span<const double> q_weights,
-           double lambda2) {
+double mmd(const PointsRef& p, std::span<const double> p_weights, const PointsRef& q, std::span<const double> q_weights, double lambda2) {
   // §6 MMD^2 = <P, P> + <Q, Q> - 2 <P, Q> in the RKHS, clamped at 0.
   const double pp = gaussian_kernel_mean(p, p_weights, p, p_weights, lambda2);
   const double qq = gaussian_kernel_mean(q, q_weights, q, q_weights, lambda2);

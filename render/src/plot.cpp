@@ -30,8 +30,7 @@ cv::Size text_size(const std::string& s, double scale) {
 }
 
 // Text anchored at `at` by the given alignment of its box (the box excludes descenders).
-void put(cv::Mat& img, const std::string& s, cv::Point at, double scale, HAlign h, VAlign v,
-         const cv::Scalar& color = kBlack) {
+void put(cv::Mat& img, const std::string& s, cv::Point at, double scale, HAlign h, VAlign v, const cv::Scalar& color = kBlack) {
   if (s.empty()) return;
   const cv::Size ts = text_size(s, scale);
   int x = at.x;
@@ -75,15 +74,14 @@ std::string tick_label(double value, double step) {
 
 void check_size(cv::Size size, const char* what) {
   if (size.width < 200 || size.height < 150) {
-    throw std::invalid_argument(std::string(what) + ": image size " + std::to_string(size.width) + " x " +
-                                std::to_string(size.height) + " is below 200 x 150");
+    throw std::invalid_argument(std::string(what) + ": image size " + std::to_string(size.width) + " x " + std::to_string(size.height) +
+                                " is below 200 x 150");
   }
 }
 
 // Title, legend, y axis with ticks and grid, the plot frame. Returns the plot area.
 cv::Rect draw_frame(cv::Mat& img, const std::string& title, const std::string& x_label, const std::string& y_label,
-                    const std::vector<std::string>& legend, const std::vector<double>& y_ticks, double y_lo,
-                    double y_hi) {
+                    const std::vector<std::string>& legend, const std::vector<double>& y_ticks, double y_lo, double y_hi) {
   const int w = img.cols, h = img.rows;
   int top = kPad;
   if (!title.empty()) {
@@ -131,12 +129,8 @@ cv::Rect draw_frame(cv::Mat& img, const std::string& title, const std::string& x
 }
 
 // Pixel row of value v in the plot (the top row is hi).
-double row_of(double v, double lo, double hi, const cv::Rect& plot) {
-  return plot.y + (plot.height - 1) * (1 - (v - lo) / (hi - lo));
-}
-double col_of(double v, double lo, double hi, const cv::Rect& plot) {
-  return plot.x + (plot.width - 1) * (v - lo) / (hi - lo);
-}
+double row_of(double v, double lo, double hi, const cv::Rect& plot) { return plot.y + (plot.height - 1) * (1 - (v - lo) / (hi - lo)); }
+double col_of(double v, double lo, double hi, const cv::Rect& plot) { return plot.x + (plot.width - 1) * (v - lo) / (hi - lo); }
 
 // A data range rounded out to whole tick steps; a flat range is widened by one half each side.
 std::pair<double, double> auto_range(double lo, double hi) {
@@ -153,9 +147,8 @@ std::pair<double, double> auto_range(double lo, double hi) {
 
 cv::Scalar series_color(std::size_t i) {
   // A 10-colour qualitative palette (BGR): blue, orange, green, red, purple, brown, pink, grey, olive, cyan.
-  static const cv::Scalar kPalette[10] = {{180, 119, 31}, {14, 127, 255}, {44, 160, 44},   {40, 39, 214},
-                                          {189, 103, 148}, {75, 86, 140},  {194, 119, 227}, {127, 127, 127},
-                                          {34, 189, 188},  {207, 190, 23}};
+  static const cv::Scalar kPalette[10] = {{180, 119, 31}, {14, 127, 255},  {44, 160, 44},   {40, 39, 214},  {189, 103, 148},
+                                          {75, 86, 140},  {194, 119, 227}, {127, 127, 127}, {34, 189, 188}, {207, 190, 23}};
   return kPalette[i % 10];
 }
 
@@ -178,15 +171,13 @@ cv::Mat bar_chart(const BarChart& chart, cv::Size size) {
   }
   for (std::size_t s = 0; s < chart.values.size(); ++s) {
     if (chart.values[s].size() != chart.groups.size()) {
-      throw std::invalid_argument("bar_chart: series '" + chart.series[s] + "' has " +
-                                  std::to_string(chart.values[s].size()) + " values for " +
-                                  std::to_string(chart.groups.size()) + " groups");
+      throw std::invalid_argument("bar_chart: series '" + chart.series[s] + "' has " + std::to_string(chart.values[s].size()) +
+                                  " values for " + std::to_string(chart.groups.size()) + " groups");
     }
   }
   cv::Mat img(size, CV_8UC3, kWhite);
   const double lo = chart.y_min, hi = chart.y_max;
-  const cv::Rect plot =
-      draw_frame(img, chart.title, chart.x_label, chart.y_label, chart.series, nice_ticks(lo, hi), lo, hi);
+  const cv::Rect plot = draw_frame(img, chart.title, chart.x_label, chart.y_label, chart.series, nice_ticks(lo, hi), lo, hi);
   if (chart.groups.empty()) return img;
 
   // Each group takes an equal slot; its bars fill the middle 80 % side by side.
@@ -223,8 +214,8 @@ cv::Mat line_chart(const LineChart& chart, cv::Size size) {
   std::vector<std::string> names;
   for (const LineSeries& s : chart.series) {
     if (s.x.size() != s.y.size()) {
-      throw std::invalid_argument("line_chart: series '" + s.name + "' has " + std::to_string(s.x.size()) +
-                                  " x and " + std::to_string(s.y.size()) + " y values");
+      throw std::invalid_argument("line_chart: series '" + s.name + "' has " + std::to_string(s.x.size()) + " x and " +
+                                  std::to_string(s.y.size()) + " y values");
     }
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;

@@ -29,28 +29,24 @@ void draw_array(GLenum mode, const void* vertices, std::size_t count) {
 void draw_array(GLenum mode, const std::vector<Vec2>& vertices) { draw_array(mode, vertices.data(), vertices.size()); }
 
 // Segments per full turn for a circle of `radius_px` pixels: about one per 2 px of perimeter.
-int circle_segments(double radius_px) {
-  return std::clamp(static_cast<int>(std::ceil(std::numbers::pi * radius_px)), 12, 128);
-}
+int circle_segments(double radius_px) { return std::clamp(static_cast<int>(std::ceil(std::numbers::pi * radius_px)), 12, 128); }
 
 // Draws one layer; `m_per_px` converts pixel sizes to metres. `scratch` is reused between layers.
 class LayerDrawer {
  public:
-  LayerDrawer(double m_per_px, GLuint texture, std::vector<Vec2>& scratch)
-      : m_per_px_(m_per_px), texture_(texture), v_(scratch) {}
+  LayerDrawer(double m_per_px, GLuint texture, std::vector<Vec2>& scratch) : m_per_px_(m_per_px), texture_(texture), v_(scratch) {}
 
   void operator()(const MapImage& map) const {
     const cv::Mat& img = map.pixels;
     if (img.empty()) return;
     if (img.depth() != CV_8U || (img.channels() != 1 && img.channels() != 3)) {
-      throw std::invalid_argument("OffscreenRenderer: map image must be CV_8UC1 or CV_8UC3, got type " +
-                                  std::to_string(img.type()));
+      throw std::invalid_argument("OffscreenRenderer: map image must be CV_8UC1 or CV_8UC3, got type " + std::to_string(img.type()));
     }
     GLint max_size = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
     if (img.cols > max_size || img.rows > max_size) {
-      throw std::invalid_argument("OffscreenRenderer: map image " + std::to_string(img.cols) + " x " +
-                                  std::to_string(img.rows) + " exceeds the GL texture limit " + std::to_string(max_size));
+      throw std::invalid_argument("OffscreenRenderer: map image " + std::to_string(img.cols) + " x " + std::to_string(img.rows) +
+                                  " exceeds the GL texture limit " + std::to_string(max_size));
     }
     // Row 0 of the image is the bottom of the map, which is also GL's first texture row (t = 0).
     glBindTexture(GL_TEXTURE_2D, texture_);
@@ -61,8 +57,8 @@ class LayerDrawer {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, static_cast<GLint>(img.step1() / img.channels()));
     const bool grey = img.channels() == 1;
-    glTexImage2D(GL_TEXTURE_2D, 0, grey ? GL_LUMINANCE8 : GL_RGB8, img.cols, img.rows, 0, grey ? GL_LUMINANCE : GL_BGR,
-                 GL_UNSIGNED_BYTE, img.data);
+    glTexImage2D(GL_TEXTURE_2D, 0, grey ? GL_LUMINANCE8 : GL_RGB8, img.cols, img.rows, 0, grey ? GL_LUMINANCE : GL_BGR, GL_UNSIGNED_BYTE,
+                 img.data);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
     glEnable(GL_TEXTURE_2D);
@@ -237,8 +233,7 @@ void draw_hud(cv::Mat& image, const std::vector<Text>& hud) {
     int baseline = 0;
     const cv::Size size = cv::getTextSize(t.text, cv::FONT_HERSHEY_SIMPLEX, t.scale, t.thickness, &baseline);
     const cv::Scalar bgr(std::round(255.0 * t.color.b), std::round(255.0 * t.color.g), std::round(255.0 * t.color.r));
-    cv::putText(image, t.text, {t.x_px, t.y_px + size.height}, cv::FONT_HERSHEY_SIMPLEX, t.scale, bgr, t.thickness,
-                cv::LINE_AA);
+    cv::putText(image, t.text, {t.x_px, t.y_px + size.height}, cv::FONT_HERSHEY_SIMPLEX, t.scale, bgr, t.thickness, cv::LINE_AA);
   }
 }
 
@@ -264,8 +259,8 @@ struct OffscreenRenderer::Impl {
       height = h;
     }
     if (!OSMesaMakeCurrent(context, rgba.data(), GL_UNSIGNED_BYTE, w, h)) {
-      throw std::runtime_error("OffscreenRenderer: OSMesaMakeCurrent failed for a " + std::to_string(w) + " x " +
-                               std::to_string(h) + " RGBA buffer");
+      throw std::runtime_error("OffscreenRenderer: OSMesaMakeCurrent failed for a " + std::to_string(w) + " x " + std::to_string(h) +
+                               " RGBA buffer");
     }
   }
 };

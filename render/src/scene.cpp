@@ -12,8 +12,8 @@ namespace cmcl::render {
 
 MapImage map_from_bottom_up(int width, int height, std::span<const std::uint8_t> grey, Rect world_m) {
   if (width <= 0 || height <= 0 || grey.size() != static_cast<std::size_t>(width) * static_cast<std::size_t>(height)) {
-    throw std::invalid_argument("map_from_bottom_up: " + std::to_string(grey.size()) + " bytes for " +
-                                std::to_string(width) + " x " + std::to_string(height) + " cells");
+    throw std::invalid_argument("map_from_bottom_up: " + std::to_string(grey.size()) + " bytes for " + std::to_string(width) + " x " +
+                                std::to_string(height) + " cells");
   }
   // Wrap the caller's bytes without copying, then clone so the image owns them.
   const cv::Mat view(height, width, CV_8UC1, const_cast<std::uint8_t*>(grey.data()));

@@ -34,8 +34,8 @@ void save_png(const std::string& path, const cv::Mat& image) {
 
 std::string VideoWriter::open(const std::string& path, double fps, cv::Size frame_size) {
   if (!(fps > 0) || frame_size.width <= 0 || frame_size.height <= 0) {
-    throw std::invalid_argument("VideoWriter: " + path + ": frame rate " + std::to_string(fps) + " and size " +
-                                size_text(frame_size) + " must be positive");
+    throw std::invalid_argument("VideoWriter: " + path + ": frame rate " + std::to_string(fps) + " and size " + size_text(frame_size) +
+                                " must be positive");
   }
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   if (!parent.empty() && !std::filesystem::is_directory(parent)) {
@@ -53,8 +53,8 @@ std::string VideoWriter::open(const std::string& path, double fps, cv::Size fram
     return path_;
   }
   const std::string avi = with_extension(path, ".avi");
-  std::cerr << "VideoWriter: cannot encode MP4 ('mp4v') to " << mp4 << ", the codec is probably missing; writing Motion-JPEG to "
-            << avi << " instead\n";
+  std::cerr << "VideoWriter: cannot encode MP4 ('mp4v') to " << mp4 << ", the codec is probably missing; writing Motion-JPEG to " << avi
+            << " instead\n";
   if (writer_.open(avi, cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, encoded_size_, true)) {
     path_ = avi;
     return path_;
@@ -66,8 +66,7 @@ void VideoWriter::write(const cv::Mat& frame) {
   if (!writer_.isOpened()) throw std::logic_error("VideoWriter::write: no video is open");
   if (frame.size() != frame_size_ || (frame.type() != CV_8UC3 && frame.type() != CV_8UC1)) {
     throw std::invalid_argument("VideoWriter: " + path_ + ": frame " + size_text(frame.size()) + " of type " +
-                                std::to_string(frame.type()) + ", expected " + size_text(frame_size_) +
-                                " CV_8UC3 or CV_8UC1");
+                                std::to_string(frame.type()) + ", expected " + size_text(frame_size_) + " CV_8UC3 or CV_8UC1");
   }
   const cv::Mat* out = &frame;
   if (frame.type() == CV_8UC1) {
@@ -76,8 +75,8 @@ void VideoWriter::write(const cv::Mat& frame) {
   }
   if (encoded_size_ != frame_size_) {
     cv::Mat bordered;
-    cv::copyMakeBorder(*out, bordered, 0, encoded_size_.height - frame_size_.height, 0,
-                       encoded_size_.width - frame_size_.width, cv::BORDER_CONSTANT, cv::Scalar::all(0));
+    cv::copyMakeBorder(*out, bordered, 0, encoded_size_.height - frame_size_.height, 0, encoded_size_.width - frame_size_.width,
+                       cv::BORDER_CONSTANT, cv::Scalar::all(0));
     padded_ = bordered;
     out = &padded_;
   }

@@ -19,8 +19,8 @@ Scan empty_scan(const LidarConfig& config) {
   return scan;
 }
 
-Scan simulate_scan(const b2World& world, const b2Body* own_body, const localization::Pose2& map_T_robot,
-                   const LidarConfig& config, localization::Rng& rng) {
+Scan simulate_scan(const b2World& world, const b2Body* own_body, const localization::Pose2& map_T_robot, const LidarConfig& config,
+                   localization::Rng& rng) {
   Scan scan = empty_scan(config);
   const Eigen::Vector2d origin = map_T_robot.translation();
   for (int i = 0; i < config.beams; ++i) {

@@ -52,8 +52,7 @@ double PathFollower::project(const Eigen::Vector2d& p) const {
   return best_s;
 }
 
-VelocityCommand PathFollower::update(const localization::Pose2& map_T_robot, std::span<const Eigen::Vector2d> others_m,
-                                     double dt_s) {
+VelocityCommand PathFollower::update(const localization::Pose2& map_T_robot, std::span<const Eigen::Vector2d> others_m, double dt_s) {
   const Eigen::Vector2d p = map_T_robot.translation();
   if (done_) return {};
   const double total = cumulative_.back();
@@ -77,7 +76,8 @@ VelocityCommand PathFollower::update(const localization::Pose2& map_T_robot, std
   for (const auto& other : others_m) {
     const Eigen::Vector2d d = other - p;
     const double dist = d.norm();
-    if (dist < config_.yield_distance_m && dist > 1e-9 && std::acos(std::clamp(d.dot(direction) / dist, -1.0, 1.0)) < config_.yield_half_angle_rad) {
+    if (dist < config_.yield_distance_m && dist > 1e-9 &&
+        std::acos(std::clamp(d.dot(direction) / dist, -1.0, 1.0)) < config_.yield_half_angle_rad) {
       yield = std::min(yield, std::clamp((dist - 0.5) / (config_.yield_distance_m - 0.5), 0.0, 1.0));
     }
   }

@@ -142,8 +142,8 @@ RobotSpec read_robot(const YamlNode& node, int steps_per_second) {
     read(*body, "max_alpha_radps2", Bound::kPositive, b.max_alpha_radps2);
   }
   if (const auto drive = node.find("drive")) {
-    drive->expect_keys({"cruise_speed_mps", "lookahead_m", "goal_tolerance_m", "heading_gain", "yield_distance_m",
-                        "yield_half_angle_rad", "max_wait_s", "clearance_m"});
+    drive->expect_keys({"cruise_speed_mps", "lookahead_m", "goal_tolerance_m", "heading_gain", "yield_distance_m", "yield_half_angle_rad",
+                        "max_wait_s", "clearance_m"});
     auto& d = robot.drive;
     read(*drive, "cruise_speed_mps", Bound::kPositive, d.cruise_speed_mps);
     read(*drive, "lookahead_m", Bound::kPositive, d.lookahead_m);
@@ -193,8 +193,10 @@ RobotSpec read_robot(const YamlNode& node, int steps_per_second) {
   if (robot.drive.cruise_speed_mps > robot.body.max_speed_mps) {
     const std::string cruise = number_text(robot.drive.cruise_speed_mps);
     const std::string max_speed = number_text(robot.body.max_speed_mps);
-    if (const auto n = find_in(node, "drive", "cruise_speed_mps")) n->fail(cruise + " m/s is above body.max_speed_mps (" + max_speed + " m/s)");
-    if (const auto n = find_in(node, "body", "max_speed_mps")) n->fail(max_speed + " m/s is below drive.cruise_speed_mps (" + cruise + " m/s)");
+    if (const auto n = find_in(node, "drive", "cruise_speed_mps"))
+      n->fail(cruise + " m/s is above body.max_speed_mps (" + max_speed + " m/s)");
+    if (const auto n = find_in(node, "body", "max_speed_mps"))
+      n->fail(max_speed + " m/s is below drive.cruise_speed_mps (" + cruise + " m/s)");
     fail_at(node, "drive", "cruise_speed_mps", cruise + " m/s is above body.max_speed_mps (" + max_speed + " m/s)");
   }
   return robot;
@@ -227,9 +229,7 @@ class FreeSpace {
   explicit FreeSpace(const world::OccupancyGrid& grid) : grid_(grid) {}
 
   const world::OccupancyGrid& grid() const { return grid_; }
-  const world::Traversability& at(double clearance_m) {
-    return spaces_.try_emplace(clearance_m, grid_, clearance_m).first->second;
-  }
+  const world::Traversability& at(double clearance_m) { return spaces_.try_emplace(clearance_m, grid_, clearance_m).first->second; }
   /// Distance from the cell to the nearest non-free cell's edge, m (computed on first use).
   double distance_to_non_free_m(world::CellIndex c) {
     if (!field_) field_ = world::compute_distance_field(grid_, world::Obstacles::kNotFree);
@@ -248,8 +248,8 @@ void check_position(const YamlNode& node, const Eigen::Vector2d& p, double clear
   const world::CellIndex c = grid.cell_at(p);
   if (!grid.contains(c)) {
     const Eigen::Vector2d hi = grid.max_corner_m();
-    node.fail(point_text(p) + " is outside the map, which covers x in [" + number_text(grid.origin_m.x()) + ", " +
-              number_text(hi.x()) + "] and y in [" + number_text(grid.origin_m.y()) + ", " + number_text(hi.y()) + "] m");
+    node.fail(point_text(p) + " is outside the map, which covers x in [" + number_text(grid.origin_m.x()) + ", " + number_text(hi.x()) +
+              "] and y in [" + number_text(grid.origin_m.y()) + ", " + number_text(hi.y()) + "] m");
   }
   const world::Cell cell = grid.at(c);
   if (cell == world::Cell::kOccupied) node.fail(point_text(p) + " is in a wall or obstacle (an occupied cell)");
@@ -271,14 +271,16 @@ LoadedScenario read_scenario(const YamlNode& root, const std::string& file, cons
   const YamlNode format = root["format"];
   if (format.as_string() != "cmcl-scenario") format.fail("expected 'cmcl-scenario', got '" + format.as_string() + "'");
   root["version"].as_int(1, 1);
-  root.expect_keys({"format", "version", "name", "environment", "seed", "duration_s", "steps_per_second", "particles", "channel", "robots"});
+  root.expect_keys(
+      {"format", "version", "name", "environment", "seed", "duration_s", "steps_per_second", "particles", "channel", "robots"});
 
   LoadedScenario out;
   Scenario& s = out.scenario;
   s.file = file;
   if (const auto name = root.find("name")) {
     s.name = name->as_string();
-    const bool control = std::any_of(s.name.begin(), s.name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
+    const bool control =
+        std::any_of(s.name.begin(), s.name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
     if (s.name.empty() || control) name->fail("expected a non-empty name on one line");
   } else {
     s.name = std::filesystem::path(file).stem().string();
@@ -325,8 +327,8 @@ LoadedScenario read_scenario(const YamlNode& root, const std::string& file, cons
     for (std::size_t g = 0; g < robot.goals.size(); ++g) {
       check_position(goals[g], robot.goals[g], clearance, space);
       if (passable.region(out.map.grid.cell_at(robot.goals[g])) != region) {
-        goals[g].fail(point_text(robot.goals[g]) + " is not reachable from the start: it lies in another free region than " +
-                      start.key() + " at drive.clearance_m " + number_text(clearance) + " m");
+        goals[g].fail(point_text(robot.goals[g]) + " is not reachable from the start: it lies in another free region than " + start.key() +
+                      " at drive.clearance_m " + number_text(clearance) + " m");
       }
     }
   }
@@ -341,8 +343,7 @@ std::string text_scalar(const std::string& s) {
   const auto plain_char = [](char c) {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '.' || c == '/' || c == '-';
   };
-  const bool plain = !s.empty() && s[0] != '-' && std::all_of(s.begin(), s.end(), plain_char) && s != "null" && s != "Null" &&
-                     s != "NULL";
+  const bool plain = !s.empty() && s[0] != '-' && std::all_of(s.begin(), s.end(), plain_char) && s != "null" && s != "Null" && s != "NULL";
   if (plain) return s;
   std::string out = "\"";
   for (const char c : s) {

@@ -41,7 +41,8 @@ class Cursor {
     need(sizeof(T));
     std::make_unsigned_t<T> u = 0;
     for (std::size_t i = 0; i < sizeof(T); ++i) {
-      u |= static_cast<std::make_unsigned_t<T>>(static_cast<std::make_unsigned_t<T>>(static_cast<unsigned char>(bytes_[pos_ + i])) << (8 * i));
+      u |= static_cast<std::make_unsigned_t<T>>(static_cast<std::make_unsigned_t<T>>(static_cast<unsigned char>(bytes_[pos_ + i]))
+                                                << (8 * i));
     }
     pos_ += sizeof(T);
     return static_cast<T>(u);
@@ -214,11 +215,8 @@ void EventLogReader::replay(EventSink& sink) const {
         sink.on_detection(step, d);
         break;
       }
-      case Record::kStepEnd:
-        sink.on_step_end(step);
-        break;
-      default:
-        c.fail("unknown record type " + std::to_string(static_cast<int>(type)));
+      case Record::kStepEnd: sink.on_step_end(step); break;
+      default: c.fail("unknown record type " + std::to_string(static_cast<int>(type)));
     }
   }
 }

@@ -29,8 +29,8 @@ LocalizationRunner::LocalizationRunner(const scenarios::Scenario& scenario, cons
     exchange_configs_.push_back(config.exchange);
     exchange_configs_.back().noise = spec.camera.noise;
     exchange_rngs_.push_back(localization::Rng::stream(seed, spec.name + "/exchange"));
-    auto filter = std::make_unique<localization::ParticleFilter>(map, config.filter,
-                                                                 localization::Rng::stream(seed, spec.name + "/filter"));
+    auto filter =
+        std::make_unique<localization::ParticleFilter>(map, config.filter, localization::Rng::stream(seed, spec.name + "/filter"));
     if (spec.filter_init == scenarios::FilterInit::kGlobal) {
       filter->init_global();
     } else {
@@ -85,10 +85,10 @@ void LocalizationRunner::exchange(std::int64_t step, const Detection& d) {
   }
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
-  auto message = localization::compress_belief(config_.method, filters_[static_cast<std::size_t>(d.observer)]->particles(),
-                                               d.measurement.range_m, d.measurement.bearing_rad,
-                                               static_cast<std::uint16_t>(d.observer), static_cast<std::uint16_t>(d.target), t,
-                                               exchange_config(d.observer), exchange_rngs_[static_cast<std::size_t>(d.observer)]);
+  auto message =
+      localization::compress_belief(config_.method, filters_[static_cast<std::size_t>(d.observer)]->particles(), d.measurement.range_m,
+                                    d.measurement.bearing_rad, static_cast<std::uint16_t>(d.observer), static_cast<std::uint16_t>(d.target),
+                                    t, exchange_config(d.observer), exchange_rngs_[static_cast<std::size_t>(d.observer)]);
   auto bytes = localization::encode_message(message);
   const double compress_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   ExchangeRecord record{t, std::nullopt, d.observer, d.target, bytes.size(), compress_ms, 0.0, std::move(message)};

@@ -45,8 +45,7 @@ void write_tum(const std::string& path, const std::vector<TimedPose>& trajectory
   if (!out) throw std::runtime_error(path + ": writing failed");
 }
 
-void write_detections_csv(const std::string& path, const std::vector<TimedDetection>& detections,
-                          const std::vector<std::string>& names) {
+void write_detections_csv(const std::string& path, const std::vector<TimedDetection>& detections, const std::vector<std::string>& names) {
   std::ofstream out = open_for_writing(path);
   out << "time_s,observer,target,range_m,bearing_rad\n";
   char line[200];

@@ -65,8 +65,8 @@ double rounded(double v, double step) { return std::round(v / step) * step; }
 Eigen::Vector2d rounded(const Eigen::Vector2d& p) { return {rounded(p.x(), 1e-3), rounded(p.y(), 1e-3)}; }
 
 /// A tour of `legs` random legs from `from`; nothing when one cannot be found.
-std::optional<world::Path> random_tour(const world::Traversability& space, const Eigen::Vector2d& from, double min_len, int legs,
-                                       Rng& rng, std::vector<Eigen::Vector2d>& goals) {
+std::optional<world::Path> random_tour(const world::Traversability& space, const Eigen::Vector2d& from, double min_len, int legs, Rng& rng,
+                                       std::vector<Eigen::Vector2d>& goals) {
   world::Path tour;
   tour.waypoints_m.push_back(from);
   goals.clear();
@@ -88,8 +88,7 @@ std::optional<world::Path> random_tour(const world::Traversability& space, const
 
 }  // namespace
 
-std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& config,
-                                                    const std::function<void(int, int)>& progress) {
+std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& config, const std::function<void(int, int)>& progress) {
   const std::string map_path = world::resolve_map_path(config.environment);
   auto map = std::make_shared<const world::Map>(world::load_map(map_path));
   const scenarios::RobotSpec defaults;
@@ -97,8 +96,7 @@ std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& confi
   if (space.passable_cells().empty()) throw std::runtime_error(map_path + ": no free space with the robots' clearance");
   b2World statics(b2Vec2(0, 0));
   world::add_static_geometry(statics, *map);
-  const std::string prefix =
-      config.name_prefix.empty() ? std::filesystem::path(map_path).stem().string() : config.name_prefix;
+  const std::string prefix = config.name_prefix.empty() ? std::filesystem::path(map_path).stem().string() : config.name_prefix;
 
   std::vector<scenarios::Scenario> out;
   for (int index = 0; index < config.count; ++index) {

@@ -18,8 +18,7 @@ const world::Traversability& SimWorld::space(double clearance_m) const {
   return *slot;
 }
 
-Simulation::Simulation(const SimWorld& world, std::uint64_t seed)
-    : world_(world), physics_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
+Simulation::Simulation(const SimWorld& world, std::uint64_t seed) : world_(world), physics_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
   world::add_static_geometry(*physics_, world.map());
   const auto& scenario = world.scenario();
   robots_.reserve(scenario.robots.size());
@@ -93,8 +92,8 @@ void Simulation::emit(EventSink& sink) {
     for (std::size_t j = 0; j < robots_.size(); ++j) {
       if (j == i) continue;
       const auto& target = robots_[j];
-      const auto seen = robots::detect(*physics_, observer.body.body(), target.body.body(), observer.body.pose(),
-                                       target.body.pose(), observer.spec->camera, observer.camera_rng);
+      const auto seen = robots::detect(*physics_, observer.body.body(), target.body.body(), observer.body.pose(), target.body.pose(),
+                                       observer.spec->camera, observer.camera_rng);
       if (seen) sink.on_detection(step_, Detection{static_cast<int>(i), static_cast<int>(j), *seen});
     }
   }

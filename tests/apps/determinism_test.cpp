@@ -12,7 +12,6 @@ namespace {
 
 using testing::run_cmcl;
 
-
 const std::string kScenario = std::string(CMCL_SOURCE_DIR) + "/scenarios/suites/paper/env3/env3_00.yaml";
 
 TEST(Determinism, SimOutputsAreByteIdenticalAcrossProcesses) {

@@ -45,7 +45,8 @@ TEST(MapCommand, ExportThenInfoKeepsTheCellCounts) {
   const auto a = run_cmcl("map info env1 --json");
   const auto b = run_cmcl("map info " + dir.file("env1.yaml") + " --json");
   auto ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
-  for (const char* key : {"free_area_m2", "free_cells", "occupied_cells", "unknown_cells", "other_cells"}) EXPECT_EQ(ja[key], jb[key]) << key;
+  for (const char* key : {"free_area_m2", "free_cells", "occupied_cells", "unknown_cells", "other_cells"})
+    EXPECT_EQ(ja[key], jb[key]) << key;
 }
 
 TEST(MapCommand, PlanFindsAPathOrExitsOne) {

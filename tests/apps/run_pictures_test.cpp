@@ -46,7 +46,6 @@ constexpr int kFramesAt10Fps = 41;  // floor(4 s * 10) + 1
 constexpr int kPanelPx = 320;       // the text panel right of the map
 constexpr int kMapPx = 800;         // the longer side of the map's part of a picture
 
-
 int png_count(const std::filesystem::path& dir) {
   int n = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir)) n += e.path().extension() == ".png";

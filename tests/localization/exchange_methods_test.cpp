@@ -71,7 +71,7 @@ template <class M>
 struct Oracle;
 
 template <class M>
-  requires std::is_base_of_v<PointSampleMethod, M>
+requires std::is_base_of_v<PointSampleMethod, M>
 struct Oracle<M> {
   static double density(const PointPayload& p, const Eigen::Vector2d& x, double var) {
     double sum = 0.0;
@@ -85,7 +85,7 @@ struct Oracle<M> {
   }
   static std::size_t documented_bytes() {
     if constexpr (std::is_same_v<M, Naive>) return 80032;  // every hypothesis, 8 bytes each
-    return 544;                                           // 64 points
+    return 544;                                            // 64 points
   }
 };
 
@@ -101,7 +101,8 @@ struct Oracle<Fox> {
     std::vector<std::tuple<double, Eigen::Vector2d, Eigen::Matrix2d>> c;
     for (const auto& l : p.leaves) {
       const Eigen::Vector2d e = (l.max_m - l.min_m).cast<double>();
-      c.emplace_back(l.density * e.x() * e.y(), 0.5 * (l.min_m + l.max_m).cast<double>(), Eigen::Vector2d(e.cwiseProduct(e) / 12.0).asDiagonal());
+      c.emplace_back(l.density * e.x() * e.y(), 0.5 * (l.min_m + l.max_m).cast<double>(),
+                     Eigen::Vector2d(e.cwiseProduct(e) / 12.0).asDiagonal());
     }
     return mixture_moments(c);
   }
@@ -129,7 +130,8 @@ struct Oracle<Prorok> {
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();
     for (const auto& c : p.clusters) {
       const double a = c.centroid.z() + c.mean.y();
-      const Eigen::Vector2d m = c.centroid.head<2>().cast<double>() + c.mean.x() * std::exp(-0.5 * c.variance.y()) * Eigen::Vector2d(std::cos(a), std::sin(a));
+      const Eigen::Vector2d m =
+          c.centroid.head<2>().cast<double>() + c.mean.x() * std::exp(-0.5 * c.variance.y()) * Eigen::Vector2d(std::cos(a), std::sin(a));
       total += c.weight, mean += c.weight * m;
     }
     return {mean / total, std::nullopt};
@@ -138,16 +140,18 @@ struct Oracle<Prorok> {
 };
 
 template <class M>
-  requires std::is_base_of_v<GaussianMixtureMethod, M>
+requires std::is_base_of_v<GaussianMixtureMethod, M>
 struct Oracle<M> {
   static double density(const GaussianMixturePayload& p, const Eigen::Vector2d& x, double var) {
     double sum = 0.0;
-    for (const auto& c : p.clusters) sum += c.weight * gaussian2(x - c.mean_m.cast<double>(), gaussian_covariance(c) + var * Eigen::Matrix2d::Identity());
+    for (const auto& c : p.clusters)
+      sum += c.weight * gaussian2(x - c.mean_m.cast<double>(), gaussian_covariance(c) + var * Eigen::Matrix2d::Identity());
     return sum;
   }
   static Moments moments(const GaussianMixturePayload& p, double var) {
     std::vector<std::tuple<double, Eigen::Vector2d, Eigen::Matrix2d>> c;
-    for (const auto& k : p.clusters) c.emplace_back(k.weight, k.mean_m.cast<double>(), gaussian_covariance(k) + var * Eigen::Matrix2d::Identity());
+    for (const auto& k : p.clusters)
+      c.emplace_back(k.weight, k.mean_m.cast<double>(), gaussian_covariance(k) + var * Eigen::Matrix2d::Identity());
     return mixture_moments(c);
   }
   static std::size_t documented_bytes() { return 8 * 24 + 32; }
@@ -206,7 +210,7 @@ TYPED_TEST(ExchangeMethodTest, TruncatedAndCorruptedBytesAreRejected) {
   const std::size_t step = std::max<std::size_t>(1, bytes.size() / 200);
   for (std::size_t n = 0; n < bytes.size(); n += step) EXPECT_THROW(decode_message(std::span(bytes).first(n)), MessageError) << n;
   for (std::size_t i = 0; i < bytes.size(); i += step) {
-    for (const std::uint8_t bit : {0x01, 0x80}) {
+    for (const std::uint8_t bit : {std::uint8_t{0x01}, std::uint8_t{0x80}}) {
       auto corrupt = bytes;
       corrupt[i] ^= bit;
       EXPECT_THROW(decode_message(corrupt), MessageError) << "byte " << i;
@@ -283,7 +287,8 @@ TEST(ExchangeRegistry, NamesAndTagsAreUniqueAndRoundTrip) {
   for (const MethodId id : MethodId::all()) {
     EXPECT_TRUE(names.insert(std::string(id.name())).second) << id.name();
     EXPECT_EQ(MethodId::parse(id.name()), id);
-    if (!id.is_mcl()) EXPECT_TRUE(tags.insert(id.info()->codec_tag).second) << id.name();
+    if (id.is_mcl()) continue;
+    EXPECT_TRUE(tags.insert(id.info()->codec_tag).second) << id.name();
   }
   EXPECT_TRUE(MethodId::parse("mcl")->is_mcl());
   EXPECT_FALSE(MethodId::parse("foxy").has_value());

@@ -12,7 +12,6 @@
 namespace cmcl::localization {
 namespace {
 
-
 /// Observer particles in two clusters with random headings, weights uneven.
 ParticleSet observer_set(std::size_t n, std::uint64_t seed) {
   Rng rng(seed);
@@ -86,7 +85,8 @@ TEST(Exchange, GaussianMixtureRecoversBlobsAndTheirCovariances) {
   const double share[4] = {0.4, 0.3, 0.2, 0.1};
   std::vector<Eigen::Vector2d> pts;
   for (int b = 0; b < 4; ++b) {
-    for (int i = 0; i < static_cast<int>(4000 * share[b]); ++i) pts.push_back(centres[b] + Eigen::Vector2d(0.3 * rng.normal(), 0.1 * rng.normal()));
+    for (int i = 0; i < static_cast<int>(4000 * share[b]); ++i)
+      pts.push_back(centres[b] + Eigen::Vector2d(0.3 * rng.normal(), 0.1 * rng.normal()));
   }
   const std::vector<double> counts(pts.size(), 1.0);
   Gmm::Config config;
@@ -123,7 +123,8 @@ TEST(Exchange, GaussianMixtureOfOnePointKeepsTheFloor) {
 TEST(Exchange, DensityTreeIsANormalisedPartition) {
   Rng rng(11);
   std::vector<Eigen::Vector2d> pts;
-  for (int i = 0; i < 5000; ++i) pts.push_back(i % 2 ? Eigen::Vector2d(rng.normal(), rng.normal()) : Eigen::Vector2d(rng.uniform(3, 6), rng.uniform(-1, 1)));
+  for (int i = 0; i < 5000; ++i)
+    pts.push_back(i % 2 ? Eigen::Vector2d(rng.normal(), rng.normal()) : Eigen::Vector2d(rng.uniform(3, 6), rng.uniform(-1, 1)));
   const auto tree = build_density_tree(pts, 20, 50);
   ASSERT_LE(tree.leaves.size(), 20u);
   EXPECT_GE(tree.leaves.size(), 10u);

@@ -63,8 +63,7 @@ PointSet2 mog_points(std::size_t n, std::uint64_t seed) {
 
 PointSet2 select_rows(const PointSet2& points, const IndexList& rows) {
   PointSet2 out(static_cast<Eigen::Index>(rows.size()), 2);
-  for (std::size_t k = 0; k < rows.size(); ++k)
-    out.row(static_cast<Eigen::Index>(k)) = points.row(static_cast<Eigen::Index>(rows[k]));
+  for (std::size_t k = 0; k < rows.size(); ++k) out.row(static_cast<Eigen::Index>(k)) = points.row(static_cast<Eigen::Index>(rows[k]));
   return out;
 }
 
@@ -94,8 +93,8 @@ IndexList iota(std::size_t n) {
 // §8 item 8 golden points; kernel exp(-|x - y|^2 / 2), i.e. lambda^2 = 2.
 PointSet2 golden_points() {
   PointSet2 points(16, 2);
-  points << 0, 0, 1, .5, -.5, 1.2, 2, -1, .3, .3, -1.5, -.7, 1.1, 1.9, .8, -.2, -.9, .4, 2.4, .6, .1, -1.6, -2, 1, 1.6,
-      -1.9, -.3, -.4, .6, 2.3, -1.2, -1.8;
+  points << 0, 0, 1, .5, -.5, 1.2, 2, -1, .3, .3, -1.5, -.7, 1.1, 1.9, .8, -.2, -.9, .4, 2.4, .6, .1, -1.6, -2, 1, 1.6, -1.9, -.3, -.4, .6,
+      2.3, -1.2, -1.8;
   return points;
 }
 
@@ -117,8 +116,7 @@ double golden_mmd(const IndexList& coreset) {
 
 TEST(KernelThinning, OutputLengthIsTwoToTheFloorLog4N) {
   const std::vector<std::pair<std::size_t, std::size_t>> cases = {
-      {1, 1},   {3, 1},     {4, 2},     {15, 2},    {16, 4},    {17, 4},    {64, 8},
-      {100, 8}, {1000, 16}, {1024, 32}, {2000, 32}, {4096, 64}, {10000, 64}};
+      {1, 1}, {3, 1}, {4, 2}, {15, 2}, {16, 4}, {17, 4}, {64, 8}, {100, 8}, {1000, 16}, {1024, 32}, {2000, 32}, {4096, 64}, {10000, 64}};
   CompressPPWorkspace workspace;
   for (const auto& [n, expected] : cases) {
     const PointSet2 points = gaussian_points(n, n);
@@ -178,8 +176,7 @@ TEST(KernelThinning, KernelHalvingPartitionsAndFirstPairIsAFairCoin) {
 }
 
 // §1a transcribed literally (alpha as the sum over earlier pairs), as an oracle.
-KernelHalves reference_kernel_halving(const KernelMatrix& k, const IndexList& idx, double delta,
-                                      const std::vector<double>& u) {
+KernelHalves reference_kernel_halving(const KernelMatrix& k, const IndexList& idx, double delta, const std::vector<double>& u) {
   KernelHalves out;
   double sigma2 = 0.0;
   const double log_m = 2.0 * std::log(2.0 * static_cast<double>(idx.size()) / delta);
@@ -344,8 +341,7 @@ TEST(KernelThinning, ScalingTheKernelDoesNotChangeTheOutput) {
   kernel.assign_gaussian(points, 2.0);
   Eigen::MatrixXd values(256, 256);
   for (Eigen::Index i = 0; i < 256; ++i) {
-    for (Eigen::Index j = 0; j < 256; ++j)
-      values(i, j) = kernel(static_cast<std::size_t>(i), static_cast<std::size_t>(j));
+    for (Eigen::Index j = 0; j < 256; ++j) values(i, j) = kernel(static_cast<std::size_t>(i), static_cast<std::size_t>(j));
   }
   Rng rng(4);
   std::vector<double> u(4 * 128 + 1);
@@ -365,8 +361,7 @@ TEST(KernelThinning, ScalingTheKernelDoesNotChangeTheOutput) {
 TEST(KernelThinning, KernelMatrixAgainstBruteForce) {
   // 40 (one block and a part), 128 (padded rows), 130 points; lambda^2 = 0.05 takes the clamped
   // path (far pairs below exp(-708) are 0).
-  for (const auto& [n, lambda2] :
-       {std::pair{40u, 1.7}, std::pair{128u, 1.7}, std::pair{130u, 1.7}, std::pair{100u, 0.05}}) {
+  for (const auto& [n, lambda2] : {std::pair{40u, 1.7}, std::pair{128u, 1.7}, std::pair{130u, 1.7}, std::pair{100u, 0.05}}) {
     const PointSet2 p = mog_points(n, n);
     IndexList rows = iota(n);
     std::reverse(rows.begin(), rows.end());
@@ -408,8 +403,7 @@ TEST(KernelThinning, MmdAgainstBruteForce) {
   for (double& w : wp) w = rng.uniform01();
   for (double& w : wq) w = rng.uniform01();
   auto k = [](const auto& a, const auto& b) { return std::exp(-(a - b).squaredNorm() / 1.7); };
-  auto inner = [&](const PointSet2& a, const std::vector<double>& wa, const PointSet2& b,
-                   const std::vector<double>& wb) {
+  auto inner = [&](const PointSet2& a, const std::vector<double>& wa, const PointSet2& b, const std::vector<double>& wb) {
     double sum = 0.0;
     for (Eigen::Index i = 0; i < a.rows(); ++i) {
       for (Eigen::Index j = 0; j < b.rows(); ++j)
@@ -539,14 +533,12 @@ Measured measure(const Scenario& scenario) {
     sum.g3 += coreset_mmd(kernel, g3);
     sum.distinct_g3 += static_cast<double>(distinct(g3));
     if (scenario.with_g0) {
-      const IndexList g0 =
-          compresspp_kt(points, CompressPPConfig{.g = 0, .lambda2 = scenario.lambda2}, seed, workspace);
+      const IndexList g0 = compresspp_kt(points, CompressPPConfig{.g = 0, .lambda2 = scenario.lambda2}, seed, workspace);
       sum.g0 += coreset_mmd(kernel, g0);
       sum.distinct_g0 += static_cast<double>(distinct(g0));
     }
     if (scenario.with_g4_and_kt) {
-      const IndexList g4 =
-          compresspp_kt(points, CompressPPConfig{.g = 4, .lambda2 = scenario.lambda2}, seed, workspace);
+      const IndexList g4 = compresspp_kt(points, CompressPPConfig{.g = 4, .lambda2 = scenario.lambda2}, seed, workspace);
       sum.g4 += coreset_mmd(kernel, g4);
       Rng kt_rng = Rng::stream(seed, "test/kt");
       sum.kt += coreset_mmd(kernel, kt_thin(kernel, 6, 0.5, rng_source(kt_rng)));
@@ -557,8 +549,7 @@ Measured measure(const Scenario& scenario) {
     *value /= count;
   }
   std::printf("[ measured ] %s, lambda2 = %g, mean over %d seeds: MMD_in iid %.4f, g3 %.4f, distinct g3 %.1f",
-              scenario.mog ? "MoG" : "N(0, I)", scenario.lambda2, static_cast<int>(kSeeds), sum.iid, sum.g3,
-              sum.distinct_g3);
+              scenario.mog ? "MoG" : "N(0, I)", scenario.lambda2, static_cast<int>(kSeeds), sum.iid, sum.g3, sum.distinct_g3);
   if (scenario.with_g0) std::printf(", g0 %.4f, distinct g0 %.1f", sum.g0, sum.distinct_g0);
   if (scenario.with_g4_and_kt) std::printf(", g4 %.4f, full KT %.4f", sum.g4, sum.kt);
   std::printf("\n");

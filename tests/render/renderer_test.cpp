@@ -50,8 +50,8 @@ TEST(OffscreenRenderer, YIsUp) {
   const Color c = rgba8(250, 0, 0);
   s.add(PointCloud{{{5.05, 9.95}, {0.05, 0.05}}, c, 1});
   const cv::Mat img = renderer().render(s);
-  EXPECT_EQ(img.at<cv::Vec3b>(0, 50), bgr(c));   // high y: top row
-  EXPECT_EQ(img.at<cv::Vec3b>(99, 0), bgr(c));   // low y: bottom row
+  EXPECT_EQ(img.at<cv::Vec3b>(0, 50), bgr(c));  // high y: top row
+  EXPECT_EQ(img.at<cv::Vec3b>(99, 0), bgr(c));  // low y: bottom row
   EXPECT_EQ(img.at<cv::Vec3b>(99, 50), bgr(s.background));
   EXPECT_EQ(img.at<cv::Vec3b>(0, 0), bgr(s.background));
 }

@@ -17,8 +17,8 @@ using localization::Pose2;
 
 /// A 6 x 4 m room of thin two-sided segments, and a pillar, built from segments we can intersect exactly.
 struct SegmentWorld {
-  std::vector<world::Segment> segments{{{0, 0}, {6, 0}}, {{6, 0}, {6, 4}}, {{6, 4}, {0, 4}}, {{0, 4}, {0, 0}},
-                                       {{3, 1}, {3.5, 1.8}}, {{3.5, 1.8}, {2.6, 2.2}}};
+  std::vector<world::Segment> segments{{{0, 0}, {6, 0}}, {{6, 0}, {6, 4}},     {{6, 4}, {0, 4}},
+                                       {{0, 4}, {0, 0}}, {{3, 1}, {3.5, 1.8}}, {{3.5, 1.8}, {2.6, 2.2}}};
   b2World physics{b2Vec2(0, 0)};
   SegmentWorld() {
     b2BodyDef def;
@@ -57,7 +57,8 @@ TEST(Lidar, MatchesAnExactRaySegmentOracle) {
     ASSERT_EQ(scan.ranges_m.size(), 667u);
     int hits = 0;
     for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
-      const double expected = w.oracle(pose.translation(), pose.theta + scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad);
+      const double expected =
+          w.oracle(pose.translation(), pose.theta + scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad);
       if (expected <= config.range_max_m) {
         ASSERT_EQ(scan.hit[i], 1) << i;
         EXPECT_NEAR(scan.ranges_m[i], expected, 2e-5) << "beam " << i;
@@ -129,10 +130,10 @@ TEST(Camera, FieldOfViewRangeAndOcclusion) {
     s.w.physics.DestroyBody(const_cast<b2Body*>(target.body()));
     return seen;
   };
-  EXPECT_TRUE(visible({2.5, 2.0, 1.0}, config));                    // straight ahead
+  EXPECT_TRUE(visible({2.5, 2.0, 1.0}, config));                                   // straight ahead
   EXPECT_TRUE(visible({1.0 + std::cos(0.85), 2.0 + std::sin(0.85), 0}, config));   // 48.7 deg: inside 51 deg
   EXPECT_FALSE(visible({1.0 + std::cos(0.92), 2.0 + std::sin(0.92), 0}, config));  // 52.7 deg: outside
-  EXPECT_FALSE(visible({0.5, 2.0, 0.0}, config));                   // behind
+  EXPECT_FALSE(visible({0.5, 2.0, 0.0}, config));                                  // behind
   CameraConfig short_range = config;
   short_range.range_max_m = 1.0;
   EXPECT_FALSE(visible({2.5, 2.0, 0.0}, short_range));

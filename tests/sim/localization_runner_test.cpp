@@ -11,7 +11,9 @@
 namespace cmcl::sim {
 namespace {
 
-double position_error(const TimedPose& truth, const TimedPose& estimate) { return (truth.pose.translation() - estimate.pose.translation()).norm(); }
+double position_error(const TimedPose& truth, const TimedPose& estimate) {
+  return (truth.pose.translation() - estimate.pose.translation()).norm();
+}
 double heading_error(const TimedPose& truth, const TimedPose& estimate) {
   return std::abs(localization::wrap_angle(truth.pose.theta - estimate.pose.theta));
 }
@@ -117,7 +119,7 @@ TEST(LocalizationRunner, ExchangesFlowBothWaysBetweenThreeRobots) {
     EXPECT_TRUE(e.delivered_s.has_value());
   }
   EXPECT_GE(pairs.size(), 3u);
-  EXPECT_TRUE(std::any_of(pairs.begin(), pairs.end(), [](const auto& p) { return p.first != 0; }));  // not only A sends
+  EXPECT_TRUE(std::any_of(pairs.begin(), pairs.end(), [](const auto& p) { return p.first != 0; }));   // not only A sends
   EXPECT_TRUE(std::any_of(pairs.begin(), pairs.end(), [](const auto& p) { return p.second == 0; }));  // A receives too
   for (int r = 0; r < 3; ++r) {
     const bool got = std::any_of(pairs.begin(), pairs.end(), [r](const auto& p) { return p.second == r; });

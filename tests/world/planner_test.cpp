@@ -73,7 +73,8 @@ TEST(Planner, PathIsOptimalAgainstDijkstraOnRandomGrids) {
           for (int dr = -1; dr <= 1; ++dr) {
             const CellIndex n{c.col + dc, c.row + dr};
             if ((dc == 0 && dr == 0) || !space.passable(n)) continue;
-            if (dc != 0 && dr != 0 && (!space.passable(CellIndex{c.col + dc, c.row}) || !space.passable(CellIndex{c.col, c.row + dr}))) continue;
+            if (dc != 0 && dr != 0 && (!space.passable(CellIndex{c.col + dc, c.row}) || !space.passable(CellIndex{c.col, c.row + dr})))
+              continue;
             const double d = dist[i] + ((dc != 0 && dr != 0) ? std::sqrt(2.0) : 1.0);
             if (d < dist[g.index(n)] - 1e-12) {
               dist[g.index(n)] = d;

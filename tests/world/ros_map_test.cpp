@@ -26,7 +26,7 @@ TEST(RosMap, PixelRulesFollowMapServer) {
   EXPECT_EQ(occupancy_of_pixel(254, 255, meta), Cell::kFree);
   EXPECT_EQ(occupancy_of_pixel(205, 255, meta), Cell::kUnknown);  // p = 0.19608 > 0.196
   EXPECT_EQ(occupancy_of_pixel(254, 100, meta), Cell::kFree);     // alpha only matters between thresholds
-  meta.free_thresh = 0.25;                                         // the paper's maps
+  meta.free_thresh = 0.25;                                        // the paper's maps
   EXPECT_EQ(occupancy_of_pixel(205, 255, meta), Cell::kFree);
   meta.negate = true;
   EXPECT_EQ(occupancy_of_pixel(0, 255, meta), Cell::kFree);
@@ -121,7 +121,7 @@ TEST(RosMap, ExportWritesMapSaverValuesAndReadsBack) {
   const std::string pgm = save_ros_map(grid, dir.file("out/exported.yaml"));
   const cv::Mat image = cv::imread(pgm, cv::IMREAD_UNCHANGED);
   ASSERT_EQ(image.type(), CV_8UC1);
-  EXPECT_EQ(image.at<std::uint8_t>(2, 0), 0);    // cell (0, 0) is the image's bottom-left
+  EXPECT_EQ(image.at<std::uint8_t>(2, 0), 0);  // cell (0, 0) is the image's bottom-left
   EXPECT_EQ(image.at<std::uint8_t>(0, 4), 254);
   EXPECT_EQ(image.at<std::uint8_t>(0, 0), 205);
   const auto back = load_ros_map(dir.file("out/exported.yaml"));

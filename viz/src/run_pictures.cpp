@@ -20,13 +20,13 @@ using render::Vec2;
 constexpr Color kBlack{0, 0, 0, 1};
 constexpr Color kText = render::rgba8(30, 30, 30);
 constexpr Color kGreyText = render::rgba8(110, 110, 110);
-constexpr Color kMessage = render::rgba8(0, 158, 60);    ///< what was sent: green
-constexpr Color kDetection = render::rgba8(214, 39, 40); ///< camera detections: red
-constexpr int kBeamStride = 8;                           ///< every 8th LiDAR beam is drawn
-constexpr double kMessageHoldS = 2.0;                    ///< a frame shows the last message this long after it was sent
-constexpr double kEstimateBreakM = 1.0;                  ///< the estimate line breaks at jumps longer than this between samples
-constexpr int kLine = 20;                                ///< panel line height, px
-constexpr double kMapMarginM = 0.5;                      ///< shown around the known part of the map
+constexpr Color kMessage = render::rgba8(0, 158, 60);     ///< what was sent: green
+constexpr Color kDetection = render::rgba8(214, 39, 40);  ///< camera detections: red
+constexpr int kBeamStride = 8;                            ///< every 8th LiDAR beam is drawn
+constexpr double kMessageHoldS = 2.0;                     ///< a frame shows the last message this long after it was sent
+constexpr double kEstimateBreakM = 1.0;                   ///< the estimate line breaks at jumps longer than this between samples
+constexpr int kLine = 20;                                 ///< panel line height, px
+constexpr double kMapMarginM = 0.5;                       ///< shown around the known part of the map
 
 Vec2 vec(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
 Vec2 vec(const localization::Pose2& p) { return {p.x, p.y}; }
@@ -107,15 +107,20 @@ void add_message(render::Scene& scene, const localization::ExchangeMessage& mess
   } else if (!g.gaussians.empty()) {
     render::Markers centres{{}, render::MarkerShape::kCircle, kMessage, 6, true, 1};
     for (const auto& c : g.gaussians) {
-      scene.add(render::Ellipse{vec(c.mean_m), c.covariance_m2(0, 0), c.covariance_m2(0, 1), c.covariance_m2(1, 1), 2.0, render::with_alpha(kMessage, 0.18f), darker(kMessage), 2});
+      scene.add(render::Ellipse{vec(c.mean_m), c.covariance_m2(0, 0), c.covariance_m2(0, 1), c.covariance_m2(1, 1), 2.0,
+                                render::with_alpha(kMessage, 0.18f), darker(kMessage), 2});
       centres.positions_m.push_back(vec(c.mean_m));
     }
     scene.add(std::move(centres));
   } else if (std::adjacent_find(g.weights.begin(), g.weights.end(), std::not_equal_to<>()) == g.weights.end()) {
     // A few points get a dark ring each; a dense set is drawn as plain dots (rings would merge).
     const bool many = g.points.size() > 512;
-    render::Markers dots{{}, many ? render::MarkerShape::kSquare : render::MarkerShape::kCircle, render::with_alpha(kMessage, 0.9f),
-                         many ? 3.0f : 5.0f, true, 1};
+    render::Markers dots{{},
+                         many ? render::MarkerShape::kSquare : render::MarkerShape::kCircle,
+                         render::with_alpha(kMessage, 0.9f),
+                         many ? 3.0f : 5.0f,
+                         true,
+                         1};
     dots.positions_m.reserve(g.points.size());
     for (const auto& q : g.points) dots.positions_m.push_back(vec(q));
     render::Markers rings = dots;
@@ -188,8 +193,10 @@ void add_panel(render::Scene& scene, const PictureLayout& layout, const RunView&
     if (run.message) {
       const auto& m = *run.message;
       line("last: " + std::string(run.robots[m.sender].name) + " -> " + std::string(run.robots[m.receiver].name) +
-           printed(" at %.1f s", run.message_sent_s), kMessage);
-      line("  " + std::to_string(m.size()) + " " + std::string(m.method().info()->element) + ", " + std::to_string(run.message_bytes) + " bytes",
+               printed(" at %.1f s", run.message_sent_s),
+           kMessage);
+      line("  " + std::to_string(m.size()) + " " + std::string(m.method().info()->element) + ", " + std::to_string(run.message_bytes) +
+               " bytes",
            kMessage);
     }
   } else {
@@ -221,8 +228,8 @@ void add_panel(render::Scene& scene, const PictureLayout& layout, const RunView&
   if (frame) {
     scene.add(render::Polyline{{mid(0), mid(32)}, render::with_alpha(c, 0.5f), 1});
     entry("planned path");
-    scene.add(render::Segments{{{mid(0), layout.at_px(sx + 32, y)}, {mid(0), mid(32)}, {mid(0), layout.at_px(sx + 32, y + 12)}},
-                               render::with_alpha(c, 0.35f), 1});
+    scene.add(render::Segments{
+        {{mid(0), layout.at_px(sx + 32, y)}, {mid(0), mid(32)}, {mid(0), layout.at_px(sx + 32, y + 12)}}, render::with_alpha(c, 0.35f), 1});
     entry("LiDAR beams (1 in 8)");
     scene.add(render::Wedge{mid(0), 0.0, 0.45, 32 * layout.m_per_px, render::with_alpha(c, 0.12f), render::with_alpha(c, 0.5f), 1});
     entry("camera field of view");
@@ -240,7 +247,7 @@ void add_panel(render::Scene& scene, const PictureLayout& layout, const RunView&
 }  // namespace
 
 render::Color robot_color(std::size_t i) {
-  static constexpr std::array<Color, 8> kPalette{render::rgba8(31, 119, 180), render::rgba8(255, 127, 14), render::rgba8(148, 103, 189),
+  static constexpr std::array<Color, 8> kPalette{render::rgba8(31, 119, 180), render::rgba8(255, 127, 14),  render::rgba8(148, 103, 189),
                                                  render::rgba8(140, 86, 75),  render::rgba8(227, 119, 194), render::rgba8(23, 190, 207),
                                                  render::rgba8(188, 189, 34), render::rgba8(127, 127, 127)};
   return kPalette[i % kPalette.size()];
@@ -409,8 +416,8 @@ render::Scene build_scene(const PictureLayout& layout, const render::MapImage& m
 }
 
 RunPictures::RunPictures(const scenarios::Scenario& scenario, const world::OccupancyGrid& grid,
-                         std::vector<std::vector<Eigen::Vector2d>> paths, const sim::LocalizationRunner* runner, localization::MethodId method,
-                         std::filesystem::path dir, const FilmOptions& film, bool first_detection)
+                         std::vector<std::vector<Eigen::Vector2d>> paths, const sim::LocalizationRunner* runner,
+                         localization::MethodId method, std::filesystem::path dir, const FilmOptions& film, bool first_detection)
     : scenario_(scenario),
       paths_(std::move(paths)),
       runner_(runner),

@@ -66,16 +66,12 @@ b2Body* add_static_geometry(b2World& world, const VectorWorld& vector_world) {
   b2Body* body = create_static_body(world);
   for (const Shape& s : vector_world.shapes) {
     switch (s.type) {
-      case Shape::Type::kWall:
-        add_band(body, s.points, s.closed, s.band_m);
-        break;
+      case Shape::Type::kWall: add_band(body, s.points, s.closed, s.band_m); break;
       case Shape::Type::kPolygon:
         if (s.interior == Interior::kOccupied) add_solid_polygon(body, s.points);
         if (s.band_m > 0.0) add_band(body, s.points, true, s.band_m);
         break;
-      case Shape::Type::kCircle:
-        add_disc(body, s.center_m, s.radius_m);
-        break;
+      case Shape::Type::kCircle: add_disc(body, s.center_m, s.radius_m); break;
     }
   }
   return body;

@@ -18,8 +18,7 @@ Map load_map(const std::string& path, double resolution_m) {
   if (root.has("format")) {
     map.vector = load_vector_world(path);
     map.grid = rasterize(*map.vector, resolution_m);
-  } else if (root.has("image") || root.has("resolution") || root.has("origin") || root.has("occupied_thresh") ||
-             root.has("free_thresh")) {
+  } else if (root.has("image") || root.has("resolution") || root.has("origin") || root.has("occupied_thresh") || root.has("free_thresh")) {
     std::vector<std::string> unknown;
     map.grid = load_ros_map(path, &unknown);
     for (const auto& key : unknown) map.warnings.push_back(path + ": " + key + ": not a map_server key, ignored");

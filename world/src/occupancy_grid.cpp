@@ -4,8 +4,6 @@
 
 namespace cmcl::world {
 
-std::size_t OccupancyGrid::count(Cell value) const {
-  return static_cast<std::size_t>(std::count(cells.begin(), cells.end(), value));
-}
+std::size_t OccupancyGrid::count(Cell value) const { return static_cast<std::size_t>(std::count(cells.begin(), cells.end(), value)); }
 
 }  // namespace cmcl::world

@@ -67,8 +67,7 @@ RosMapMetadata read_metadata(const YamlNode& root) {
   const YamlNode origin = root["origin"];
   const auto o = origin.as_numbers(3);
   if (o[2] != 0.0) {
-    origin.fail("a rotated map (yaw " + origin.elements()[2].as_string() +
-                ") is not supported, expected yaw 0; rotate the image instead");
+    origin.fail("a rotated map (yaw " + origin.elements()[2].as_string() + ") is not supported, expected yaw 0; rotate the image instead");
   }
   meta.origin_m = {o[0], o[1]};
   if (const auto negate = root.find("negate")) {
@@ -85,8 +84,8 @@ RosMapMetadata read_metadata(const YamlNode& root) {
   meta.occupied_thresh = root["occupied_thresh"].as_double(0.0, 1.0);
   meta.free_thresh = root["free_thresh"].as_double(0.0, 1.0);
   if (!(meta.free_thresh < meta.occupied_thresh)) {
-    root["free_thresh"].fail("expected free_thresh below occupied_thresh (" + root["occupied_thresh"].as_string() +
-                             "), got " + root["free_thresh"].as_string());
+    root["free_thresh"].fail("expected free_thresh below occupied_thresh (" + root["occupied_thresh"].as_string() + "), got " +
+                             root["free_thresh"].as_string());
   }
   if (const auto mode = root.find("mode")) {
     const std::string m = mode->as_choice({"trinary", "scale", "raw"});

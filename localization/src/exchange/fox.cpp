@@ -134,7 +134,8 @@ std::vector<double> Fox::likelihood(const Payload& payload, const ParticleSet& r
 std::optional<Eigen::Vector2d> Fox::sample_proposal(const Payload& payload, double, Rng& rng) {
   const auto& leaves = payload.leaves;
   if (leaves.empty()) return std::nullopt;
-  const std::size_t k = pick_by_weight(leaves.size(), [&](std::size_t i) { return leaf_mass(leaves[i]); }, rng);
+  const std::size_t k = pick_by_weight(
+      leaves.size(), [&](std::size_t i) { return leaf_mass(leaves[i]); }, rng);
   const double u = rng.uniform01(), v = rng.uniform01();
   return leaves[k].min_m.cast<double>() + Eigen::Vector2d(u, v).cwiseProduct((leaves[k].max_m - leaves[k].min_m).cast<double>());
 }

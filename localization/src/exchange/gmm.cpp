@@ -45,8 +45,8 @@ std::vector<Component> maximise(const std::vector<Moments>& moments, double tota
 
 /// log(w N(x_i; mu, Sigma)) + log(2 pi) for every point: `log_norm` = log w - log(det Sigma) / 2
 /// and the inverse covariance (a, b, c) = (xx, xy, yy) of Sigma^-1. Element-wise (BM_Compress/gmm).
-CMCL_VECTOR_CLONES void log_density_row(const double* xs, const double* ys, std::size_t n, double mx, double my, double log_norm,
-                                        double a, double b, double c, double* out) {
+CMCL_VECTOR_CLONES void log_density_row(const double* xs, const double* ys, std::size_t n, double mx, double my, double log_norm, double a,
+                                        double b, double c, double* out) {
   for (std::size_t i = 0; i < n; ++i) {
     const double dx = xs[i] - mx, dy = ys[i] - my;
     out[i] = log_norm - 0.5 * (a * dx * dx + 2.0 * b * dx * dy + c * dy * dy);
@@ -137,8 +137,8 @@ GaussianMixturePayload fit_gaussian_mixture(std::span<const Eigen::Vector2d> poi
     for (std::size_t c = 0; c < k; ++c) {
       const Component& g = components[c];
       const double det = g.xx * g.yy - g.xy * g.xy;
-      log_density_row(xs.data(), ys.data(), n, g.mean.x(), g.mean.y(), std::log(g.weight) - 0.5 * std::log(det), g.yy / det,
-                      -g.xy / det, g.xx / det, terms.data() + c * n);
+      log_density_row(xs.data(), ys.data(), n, g.mean.x(), g.mean.y(), std::log(g.weight) - 0.5 * std::log(det), g.yy / det, -g.xy / det,
+                      g.xx / det, terms.data() + c * n);
     }
     std::copy(terms.begin(), terms.begin() + static_cast<std::ptrdiff_t>(n), best.begin());
     for (std::size_t c = 1; c < k; ++c) max_into(best.data(), terms.data() + c * n, n);

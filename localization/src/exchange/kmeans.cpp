@@ -78,8 +78,8 @@ GaussianMixturePayload kmeans_clusters(std::span<const Eigen::Vector2d> points, 
     if (count == 0) continue;
     const Eigen::Vector2d mean = means[c];
     const Eigen::Matrix2d cov = covs[c] / static_cast<double>(count);
-    out.clusters.push_back({mean.cast<float>(), Eigen::Vector3f(static_cast<float>(cov(0, 0)), static_cast<float>(cov(0, 1)),
-                                                                static_cast<float>(cov(1, 1))),
+    out.clusters.push_back({mean.cast<float>(),
+                            Eigen::Vector3f(static_cast<float>(cov(0, 0)), static_cast<float>(cov(0, 1)), static_cast<float>(cov(1, 1))),
                             static_cast<float>(static_cast<double>(count) / static_cast<double>(n))});
   }
   return out;
@@ -115,7 +115,8 @@ std::vector<double> GaussianMixtureMethod::likelihood(const Payload& payload, co
 std::optional<Eigen::Vector2d> GaussianMixtureMethod::sample_proposal(const Payload& payload, double noise_variance_m2, Rng& rng) {
   if (payload.clusters.empty()) return std::nullopt;
   const auto& clusters = payload.clusters;
-  const auto& c = clusters[pick_by_weight(clusters.size(), [&](std::size_t i) { return double(clusters[i].weight); }, rng)];
+  const auto& c = clusters[pick_by_weight(
+      clusters.size(), [&](std::size_t i) { return double(clusters[i].weight); }, rng)];
   // The variance is rounded through its square root, as the recorded results were computed.
   const double sigma = std::sqrt(noise_variance_m2);
   const Eigen::Matrix2d l = noisy_covariance(c, sigma * sigma).llt().matrixL();

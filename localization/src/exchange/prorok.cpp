@@ -12,8 +12,8 @@ Eigen::Vector2d polar_from(const Eigen::Vector3f& centroid, const Eigen::Vector2
   return {d.norm(), wrap_angle(std::atan2(d.y(), d.x()) - static_cast<double>(centroid.z()))};
 }
 
-ProrokPayload prorok_clusters(const ParticleSet& observer, std::span<const Eigen::Vector2d> hypotheses, int k,
-                              double range_var_m2, double bearing_var_rad2) {
+ProrokPayload prorok_clusters(const ParticleSet& observer, std::span<const Eigen::Vector2d> hypotheses, int k, double range_var_m2,
+                              double bearing_var_rad2) {
   std::vector<std::vector<std::size_t>> clusters(1);
   for (std::size_t i = 0; i < observer.size(); ++i) clusters[0].push_back(i);
 
@@ -117,7 +117,8 @@ std::vector<double> Prorok::likelihood(const Payload& payload, const ParticleSet
 std::optional<Eigen::Vector2d> Prorok::sample_proposal(const Payload& payload, double, Rng& rng) {
   if (payload.clusters.empty()) return std::nullopt;
   const auto& clusters = payload.clusters;
-  const auto& c = clusters[pick_by_weight(clusters.size(), [&](std::size_t i) { return double(clusters[i].weight); }, rng)];
+  const auto& c = clusters[pick_by_weight(
+      clusters.size(), [&](std::size_t i) { return double(clusters[i].weight); }, rng)];
   const double rho = c.mean.x() + std::sqrt(c.variance.x()) * rng.normal();
   const double beta = c.mean.y() + std::sqrt(c.variance.y()) * rng.normal();
   const double a = c.centroid.z() + beta;

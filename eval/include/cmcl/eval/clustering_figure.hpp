@@ -27,8 +27,7 @@ ClusteringCase make_clustering_case(bool with_centre, std::uint64_t seed);
 std::vector<localization::MethodId> figure_methods();
 
 /// The 8 representatives of `method` (Compress++ gives 8 from 64 pre-thinned points).
-std::vector<Eigen::Vector2d> clustering_representatives(localization::MethodId method, const ClusteringCase& input,
-                                                        std::uint64_t seed);
+std::vector<Eigen::Vector2d> clustering_representatives(localization::MethodId method, const ClusteringCase& input, std::uint64_t seed);
 
 /// Blobs with at least one representative within 0.25 m of their square.
 int covered_blobs(const ClusteringCase& input, const std::vector<Eigen::Vector2d>& representatives);

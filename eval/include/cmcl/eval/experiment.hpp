@@ -16,8 +16,8 @@ namespace cmcl::eval {
 /// One evaluation to run.
 struct EvaluationTask {
   std::string scenario_file;
-  std::string scenario;       ///< its name
-  std::string environment;    ///< env1, env2, env3 or the map file's stem
+  std::string scenario;           ///< its name
+  std::string environment;        ///< env1, env2, env3 or the map file's stem
   localization::MethodId method;  ///< single-robot MCL unless set
   int repeat = 0;
   /// Unique name, also the file name of its result: scenario__method__rK.
@@ -28,7 +28,7 @@ struct EvaluationTask {
 /// paper's scenarios).
 struct EvaluationResult {
   EvaluationTask task;
-  std::uint64_t seed = 0;            ///< localization seed of this repeat
+  std::uint64_t seed = 0;  ///< localization seed of this repeat
   RobotSummary summary;
   double wall_s = 0.0;
   std::string revision;

@@ -19,7 +19,7 @@ struct Sample {
 struct Thresholds {
   double position_m = 0.3;
   double heading_rad = 0.3;
-  double max_outside_fraction = 0.05;  ///< of the remaining sequence, after convergence
+  double max_outside_fraction = 0.05;     ///< of the remaining sequence, after convergence
   double converge_within_fraction = 0.9;  ///< of the sequence after t0, for success
 };
 
@@ -29,14 +29,14 @@ double heading_error(const Sample& s);
 bool within(const Sample& s, const Thresholds& th);
 
 struct RobotMetrics {
-  double t0_s = 0.0;                       ///< arrival of the first message (or when it would have arrived)
-  std::optional<double> convergence_s;     ///< t_c - t0
+  double t0_s = 0.0;                    ///< arrival of the first message (or when it would have arrived)
+  std::optional<double> convergence_s;  ///< t_c - t0
   bool success = false;
-  std::optional<double> ate_position_m;    ///< RMSE over [t_c, T_end]
+  std::optional<double> ate_position_m;  ///< RMSE over [t_c, T_end]
   std::optional<double> ate_heading_rad;
   double final_position_error_m = 0.0;
   double final_heading_error_rad = 0.0;
-  double mean_position_error_m = 0.0;      ///< over [t0, T_end]
+  double mean_position_error_m = 0.0;  ///< over [t0, T_end]
   double mean_heading_error_rad = 0.0;
 };
 

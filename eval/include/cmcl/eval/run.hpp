@@ -25,27 +25,27 @@ namespace cmcl::eval {
 /// What to run.
 struct RunSpec {
   scenarios::Scenario scenario;
-  localization::MethodId method;           ///< single-robot MCL unless set
-  bool localize = true;                    ///< false: simulation only (no filters, no exchange)
-  std::optional<std::uint64_t> seed;       ///< default: the scenario's (or, replaying, the log's)
-  std::optional<int> particles;            ///< per filter; default: the scenario's
-  int threads = 1;                         ///< weighting threads per filter; results do not depend on it
-  std::optional<std::string> replay_log;   ///< the sensor data from this event log instead of the simulator
-  std::optional<std::string> record_log;   ///< write the simulated event stream here (live runs)
-  int sample_rate_hz = 10;                 ///< ground truth and estimates, for the metrics; divides the step rate
+  localization::MethodId method;          ///< single-robot MCL unless set
+  bool localize = true;                   ///< false: simulation only (no filters, no exchange)
+  std::optional<std::uint64_t> seed;      ///< default: the scenario's (or, replaying, the log's)
+  std::optional<int> particles;           ///< per filter; default: the scenario's
+  int threads = 1;                        ///< weighting threads per filter; results do not depend on it
+  std::optional<std::string> replay_log;  ///< the sensor data from this event log instead of the simulator
+  std::optional<std::string> record_log;  ///< write the simulated event stream here (live runs)
+  int sample_rate_hz = 10;                ///< ground truth and estimates, for the metrics; divides the step rate
 };
 
 /// How one robot did: the fields of `metrics.json` and of a results row, with the same names.
 struct RobotSummary {
   std::string robot;
-  bool received_message = false;   ///< t0 is its first message's arrival (else when it would have arrived, or 0)
+  bool received_message = false;  ///< t0 is its first message's arrival (else when it would have arrived, or 0)
   RobotMetrics metrics;
-  std::size_t exchanges = 0;       ///< messages received
-  std::size_t bytes_total = 0;     ///< bytes received
+  std::size_t exchanges = 0;    ///< messages received
+  std::size_t bytes_total = 0;  ///< bytes received
   std::size_t exchanges_sent = 0;
   std::size_t bytes_sent = 0;
   std::optional<double> delocalized_at_s;
-  std::string within_per_second;   ///< '1' / '0' within the thresholds at t0 + 0, 1, 2 ... s, to the run's end
+  std::string within_per_second;  ///< '1' / '0' within the thresholds at t0 + 0, 1, 2 ... s, to the run's end
 };
 
 /// One field of a summary, by the name `metrics.json` and the results rows both use.
@@ -68,12 +68,12 @@ struct RunOutcome {
   std::uint64_t seed = 0;
   int particles = 0;
   double sim_time_s = 0.0;
-  double wall_s = 0.0;                                  ///< not deterministic
+  double wall_s = 0.0;                                    ///< not deterministic
   std::vector<std::vector<sim::TimedPose>> ground_truth;  ///< per robot, at the sample rate
   std::vector<std::vector<sim::TimedPose>> estimates;     ///< per robot (empty without localization)
   std::vector<sim::TimedDetection> detections;
   std::vector<sim::ExchangeRecord> exchanges;
-  std::vector<RobotSummary> robots;                     ///< per robot (empty without localization)
+  std::vector<RobotSummary> robots;  ///< per robot (empty without localization)
 };
 
 /// A prepared run: built from its specification (map, filters, source of sensor data), so extra

@@ -11,24 +11,24 @@
 namespace cmcl::eval {
 
 struct SuiteSpec {
-  std::string suite;                               ///< "paper", a folder or an index.yaml
-  std::string paper_suite_dir;                     ///< where "paper" is
-  std::string output_dir;                          ///< evaluations/, logs/, results and report
+  std::string suite;            ///< "paper", a folder or an index.yaml
+  std::string paper_suite_dir;  ///< where "paper" is
+  std::string output_dir;       ///< evaluations/, logs/, results and report
   std::vector<localization::MethodId> methods = localization::MethodId::all();
   int repeats = 5;
-  bool quick = false;                              ///< one scenario per environment, one repeat
-  int jobs = 1;                                    ///< parallel evaluations
-  int threads = 1;                                 ///< weighting threads per filter
-  int shard_index = 0;                             ///< this part of ...
-  int shard_count = 1;                             ///< ... so many disjoint parts
-  std::string revision;                            ///< recorded in every row
+  bool quick = false;    ///< one scenario per environment, one repeat
+  int jobs = 1;          ///< parallel evaluations
+  int threads = 1;       ///< weighting threads per filter
+  int shard_index = 0;   ///< this part of ...
+  int shard_count = 1;   ///< ... so many disjoint parts
+  std::string revision;  ///< recorded in every row
 };
 
 struct SuiteProgress {
-  std::size_t tasks = 0;          ///< of this run (this shard)
-  std::size_t already_done = 0;   ///< found complete in the folder
-  std::size_t done = 0;           ///< finished by this run so far
-  std::string last;               ///< key of the task finished last
+  std::size_t tasks = 0;         ///< of this run (this shard)
+  std::size_t already_done = 0;  ///< found complete in the folder
+  std::size_t done = 0;          ///< finished by this run so far
+  std::string last;              ///< key of the task finished last
 };
 
 /// Runs the suite's tasks that are not done yet (each scenario's sensor data recorded once into

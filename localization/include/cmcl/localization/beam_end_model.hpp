@@ -21,9 +21,9 @@ struct RangeScan {
 };
 
 struct BeamEndModelConfig {
-  double sigma_m = 0.5;          ///< sigma_obs (Table II)
-  double max_distance_m = 2.0;   ///< distances are clipped here; off-map endpoints count as this
-  int beam_stride = 1;           ///< use every k-th beam (1: all)
+  double sigma_m = 0.5;         ///< sigma_obs (Table II)
+  double max_distance_m = 2.0;  ///< distances are clipped here; off-map endpoints count as this
+  int beam_stride = 1;          ///< use every k-th beam (1: all)
 };
 
 /// Evaluates the beam-end model for particle sets.

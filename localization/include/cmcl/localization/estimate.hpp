@@ -8,9 +8,9 @@
 namespace cmcl::localization {
 
 struct PoseEstimate {
-  Pose2 pose;                   ///< weighted mean, circular mean heading
+  Pose2 pose;                                               ///< weighted mean, circular mean heading
   Eigen::Matrix2d covariance_xy = Eigen::Matrix2d::Zero();  ///< m^2
-  double circular_variance = 0.0;  ///< 1 - |mean unit heading vector|, in [0, 1]
+  double circular_variance = 0.0;                           ///< 1 - |mean unit heading vector|, in [0, 1]
 };
 
 /// Weighted mean, xy covariance and circular heading variance (weights need not be normalised).

@@ -11,10 +11,10 @@
 namespace cmcl::localization {
 
 struct ExchangeConfig {
-  double reciprocal_alpha = 0.06; ///< reciprocal sampling ratio (Table II)
-  double epsilon = 1e-9;          ///< added to every fused factor
-  DetectionNoise noise;           ///< of the observer's camera
-  Methods::Configs methods;       ///< each method's parameters, with the paper's defaults
+  double reciprocal_alpha = 0.06;  ///< reciprocal sampling ratio (Table II)
+  double epsilon = 1e-9;           ///< added to every fused factor
+  DetectionNoise noise;            ///< of the observer's camera
+  Methods::Configs methods;        ///< each method's parameters, with the paper's defaults
 
   template <class M>
   typename M::Config& of() {

@@ -13,8 +13,8 @@ namespace cmcl::localization {
 struct ExchangeMessage {
   std::uint16_t sender = 0;
   std::uint16_t receiver = 0;
-  double time_s = 0.0;            ///< detection time
-  float range_m = 0.0f;           ///< the detection, observer frame
+  double time_s = 0.0;   ///< detection time
+  float range_m = 0.0f;  ///< the detection, observer frame
   float bearing_rad = 0.0f;
   MessagePayload payload;
 

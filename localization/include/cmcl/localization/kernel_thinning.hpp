@@ -129,8 +129,8 @@ IndexList symmetrized_halving(const KernelMatrix& kernel, double delta, const Un
 /// symmetrized halving of §3 (delta_h = halve_prob * l^2 on l points): 2^g sqrt(4^k) distinct row
 /// indices. One uniform stream, consumed depth first (quarter 0's subtree, ..., then the parent's
 /// Halve). `halve_kernel` is the reused Halve buffer.
-IndexList compress(const PointsRef& points, std::span<const std::size_t> indices, int g, double halve_prob,
-                   double lambda2, const UniformSource& uniform01, KernelMatrix& halve_kernel);
+IndexList compress(const PointsRef& points, std::span<const std::size_t> indices, int g, double halve_prob, double lambda2,
+                   const UniformSource& uniform01, KernelMatrix& halve_kernel);
 
 /// §4c step 0 Power-of-4 pre-thinning: 4^floor(log4 n) row indices evenly spaced from the end
 /// (numpy linspace(n-1, 0, n') truncated), ascending, always containing 0 and n-1; all of 0 ... n-1
@@ -156,15 +156,13 @@ struct CompressPPWorkspace {
 /// into `points` (n = 0 gives none), a multiset, in coreset order. Bins draw from
 /// `compress_uniform01` in bin order; the final thin (or the whole KT when n' <= 4^m) draws from
 /// `thin_uniform01`. Throws std::invalid_argument on an invalid config or a non-finite point.
-IndexList compresspp_kt(const PointsRef& points, const CompressPPConfig& config,
-                        const UniformSource& compress_uniform01, const UniformSource& thin_uniform01,
-                        CompressPPWorkspace& workspace);
+IndexList compresspp_kt(const PointsRef& points, const CompressPPConfig& config, const UniformSource& compress_uniform01,
+                        const UniformSource& thin_uniform01, CompressPPWorkspace& workspace);
 
 /// §4c KT-Compress++ seeded: the compress stage draws from Rng(derive_seed(seed,
 /// "compresspp/compress")), the final thin from Rng(derive_seed(seed, "compresspp/thin")), each
 /// through Rng::uniform01 (random.hpp). A caller with its own Rng passes rng() as the seed.
-IndexList compresspp_kt(const PointsRef& points, const CompressPPConfig& config, std::uint64_t seed,
-                        CompressPPWorkspace& workspace);
+IndexList compresspp_kt(const PointsRef& points, const CompressPPConfig& config, std::uint64_t seed, CompressPPWorkspace& workspace);
 
 /// §4c KT-Compress++ seeded, with a temporary workspace.
 IndexList compresspp_kt(const PointsRef& points, const CompressPPConfig& config, std::uint64_t seed);
@@ -175,13 +173,12 @@ std::vector<double> gaussian_kernel_means(const PointsRef& p, const PointsRef& q
 
 /// §6 sum_i sum_j w_i v_j exp(-|p_i - q_j|^2 / lambda2): the inner product of the kernel mean
 /// embeddings of the weighted sets (p, w) and (q, v). Empty weights mean uniform 1/n.
-double gaussian_kernel_mean(const PointsRef& p, std::span<const double> p_weights, const PointsRef& q,
-                            std::span<const double> q_weights, double lambda2);
+double gaussian_kernel_mean(const PointsRef& p, std::span<const double> p_weights, const PointsRef& q, std::span<const double> q_weights,
+                            double lambda2);
 
 /// §6 Maximum mean discrepancy between the weighted sets (p, w) and (q, v) under the Gaussian
 /// kernel exp(-|x - y|^2 / lambda2), lambda2 [m^2]; MMD^2 is clamped at 0 before the square root.
 /// Empty weights mean uniform 1/n.
-double mmd(const PointsRef& p, std::span<const double> p_weights, const PointsRef& q, std::span<const double> q_weights,
-           double lambda2);
+double mmd(const PointsRef& p, std::span<const double> p_weights, const PointsRef& q, std::span<const double> q_weights, double lambda2);
 
 }  // namespace cmcl::localization

@@ -200,7 +200,7 @@ int height_for_width(const Rect& view_m, int width_px);
 
 /// The world rectangle actually shown and the world-to-pixel map of a scene.
 struct PixelMapping {
-  Rect shown_m;    ///< `view_m` widened along one axis so that pixels are square in metres
+  Rect shown_m;  ///< `view_m` widened along one axis so that pixels are square in metres
   int width_px = 0;
   int height_px = 0;
 

@@ -10,9 +10,9 @@ namespace cmcl::robots {
 
 /// Body-frame velocity command of an omnidirectional base.
 struct VelocityCommand {
-  double vx_mps = 0.0;      ///< forward
-  double vy_mps = 0.0;      ///< left
-  double omega_radps = 0.0; ///< counter-clockwise
+  double vx_mps = 0.0;       ///< forward
+  double vy_mps = 0.0;       ///< left
+  double omega_radps = 0.0;  ///< counter-clockwise
 };
 
 /// A dynamic Box2D body with the RoboMaster footprint; it collides with walls and other robots.

@@ -10,11 +10,11 @@ namespace cmcl::robots {
 
 /// DJI RoboMaster EP body and omnidirectional drive.
 struct BodyConfig {
-  double length_m = 0.32;             ///< along the robot's x axis
-  double width_m = 0.24;              ///< along its y axis
+  double length_m = 0.32;  ///< along the robot's x axis
+  double width_m = 0.24;   ///< along its y axis
   double mass_kg = 3.3;
   double max_speed_mps = 0.8;
-  double max_accel_mps2 = 1.0;        ///< limit on the change of the commanded velocity
+  double max_accel_mps2 = 1.0;  ///< limit on the change of the commanded velocity
   double max_omega_radps = 2.0;
   double max_alpha_radps2 = 4.0;
 };
@@ -33,16 +33,16 @@ struct DriveConfig {
 
 /// 2-D LiDAR: closest-hit ray casts, Gaussian range noise; no hit reads max range, flagged.
 struct LidarConfig {
-  int beams = 667;                    ///< over the field of view
-  double fov_rad = 6.283185307179586; ///< 360 deg; the paper's real robot saw 300 deg
+  int beams = 667;                     ///< over the field of view
+  double fov_rad = 6.283185307179586;  ///< 360 deg; the paper's real robot saw 300 deg
   double range_max_m = 12.0;
   int rate_hz = 6;
-  double noise_m = 0.01;              ///< range noise standard deviation
+  double noise_m = 0.01;  ///< range noise standard deviation
 };
 
 /// Forward camera that detects other robots: range and bearing with range-dependent noise.
 struct CameraConfig {
-  double fov_rad = 1.780235837034216; ///< 102 deg horizontal
+  double fov_rad = 1.780235837034216;  ///< 102 deg horizontal
   double range_max_m = 10.0;
   int rate_hz = 5;
   localization::DetectionNoise noise;  ///< sigma_r = 0.05 r, sigma_bearing = 0.03 rad; fusion models the same

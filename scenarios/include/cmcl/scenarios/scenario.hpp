@@ -22,8 +22,8 @@ enum class FilterInit {
 
 struct RobotSpec {
   std::string name;
-  localization::Pose2 start;                 ///< map frame; theta in rad
-  std::vector<Eigen::Vector2d> goals;        ///< visited in order, m
+  localization::Pose2 start;           ///< map frame; theta in rad
+  std::vector<Eigen::Vector2d> goals;  ///< visited in order, m
   robots::BodyConfig body;
   robots::DriveConfig drive;
   robots::LidarConfig lidar;
@@ -43,14 +43,14 @@ struct ChannelSpec {
 };
 
 struct Scenario {
-  std::string file;                 ///< where it was loaded from ("" when built in code)
+  std::string file;  ///< where it was loaded from ("" when built in code)
   std::string name;
-  std::string environment;          ///< as written: env1, env2, env3 or a map path
-  std::string map_path;             ///< resolved path of the map file
+  std::string environment;  ///< as written: env1, env2, env3 or a map path
+  std::string map_path;     ///< resolved path of the map file
   std::uint64_t seed = 0;
-  double duration_s = 120.0;        ///< upper bound; the run also ends when every robot is done
-  int steps_per_second = 60;        ///< physics rate; sensor rates must divide it
-  int particles = 0;                ///< 0: the paper's count for the environment
+  double duration_s = 120.0;  ///< upper bound; the run also ends when every robot is done
+  int steps_per_second = 60;  ///< physics rate; sensor rates must divide it
+  int particles = 0;          ///< 0: the paper's count for the environment
   ChannelSpec channel;
   std::vector<RobotSpec> robots;
 };

@@ -20,12 +20,12 @@ namespace cmcl::sim {
 localization::LocalizationMap make_localization_map(const world::OccupancyGrid& grid);
 
 struct RunnerConfig {
-  localization::FilterConfig filter;  ///< particles set per scenario (paper: 10000, Env3 2000)
-  int sample_rate_hz = 10;            ///< estimate and ground-truth sampling
-  localization::MethodId method;      ///< single-robot MCL unless set
+  localization::FilterConfig filter;      ///< particles set per scenario (paper: 10000, Env3 2000)
+  int sample_rate_hz = 10;                ///< estimate and ground-truth sampling
+  localization::MethodId method;          ///< single-robot MCL unless set
   localization::ExchangeConfig exchange;  ///< its detection noise is replaced by each observer camera's
-  double gate_distance_m = 1.0;       ///< a new message to a robot after this much observer motion ...
-  double gate_angle_rad = 0.45;       ///< ... or this much turning (paper Sec. III-B)
+  double gate_distance_m = 1.0;           ///< a new message to a robot after this much observer motion ...
+  double gate_angle_rad = 0.45;           ///< ... or this much turning (paper Sec. III-B)
 };
 
 /// One message of a run, as exchanges.csv reports it.
@@ -35,7 +35,7 @@ struct ExchangeRecord {
   int sender = 0;
   int receiver = 0;
   std::size_t bytes = 0;
-  double compress_ms = 0.0;           ///< wall time (not deterministic)
+  double compress_ms = 0.0;  ///< wall time (not deterministic)
   double fuse_ms = 0.0;
   localization::ExchangeMessage message;  ///< what was sent, for pictures
 };
@@ -81,7 +81,7 @@ class LocalizationRunner : public EventSink {
   std::vector<std::optional<double>> first_message_s_;
   std::vector<localization::Pose2> odometry_;
   std::vector<localization::Rng> exchange_rngs_;
-  std::vector<localization::ExchangeConfig> exchange_configs_;  ///< per observer
+  std::vector<localization::ExchangeConfig> exchange_configs_;         ///< per observer
   std::map<std::pair<int, int>, localization::Pose2> last_sent_from_;  ///< (observer, target): observer odometry at the last send
   Channel channel_;
   std::vector<ExchangeRecord> exchanges_;

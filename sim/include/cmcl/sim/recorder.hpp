@@ -48,7 +48,6 @@ class GroundTruthRecorder final : public EventSink {
 void write_tum(const std::string& path, const std::vector<TimedPose>& trajectory);
 
 /// Writes `time_s,observer,target,range_m,bearing_rad` with robot names. Throws std::runtime_error.
-void write_detections_csv(const std::string& path, const std::vector<TimedDetection>& detections,
-                          const std::vector<std::string>& names);
+void write_detections_csv(const std::string& path, const std::vector<TimedDetection>& detections, const std::vector<std::string>& names);
 
 }  // namespace cmcl::sim

@@ -16,14 +16,14 @@ struct GeneratorConfig {
   std::string name_prefix;           ///< scenario names are prefix_NN (default: the map's file stem)
   int count = 1;
   std::uint64_t seed = 0;
-  double min_path_m = 6.0;           ///< A's path at least this long (shortened for small regions)
-  double b_min_path_m = 3.0;         ///< B's path at least this long
-  int goals = 1;                     ///< goals per robot, each leg at least the minimum length
-  double b_min_range_m = 1.0;        ///< B's start seen by A from this far ...
-  double b_max_range_m = 6.0;        ///< ... up to this far
-  double b_path_gap_m = 0.7;         ///< B's start this far from A's path, so B does not block it
-  int min_detections = 3;            ///< kept only if A detects B at least this often
-  int max_attempts = 400;            ///< candidates tried per scenario before giving up
+  double min_path_m = 6.0;     ///< A's path at least this long (shortened for small regions)
+  double b_min_path_m = 3.0;   ///< B's path at least this long
+  int goals = 1;               ///< goals per robot, each leg at least the minimum length
+  double b_min_range_m = 1.0;  ///< B's start seen by A from this far ...
+  double b_max_range_m = 6.0;  ///< ... up to this far
+  double b_path_gap_m = 0.7;   ///< B's start this far from A's path, so B does not block it
+  int min_detections = 3;      ///< kept only if A detects B at least this often
+  int max_attempts = 400;      ///< candidates tried per scenario before giving up
 };
 
 /// Generates `count` scenarios; throws std::runtime_error when a scenario cannot be found in

@@ -4,7 +4,6 @@
 ///
 /// The renderer knows nothing of the simulator; this is the one place that knows both.
 
-
 #include "cmcl/localization/exchange_message.hpp"
 #include "cmcl/localization/particles.hpp"
 #include "cmcl/render/renderer.hpp"
@@ -41,12 +40,12 @@ render::MapImage map_image(const world::OccupancyGrid& grid, const render::Rect&
 /// a 0.5 m margin) on the left, a white panel on the right for the text and the legend. Both sizes
 /// are even (video codecs want that).
 struct PictureLayout {
-  render::Rect map_m;        ///< the part of the map shown, on cell edges, m
-  render::Rect view_m;       ///< map_m widened to the right by the panel (and vertically for a low map), m
-  int map_width_px = 0;      ///< pixels of the map area, from the left edge
-  int width_px = 0;          ///< whole picture
+  render::Rect map_m;    ///< the part of the map shown, on cell edges, m
+  render::Rect view_m;   ///< map_m widened to the right by the panel (and vertically for a low map), m
+  int map_width_px = 0;  ///< pixels of the map area, from the left edge
+  int width_px = 0;      ///< whole picture
   int height_px = 0;
-  double m_per_px = 0.05;    ///< the same along x and y
+  double m_per_px = 0.05;  ///< the same along x and y
 
   /// Lays out `grid` with the longer side of its known part at `map_px` pixels beside a panel of
   /// `panel_px` pixels; the picture is at least `min_height_px` high (a low map is centred vertically).
@@ -60,16 +59,16 @@ struct PictureLayout {
 /// One robot as a picture shows it. Views into the run's state; nothing is owned or copied.
 struct RobotView {
   std::string_view name;
-  localization::Pose2 map_T_robot;                 ///< true pose
-  const robots::BodyConfig* body = nullptr;        ///< footprint size
-  std::span<const Eigen::Vector2d> path_m;         ///< planned path
-  std::span<const sim::TimedPose> truth;           ///< ground truth so far (or the whole run)
-  std::span<const sim::TimedPose> estimates;       ///< estimates so far; empty without a filter
-  std::optional<localization::Pose2> estimate;     ///< current estimate, for the HUD errors
-  const robots::Scan* scan = nullptr;              ///< latest scan, or null
-  localization::Pose2 map_T_scan;                  ///< true pose when `scan` was taken
+  localization::Pose2 map_T_robot;                       ///< true pose
+  const robots::BodyConfig* body = nullptr;              ///< footprint size
+  std::span<const Eigen::Vector2d> path_m;               ///< planned path
+  std::span<const sim::TimedPose> truth;                 ///< ground truth so far (or the whole run)
+  std::span<const sim::TimedPose> estimates;             ///< estimates so far; empty without a filter
+  std::optional<localization::Pose2> estimate;           ///< current estimate, for the HUD errors
+  const robots::Scan* scan = nullptr;                    ///< latest scan, or null
+  localization::Pose2 map_T_scan;                        ///< true pose when `scan` was taken
   const localization::ParticleSet* particles = nullptr;  ///< or null
-  const robots::CameraConfig* camera = nullptr;    ///< null when the camera is disabled
+  const robots::CameraConfig* camera = nullptr;          ///< null when the camera is disabled
 };
 
 /// A detection as drawn: from the observer's true position to where it saw the target.
@@ -90,18 +89,18 @@ enum class PictureKind {
 /// A run's state at one moment, as the scene builder reads it.
 struct RunView {
   PictureKind kind = PictureKind::kFrame;
-  std::string_view scenario;                       ///< its name, the panel's title for frames
-  std::string_view method;                         ///< empty in `cmcl sim`
-  std::string title;                               ///< first line of the panel, e.g. "first exchange"
+  std::string_view scenario;  ///< its name, the panel's title for frames
+  std::string_view method;    ///< empty in `cmcl sim`
+  std::string title;          ///< first line of the panel, e.g. "first exchange"
   double t_s = 0.0;
   std::vector<RobotView> robots;
-  std::span<const DetectionMark> detections;       ///< drawn as rays (frame) or markers (summary)
-  std::size_t detection_count = 0;                 ///< detections so far, for the HUD
+  std::span<const DetectionMark> detections;               ///< drawn as rays (frame) or markers (summary)
+  std::size_t detection_count = 0;                         ///< detections so far, for the HUD
   const localization::ExchangeMessage* message = nullptr;  ///< drawn with its sending time `message_sent_s`
   double message_sent_s = 0.0;
   std::size_t message_bytes = 0;
-  std::size_t messages = 0;                        ///< sent so far
-  std::size_t bytes = 0;                           ///< sent so far
+  std::size_t messages = 0;  ///< sent so far
+  std::size_t bytes = 0;     ///< sent so far
 };
 
 /// The scene of `run` on `layout`; `map` is shared, not copied (cv::Mat semantics).
@@ -109,10 +108,10 @@ render::Scene build_scene(const PictureLayout& layout, const render::MapImage& m
 
 /// How a run is filmed.
 struct FilmOptions {
-  bool frames = false;      ///< DIR/frames/NNNNNN.png
-  bool video = false;       ///< DIR/run.mp4 (or .avi when MP4 cannot be written)
-  double fps = 10.0;        ///< frames per simulated second
-  double speed = 1.0;       ///< the video plays this many times faster than real time
+  bool frames = false;  ///< DIR/frames/NNNNNN.png
+  bool video = false;   ///< DIR/run.mp4 (or .avi when MP4 cannot be written)
+  double fps = 10.0;    ///< frames per simulated second
+  double speed = 1.0;   ///< the video plays this many times faster than real time
 };
 
 /// Builds pictures of a run from its event stream; add it to the run's FanOut AFTER the
@@ -128,9 +127,9 @@ class RunPictures final : public sim::EventSink {
   /// in `cmcl sim`); `method` is the exchange method (unused in `cmcl sim`). With
   /// `first_detection`, DIR/first_detection.png is drawn at the first message sent (for mcl, at the
   /// first detection). Throws std::runtime_error when the video or the frames folder cannot be made.
-  RunPictures(const scenarios::Scenario& scenario, const world::OccupancyGrid& grid,
-              std::vector<std::vector<Eigen::Vector2d>> paths, const sim::LocalizationRunner* runner, localization::MethodId method,
-              std::filesystem::path dir, const FilmOptions& film, bool first_detection);
+  RunPictures(const scenarios::Scenario& scenario, const world::OccupancyGrid& grid, std::vector<std::vector<Eigen::Vector2d>> paths,
+              const sim::LocalizationRunner* runner, localization::MethodId method, std::filesystem::path dir, const FilmOptions& film,
+              bool first_detection);
   ~RunPictures() override;
   RunPictures(const RunPictures&) = delete;
   RunPictures& operator=(const RunPictures&) = delete;
@@ -170,12 +169,12 @@ class RunPictures final : public sim::EventSink {
   cv::Mat image_;
 
   sim::GroundTruthRecorder truth_;
-  std::vector<localization::Pose2> pose_;      ///< latest true pose per robot
-  std::vector<robots::Scan> scan_;             ///< latest scan per robot
-  std::vector<localization::Pose2> scan_pose_; ///< true pose at that scan
+  std::vector<localization::Pose2> pose_;       ///< latest true pose per robot
+  std::vector<robots::Scan> scan_;              ///< latest scan per robot
+  std::vector<localization::Pose2> scan_pose_;  ///< true pose at that scan
   std::vector<bool> has_scan_;
-  std::vector<DetectionMark> detections_;      ///< every detection so far
-  std::vector<DetectionMark> recent_;          ///< those a frame shows
+  std::vector<DetectionMark> detections_;  ///< every detection so far
+  std::vector<DetectionMark> recent_;      ///< those a frame shows
   std::int64_t step_ = 0;
   std::int64_t next_frame_step_ = 0;
   int frames_ = 0;

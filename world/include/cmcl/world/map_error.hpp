@@ -12,8 +12,7 @@ class InputError : public std::runtime_error {
  public:
   InputError(const std::string& file, int line, const std::string& key, const std::string& problem)
       : std::runtime_error(format(file, line, key, problem)) {}
-  InputError(const std::string& file, const std::string& key, const std::string& problem)
-      : InputError(file, 0, key, problem) {}
+  InputError(const std::string& file, const std::string& key, const std::string& problem) : InputError(file, 0, key, problem) {}
 
  private:
   static std::string format(const std::string& file, int line, const std::string& key, const std::string& problem) {

@@ -23,16 +23,18 @@ struct CellIndex {
 
 /// A 2-D occupancy grid. `origin_m` is the lower-left corner of cell (0, 0) in the map frame.
 struct OccupancyGrid {
-  int width = 0;              ///< cells along x
-  int height = 0;             ///< cells along y
-  double resolution_m = 0.05; ///< cell side, m
+  int width = 0;               ///< cells along x
+  int height = 0;              ///< cells along y
+  double resolution_m = 0.05;  ///< cell side, m
   Eigen::Vector2d origin_m = Eigen::Vector2d::Zero();
-  std::vector<Cell> cells;    ///< row-major from the bottom row, size width * height
+  std::vector<Cell> cells;  ///< row-major from the bottom row, size width * height
 
   OccupancyGrid() = default;
-  OccupancyGrid(int width_cells, int height_cells, double resolution, Eigen::Vector2d origin,
-                Cell fill = Cell::kUnknown)
-      : width(width_cells), height(height_cells), resolution_m(resolution), origin_m(origin),
+  OccupancyGrid(int width_cells, int height_cells, double resolution, Eigen::Vector2d origin, Cell fill = Cell::kUnknown)
+      : width(width_cells),
+        height(height_cells),
+        resolution_m(resolution),
+        origin_m(origin),
         cells(static_cast<std::size_t>(width_cells) * static_cast<std::size_t>(height_cells), fill) {}
 
   std::size_t size() const { return cells.size(); }
@@ -52,9 +54,7 @@ struct OccupancyGrid {
             static_cast<int>(std::floor((p_m.y() - origin_m.y()) / resolution_m))};
   }
   /// Map-frame centre of a cell, m.
-  Eigen::Vector2d center_of(CellIndex c) const {
-    return origin_m + resolution_m * Eigen::Vector2d(c.col + 0.5, c.row + 0.5);
-  }
+  Eigen::Vector2d center_of(CellIndex c) const { return origin_m + resolution_m * Eigen::Vector2d(c.col + 0.5, c.row + 0.5); }
   /// Upper-right corner of the grid in the map frame, m.
   Eigen::Vector2d max_corner_m() const { return origin_m + resolution_m * Eigen::Vector2d(width, height); }
 

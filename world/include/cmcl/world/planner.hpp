@@ -35,8 +35,8 @@ class Traversability {
 /// A path through cell centres from `from` to `to`; waypoints keep only the turns.
 struct Path {
   std::vector<Eigen::Vector2d> waypoints_m;  ///< from, turning cell centres, to
-  double length_m = 0.0;                      ///< length of the polyline
-  std::size_t cells = 0;                      ///< cells visited by the path
+  double length_m = 0.0;                     ///< length of the polyline
+  std::size_t cells = 0;                     ///< cells visited by the path
 };
 
 /// A* with octile costs, no corner cutting and deterministic tie-breaking (lowest f, then lowest

@@ -13,7 +13,7 @@ enum class MapMode { kTrinary, kScale, kRaw };
 
 /// The keys of a map_server YAML file.
 struct RosMapMetadata {
-  std::string image;             ///< as written in the YAML, relative to it
+  std::string image;  ///< as written in the YAML, relative to it
   double resolution_m = 0.05;
   Eigen::Vector2d origin_m = Eigen::Vector2d::Zero();
   bool negate = false;

@@ -16,10 +16,10 @@ enum class Interior { kOccupied, kUnknown, kFree };
 struct Shape {
   enum class Type { kWall, kPolygon, kCircle };
   Type type = Type::kWall;
-  std::vector<Eigen::Vector2d> points;  ///< wall polyline, or counter-clockwise polygon vertices, m
-  bool closed = false;                  ///< wall: the last point joins the first
-  double band_m = 0.0;                  ///< wall thickness or polygon outline width, m
-  Interior interior = Interior::kOccupied;  ///< polygons only
+  std::vector<Eigen::Vector2d> points;                 ///< wall polyline, or counter-clockwise polygon vertices, m
+  bool closed = false;                                 ///< wall: the last point joins the first
+  double band_m = 0.0;                                 ///< wall thickness or polygon outline width, m
+  Interior interior = Interior::kOccupied;             ///< polygons only
   Eigen::Vector2d center_m = Eigen::Vector2d::Zero();  ///< circles only
   double radius_m = 0.0;                               ///< circles only
 };
@@ -31,7 +31,7 @@ struct VectorWorld {
   Eigen::Vector2d extent_max_m = Eigen::Vector2d::Zero();  ///< upper-right corner of the raster
   double resolution_m = 0.05;
   std::vector<std::vector<Eigen::Vector2d>> free_areas;  ///< counter-clockwise polygons
-  std::vector<Shape> shapes;                              ///< painted in order
+  std::vector<Shape> shapes;                             ///< painted in order
 };
 
 /// Parses and validates a cmcl-world file. Throws InputError ("file:line: key: problem").

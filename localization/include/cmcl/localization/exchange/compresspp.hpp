@@ -8,8 +8,8 @@
 namespace cmcl::localization {
 
 struct CompressPP : PointSampleMethod {
-  static constexpr MethodInfo kInfo{"compresspp", "Compress++ kernel-thinning coreset of about sqrt(n) points (the paper's)", 6, 2,
-                                    "points", ""};
+  static constexpr MethodInfo kInfo{
+      "compresspp", "Compress++ kernel-thinning coreset of about sqrt(n) points (the paper's)", 6, 2, "points", ""};
   using Config = CompressPPConfig;  ///< g = 3, lambda^2 = 1 m^2, delta = 0.5, 4 bins
   static Payload compress(const CompressInput& input, const Config& config, Rng& rng);
 };

@@ -25,13 +25,13 @@ DetPayload build_density_tree(std::span<const Eigen::Vector2d> points, int max_l
 double tree_density(const DetPayload& tree, const Eigen::Vector2d& p);
 
 struct Fox {
-  static constexpr MethodInfo kInfo{"fox", "density estimation tree leaves (Fox et al.; no reciprocal sampling)", 3, 5, "DET leaves",
-                                    "leaves at most (default 20)"};
+  static constexpr MethodInfo kInfo{
+      "fox", "density estimation tree leaves (Fox et al.; no reciprocal sampling)", 3, 5, "DET leaves", "leaves at most (default 20)"};
   using Payload = DetPayload;
   struct Config {
-    int max_leaves = 20;     ///< paper Sec. V-E
-    int min_leaf = 50;       ///< hypotheses per leaf at least
-    bool reciprocal = false; ///< Fox et al. has no reciprocal step (paper parity)
+    int max_leaves = 20;      ///< paper Sec. V-E
+    int min_leaf = 50;        ///< hypotheses per leaf at least
+    bool reciprocal = false;  ///< Fox et al. has no reciprocal step (paper parity)
   };
   static Payload compress(const CompressInput& input, const Config& config, Rng& rng);
   static std::vector<double> likelihood(const Payload& payload, const ParticleSet& receiver, double noise_variance_m2);

@@ -9,12 +9,12 @@
 namespace cmcl::localization {
 
 struct Gmm : GaussianMixtureMethod {
-  static constexpr MethodInfo kInfo{"gmm", "Gaussian mixture fitted by EM (weights, means, full covariances)", 7, 6, "Gaussians",
-                                    "components (default 8)"};
+  static constexpr MethodInfo kInfo{
+      "gmm", "Gaussian mixture fitted by EM (weights, means, full covariances)", 7, 6, "Gaussians", "components (default 8)"};
   struct Config {
-    int k = 8;                           ///< components
-    int iterations = 10;                 ///< EM iterations after the k-means++ start
-    double covariance_floor_m2 = 1e-4;   ///< added to each covariance's diagonal: no component collapses
+    int k = 8;                          ///< components
+    int iterations = 10;                ///< EM iterations after the k-means++ start
+    double covariance_floor_m2 = 1e-4;  ///< added to each covariance's diagonal: no component collapses
   };
   static Payload compress(const CompressInput& input, const Config& config, Rng& rng);
   static void set_size(Config& config, int k) { config.k = k; }

@@ -26,13 +26,13 @@ namespace cmcl::localization {
 
 /// A method's registry row: how users, tables and the wire name it.
 struct MethodInfo {
-  std::string_view name;          ///< CLI value and table column: "naive", "compresspp", ...
-  std::string_view summary;       ///< one line for --help
-  std::uint8_t codec_tag = 0;     ///< byte 3 of the wire format; never reused
-  std::size_t element_floats = 0; ///< float32 values per payload element on the wire
-  std::string_view element;       ///< what an element is, for pictures: "points", "DET leaves", ...
-  std::string_view size_meaning;  ///< what `--k` sets (empty: the method chooses its own size)
-  bool compresses = true;         ///< false for the method that sends every hypothesis
+  std::string_view name;           ///< CLI value and table column: "naive", "compresspp", ...
+  std::string_view summary;        ///< one line for --help
+  std::uint8_t codec_tag = 0;      ///< byte 3 of the wire format; never reused
+  std::size_t element_floats = 0;  ///< float32 values per payload element on the wire
+  std::string_view element;        ///< what an element is, for pictures: "points", "DET leaves", ...
+  std::string_view size_meaning;   ///< what `--k` sets (empty: the method chooses its own size)
+  bool compresses = true;          ///< false for the method that sends every hypothesis
 };
 
 /// What the observer hands a method at a detection (range r, bearing phi): its particle set after
@@ -77,20 +77,19 @@ struct MessageGeometry {
 ///   float32 each), `decode` reads `count` of them and throws MessageError on invalid values.
 /// - optional `set_size(config, k)`: the `--k` knob, when kInfo.size_meaning is not empty.
 template <class M>
-concept ExchangeMethodUnit =
-    requires(const typename M::Payload& payload, const typename M::Config& config, const CompressInput& input,
-             const ParticleSet& receiver, double noise_variance_m2, Rng& rng, ByteWriter& writer, ByteReader& reader,
-             std::size_t count) {
-      { M::kInfo } -> std::convertible_to<MethodInfo>;
-      { M::compress(input, config, rng) } -> std::same_as<typename M::Payload>;
-      { M::likelihood(payload, receiver, noise_variance_m2) } -> std::same_as<std::vector<double>>;
-      { M::proposes(config) } -> std::same_as<bool>;
-      { M::sample_proposal(payload, noise_variance_m2, rng) } -> std::same_as<std::optional<Eigen::Vector2d>>;
-      { M::geometry(payload) } -> std::same_as<MessageGeometry>;
-      { M::size(payload) } -> std::same_as<std::size_t>;
-      { M::encode(payload, writer) } -> std::same_as<void>;
-      { M::decode(reader, count) } -> std::same_as<typename M::Payload>;
-    };
+concept ExchangeMethodUnit = requires(const typename M::Payload& payload, const typename M::Config& config, const CompressInput& input,
+                                      const ParticleSet& receiver, double noise_variance_m2, Rng& rng, ByteWriter& writer,
+                                      ByteReader& reader, std::size_t count) {
+  { M::kInfo } -> std::convertible_to<MethodInfo>;
+  { M::compress(input, config, rng) } -> std::same_as<typename M::Payload>;
+  { M::likelihood(payload, receiver, noise_variance_m2) } -> std::same_as<std::vector<double>>;
+  { M::proposes(config) } -> std::same_as<bool>;
+  { M::sample_proposal(payload, noise_variance_m2, rng) } -> std::same_as<std::optional<Eigen::Vector2d>>;
+  { M::geometry(payload) } -> std::same_as<MessageGeometry>;
+  { M::size(payload) } -> std::same_as<std::size_t>;
+  { M::encode(payload, writer) } -> std::same_as<void>;
+  { M::decode(reader, count) } -> std::same_as<typename M::Payload>;
+};
 
 /// Mahalanobis distance^2 beyond which a Gaussian term (< e^-32 of its peak) is left out of a
 /// likelihood; far below the epsilon that every fused factor gets.

@@ -9,10 +9,10 @@
 namespace cmcl::localization {
 
 struct ProrokCluster {
-  Eigen::Vector3f centroid;      ///< x m, y m, theta rad
+  Eigen::Vector3f centroid;  ///< x m, y m, theta rad
   float weight = 0.0f;
-  Eigen::Vector2f mean;          ///< range m, bearing rad
-  Eigen::Vector2f variance;      ///< range m^2, bearing rad^2
+  Eigen::Vector2f mean;      ///< range m, bearing rad
+  Eigen::Vector2f variance;  ///< range m^2, bearing rad^2
 };
 struct ProrokPayload {
   std::vector<ProrokCluster> clusters;
@@ -20,15 +20,15 @@ struct ProrokPayload {
 
 /// The clusters of `observer` (weighted), with its hypotheses and the detection variances
 /// `range_var_m2` and `bearing_var_rad2` added to each cluster's polar variances.
-ProrokPayload prorok_clusters(const ParticleSet& observer, std::span<const Eigen::Vector2d> hypotheses, int k,
-                              double range_var_m2, double bearing_var_rad2);
+ProrokPayload prorok_clusters(const ParticleSet& observer, std::span<const Eigen::Vector2d> hypotheses, int k, double range_var_m2,
+                              double bearing_var_rad2);
 
 /// Range and bearing of `p` seen from the pose `centroid` (x, y, theta).
 Eigen::Vector2d polar_from(const Eigen::Vector3f& centroid, const Eigen::Vector2d& p);
 
 struct Prorok {
-  static constexpr MethodInfo kInfo{"prorok", "clusters of the observer's particles in polar form (Prorok et al.)", 4, 8, "clusters",
-                                    "clusters (default 8)"};
+  static constexpr MethodInfo kInfo{
+      "prorok", "clusters of the observer's particles in polar form (Prorok et al.)", 4, 8, "clusters", "clusters (default 8)"};
   using Payload = ProrokPayload;
   struct Config {
     int k = 8;  ///< clusters (paper K = 8)
