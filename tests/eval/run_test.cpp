@@ -22,22 +22,6 @@ RunSpec spec_of(const scenarios::Scenario& scenario, localization::MethodId meth
   return spec;
 }
 
-/// Three robots that all see each other (the runner's three-robot layout).
-scenarios::Scenario three_robots() {
-  auto scenario = testing::two_robots_env1(8, 25.0);
-  for (auto& r : scenario.robots) r.camera_enabled = true;
-  scenario.robots[1].start = {4.0, 2.6, 3.141592653589793};
-  scenario.robots[1].goals = {{3.4, 2.6}};
-  scenarios::RobotSpec c = scenario.robots[1];
-  c.name = "C";
-  c.start = {3.0, -3.0, 1.5707963267948966};
-  c.goals = {{3.0, -2.5}};
-  c.filter_init = scenarios::FilterInit::kTracking;
-  scenario.robots.push_back(c);
-  scenario.particles = 800;
-  return scenario;
-}
-
 TEST(Run, ReplayOfTheRecordedLogGivesTheLiveOutcome) {
   testing::TempDir dir;
   const auto method = localization::MethodId::of<localization::CompressPP>();
@@ -93,7 +77,9 @@ TEST(Run, OneSummaryFeedsMetricsJsonAndResultsRowsByTheSameNames) {
 TEST(Run, EvaluationScoresEveryDelocalizedOrInformedRobot) {
   testing::TempDir dir;
   const std::string file = dir.file("three.yaml"), log = dir.file("three.log");
-  scenarios::save_scenario(three_robots(), file);
+  auto three = testing::three_robots_env1();
+  three.particles = 800;
+  scenarios::save_scenario(three, file);
   record_log(file, log);
   const EvaluationTask task{file, "three", "env1", localization::MethodId::of<localization::Thinning>(), 0};
   const auto rows = evaluate(task, log, "rev");

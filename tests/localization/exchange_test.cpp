@@ -6,31 +6,16 @@
 
 #include <gtest/gtest.h>
 
+#include "particle_fixtures.hpp"
+
 #include <cmath>
 #include <numbers>
 
 namespace cmcl::localization {
 namespace {
 
-/// Observer particles in two clusters with random headings, weights uneven.
-ParticleSet observer_set(std::size_t n, std::uint64_t seed) {
-  Rng rng(seed);
-  ParticleSet p(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool left = i % 3 == 0;
-    p.set(i, {(left ? -2.0 : 1.5) + 0.3 * rng.normal(), 0.5 + 0.4 * rng.normal(), (left ? 0.3 : -0.5) + 0.1 * rng.normal()});
-    p.weight[i] = 0.5 + rng.uniform01();
-  }
-  p.normalize();
-  return p;
-}
-
-ParticleSet receiver_set(std::size_t n, std::uint64_t seed) {
-  Rng rng(seed);
-  ParticleSet p(n);
-  for (std::size_t i = 0; i < n; ++i) p.set(i, {rng.uniform(-4, 6), rng.uniform(-3, 5), rng.uniform(-3, 3)});
-  return p;
-}
+using testing::observer_set;
+using testing::receiver_set;
 
 TEST(Exchange, HypothesesFollowTheDetectionTransform) {
   ParticleSet p(1);

@@ -93,16 +93,7 @@ namespace cmcl::sim {
 namespace {
 
 TEST(LocalizationRunner, ExchangesFlowBothWaysBetweenThreeRobots) {
-  auto scenario = testing::two_robots_env1(8, 25.0);
-  for (auto& r : scenario.robots) r.camera_enabled = true;
-  // B waits ahead of A, facing it; C looks north at A's goal: everyone sees someone.
-  scenario.robots[1].start = {4.0, 2.6, 3.141592653589793};
-  scenario.robots[1].goals = {{3.4, 2.6}};
-  scenarios::RobotSpec c = scenario.robots[1];
-  c.name = "C";
-  c.start = {3.0, -3.0, 1.5707963267948966};
-  c.goals = {{3.0, -2.5}};
-  scenario.robots.push_back(c);
+  const auto scenario = testing::three_robots_env1();
   const SimWorld world(scenario);
   const auto map = make_localization_map(world.map().grid);
   RunnerConfig config;

@@ -29,4 +29,20 @@ inline scenarios::Scenario two_robots_env1(std::uint64_t seed = 1, double durati
   return s;
 }
 
+/// Three robots that all see someone: B waits ahead of A, facing it; C looks north at A's goal.
+/// Every camera is on; B is delocalized, A and C track.
+inline scenarios::Scenario three_robots_env1(std::uint64_t seed = 8, double duration_s = 25.0) {
+  auto scenario = two_robots_env1(seed, duration_s);
+  for (auto& r : scenario.robots) r.camera_enabled = true;
+  scenario.robots[1].start = {4.0, 2.6, 3.141592653589793};
+  scenario.robots[1].goals = {{3.4, 2.6}};
+  scenarios::RobotSpec c = scenario.robots[1];
+  c.name = "C";
+  c.start = {3.0, -3.0, 1.5707963267948966};
+  c.goals = {{3.0, -2.5}};
+  c.filter_init = scenarios::FilterInit::kTracking;
+  scenario.robots.push_back(c);
+  return scenario;
+}
+
 }  // namespace cmcl::testing

@@ -39,7 +39,12 @@ std::pair<render::Scene, render::Scene> frames_with_and_without(const localizati
   static const robots::BodyConfig body;
   RunView view;
   view.method = message.method().name();
-  for (const char* name : {"A", "B"}) view.robots.push_back(RobotView{name, {}, &body});
+  for (const char* name : {"A", "B"}) {
+    RobotView robot;
+    robot.name = name;
+    robot.body = &body;
+    view.robots.push_back(robot);
+  }
   view.message = &message;
   const render::Scene with = build_scene(layout, map, view);
   view.message = nullptr;
