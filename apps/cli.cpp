@@ -1,7 +1,7 @@
 #include "cli.hpp"
 
 #include "cmcl/localization/exchange/registry.hpp"
-#include "cmcl/world/map_error.hpp"
+#include "cmcl/input_error.hpp"
 
 #include <algorithm>
 #include <iostream>
@@ -52,14 +52,14 @@ int Command::run(const std::vector<std::string>& argv, const std::function<int()
       std::error_code error;
       std::filesystem::create_directories(*output_dir_, error);
       if (error || !std::filesystem::is_directory(*output_dir_)) {
-        throw world::InputError(output_dir_->string(), "-o", "cannot create the output folder: " + error.message());
+        throw cmcl::InputError(output_dir_->string(), "-o", "cannot create the output folder: " + error.message());
       }
     }
     return body();
   } catch (const UsageError& e) {
     std::cerr << "error: " << e.what() << "\nusage: " << usage_ << "\n(see --help)\n";
     return 2;
-  } catch (const world::InputError& e) {
+  } catch (const cmcl::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -5,7 +5,7 @@
 
 #include "cmcl/localization/exchange.hpp"
 #include "cmcl/localization/exchange_codec.hpp"
-#include "cmcl/world/map_error.hpp"
+#include "cmcl/input_error.hpp"
 
 #include <chrono>
 #include <fstream>
@@ -18,7 +18,7 @@ namespace {
 /// Points of a CSV file: `x,y` or `x,y,w` per line, an optional header line, '#' comments.
 localization::ParticleSet read_points(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw world::InputError(path, "", "cannot open file");
+  if (!in) throw cmcl::InputError(path, "", "cannot open file");
   localization::ParticleSet set;
   std::string line;
   int number = 0;
@@ -46,21 +46,21 @@ localization::ParticleSet read_points(const std::string& path) {
         columns = fields.size();
         continue;
       }
-      throw world::InputError(path, number, "", "expected numbers x,y or x,y,w, got '" + line + "'");
+      throw cmcl::InputError(path, number, "", "expected numbers x,y or x,y,w, got '" + line + "'");
     }
     if (values.size() != 2 && values.size() != 3) {
-      throw world::InputError(path, number, "", "expected 2 or 3 columns (x,y or x,y,w), got " + std::to_string(values.size()));
+      throw cmcl::InputError(path, number, "", "expected 2 or 3 columns (x,y or x,y,w), got " + std::to_string(values.size()));
     }
-    if (values.size() == 3 && !(values[2] >= 0.0)) throw world::InputError(path, number, "w", "expected a weight >= 0");
+    if (values.size() == 3 && !(values[2] >= 0.0)) throw cmcl::InputError(path, number, "w", "expected a weight >= 0");
     set.x.push_back(values[0]);
     set.y.push_back(values[1]);
     set.theta.push_back(0.0);
     set.weight.push_back(values.size() == 3 ? values[2] : 1.0);
   }
-  if (set.size() == 0) throw world::InputError(path, "", "no points");
+  if (set.size() == 0) throw cmcl::InputError(path, "", "no points");
   double total = 0.0;
   for (double w : set.weight) total += w;
-  if (!(total > 0.0)) throw world::InputError(path, "w", "the weights sum to 0");
+  if (!(total > 0.0)) throw cmcl::InputError(path, "w", "the weights sum to 0");
   return set;
 }
 
@@ -116,7 +116,7 @@ int compress_command(const std::vector<std::string>& argv) {
     const auto& points = geometry.points;
     const auto& weights = geometry.weights;
     std::ofstream out(out_path);
-    if (!out) throw world::InputError(out_path, "-o", "cannot write file");
+    if (!out) throw cmcl::InputError(out_path, "-o", "cannot write file");
     out << "x,y,w\n";
     char line[128];
     for (std::size_t i = 0; i < points.size(); ++i) {

@@ -2,7 +2,7 @@
 #include "commands.hpp"
 
 #include "cmcl/eval/clustering_figure.hpp"
-#include "cmcl/world/map_error.hpp"
+#include "cmcl/input_error.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -34,7 +34,7 @@ int clustering(const std::vector<std::string>& argv) {
       const std::string name = with_centre ? "with_centre" : "without_centre";
       const auto input = eval::make_clustering_case(with_centre, seed);
       const std::string png = (dir / ("clustering_" + name + ".png")).string();
-      if (!cv::imwrite(png, eval::draw_clustering_case(input, seed))) throw world::InputError(png, "-o", "cannot write file");
+      if (!cv::imwrite(png, eval::draw_clustering_case(input, seed))) throw cmcl::InputError(png, "-o", "cannot write file");
       for (const auto& p : input.points) csv << name << ",input," << p.x() << "," << p.y() << "\n";
       for (const auto method : eval::figure_methods()) {
         for (const auto& p : eval::clustering_representatives(method, input, seed)) {

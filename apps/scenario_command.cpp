@@ -4,7 +4,7 @@
 
 #include "cmcl/scenarios/scenario_io.hpp"
 #include "cmcl/sim/scenario_generator.hpp"
-#include "cmcl/world/map_error.hpp"
+#include "cmcl/input_error.hpp"
 #include "cmcl/world/planner.hpp"
 
 #include <filesystem>
@@ -90,7 +90,7 @@ int generate(const std::vector<std::string>& argv) {
     // A map path is written relative to the output folder, so the files keep working beside it.
     config.environment = env;
     const std::string resolved = world::resolve_map_path(env);
-    if (resolved == env && !std::filesystem::exists(env)) throw world::InputError(env, "--env", "no such map file");
+    if (resolved == env && !std::filesystem::exists(env)) throw cmcl::InputError(env, "--env", "no such map file");
     const std::string written_env =
         resolved == env ? std::filesystem::relative(std::filesystem::absolute(env), std::filesystem::absolute(dir)).string() : env;
 

@@ -1,7 +1,7 @@
 #include "cmcl/eval/experiment.hpp"
 
 #include "cmcl/scenarios/scenario_io.hpp"
-#include "cmcl/world/map_error.hpp"
+#include "cmcl/input_error.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -35,10 +35,10 @@ std::vector<std::string> suite_files(const std::string& suite, const std::string
       }
     }
   } else {
-    throw world::InputError(suite, "--suite", "expected 'paper', a folder of scenario files or an index.yaml");
+    throw cmcl::InputError(suite, "--suite", "expected 'paper', a folder of scenario files or an index.yaml");
   }
   std::sort(files.begin(), files.end());
-  if (files.empty()) throw world::InputError(suite, "--suite", "no scenario files found");
+  if (files.empty()) throw cmcl::InputError(suite, "--suite", "no scenario files found");
   return files;
 }
 

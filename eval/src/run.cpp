@@ -1,7 +1,7 @@
 #include "cmcl/eval/run.hpp"
 
 #include "cmcl/scenarios/scenario_io.hpp"
-#include "cmcl/world/map_error.hpp"
+#include "cmcl/input_error.hpp"
 
 #include <chrono>
 
@@ -111,12 +111,12 @@ Run::Run(RunSpec spec) : spec_(std::move(spec)), world_(spec_.scenario) {
     try {
       log_.emplace(*spec_.replay_log);
     } catch (const sim::LogError& e) {
-      throw world::InputError(*spec_.replay_log, "event log", e.what());
+      throw cmcl::InputError(*spec_.replay_log, "event log", e.what());
     }
     if (log_->header().robot_names.size() != scenario.robots.size()) {
-      throw world::InputError(*spec_.replay_log, "event log",
-                              "the log has " + std::to_string(log_->header().robot_names.size()) + " robots, the scenario " +
-                                  std::to_string(scenario.robots.size()));
+      throw cmcl::InputError(*spec_.replay_log, "event log",
+                             "the log has " + std::to_string(log_->header().robot_names.size()) + " robots, the scenario " +
+                                 std::to_string(scenario.robots.size()));
     }
   }
   seed_ = spec_.seed.value_or(log_ ? log_->header().seed : scenario.seed);

@@ -1,7 +1,7 @@
 #include "cmcl/eval/suite.hpp"
 
 #include "cmcl/eval/report.hpp"
-#include "cmcl/world/map_error.hpp"
+#include "cmcl/input_error.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -96,7 +96,7 @@ std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::functi
 
 std::vector<EvaluationResult> stored_results(const std::string& dir) {
   const fs::path folder = fs::path(dir) / "evaluations";
-  if (!fs::is_directory(folder)) throw world::InputError(dir, "", "no evaluations folder: not an output of cmcl eval");
+  if (!fs::is_directory(folder)) throw cmcl::InputError(dir, "", "no evaluations folder: not an output of cmcl eval");
   std::vector<fs::path> files;
   for (const auto& e : fs::directory_iterator(folder)) {
     if (e.path().extension() == ".csv") files.push_back(e.path());

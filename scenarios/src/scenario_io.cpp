@@ -1,7 +1,7 @@
 #include "cmcl/scenarios/scenario_io.hpp"
 
 #include "cmcl/world/distance_field.hpp"
-#include "cmcl/world/map_error.hpp"
+#include "cmcl/input_error.hpp"
 #include "cmcl/world/planner.hpp"
 #include "cmcl/world/yaml_reader.hpp"
 
@@ -22,7 +22,7 @@
 namespace cmcl::scenarios {
 namespace {
 
-using world::InputError;
+using cmcl::InputError;
 using world::YamlNode;
 
 constexpr int kMaxStepsPerSecond = 10000;

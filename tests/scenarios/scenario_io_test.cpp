@@ -1,5 +1,5 @@
 #include "cmcl/scenarios/scenario_io.hpp"
-#include "cmcl/world/map_error.hpp"
+#include "cmcl/input_error.hpp"
 #include "temp_dir.hpp"
 
 #include "invalid_corpus.hpp"
@@ -88,7 +88,7 @@ TEST(ScenarioIo, InvalidCorpusGivesOneLineMessagesNamingFileAndKey) {
     try {
       load_scenario(path.string());
       ADD_FAILURE() << "no error";
-    } catch (const world::InputError& e) {
+    } catch (const cmcl::InputError& e) {
       const std::string message = e.what();
       EXPECT_EQ(message.rfind(path.string() + ":", 0), 0u) << message;
       EXPECT_NE(message.find(expected), std::string::npos) << message;
@@ -107,7 +107,7 @@ TEST(ScenarioIo, ErrorsGiveTheLineOfTheKey) {
   try {
     load_scenario_string(text, "inline.yaml", "");
     FAIL() << "no error";
-  } catch (const world::InputError& e) {
+  } catch (const cmcl::InputError& e) {
     EXPECT_EQ(std::string(e.what()), "inline.yaml:12: robots[1].goals[1]: (2.025, 0.025) is in unknown space");
   }
 }
@@ -238,7 +238,7 @@ TEST(ScenarioIo, MapPathsAreRelativeToTheScenarioFile) {
   const std::string text = slurp(valid("own_map.yaml"));
   EXPECT_EQ(load_scenario_string(text, "own.yaml", (kData / "valid").string()).map_path, s.map_path);
   TempDir elsewhere;
-  EXPECT_THROW(load_scenario_string(text, "own.yaml", elsewhere.path().string()), world::InputError);
+  EXPECT_THROW(load_scenario_string(text, "own.yaml", elsewhere.path().string()), cmcl::InputError);
 }
 
 /// A scenario with a value other than the default in every field of every block.
@@ -360,7 +360,7 @@ TEST(ScenarioIo, ParticleCountFollowsThePaper) {
 
 TEST(ScenarioIo, UnwritablePathIsAnInputError) {
   TempDir dir;
-  EXPECT_THROW(save_scenario(unusual_scenario(), dir.file("no/such/folder/s.yaml")), world::InputError);
+  EXPECT_THROW(save_scenario(unusual_scenario(), dir.file("no/such/folder/s.yaml")), cmcl::InputError);
 }
 
 }  // namespace

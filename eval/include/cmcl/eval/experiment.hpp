@@ -35,7 +35,7 @@ struct EvaluationResult {
 };
 
 /// Scenario files of a suite: "paper" (the bundled suite), a folder (its *.yaml files but
-/// index.yaml, and those of its subfolders), or an index.yaml file. Sorted. Throws world::InputError.
+/// index.yaml, and those of its subfolders), or an index.yaml file. Sorted. Throws cmcl::InputError.
 std::vector<std::string> suite_files(const std::string& suite, const std::string& paper_suite_dir);
 
 /// Tasks for the files: every method and repeat; `quick` keeps one scenario per environment and

@@ -80,7 +80,7 @@ struct RunOutcome {
 /// sinks can look at it (`runner()`, `planned_paths()`) before `execute` streams the events.
 class Run {
  public:
-  /// Throws world::InputError for a log that cannot be read or does not match the scenario.
+  /// Throws cmcl::InputError for a log that cannot be read or does not match the scenario.
   explicit Run(RunSpec spec);
   ~Run();
   Run(const Run&) = delete;

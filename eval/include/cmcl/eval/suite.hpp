@@ -37,7 +37,7 @@ struct SuiteProgress {
 /// Returns the results of all the tasks.
 std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::function<void(const SuiteProgress&)>& progress = {});
 
-/// Every result stored under `dir`/evaluations; throws world::InputError when it has none.
+/// Every result stored under `dir`/evaluations; throws cmcl::InputError when it has none.
 std::vector<EvaluationResult> stored_results(const std::string& dir);
 
 /// Combines the evaluations of several output folders into `output_dir` (one file per task, so it

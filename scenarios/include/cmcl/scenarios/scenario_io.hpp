@@ -1,6 +1,6 @@
 #pragma once
 /// Reading and writing scenario files (docs/scenario-format.md). Reading is strict: every problem
-/// is a world::InputError "file:line: key: problem", e.g. "s.yaml:12: robots[1].goals[0]: ...".
+/// is a cmcl::InputError "file:line: key: problem", e.g. "s.yaml:12: robots[1].goals[0]: ...".
 
 #include "cmcl/scenarios/scenario.hpp"
 #include "cmcl/world/map.hpp"

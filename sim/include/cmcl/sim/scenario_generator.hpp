@@ -27,7 +27,7 @@ struct GeneratorConfig {
 };
 
 /// Generates `count` scenarios; throws std::runtime_error when a scenario cannot be found in
-/// `max_attempts` candidates, and world::InputError for a bad map.
+/// `max_attempts` candidates, and cmcl::InputError for a bad map.
 std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& config,
                                                     const std::function<void(int done, int total)>& progress = {});
 

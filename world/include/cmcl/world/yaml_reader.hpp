@@ -2,7 +2,7 @@
 /// Strict YAML reading for every input file of cmcl: typed getters that fail with
 /// "file:line: key: problem" (InputError), and a check that rejects unknown keys.
 
-#include "cmcl/world/map_error.hpp"
+#include "cmcl/input_error.hpp"
 
 #include <Eigen/Core>
 #include <yaml-cpp/yaml.h>

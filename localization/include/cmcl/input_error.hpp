@@ -1,10 +1,11 @@
 #pragma once
-/// The error every map, world and scenario loader throws on bad input.
+/// The error every loader of the project throws on bad input (maps, worlds, scenarios, logs, point
+/// files, command-line paths): one type for every module, so the tools map it to exit code 2.
 
 #include <stdexcept>
 #include <string>
 
-namespace cmcl::world {
+namespace cmcl {
 
 /// Bad input: what() reads "file:line: key: problem" (line omitted when unknown,
 /// key omitted when the problem is with the file as a whole). Command-line tools exit 2 on it.
@@ -24,4 +25,4 @@ class InputError : public std::runtime_error {
   }
 };
 
-}  // namespace cmcl::world
+}  // namespace cmcl
