@@ -12,7 +12,7 @@ localization::LocalizationMap make_localization_map(const world::OccupancyGrid& 
   const world::DistanceField field = world::compute_distance_field(grid, world::Obstacles::kOccupied);
   std::vector<std::uint8_t> free(grid.size());
   for (std::size_t i = 0; i < grid.size(); ++i) free[i] = grid.cells[i] == world::Cell::kFree;
-  return localization::LocalizationMap({grid.width, grid.height, grid.resolution_m, grid.origin_m}, field.distance_m, std::move(free));
+  return localization::LocalizationMap(grid, field.distance_m, std::move(free));
 }
 
 LocalizationRunner::LocalizationRunner(const scenarios::Scenario& scenario, const localization::LocalizationMap& map,

@@ -2,6 +2,7 @@
 /// What the filter knows of the map, handed in as plain arrays (no file I/O, no map library):
 /// the distance field of the occupied cells and the free cells.
 
+#include "cmcl/localization/grid_geometry.hpp"
 #include "cmcl/localization/random.hpp"
 
 #include <Eigen/Core>
@@ -10,23 +11,6 @@
 #include <vector>
 
 namespace cmcl::localization {
-
-/// A grid of `width` x `height` cells of `resolution_m`, cell (0, 0) at the lower-left corner
-/// `origin_m`, row-major from the bottom row (the ROS convention).
-struct GridGeometry {
-  int width = 0;
-  int height = 0;
-  double resolution_m = 0.05;
-  Eigen::Vector2d origin_m = Eigen::Vector2d::Zero();
-
-  /// Index of the cell containing (x, y), or -1 off the grid.
-  std::int64_t cell_index(double x, double y) const {
-    const double fx = (x - origin_m.x()) / resolution_m;
-    const double fy = (y - origin_m.y()) / resolution_m;
-    if (!(fx >= 0.0 && fy >= 0.0 && fx < width && fy < height)) return -1;
-    return static_cast<std::int64_t>(fy) * width + static_cast<std::int64_t>(fx);
-  }
-};
 
 /// The map as the filter sees it.
 class LocalizationMap {
