@@ -11,7 +11,8 @@ robot_b_summary() {
   local json key
   json=$(cat "$out/metrics.json")
   for key in success convergence_time_s ate_position_m exchanges bytes_total; do
-    printf '%s=%s ' "$key" "$(sed -E "s/.*\"B\":\{[^}]*\"$key\":([^,}]*).*/\1/" <<<"$json")"
+    value=$(sed -E "s/.*\"B\":\{[^}]*\"$key\":([^,}]*).*/\1/" <<<"$json")
+    if [[ $value =~ ^-?[0-9.eE+-]+$ ]]; then printf '%s=%.4g ' "$key" "$value"; else printf '%s=%s ' "$key" "$value"; fi
   done
 }
 echo "demo (Env2, compresspp): robot B $(robot_b_summary)"
