@@ -6,7 +6,9 @@
 #include "cmcl/eval/report.hpp"
 #include "cmcl/eval/suite.hpp"
 
+#include <charconv>
 #include <filesystem>
+#include <optional>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -35,16 +37,22 @@ std::vector<MethodId> parse_methods(const std::string& list) {
   return methods;
 }
 
-/// "I/N" with 1 <= I <= N, as CLI11 checks it.
+/// "I/N" with 1 <= I <= N as (I, N); nothing for anything else.
+std::optional<std::pair<int, int>> parse_shard(const std::string& value) {
+  const auto slash = value.find('/');
+  if (slash == std::string::npos) return std::nullopt;
+  int i = 0, n = 0;
+  const char* end = value.data() + value.size();
+  const auto a = std::from_chars(value.data(), value.data() + slash, i);
+  const auto b = std::from_chars(value.data() + slash + 1, end, n);
+  if (a.ec != std::errc() || a.ptr != value.data() + slash || b.ec != std::errc() || b.ptr != end || i < 1 || i > n) return std::nullopt;
+  return std::pair{i, n};
+}
+
+/// The same rule as a CLI11 check of --shard.
 const CLI::Validator& shard_check() {
   static const CLI::Validator check(
-      [](const std::string& value) {
-        unsigned i = 0, n = 0;
-        char slash = 0, rest = 0;
-        std::istringstream in(value);
-        const bool parsed = static_cast<bool>(in >> i >> slash >> n) && slash == '/' && !(in >> rest);
-        return parsed && i >= 1 && i <= n ? std::string() : "expected I/N with 1 <= I <= N, got '" + value + "'";
-      },
+      [](const std::string& value) { return parse_shard(value) ? std::string() : "expected I/N with 1 <= I <= N, got '" + value + "'"; },
       "");
   return check;
 }
@@ -75,8 +83,9 @@ int run_eval(const std::vector<std::string>& argv) {
   return command.run(argv, [&] {
     spec.methods = parse_methods(methods);
     spec.output_dir = dir.string();
-    std::sscanf(shard.c_str(), "%d/%d", &spec.shard_index, &spec.shard_count);
-    --spec.shard_index;
+    const auto [index, count] = *parse_shard(shard);
+    spec.shard_index = index - 1;
+    spec.shard_count = count;
     Progress progress("eval");
     const auto results = eval::run_suite(spec, [&](const eval::SuiteProgress& p) {
       if (p.done == 0) {
