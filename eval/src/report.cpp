@@ -1,4 +1,5 @@
 #include "cmcl/eval/report.hpp"
+#include "cmcl/eval/run_files.hpp"
 
 #include "cmcl/render/plot.hpp"
 
@@ -167,14 +168,11 @@ void write_report(const std::vector<EvaluationResult>& results, const std::strin
   std::vector<EvaluationResult> sorted = results;
   std::sort(sorted.begin(), sorted.end(),
             [](const auto& x, const auto& y) { return x.task.key() + x.summary.robot < y.task.key() + y.summary.robot; });
-  {
-    std::ofstream csv(d / "results.csv");
-    csv << results_csv_header() << "\n";
-    for (const auto& r : sorted) csv << results_csv_row(r) << "\n";
-    if (!csv) throw std::runtime_error((d / "results.csv").string() + ": cannot write file");
-  }
-  std::ofstream(d / "table.md") << "# Localization of the delocalized robot\n\n" << success_table_markdown(sorted);
-  std::ofstream(d / "bandwidth.md") << "# Bandwidth\n\n" << bandwidth_markdown(sorted);
+  std::string csv = results_csv_header() + "\n";
+  for (const auto& r : sorted) csv += results_csv_row(r) + "\n";
+  write_text_file(d / "results.csv", csv);
+  write_text_file(d / "table.md", "# Localization of the delocalized robot\n\n" + success_table_markdown(sorted));
+  write_text_file(d / "bandwidth.md", "# Bandwidth\n\n" + bandwidth_markdown(sorted));
 
   // Fig. 7: success rate per environment and method.
   const Aggregate a = aggregate(sorted);

@@ -1,6 +1,7 @@
 #include "cmcl/eval/suite.hpp"
 
 #include "cmcl/eval/report.hpp"
+#include "cmcl/eval/run_files.hpp"
 #include "cmcl/input_error.hpp"
 
 #include <algorithm>
@@ -76,7 +77,7 @@ std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::functi
     std::string text = results_csv_header() + "\n";
     for (const auto& r : evaluate(task, log_of(task.scenario_file), spec.revision, spec.threads)) text += results_csv_row(r) + "\n";
     const fs::path file = result_file(task);
-    std::ofstream(file.string() + ".partial") << text;
+    write_text_file(file.string() + ".partial", text);
     fs::rename(file.string() + ".partial", file);  // complete results only, for resuming
     const std::lock_guard lock(progress_mutex);
     ++state.done;
@@ -123,7 +124,7 @@ std::vector<EvaluationResult> merge_suites(const std::vector<std::string>& input
     if (text.empty()) text = results_csv_header() + "\n";
     text += results_csv_row(r) + "\n";
   }
-  for (const auto& [key, text] : by_task) std::ofstream(dir / "evaluations" / (key + ".csv")) << text;
+  for (const auto& [key, text] : by_task) write_text_file(dir / "evaluations" / (key + ".csv"), text);
   write_report(all, dir.string());
   return all;
 }

@@ -11,6 +11,10 @@
 
 namespace cmcl::eval {
 
+/// Writes `text` to `path` and closes it; throws std::runtime_error naming the file when any of
+/// it could not be written (a full disk shows at the close).
+void write_text_file(const std::filesystem::path& path, const std::string& text);
+
 /// A summary's fields as a JSON object (the names of `summary_fields`).
 nlohmann::ordered_json summary_json(const RobotSummary& summary);
 
