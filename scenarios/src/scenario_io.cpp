@@ -4,6 +4,9 @@
 #include "cmcl/input_error.hpp"
 #include "cmcl/world/planner.hpp"
 #include "cmcl/world/yaml_reader.hpp"
+#include "scenario_schema.hpp"
+
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <array>
@@ -25,18 +28,8 @@ namespace {
 using cmcl::InputError;
 using world::YamlNode;
 
-constexpr int kMaxStepsPerSecond = 10000;
-constexpr int kMaxRateHz = 10000;
-constexpr int kMaxBeams = 100000;
-constexpr int kMaxParticles = 10000000;
-constexpr double kFullCircleDeg = 360.0;
-constexpr double kFullCircleRad = 2.0 * std::numbers::pi;
-
-constexpr std::array<std::pair<const char*, FilterInit>, 3> kFilterNames{{
-    {"global", FilterInit::kGlobal},
-    {"tracking", FilterInit::kTracking},
-    {"delocalized", FilterInit::kDelocalized},
-}};
+using schema::Presence;
+using schema::Range;
 
 /// Shortest text that reads back to exactly `v` (std::to_chars without a format).
 std::string number_text(double v) {
@@ -50,47 +43,150 @@ std::string point_text(const Eigen::Vector2d& p) { return "(" + number_text(p.x(
 // ---------------------------------------------------------------------------------------------
 // Reading
 
-enum class Bound { kPositive, kNonNegative };
+/// The keys a block allows, in the schema's order.
+struct KeyList {
+  std::vector<const char*> keys;
 
-double bounded(const YamlNode& node, Bound bound) {
-  const double v = node.as_double();
-  if (bound == Bound::kPositive && !(v > 0.0)) node.fail("expected a number > 0, got " + node.as_string());
-  if (bound == Bound::kNonNegative && !(v >= 0.0)) node.fail("expected a number >= 0, got " + node.as_string());
-  return v;
+  // clang-format off
+  template <class... A> void constant(const char* key, A&&...) { keys.push_back(key); }
+  template <class... A> void text(const char* key, A&&...) { keys.push_back(key); }
+  template <class... A> void seed(const char* key, A&&...) { keys.push_back(key); }
+  template <class... A> void number(const char* key, A&&...) { keys.push_back(key); }
+  template <class... A> void integer(const char* key, A&&...) { keys.push_back(key); }
+  template <class... A> void numbers(const char* key, A&&...) { keys.push_back(key); }
+  template <class... A> void pose(const char* key, A&&...) { keys.push_back(key); }
+  template <class... A> void points(const char* key, A&&...) { keys.push_back(key); }
+  template <class... A> void choice(const char* key, A&&...) { keys.push_back(key); }
+  template <class... A> void flag(const char* key, A&&...) { keys.push_back(key); }
+  template <class... A> void robots(A&&...) { keys.push_back("robots"); }
+  template <class... A> void fov(A&&...) { keys.insert(keys.end(), {"fov_deg", "fov_rad"}); }
+  template <class Block, class Owner> void block(Owner&) { keys.push_back(Block::kKey); }
+  // clang-format on
+};
+
+template <class Fields, class Owner>
+const std::vector<const char*>& keys_of() {
+  static const std::vector<const char*> keys = [] {
+    KeyList list;
+    Owner owner{};
+    Fields::fields(list, owner);
+    return list.keys;
+  }();
+  return keys;
 }
 
-/// The optional `key` of `block` into `value`, which keeps its default when the key is absent.
-void read(const YamlNode& block, const char* key, Bound bound, double& value) {
-  if (const auto node = block.find(key)) value = bounded(*node, bound);
-}
+/// Reads the keys of one YAML map into a struct, as the schema lists them. The map's keys are
+/// checked against the schema at the first field after the constants, so a file of another
+/// format is reported as such rather than by its first unknown key.
+class Reader {
+ public:
+  Reader(const YamlNode& node, const std::vector<const char*>& allowed) : node_(node), allowed_(allowed) {}
 
-void read_rate(const YamlNode& block, const char* key, int& rate_hz) {
-  if (const auto node = block.find(key)) rate_hz = static_cast<int>(node->as_int(1, kMaxRateHz));
-}
+  /// Every robot's node, in order, once `robots` is read.
+  std::vector<YamlNode> robot_nodes;
 
-/// Three numbers, each checked against `bound`.
-std::array<double, 3> read_triple(const YamlNode& node, Bound bound) {
-  node.as_numbers(3);
-  const auto items = node.elements();
-  return {bounded(items[0], bound), bounded(items[1], bound), bounded(items[2], bound)};
-}
-
-/// A field of view given as `fov_deg` (the documented key) or `fov_rad` (what the writer uses
-/// when no double in degrees converts to the value exactly), in (0, 360] degrees.
-void read_fov(const YamlNode& block, double& fov_rad) {
-  const auto deg = block.find("fov_deg");
-  const auto rad = block.find("fov_rad");
-  if (deg && rad) rad->fail("give fov_deg or fov_rad, not both");
-  if (deg) {
-    const double d = deg->as_double();
-    if (!(d > 0.0 && d <= kFullCircleDeg)) deg->fail("expected a field of view in (0, 360] degrees, got " + deg->as_string());
-    fov_rad = degrees_to_radians(d);
-  } else if (rad) {
-    const double r = rad->as_double();
-    if (!(r > 0.0 && r <= kFullCircleRad)) rad->fail("expected a field of view in (0, 2 pi] rad, got " + rad->as_string());
-    fov_rad = r;
+  void constant(const char* key, const char* text) {
+    const YamlNode node = node_[key];
+    if (node.as_string() != text) node.fail(std::string("expected '") + text + "', got '" + node.as_string() + "'");
   }
-}
+  void constant(const char* key, int value) { node_[key].as_int(value, value); }
+
+  void text(const char* key, std::string& value, Presence presence) {
+    if (const auto node = child(key, presence)) value = node->as_string();
+  }
+  void seed(const char* key, std::uint64_t& value) { value = child(key, Presence::kRequired)->as_uint64(); }
+  void number(const char* key, double& value, Range range, Presence presence) {
+    if (const auto node = child(key, presence)) value = in_range(*node, range);
+  }
+  void integer(const char* key, int& value, int lo, int hi, Presence presence) {
+    if (const auto node = child(key, presence)) value = static_cast<int>(node->as_int(lo, hi));
+  }
+  void numbers(const char* key, std::array<double, 3>& value, Range range, Presence presence) {
+    const auto node = child(key, presence);
+    if (!node) return;
+    node->as_numbers(3);
+    const auto items = node->elements();
+    for (std::size_t i = 0; i < value.size(); ++i) value[i] = in_range(items[i], range);
+  }
+  void pose(const char* key, localization::Pose2& value) {
+    const auto xyt = child(key, Presence::kRequired)->as_numbers(3);
+    value = {xyt[0], xyt[1], xyt[2]};
+  }
+  void points(const char* key, std::vector<Eigen::Vector2d>& value) {
+    const auto node = child(key, Presence::kRequired);
+    for (const YamlNode& point : node->elements()) value.push_back(point.as_vec2());
+    if (value.empty()) node->fail("expected at least one goal [x, y]");
+  }
+  template <class Enum, std::size_t N>
+  void choice(const char* key, Enum& value, const std::array<std::pair<const char*, Enum>, N>& names) {
+    const auto node = child(key, Presence::kOptional);
+    if (!node) return;
+    const std::string given = node->as_string();
+    std::string list;
+    for (const auto& [name, v] : names) {
+      if (given == name) {
+        value = v;
+        return;
+      }
+      list += (list.empty() ? "" : ", ") + std::string(name);
+    }
+    node->fail("expected one of " + list + ", got '" + given + "'");
+  }
+  void fov(double& fov_rad) {
+    const auto deg = child("fov_deg", Presence::kOptional);
+    const auto rad = node_.find("fov_rad");
+    if (deg && rad) rad->fail("give fov_deg or fov_rad, not both");
+    if (deg) fov_rad = degrees_to_radians(in_range(*deg, schema::kFovDeg));
+    if (rad) fov_rad = in_range(*rad, schema::kFovRad);
+  }
+  void flag(const char* key, bool& value) {
+    if (const auto node = child(key, Presence::kOptional)) value = node->as_bool();
+  }
+  template <class Block, class Owner>
+  void block(Owner& owner) {
+    const auto node = child(Block::kKey, Presence::kOptional);
+    if (!node) return;
+    Reader inner(*node, keys_of<Block, Owner>());
+    Block::fields(inner, owner);
+    inner.check_keys();
+  }
+  void robots(std::vector<RobotSpec>& robots) {
+    const auto node = child("robots", Presence::kRequired);
+    robot_nodes = node->elements();
+    if (robot_nodes.empty()) node->fail("expected at least one robot");
+    for (const YamlNode& robot_node : robot_nodes) {
+      Reader inner(robot_node, keys_of<schema::RobotFields, RobotSpec>());
+      RobotSpec robot;
+      schema::RobotFields::fields(inner, robot);
+      inner.check_keys();
+      robots.push_back(std::move(robot));
+    }
+  }
+
+  /// Fails at the first key of the map that the schema does not list (once).
+  void check_keys() {
+    if (keys_checked_) return;
+    keys_checked_ = true;
+    node_.expect_keys(allowed_);
+  }
+
+ private:
+  std::optional<YamlNode> child(const char* key, Presence presence) {
+    check_keys();
+    if (presence == Presence::kRequired) return node_[key];
+    return node_.find(key);
+  }
+
+  static double in_range(const YamlNode& node, Range range) {
+    const double v = node.as_double();
+    if (!range.contains(v)) node.fail(std::string("expected ") + range.expected + ", got " + node.as_string());
+    return v;
+  }
+
+  YamlNode node_;
+  const std::vector<const char*>& allowed_;
+  bool keys_checked_ = false;
+};
 
 std::optional<YamlNode> find_in(const YamlNode& robot, const char* block, const char* key) {
   const auto b = robot.find(block);
@@ -109,81 +205,10 @@ bool valid_robot_name(const std::string& name) {
   });
 }
 
-RobotSpec read_robot(const YamlNode& node, int steps_per_second) {
-  node.expect_keys({"name", "start", "goals", "filter", "tracking_sigma", "body", "drive", "lidar", "camera", "odometry"});
-  RobotSpec robot;
-  const YamlNode name = node["name"];
-  robot.name = name.as_string();
-  if (!valid_robot_name(robot.name)) name.fail("expected a name of letters, digits, '_' or '-', got '" + robot.name + "'");
-
-  const auto start = node["start"].as_numbers(3);
-  robot.start = {start[0], start[1], start[2]};
-  const YamlNode goals = node["goals"];
-  for (const YamlNode& goal : goals.elements()) robot.goals.push_back(goal.as_vec2());
-  if (robot.goals.empty()) goals.fail("expected at least one goal [x, y]");
-
-  if (const auto filter = node.find("filter")) {
-    const std::string mode = filter->as_choice({"global", "tracking", "delocalized"});
-    for (const auto& [text, value] : kFilterNames) {
-      if (mode == text) robot.filter_init = value;
-    }
-  }
-  if (const auto sigma = node.find("tracking_sigma")) robot.tracking_sigma = read_triple(*sigma, Bound::kPositive);
-
-  if (const auto body = node.find("body")) {
-    body->expect_keys({"length_m", "width_m", "mass_kg", "max_speed_mps", "max_accel_mps2", "max_omega_radps", "max_alpha_radps2"});
-    auto& b = robot.body;
-    read(*body, "length_m", Bound::kPositive, b.length_m);
-    read(*body, "width_m", Bound::kPositive, b.width_m);
-    read(*body, "mass_kg", Bound::kPositive, b.mass_kg);
-    read(*body, "max_speed_mps", Bound::kPositive, b.max_speed_mps);
-    read(*body, "max_accel_mps2", Bound::kPositive, b.max_accel_mps2);
-    read(*body, "max_omega_radps", Bound::kPositive, b.max_omega_radps);
-    read(*body, "max_alpha_radps2", Bound::kPositive, b.max_alpha_radps2);
-  }
-  if (const auto drive = node.find("drive")) {
-    drive->expect_keys({"cruise_speed_mps", "lookahead_m", "goal_tolerance_m", "heading_gain", "yield_distance_m", "yield_half_angle_rad",
-                        "max_wait_s", "clearance_m"});
-    auto& d = robot.drive;
-    read(*drive, "cruise_speed_mps", Bound::kPositive, d.cruise_speed_mps);
-    read(*drive, "lookahead_m", Bound::kPositive, d.lookahead_m);
-    read(*drive, "goal_tolerance_m", Bound::kPositive, d.goal_tolerance_m);
-    read(*drive, "heading_gain", Bound::kPositive, d.heading_gain);
-    read(*drive, "yield_distance_m", Bound::kNonNegative, d.yield_distance_m);
-    if (const auto angle = drive->find("yield_half_angle_rad")) {
-      d.yield_half_angle_rad = angle->as_double();
-      if (!(d.yield_half_angle_rad > 0.0 && d.yield_half_angle_rad <= std::numbers::pi)) {
-        angle->fail("expected an angle in (0, pi] rad, got " + angle->as_string());
-      }
-    }
-    read(*drive, "max_wait_s", Bound::kNonNegative, d.max_wait_s);
-    read(*drive, "clearance_m", Bound::kPositive, d.clearance_m);
-  }
-  if (const auto lidar = node.find("lidar")) {
-    lidar->expect_keys({"beams", "fov_deg", "fov_rad", "range_max_m", "rate_hz", "noise_m"});
-    auto& l = robot.lidar;
-    if (const auto beams = lidar->find("beams")) l.beams = static_cast<int>(beams->as_int(1, kMaxBeams));
-    read_fov(*lidar, l.fov_rad);
-    read(*lidar, "range_max_m", Bound::kPositive, l.range_max_m);
-    read_rate(*lidar, "rate_hz", l.rate_hz);
-    read(*lidar, "noise_m", Bound::kNonNegative, l.noise_m);
-  }
-  if (const auto camera = node.find("camera")) {
-    camera->expect_keys({"enabled", "fov_deg", "fov_rad", "range_max_m", "rate_hz", "sigma_range_rel", "sigma_bearing_rad"});
-    auto& c = robot.camera;
-    robot.camera_enabled = camera->get_bool("enabled", robot.camera_enabled);
-    read_fov(*camera, c.fov_rad);
-    read(*camera, "range_max_m", Bound::kPositive, c.range_max_m);
-    read_rate(*camera, "rate_hz", c.rate_hz);
-    read(*camera, "sigma_range_rel", Bound::kNonNegative, c.noise.sigma_range_rel);
-    read(*camera, "sigma_bearing_rad", Bound::kNonNegative, c.noise.sigma_bearing_rad);
-  }
-  if (const auto odometry = node.find("odometry")) {
-    odometry->expect_keys({"alpha"});
-    if (const auto alpha = odometry->find("alpha")) robot.odometry.alpha = read_triple(*alpha, Bound::kNonNegative);
-  }
-
-  // Checks across keys; defaults take part, so a problem may be with a key the file omits.
+/// The checks across keys of one robot; defaults take part, so a problem may be with a key the
+/// file omits.
+void check_robot(const YamlNode& node, const RobotSpec& robot, int steps_per_second) {
+  if (!valid_robot_name(robot.name)) node["name"].fail("expected a name of letters, digits, '_' or '-', got '" + robot.name + "'");
   for (const auto& [block, rate_hz] : {std::pair{"lidar", robot.lidar.rate_hz}, std::pair{"camera", robot.camera.rate_hz}}) {
     if (steps_per_second % rate_hz != 0) {
       fail_at(node, block, "rate_hz",
@@ -199,7 +224,6 @@ RobotSpec read_robot(const YamlNode& node, int steps_per_second) {
       n->fail(max_speed + " m/s is below drive.cruise_speed_mps (" + cruise + " m/s)");
     fail_at(node, "drive", "cruise_speed_mps", cruise + " m/s is above body.max_speed_mps (" + max_speed + " m/s)");
   }
-  return robot;
 }
 
 /// `environment` as a map file path: a bundled environment, or relative to `base_dir`.
@@ -268,17 +292,14 @@ void check_position(const YamlNode& node, const Eigen::Vector2d& p, double clear
 
 LoadedScenario read_scenario(const YamlNode& root, const std::string& file, const std::string& base_dir) {
   root.expect_unique_keys();
-  const YamlNode format = root["format"];
-  if (format.as_string() != "cmcl-scenario") format.fail("expected 'cmcl-scenario', got '" + format.as_string() + "'");
-  root["version"].as_int(1, 1);
-  root.expect_keys(
-      {"format", "version", "name", "environment", "seed", "duration_s", "steps_per_second", "particles", "channel", "robots"});
-
   LoadedScenario out;
   Scenario& s = out.scenario;
   s.file = file;
+  Reader reader(root, keys_of<schema::ScenarioFields, Scenario>());
+  schema::ScenarioFields::fields(reader, s);
+  reader.check_keys();
+
   if (const auto name = root.find("name")) {
-    s.name = name->as_string();
     const bool control =
         std::any_of(s.name.begin(), s.name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
     if (s.name.empty() || control) name->fail("expected a non-empty name on one line");
@@ -286,30 +307,15 @@ LoadedScenario read_scenario(const YamlNode& root, const std::string& file, cons
     s.name = std::filesystem::path(file).stem().string();
   }
   const YamlNode environment = root["environment"];
-  s.environment = environment.as_string();
   if (s.environment.empty()) environment.fail("expected env1, env2, env3 or a map path, got ''");
-  s.seed = root["seed"].as_uint64();
-  s.duration_s = bounded(root["duration_s"], Bound::kPositive);
-  if (const auto steps = root.find("steps_per_second")) s.steps_per_second = static_cast<int>(steps->as_int(1, kMaxStepsPerSecond));
-  if (const auto particles = root.find("particles")) s.particles = static_cast<int>(particles->as_int(1, kMaxParticles));
-  if (const auto channel = root.find("channel")) {
-    channel->expect_keys({"latency_s", "drop_probability", "bandwidth_bps"});
-    read(*channel, "latency_s", Bound::kNonNegative, s.channel.latency_s);
-    if (const auto drop = channel->find("drop_probability")) s.channel.drop_probability = drop->as_double(0.0, 1.0);
-    read(*channel, "bandwidth_bps", Bound::kNonNegative, s.channel.bandwidth_bps);
-  }
-
-  const YamlNode robots = root["robots"];
-  const std::vector<YamlNode> robot_nodes = robots.elements();
-  if (robot_nodes.empty()) robots.fail("expected at least one robot");
-  for (std::size_t i = 0; i < robot_nodes.size(); ++i) {
-    RobotSpec robot = read_robot(robot_nodes[i], s.steps_per_second);
+  const std::vector<YamlNode>& robot_nodes = reader.robot_nodes;
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    check_robot(robot_nodes[i], s.robots[i], s.steps_per_second);
     for (std::size_t j = 0; j < i; ++j) {
-      if (s.robots[j].name == robot.name) {
-        robot_nodes[i]["name"].fail("duplicate robot name '" + robot.name + "', also robots[" + std::to_string(j) + "]");
+      if (s.robots[j].name == s.robots[i].name) {
+        robot_nodes[i]["name"].fail("duplicate robot name '" + s.robots[i].name + "', also robots[" + std::to_string(j) + "]");
       }
     }
-    s.robots.push_back(std::move(robot));
   }
 
   // The map, then every start and goal on it.
@@ -338,42 +344,11 @@ LoadedScenario read_scenario(const YamlNode& root, const std::string& file, cons
 // ---------------------------------------------------------------------------------------------
 // Writing
 
-/// A YAML scalar: plain when it is safe, else double-quoted with escapes.
-std::string text_scalar(const std::string& s) {
-  const auto plain_char = [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '.' || c == '/' || c == '-';
-  };
-  const bool plain = !s.empty() && s[0] != '-' && std::all_of(s.begin(), s.end(), plain_char) && s != "null" && s != "Null" && s != "NULL";
-  if (plain) return s;
-  std::string out = "\"";
-  for (const char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (u < 0x20 || u == 0x7f) {
-      constexpr const char* kHex = "0123456789abcdef";
-      out += "\\x";
-      out += kHex[u >> 4];
-      out += kHex[u & 0xf];
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-std::string list_text(std::initializer_list<double> values) {
-  std::string out = "[";
-  for (const double v : values) out += (out.size() > 1 ? ", " : "") + number_text(v);
-  return out + "]";
-}
-
-/// `fov_deg: D` with the shortest D that converts back to exactly `fov_rad`, else `fov_rad: R`.
-std::string fov_text(double fov_rad) {
+/// `fov_deg` with the shortest value that converts back to exactly `fov_rad`, else `fov_rad`.
+std::pair<const char*, std::string> fov_entry(double fov_rad) {
   std::optional<std::string> best;
   const auto consider = [&](double d) {
-    if (!(d > 0.0 && d <= kFullCircleDeg) || degrees_to_radians(d) != fov_rad) return;
+    if (!schema::kFovDeg.contains(d) || degrees_to_radians(d) != fov_rad) return;
     std::string t = number_text(d);
     if (!best || t.size() < best->size()) best = std::move(t);
   };
@@ -387,39 +362,73 @@ std::string fov_text(double fov_rad) {
     up = std::nextafter(up, std::numeric_limits<double>::infinity());
     down = std::nextafter(down, -std::numeric_limits<double>::infinity());
   }
-  return best ? "fov_deg: " + *best : "fov_rad: " + number_text(fov_rad);
+  return best ? std::pair{"fov_deg", *best} : std::pair{"fov_rad", number_text(fov_rad)};
 }
 
-void write_robot(std::ostream& out, const RobotSpec& r) {
-  const auto n = number_text;
-  out << "  - name: " << text_scalar(r.name) << "\n";
-  out << "    start: " << list_text({r.start.x, r.start.y, r.start.theta}) << "\n";
-  out << "    goals: [";
-  for (std::size_t i = 0; i < r.goals.size(); ++i) out << (i ? ", " : "") << list_text({r.goals[i].x(), r.goals[i].y()});
-  out << "]\n";
-  for (const auto& [text, value] : kFilterNames) {
-    if (value == r.filter_init) out << "    filter: " << text << "\n";
+/// Writes a struct's keys through yaml-cpp's emitter, every value in full; blocks in flow
+/// style, one line each. Numbers are the shortest text that reads back exactly.
+class Writer {
+ public:
+  explicit Writer(YAML::Emitter& out) : out_(out) {}
+
+  void constant(const char* key, const char* text) { out_ << YAML::Key << key << YAML::Value << text; }
+  void constant(const char* key, int value) { out_ << YAML::Key << key << YAML::Value << value; }
+  void text(const char* key, const std::string& value, Presence presence) {
+    if (presence == Presence::kOmittedAtDefault && value.empty()) return;
+    out_ << YAML::Key << key << YAML::Value << value;
   }
-  out << "    tracking_sigma: " << list_text({r.tracking_sigma[0], r.tracking_sigma[1], r.tracking_sigma[2]}) << "\n";
-  const auto& b = r.body;
-  out << "    body: {length_m: " << n(b.length_m) << ", width_m: " << n(b.width_m) << ", mass_kg: " << n(b.mass_kg)
-      << ", max_speed_mps: " << n(b.max_speed_mps) << ", max_accel_mps2: " << n(b.max_accel_mps2)
-      << ", max_omega_radps: " << n(b.max_omega_radps) << ", max_alpha_radps2: " << n(b.max_alpha_radps2) << "}\n";
-  const auto& d = r.drive;
-  out << "    drive: {cruise_speed_mps: " << n(d.cruise_speed_mps) << ", lookahead_m: " << n(d.lookahead_m)
-      << ", goal_tolerance_m: " << n(d.goal_tolerance_m) << ", heading_gain: " << n(d.heading_gain)
-      << ", yield_distance_m: " << n(d.yield_distance_m) << ", yield_half_angle_rad: " << n(d.yield_half_angle_rad)
-      << ", max_wait_s: " << n(d.max_wait_s) << ", clearance_m: " << n(d.clearance_m) << "}\n";
-  const auto& l = r.lidar;
-  out << "    lidar: {beams: " << l.beams << ", " << fov_text(l.fov_rad) << ", range_max_m: " << n(l.range_max_m)
-      << ", rate_hz: " << l.rate_hz << ", noise_m: " << n(l.noise_m) << "}\n";
-  const auto& c = r.camera;
-  out << "    camera: {enabled: " << (r.camera_enabled ? "true" : "false") << ", " << fov_text(c.fov_rad)
-      << ", range_max_m: " << n(c.range_max_m) << ", rate_hz: " << c.rate_hz << ", sigma_range_rel: " << n(c.noise.sigma_range_rel)
-      << ", sigma_bearing_rad: " << n(c.noise.sigma_bearing_rad) << "}\n";
-  const auto& a = r.odometry.alpha;
-  out << "    odometry: {alpha: " << list_text({a[0], a[1], a[2]}) << "}\n";
-}
+  void seed(const char* key, std::uint64_t value) { out_ << YAML::Key << key << YAML::Value << std::to_string(value); }
+  void number(const char* key, double value, Range, Presence) { out_ << YAML::Key << key << YAML::Value << number_text(value); }
+  void integer(const char* key, int value, int, int, Presence presence) {
+    if (presence == Presence::kOmittedAtDefault && value == 0) return;
+    out_ << YAML::Key << key << YAML::Value << std::to_string(value);
+  }
+  void numbers(const char* key, const std::array<double, 3>& value, Range, Presence) { list(key, {value[0], value[1], value[2]}); }
+  void pose(const char* key, const localization::Pose2& value) { list(key, {value.x, value.y, value.theta}); }
+  void points(const char* key, const std::vector<Eigen::Vector2d>& value) {
+    out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const Eigen::Vector2d& p : value) out_ << YAML::Flow << YAML::BeginSeq << number_text(p.x()) << number_text(p.y()) << YAML::EndSeq;
+    out_ << YAML::EndSeq;
+  }
+  template <class Enum, std::size_t N>
+  void choice(const char* key, Enum value, const std::array<std::pair<const char*, Enum>, N>& names) {
+    for (const auto& [name, v] : names) {
+      if (v == value) out_ << YAML::Key << key << YAML::Value << name;
+    }
+  }
+  void fov(double fov_rad) {
+    const auto [key, value] = fov_entry(fov_rad);
+    out_ << YAML::Key << key << YAML::Value << value;
+  }
+  void flag(const char* key, bool value) { out_ << YAML::Key << key << YAML::Value << value; }
+  template <class Block, class Owner>
+  void block(const Owner& owner) {
+    if constexpr (requires { Block::at_default(owner); }) {
+      if (Block::at_default(owner)) return;
+    }
+    out_ << YAML::Key << Block::kKey << YAML::Value << YAML::Flow << YAML::BeginMap;
+    Block::fields(*this, owner);
+    out_ << YAML::EndMap;
+  }
+  void robots(const std::vector<RobotSpec>& robots) {
+    out_ << YAML::Key << "robots" << YAML::Value << YAML::BeginSeq;
+    for (const RobotSpec& robot : robots) {
+      out_ << YAML::BeginMap;
+      schema::RobotFields::fields(*this, robot);
+      out_ << YAML::EndMap;
+    }
+    out_ << YAML::EndSeq;
+  }
+
+ private:
+  void list(const char* key, std::initializer_list<double> values) {
+    out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const double v : values) out_ << number_text(v);
+    out_ << YAML::EndSeq;
+  }
+
+  YAML::Emitter& out_;
+};
 
 }  // namespace
 
@@ -437,21 +446,12 @@ Scenario load_scenario_string(const std::string& text, const std::string& file, 
 }
 
 std::string write_scenario(const Scenario& s) {
-  std::ostringstream out;
-  out << "format: cmcl-scenario\nversion: 1\n";
-  if (!s.name.empty()) out << "name: " << text_scalar(s.name) << "\n";
-  out << "environment: " << text_scalar(s.environment) << "\n";
-  out << "seed: " << std::to_string(s.seed) << "\n";
-  out << "duration_s: " << number_text(s.duration_s) << "\n";
-  out << "steps_per_second: " << std::to_string(s.steps_per_second) << "\n";
-  if (s.particles != 0) out << "particles: " << std::to_string(s.particles) << "\n";
-  if (s.channel != ChannelSpec{}) {
-    out << "channel: {latency_s: " << number_text(s.channel.latency_s) << ", drop_probability: " << number_text(s.channel.drop_probability)
-        << ", bandwidth_bps: " << number_text(s.channel.bandwidth_bps) << "}\n";
-  }
-  out << "robots:\n";
-  for (const RobotSpec& robot : s.robots) write_robot(out, robot);
-  return out.str();
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  Writer writer(out);
+  schema::ScenarioFields::fields(writer, s);
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
 }
 
 void save_scenario(const Scenario& scenario, const std::string& path) {

@@ -287,7 +287,7 @@ TEST(ScenarioIo, WriteThenLoadIsIdentical) {
   EXPECT_NE(text.find("fov_deg: 270,"), std::string::npos) << text;
   EXPECT_NE(text.find("fov_rad: 1.2345,"), std::string::npos) << text;
   EXPECT_NE(text.find("seed: 9007199254740993\n"), std::string::npos) << text;
-  EXPECT_NE(text.find("name: \"round trip\"\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("name: round trip\n"), std::string::npos) << text;
 }
 
 TEST(ScenarioIo, DefaultsAreWrittenInFullAndInDegrees) {
@@ -344,6 +344,14 @@ TEST(ScenarioIo, StringsThatNeedQuotingRoundTrip) {
   s.robots = {r};
   save_scenario(s, dir.file("quoted.yaml"));
   expect_identical(s, load_scenario(dir.file("quoted.yaml")));
+  // Names that YAML would read as another type or as syntax, written through the emitter.
+  for (const char* name : {"null", "~", "NULL", "true", "1e3", "- x", "#x", "a: b", "'q'", "{x}", "*alias", "&anchor", "!tag", "%x", "@x",
+                           "`x", " lead", "trail ", "\xc3\xa9 \xc3\xbc"}) {
+    s.name = name;
+    save_scenario(s, dir.file("quoted.yaml"));
+    SCOPED_TRACE(name);
+    expect_identical(s, load_scenario(dir.file("quoted.yaml")));
+  }
 }
 
 TEST(ScenarioIo, ParticleCountFollowsThePaper) {

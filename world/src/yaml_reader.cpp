@@ -61,7 +61,7 @@ std::vector<YamlNode> YamlNode::elements() const {
   return out;
 }
 
-void YamlNode::expect_keys(std::initializer_list<const char*> allowed) const {
+void YamlNode::expect_keys(const std::vector<const char*>& allowed) const {
   if (!node_.IsMap()) fail("expected a map, got " + describe());
   for (const auto& entry : node_) {
     const std::string name = entry.first.as<std::string>();

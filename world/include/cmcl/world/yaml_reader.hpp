@@ -41,7 +41,8 @@ class YamlNode {
   /// Elements of a sequence (the node must be one).
   std::vector<YamlNode> elements() const;
   /// Fails unless the node is a map whose keys are all in `allowed`.
-  void expect_keys(std::initializer_list<const char*> allowed) const;
+  void expect_keys(std::initializer_list<const char*> allowed) const { expect_keys(std::vector<const char*>(allowed)); }
+  void expect_keys(const std::vector<const char*>& allowed) const;
   /// Fails when a map anywhere in this subtree repeats a key or has a key that is not a plain
   /// scalar (yaml-cpp itself keeps the first of repeated keys silently).
   void expect_unique_keys() const;

@@ -1,0 +1,182 @@
+#pragma once
+/// The scenario schema, stated once (docs/scenario-format.md): every key of a scenario file, its
+/// place in the structs, its type and its bounds. The reader, the writer and the key check of
+/// `scenario_io.cpp` are visitors of this one table, so a key added here is read, written and
+/// allowed everywhere at once.
+///
+/// A visitor provides, for a value `v` of the scenario or of a robot (const when writing):
+///   constant(key, text)                  a fixed value: `format`, `version`
+///   text(key, v, presence)               a string
+///   seed(key, v)                         an unsigned 64-bit integer
+///   number(key, v, range, presence)      a double within `range`
+///   integer(key, v, lo, hi, presence)    an int within [lo, hi]
+///   numbers(key, array<double, 3>, range, presence)
+///   points(key, vector<Vector2d>)        a non-empty list of [x, y]
+///   choice(key, v, names)                an enum by name
+///   pose(key, v)                         a required [x, y, theta]
+///   fov(v)                               a field of view, `fov_deg` or `fov_rad`
+///   flag(key, v)                         a boolean
+///   block<Block>(owner)                  a nested map of Block::fields(visitor, owner)
+///   robots(list)                         the robot list, each by RobotFields::fields
+/// Cross-key checks (sensor rates against the physics rate, cruise against top speed, names,
+/// positions on the map) are the reader's, after the table.
+
+#include "cmcl/scenarios/scenario.hpp"
+
+#include <array>
+#include <limits>
+#include <numbers>
+#include <utility>
+
+namespace cmcl::scenarios::schema {
+
+/// Whether a key must be given, and whether the writer leaves it out at its default (T{}).
+enum class Presence { kRequired, kOptional, kOmittedAtDefault };
+
+/// The values a number may take, with the words of the error message.
+struct Range {
+  double lo;
+  bool lo_open;
+  double hi;
+  const char* expected;
+  bool contains(double v) const { return (lo_open ? v > lo : v >= lo) && v <= hi; }
+};
+
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+inline constexpr Range kAny{-kInf, false, kInf, "a number"};
+inline constexpr Range kPositive{0.0, true, kInf, "a number > 0"};
+inline constexpr Range kNonNegative{0.0, false, kInf, "a number >= 0"};
+inline constexpr Range kProbability{0.0, false, 1.0, "a number in [0, 1]"};
+inline constexpr Range kHalfTurn{0.0, true, std::numbers::pi, "an angle in (0, pi] rad"};
+/// Fields of view, in the unit of their key (the reader converts degrees).
+inline constexpr Range kFovDeg{0.0, true, 360.0, "a field of view in (0, 360] degrees"};
+inline constexpr Range kFovRad{0.0, true, 2.0 * std::numbers::pi, "a field of view in (0, 2 pi] rad"};
+
+inline constexpr int kMaxStepsPerSecond = 10000;
+inline constexpr int kMaxRateHz = 10000;
+inline constexpr int kMaxBeams = 100000;
+inline constexpr int kMaxParticles = 10000000;
+
+inline constexpr std::array<std::pair<const char*, FilterInit>, 3> kFilterNames{{
+    {"global", FilterInit::kGlobal},
+    {"tracking", FilterInit::kTracking},
+    {"delocalized", FilterInit::kDelocalized},
+}};
+
+// Each block names its key and lists its fields on the robot (or scenario) that owns it.
+
+struct BodyBlock {
+  static constexpr const char* kKey = "body";
+  template <class V, class R>
+  static void fields(V& v, R& robot) {
+    auto& b = robot.body;
+    v.number("length_m", b.length_m, kPositive, Presence::kOptional);
+    v.number("width_m", b.width_m, kPositive, Presence::kOptional);
+    v.number("mass_kg", b.mass_kg, kPositive, Presence::kOptional);
+    v.number("max_speed_mps", b.max_speed_mps, kPositive, Presence::kOptional);
+    v.number("max_accel_mps2", b.max_accel_mps2, kPositive, Presence::kOptional);
+    v.number("max_omega_radps", b.max_omega_radps, kPositive, Presence::kOptional);
+    v.number("max_alpha_radps2", b.max_alpha_radps2, kPositive, Presence::kOptional);
+  }
+};
+
+struct DriveBlock {
+  static constexpr const char* kKey = "drive";
+  template <class V, class R>
+  static void fields(V& v, R& robot) {
+    auto& d = robot.drive;
+    v.number("cruise_speed_mps", d.cruise_speed_mps, kPositive, Presence::kOptional);
+    v.number("lookahead_m", d.lookahead_m, kPositive, Presence::kOptional);
+    v.number("goal_tolerance_m", d.goal_tolerance_m, kPositive, Presence::kOptional);
+    v.number("heading_gain", d.heading_gain, kPositive, Presence::kOptional);
+    v.number("yield_distance_m", d.yield_distance_m, kNonNegative, Presence::kOptional);
+    v.number("yield_half_angle_rad", d.yield_half_angle_rad, kHalfTurn, Presence::kOptional);
+    v.number("max_wait_s", d.max_wait_s, kNonNegative, Presence::kOptional);
+    v.number("clearance_m", d.clearance_m, kPositive, Presence::kOptional);
+  }
+};
+
+struct LidarBlock {
+  static constexpr const char* kKey = "lidar";
+  template <class V, class R>
+  static void fields(V& v, R& robot) {
+    auto& l = robot.lidar;
+    v.integer("beams", l.beams, 1, kMaxBeams, Presence::kOptional);
+    v.fov(l.fov_rad);
+    v.number("range_max_m", l.range_max_m, kPositive, Presence::kOptional);
+    v.integer("rate_hz", l.rate_hz, 1, kMaxRateHz, Presence::kOptional);
+    v.number("noise_m", l.noise_m, kNonNegative, Presence::kOptional);
+  }
+};
+
+struct CameraBlock {
+  static constexpr const char* kKey = "camera";
+  template <class V, class R>
+  static void fields(V& v, R& robot) {
+    auto& c = robot.camera;
+    v.flag("enabled", robot.camera_enabled);
+    v.fov(c.fov_rad);
+    v.number("range_max_m", c.range_max_m, kPositive, Presence::kOptional);
+    v.integer("rate_hz", c.rate_hz, 1, kMaxRateHz, Presence::kOptional);
+    v.number("sigma_range_rel", c.noise.sigma_range_rel, kNonNegative, Presence::kOptional);
+    v.number("sigma_bearing_rad", c.noise.sigma_bearing_rad, kNonNegative, Presence::kOptional);
+  }
+};
+
+struct OdometryBlock {
+  static constexpr const char* kKey = "odometry";
+  template <class V, class R>
+  static void fields(V& v, R& robot) {
+    v.numbers("alpha", robot.odometry.alpha, kNonNegative, Presence::kOptional);
+  }
+};
+
+struct RobotFields {
+  template <class V, class R>
+  static void fields(V& v, R& robot) {
+    v.text("name", robot.name, Presence::kRequired);
+    v.pose("start", robot.start);
+    v.points("goals", robot.goals);
+    v.choice("filter", robot.filter_init, kFilterNames);
+    v.numbers("tracking_sigma", robot.tracking_sigma, kPositive, Presence::kOptional);
+    v.template block<BodyBlock>(robot);
+    v.template block<DriveBlock>(robot);
+    v.template block<LidarBlock>(robot);
+    v.template block<CameraBlock>(robot);
+    v.template block<OdometryBlock>(robot);
+  }
+};
+
+/// The radio; the writer leaves the block out when it is the default (paper: ideal).
+struct ChannelBlock {
+  static constexpr const char* kKey = "channel";
+  template <class V, class S>
+  static void fields(V& v, S& scenario) {
+    auto& c = scenario.channel;
+    v.number("latency_s", c.latency_s, kNonNegative, Presence::kOptional);
+    v.number("drop_probability", c.drop_probability, kProbability, Presence::kOptional);
+    v.number("bandwidth_bps", c.bandwidth_bps, kNonNegative, Presence::kOptional);
+  }
+  template <class S>
+  static bool at_default(const S& scenario) {
+    return scenario.channel == ChannelSpec{};
+  }
+};
+
+struct ScenarioFields {
+  template <class V, class S>
+  static void fields(V& v, S& s) {
+    v.constant("format", "cmcl-scenario");
+    v.constant("version", 1);
+    v.text("name", s.name, Presence::kOmittedAtDefault);
+    v.text("environment", s.environment, Presence::kRequired);
+    v.seed("seed", s.seed);
+    v.number("duration_s", s.duration_s, kPositive, Presence::kRequired);
+    v.integer("steps_per_second", s.steps_per_second, 1, kMaxStepsPerSecond, Presence::kOptional);
+    v.integer("particles", s.particles, 1, kMaxParticles, Presence::kOmittedAtDefault);
+    v.template block<ChannelBlock>(s);
+    v.robots(s.robots);
+  }
+};
+
+}  // namespace cmcl::scenarios::schema
