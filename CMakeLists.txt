@@ -57,7 +57,7 @@ cmcl_module(sim cmcl::world cmcl::robots cmcl::scenarios cmcl::localization box2
 cmcl_module(eval cmcl::localization cmcl::sim cmcl::render nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-cmcl_module(render PkgConfig::OSMESA opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
+cmcl_module(render cmcl::localization PkgConfig::OSMESA opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
 cmcl_module(viz cmcl::render cmcl::sim cmcl::localization)
 
 add_subdirectory(apps)

@@ -1,4 +1,5 @@
 #include "cli.hpp"
+#include "cmcl/output_file.hpp"
 #include "commands.hpp"
 
 #include <nlohmann/json.hpp>
@@ -115,14 +116,13 @@ int compress_command(const std::vector<std::string>& argv) {
     const auto geometry = localization::message_geometry(message);
     const auto& points = geometry.points;
     const auto& weights = geometry.weights;
-    std::ofstream out(out_path);
-    if (!out) throw cmcl::InputError(out_path, "-o", "cannot write file");
-    out << "x,y,w\n";
+    std::string out = "x,y,w\n";
     char line[128];
     for (std::size_t i = 0; i < points.size(); ++i) {
       std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g\n", points[i].x(), points[i].y(), weights[i]);
-      out << line;
+      out += line;
     }
+    cmcl::write_file(out_path, out);
     localization::PointSet2 p(static_cast<Eigen::Index>(points.size()), 2), q(static_cast<Eigen::Index>(input.size()), 2);
     for (std::size_t i = 0; i < points.size(); ++i) p.row(static_cast<Eigen::Index>(i)) = points[i].transpose();
     for (std::size_t i = 0; i < input.size(); ++i) q.row(static_cast<Eigen::Index>(i)) << input.x[i], input.y[i];

@@ -89,6 +89,7 @@ int run_eval(const std::vector<std::string>& argv) {
     Progress progress("eval");
     const auto results = eval::run_suite(spec, [&](const eval::SuiteProgress& p) {
       if (p.done == 0) {
+        for (const auto& why : p.redone) std::cerr << "redoing a broken evaluation: " << why << "\n";
         std::cerr << p.tasks << " evaluations, " << p.already_done << " already done, " << spec.jobs << " jobs\n";
         return;
       }

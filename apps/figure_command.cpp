@@ -1,4 +1,7 @@
 #include "cli.hpp"
+#include "cmcl/output_file.hpp"
+#include "cmcl/render/video.hpp"
+#include <sstream>
 #include "commands.hpp"
 
 #include "cmcl/eval/clustering_figure.hpp"
@@ -25,7 +28,7 @@ int clustering(const std::vector<std::string>& argv) {
   command->add_option("--seed", seed, "seed of the pictured sets (default 0)")->type_name("S")->check(seed_check());
   command->add_option("--seeds", seeds, "seeds for the coverage table (default 20)")->type_name("N")->check(CLI::Range(1, 100000));
   return command.run(argv, [&] {
-    std::ofstream csv(dir / "clustering_points.csv");
+    std::ostringstream csv;
     csv << "case,set,x,y\n";
     std::string table = "# Fig. 6: blobs covered by 8 representatives\n\nSeeds: " + std::to_string(seeds) +
                         ". A blob is covered when a representative lies within 0.25 m of its 1 x 1 m square.\n\n"
@@ -34,7 +37,7 @@ int clustering(const std::vector<std::string>& argv) {
       const std::string name = with_centre ? "with_centre" : "without_centre";
       const auto input = eval::make_clustering_case(with_centre, seed);
       const std::string png = (dir / ("clustering_" + name + ".png")).string();
-      if (!cv::imwrite(png, eval::draw_clustering_case(input, seed))) throw cmcl::InputError(png, "-o", "cannot write file");
+      render::save_png(png, eval::draw_clustering_case(input, seed));
       for (const auto& p : input.points) csv << name << ",input," << p.x() << "," << p.y() << "\n";
       for (const auto method : eval::figure_methods()) {
         for (const auto& p : eval::clustering_representatives(method, input, seed)) {
@@ -55,7 +58,8 @@ int clustering(const std::vector<std::string>& argv) {
       }
       std::cout << png << "\n";
     }
-    std::ofstream(dir / "clustering_coverage.md") << table;
+    cmcl::write_file(dir / "clustering_points.csv", csv.str());
+    cmcl::write_file(dir / "clustering_coverage.md", table);
     std::cout << table;
     return 0;
   });

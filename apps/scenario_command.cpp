@@ -1,4 +1,5 @@
 #include "cli.hpp"
+#include "cmcl/output_file.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
 
@@ -109,7 +110,7 @@ int generate(const std::vector<std::string>& argv) {
       index += "  - " + file + "\n";
       std::cout << (dir / file).string() << "\n";
     }
-    std::ofstream((dir / "index.yaml").string()) << index;
+    cmcl::write_file(dir / "index.yaml", index);
     return 0;
   });
 }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -48,9 +49,13 @@ std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, co
   std::set<std::string> environments_seen;
   for (const auto& file : files) {
     const scenarios::Scenario s = scenarios::load_scenario(file);
-    const std::string environment = s.environment == "env1" || s.environment == "env2" || s.environment == "env3"
-                                        ? s.environment
-                                        : fs::path(s.map_path).stem().string();
+    std::string environment = s.environment == "env1" || s.environment == "env2" || s.environment == "env3"
+                                  ? s.environment
+                                  : fs::path(s.map_path).stem().string();
+    // A CSV field and a table cell: a map's file name keeps only the characters of names.
+    for (char& c : environment) {
+      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '_';
+    }
     if (quick && !environments_seen.insert(environment).second) continue;
     for (const auto method : methods) {
       for (int r = 0; r < (quick ? 1 : repeats); ++r) tasks.push_back({file, s.name, environment, method, r});
@@ -65,13 +70,11 @@ std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, co
 
 void record_log(const std::string& scenario_file, const std::string& log_path) {
   if (fs::exists(log_path)) return;
-  const std::string partial = log_path + ".partial";
   RunSpec spec;
   spec.scenario = scenarios::load_scenario(scenario_file);
   spec.localize = false;
-  spec.record_log = partial;
+  spec.record_log = log_path;  // appears when complete, so an interrupted run resumes cleanly
   Run(std::move(spec)).execute();
-  fs::rename(partial, log_path);  // complete logs only, so an interrupted run resumes cleanly
 }
 
 std::vector<EvaluationResult> evaluate(const EvaluationTask& task, const std::string& log_path, const std::string& revision, int threads) {
@@ -205,8 +208,8 @@ std::vector<EvaluationResult> parse_results_csv(const std::string& text, const s
     for (std::string x; std::getline(fs_, x, ',');) f.push_back(x);
     if (line.back() == ',') f.push_back("");
     if (f.size() != columns.size()) {
-      throw std::runtime_error(file + ":" + std::to_string(number_of_line) + ": expected " + std::to_string(columns.size()) +
-                               " columns, got " + std::to_string(f.size()));
+      throw cmcl::InputError(file, number_of_line, "",
+                             "expected " + std::to_string(columns.size()) + " columns, got " + std::to_string(f.size()));
     }
     EvaluationResult r;
     for (std::size_t i = 0; i < columns.size(); ++i) {
@@ -233,13 +236,38 @@ std::vector<EvaluationResult> parse_results_csv(const std::string& text, const s
           if (!method) throw std::invalid_argument("unknown method '" + f[i] + "'");
           r.task.method = *method;
         }
-      } catch (const std::exception& e) {
-        throw std::runtime_error(file + ":" + std::to_string(number_of_line) + ": " + c + ": " + e.what());
+      } catch (const std::invalid_argument& e) {
+        throw cmcl::InputError(file, number_of_line, c, "unreadable value '" + f[i] + "'");
+      } catch (const std::out_of_range& e) {
+        throw cmcl::InputError(file, number_of_line, c, "value '" + f[i] + "' out of range");
       }
     }
     out.push_back(std::move(r));
   }
   return out;
+}
+
+std::vector<EvaluationResult> read_evaluation_file(const std::string& path, const std::string& key) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw cmcl::InputError(path, "", "cannot read the evaluation file");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string header = results_csv_header();
+  if (text.compare(0, header.size() + 1, header + "\n") != 0) {
+    throw cmcl::InputError(path, 1, "",
+                           "expected the results header of this version (" + std::to_string(csv_columns().size()) + " columns)");
+  }
+  auto rows = parse_results_csv(text, path);
+  if (rows.empty()) throw cmcl::InputError(path, "", "no results rows");
+  std::set<std::string> robots;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const int line = static_cast<int>(i) + 2;
+    if (!key.empty() && rows[i].task.key() != key) {
+      throw cmcl::InputError(path, line, "", "a row of evaluation " + rows[i].task.key() + ", expected " + key);
+    }
+    if (!robots.insert(rows[i].summary.robot).second)
+      throw cmcl::InputError(path, line, "robot", "robot " + rows[i].summary.robot + " twice");
+  }
+  return rows;
 }
 
 }  // namespace cmcl::eval

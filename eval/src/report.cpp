@@ -1,7 +1,9 @@
 #include "cmcl/eval/report.hpp"
+#include "cmcl/output_file.hpp"
 #include "cmcl/eval/run_files.hpp"
 
 #include "cmcl/render/plot.hpp"
+#include "cmcl/render/video.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -170,9 +172,9 @@ void write_report(const std::vector<EvaluationResult>& results, const std::strin
             [](const auto& x, const auto& y) { return x.task.key() + x.summary.robot < y.task.key() + y.summary.robot; });
   std::string csv = results_csv_header() + "\n";
   for (const auto& r : sorted) csv += results_csv_row(r) + "\n";
-  write_text_file(d / "results.csv", csv);
-  write_text_file(d / "table.md", "# Localization of the delocalized robot\n\n" + success_table_markdown(sorted));
-  write_text_file(d / "bandwidth.md", "# Bandwidth\n\n" + bandwidth_markdown(sorted));
+  write_file(d / "results.csv", csv);
+  write_file(d / "table.md", "# Localization of the delocalized robot\n\n" + success_table_markdown(sorted));
+  write_file(d / "bandwidth.md", "# Bandwidth\n\n" + bandwidth_markdown(sorted));
 
   // Fig. 7: success rate per environment and method.
   const Aggregate a = aggregate(sorted);
@@ -190,9 +192,7 @@ void write_report(const std::vector<EvaluationResult>& results, const std::strin
     }
     bars.values.push_back(row);
   }
-  if (!cv::imwrite((d / "success_rate.png").string(), render::bar_chart(bars, {1000, 520}))) {
-    throw std::runtime_error((d / "success_rate.png").string() + ": cannot write file");
-  }
+  render::save_png((d / "success_rate.png").string(), render::bar_chart(bars, {1000, 520}));
 
   // Fig. 9: fraction of runs within the thresholds against time since the first message, per environment.
   std::vector<cv::Mat> panels;
@@ -226,8 +226,7 @@ void write_report(const std::vector<EvaluationResult>& results, const std::strin
   if (!panels.empty()) {
     cv::Mat all;
     cv::hconcat(panels, all);
-    if (!cv::imwrite((d / "convergence.png").string(), all))
-      throw std::runtime_error((d / "convergence.png").string() + ": cannot write file");
+    render::save_png((d / "convergence.png").string(), all);
   }
 }
 

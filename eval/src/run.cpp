@@ -4,6 +4,7 @@
 #include "cmcl/input_error.hpp"
 
 #include <chrono>
+#include <sstream>
 
 namespace cmcl::eval {
 namespace {
@@ -101,6 +102,39 @@ RobotSummary summarize_robot(const sim::LocalizationRunner& runner, const scenar
   return s;
 }
 
+sim::LogHeader log_header(const scenarios::Scenario& scenario, std::uint64_t seed) {
+  sim::LogHeader h;
+  h.steps_per_second = static_cast<std::uint32_t>(scenario.steps_per_second);
+  h.seed = seed;
+  h.scenario_fingerprint = scenarios::scenario_fingerprint(scenario);
+  for (const auto& r : scenario.robots) {
+    h.robot_names.push_back(r.name);
+    h.beams.push_back(static_cast<std::uint32_t>(r.lidar.beams));
+  }
+  return h;
+}
+
+void check_log_matches(const std::string& log_path, const sim::LogHeader& log, const scenarios::Scenario& scenario) {
+  const sim::LogHeader expected = log_header(scenario, log.seed);
+  const auto fail = [&](const std::string& problem) { throw cmcl::InputError(log_path, "event log", problem); };
+  const auto list = [](const auto& items) {
+    std::ostringstream out;
+    for (std::size_t i = 0; i < items.size(); ++i) out << (i ? ", " : "") << items[i];
+    return out.str();
+  };
+  if (log.robot_names != expected.robot_names) {
+    fail("the log's robots are " + list(log.robot_names) + ", the scenario's " + list(expected.robot_names));
+  }
+  if (log.steps_per_second != expected.steps_per_second) {
+    fail("the log has " + std::to_string(log.steps_per_second) + " steps per second, the scenario " +
+         std::to_string(expected.steps_per_second));
+  }
+  if (log.beams != expected.beams) fail("the log's LiDAR beams are " + list(log.beams) + ", the scenario's " + list(expected.beams));
+  if (log.scenario_fingerprint != expected.scenario_fingerprint) {
+    fail("the log was recorded from another scenario, or another version of this one (the scenario fingerprints differ)");
+  }
+}
+
 bool scored(const RobotSummary& summary, const scenarios::RobotSpec& spec) {
   return spec.filter_init == scenarios::FilterInit::kDelocalized || summary.received_message;
 }
@@ -113,11 +147,7 @@ Run::Run(RunSpec spec) : spec_(std::move(spec)), world_(spec_.scenario) {
     } catch (const sim::LogError& e) {
       throw cmcl::InputError(*spec_.replay_log, "event log", e.what());
     }
-    if (log_->header().robot_names.size() != scenario.robots.size()) {
-      throw cmcl::InputError(*spec_.replay_log, "event log",
-                             "the log has " + std::to_string(log_->header().robot_names.size()) + " robots, the scenario " +
-                                 std::to_string(scenario.robots.size()));
-    }
+    check_log_matches(*spec_.replay_log, log_->header(), scenario);
   }
   seed_ = spec_.seed.value_or(log_ ? log_->header().seed : scenario.seed);
   particles_ = spec_.particles.value_or(scenarios::particle_count(scenario));
@@ -154,9 +184,7 @@ RunOutcome Run::execute(const std::vector<sim::EventSink*>& sinks, const std::fu
   }
   std::optional<sim::EventLogWriter> writer;
   if (spec_.record_log && !log_) {
-    std::vector<std::string> names;
-    for (const auto& r : scenario.robots) names.push_back(r.name);
-    writer.emplace(*spec_.record_log, sim::LogHeader{1, static_cast<std::uint32_t>(scenario.steps_per_second), seed_, names});
+    writer.emplace(*spec_.record_log, log_header(scenario, seed_));
     all.push_back(&*writer);
   }
   all.insert(all.end(), sinks.begin(), sinks.end());

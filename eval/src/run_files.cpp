@@ -1,15 +1,10 @@
 #include "cmcl/eval/run_files.hpp"
+#include "cmcl/output_file.hpp"
 
 #include <cstdio>
 #include <fstream>
 
 namespace cmcl::eval {
-void write_text_file(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error(path.string() + ": cannot write file");
-}
 
 namespace {
 
@@ -77,11 +72,11 @@ void write_run_folder(const std::filesystem::path& dir, const Run& run, const Ru
     if (run.runner()) sim::write_tum((dir / (robots[i].name + "_est.tum")).string(), outcome.estimates[i]);
   }
   if (run.runner()) {
-    write_text_file(dir / "exchanges.csv", exchanges_csv(run, outcome));
-    write_text_file(dir / "metrics.json", metrics_json(run, outcome, revision).dump() + "\n");
+    write_file(dir / "exchanges.csv", exchanges_csv(run, outcome));
+    write_file(dir / "metrics.json", metrics_json(run, outcome, revision).dump() + "\n");
   } else {
     sim::write_detections_csv((dir / "detections.csv").string(), outcome.detections, names);
-    write_text_file(dir / "sim.json", sim_json(run, outcome, revision).dump() + "\n");
+    write_file(dir / "sim.json", sim_json(run, outcome, revision).dump() + "\n");
   }
 }
 

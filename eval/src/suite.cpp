@@ -1,15 +1,24 @@
 #include "cmcl/eval/suite.hpp"
+#include "cmcl/output_file.hpp"
 
 #include "cmcl/eval/report.hpp"
 #include "cmcl/eval/run_files.hpp"
 #include "cmcl/input_error.hpp"
+#include "cmcl/output_file.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <atomic>
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -18,14 +27,37 @@ namespace cmcl::eval {
 namespace fs = std::filesystem;
 namespace {
 
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+/// Temporaries left by a writer that was killed (cmcl/output_file.hpp names them
+/// ".NAME.partial-..."); only called under the folder's lock, so no live writer owns them.
+void remove_partial_files(const fs::path& dir) {
+  for (const auto& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.starts_with(".") && name.find(".partial-") != std::string::npos) fs::remove(e.path());
+  }
 }
 
 }  // namespace
+
+SuiteLock::SuiteLock(const std::filesystem::path& dir) : path_(dir / ".lock") {
+  fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw cmcl::InputError(path_.string(), "", std::string("cannot open the folder's lock: ") + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    std::ifstream in(path_);
+    std::string holder;
+    std::getline(in, holder);
+    ::close(fd_);
+    throw cmcl::InputError(dir.string(), "",
+                           "another cmcl eval (process " + (holder.empty() ? std::string("unknown") : holder) +
+                               ") is writing this folder; wait for it or stop it");
+  }
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) != static_cast<ssize_t>(pid.size())) {
+    ::close(fd_);
+    throw cmcl::WriteError(path_, std::strerror(errno));
+  }
+}
+
+SuiteLock::~SuiteLock() { ::close(fd_); }  // the kernel releases the lock, also when the process dies
 
 void parallel_for(std::size_t n, int jobs, const std::function<void(std::size_t)>& work) {
   std::atomic<std::size_t> next{0};
@@ -51,16 +83,31 @@ void parallel_for(std::size_t n, int jobs, const std::function<void(std::size_t)
 
 std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::function<void(const SuiteProgress&)>& progress) {
   const fs::path dir = spec.output_dir;
+  fs::create_directories(dir);
+  const SuiteLock lock(dir);
   fs::create_directories(dir / "evaluations");
   fs::create_directories(dir / "logs");
+  remove_partial_files(dir / "evaluations");
+  remove_partial_files(dir / "logs");
   const auto files = suite_files(spec.suite, spec.paper_suite_dir);
   const auto tasks = make_tasks(files, spec.methods, spec.repeats, spec.quick, spec.shard_index, spec.shard_count);
   const auto result_file = [&](const EvaluationTask& t) { return dir / "evaluations" / (t.key() + ".csv"); };
+  // A file that does not check (cut, edited, of another version or task) is done again.
   std::vector<EvaluationTask> todo;
+  std::vector<std::string> redone;
   for (const auto& t : tasks) {
-    if (!fs::exists(result_file(t))) todo.push_back(t);
+    if (!fs::exists(result_file(t))) {
+      todo.push_back(t);
+      continue;
+    }
+    try {
+      read_evaluation_file(result_file(t).string(), t.key());
+    } catch (const cmcl::InputError& e) {
+      redone.push_back(e.what());
+      todo.push_back(t);
+    }
   }
-  SuiteProgress state{tasks.size(), tasks.size() - todo.size(), 0, ""};
+  SuiteProgress state{tasks.size(), tasks.size() - todo.size(), 0, "", redone};
   if (progress) progress(state);
 
   // The sensor data of each scenario, recorded once.
@@ -77,8 +124,7 @@ std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::functi
     std::string text = results_csv_header() + "\n";
     for (const auto& r : evaluate(task, log_of(task.scenario_file), spec.revision, spec.threads)) text += results_csv_row(r) + "\n";
     const fs::path file = result_file(task);
-    write_text_file(file.string() + ".partial", text);
-    fs::rename(file.string() + ".partial", file);  // complete results only, for resuming
+    write_file(file, text);  // atomic and synced: a resume finds complete results or none
     const std::lock_guard lock(progress_mutex);
     ++state.done;
     state.last = task.key();
@@ -88,7 +134,7 @@ std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::functi
   // The report covers the tasks of this run (a shard covers its part only).
   std::vector<EvaluationResult> results;
   for (const auto& t : tasks) {
-    auto rows = parse_results_csv(slurp(result_file(t)), result_file(t).string());
+    auto rows = read_evaluation_file(result_file(t).string(), t.key());
     results.insert(results.end(), rows.begin(), rows.end());
   }
   write_report(results, dir.string());
@@ -105,7 +151,7 @@ std::vector<EvaluationResult> stored_results(const std::string& dir) {
   std::sort(files.begin(), files.end());
   std::vector<EvaluationResult> all;
   for (const auto& f : files) {
-    auto rows = parse_results_csv(slurp(f), f.string());
+    auto rows = read_evaluation_file(f.string(), f.stem().string());
     all.insert(all.end(), rows.begin(), rows.end());
   }
   return all;
@@ -113,18 +159,30 @@ std::vector<EvaluationResult> stored_results(const std::string& dir) {
 
 std::vector<EvaluationResult> merge_suites(const std::vector<std::string>& inputs, const std::string& output_dir) {
   const fs::path dir = output_dir;
+  fs::create_directories(dir);
+  const SuiteLock lock(dir);
   fs::create_directories(dir / "evaluations");
+  // Every evaluation comes from exactly one input: a task found twice is refused, not doubled.
   std::vector<EvaluationResult> all;
-  for (const auto& in : inputs) {
-    for (auto& r : stored_results(in)) all.push_back(std::move(r));
-  }
+  std::map<std::string, std::string> source_of;
   std::map<std::string, std::string> by_task;
-  for (const auto& r : all) {
-    auto& text = by_task[r.task.key()];
-    if (text.empty()) text = results_csv_header() + "\n";
-    text += results_csv_row(r) + "\n";
+  std::set<fs::path> seen;
+  for (const auto& in : inputs) {
+    std::error_code ignored;
+    if (!seen.insert(fs::weakly_canonical(in, ignored)).second) throw cmcl::InputError(in, "", "given twice");
+    for (auto& r : stored_results(in)) {
+      const std::string key = r.task.key();
+      const auto [it, fresh] = source_of.try_emplace(key, in);
+      if (!fresh && it->second != in) {
+        throw cmcl::InputError(in, "", "evaluation " + key + " is also in " + it->second + ": merge disjoint outputs (e.g. --shard parts)");
+      }
+      auto& text = by_task[key];
+      if (text.empty()) text = results_csv_header() + "\n";
+      text += results_csv_row(r) + "\n";
+      all.push_back(std::move(r));
+    }
   }
-  for (const auto& [key, text] : by_task) write_text_file(dir / "evaluations" / (key + ".csv"), text);
+  for (const auto& [key, text] : by_task) write_file(dir / "evaluations" / (key + ".csv"), text);
   write_report(all, dir.string());
   return all;
 }

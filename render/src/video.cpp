@@ -1,5 +1,7 @@
 #include "cmcl/render/video.hpp"
 
+#include "cmcl/output_file.hpp"
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -7,12 +9,21 @@
 #include <iostream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace cmcl::render {
 namespace {
 
 std::string with_extension(const std::string& path, const char* extension) {
   return std::filesystem::path(path).replace_extension(extension).string();
+}
+
+/// The hidden name a video is encoded under until close(); it keeps the extension, which
+/// chooses the container.
+std::string partial_name(const std::string& path) {
+  const std::filesystem::path p(path);
+  return (p.parent_path() / ("." + p.stem().string() + ".partial" + p.extension().string())).string();
 }
 
 std::string size_text(cv::Size s) { return std::to_string(s.width) + " x " + std::to_string(s.height); }
@@ -23,13 +34,13 @@ void save_png(const std::string& path, const cv::Mat& image) {
   if (image.empty() || image.depth() != CV_8U) {
     throw std::runtime_error("save_png: " + path + ": expected a non-empty 8-bit image");
   }
-  bool written = false;
+  std::vector<unsigned char> bytes;
   try {
-    written = cv::imwrite(path, image);
+    if (!cv::imencode(".png", image, bytes)) throw std::runtime_error("save_png: " + path + ": cannot encode the image");
   } catch (const cv::Exception& e) {
     throw std::runtime_error("save_png: " + path + ": " + e.what());
   }
-  if (!written) throw std::runtime_error("save_png: cannot write " + path);
+  write_file(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), Durability::kAtomic);
 }
 
 std::string VideoWriter::open(const std::string& path, double fps, cv::Size frame_size) {
@@ -47,15 +58,16 @@ std::string VideoWriter::open(const std::string& path, double fps, cv::Size fram
   frames_ = 0;
 
   // MPEG-4 part 2 in an MP4 container first, Motion-JPEG in AVI (OpenCV's own encoder) second.
+  // Both are written under a hidden name and renamed into place by close().
   const std::string mp4 = with_extension(path, ".mp4");
-  if (writer_.open(mp4, cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, encoded_size_, true)) {
+  if (writer_.open(partial_name(mp4), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, encoded_size_, true)) {
     path_ = mp4;
     return path_;
   }
   const std::string avi = with_extension(path, ".avi");
   std::cerr << "VideoWriter: cannot encode MP4 ('mp4v') to " << mp4 << ", the codec is probably missing; writing Motion-JPEG to " << avi
             << " instead\n";
-  if (writer_.open(avi, cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, encoded_size_, true)) {
+  if (writer_.open(partial_name(avi), cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, encoded_size_, true)) {
     path_ = avi;
     return path_;
   }
@@ -85,7 +97,25 @@ void VideoWriter::write(const cv::Mat& frame) {
 }
 
 void VideoWriter::close() {
-  if (writer_.isOpened()) writer_.release();
+  if (!writer_.isOpened()) return;
+  writer_.release();
+  const std::string partial = partial_name(path_);
+  std::error_code error;
+  const auto bytes = std::filesystem::file_size(partial, error);
+  if (error || bytes == 0) {
+    std::filesystem::remove(partial, error);
+    throw WriteError(path_, error ? error.message() : "the encoder wrote nothing (is the disk full?)");
+  }
+  std::filesystem::rename(partial, path_, error);
+  if (error) throw WriteError(path_, error.message());
+}
+
+VideoWriter::~VideoWriter() {
+  // Closing can fail; here it must not throw, so the partial file is removed instead.
+  if (!writer_.isOpened()) return;
+  writer_.release();
+  std::error_code ignored;
+  std::filesystem::remove(partial_name(path_), ignored);
 }
 
 }  // namespace cmcl::render

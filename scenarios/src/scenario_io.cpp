@@ -1,4 +1,5 @@
 #include "cmcl/scenarios/scenario_io.hpp"
+#include "cmcl/output_file.hpp"
 
 #include "cmcl/world/distance_field.hpp"
 #include "cmcl/input_error.hpp"
@@ -199,7 +200,7 @@ std::optional<YamlNode> find_in(const YamlNode& robot, const char* block, const 
   throw InputError(robot.file(), robot.line(), robot.key() + "." + block + "." + key, "the default " + problem);
 }
 
-bool valid_robot_name(const std::string& name) {
+bool valid_name(const std::string& name) {
   return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
     return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
   });
@@ -208,7 +209,7 @@ bool valid_robot_name(const std::string& name) {
 /// The checks across keys of one robot; defaults take part, so a problem may be with a key the
 /// file omits.
 void check_robot(const YamlNode& node, const RobotSpec& robot, int steps_per_second) {
-  if (!valid_robot_name(robot.name)) node["name"].fail("expected a name of letters, digits, '_' or '-', got '" + robot.name + "'");
+  if (!valid_name(robot.name)) node["name"].fail("expected a name of letters, digits, '_' or '-', got '" + robot.name + "'");
   for (const auto& [block, rate_hz] : {std::pair{"lidar", robot.lidar.rate_hz}, std::pair{"camera", robot.camera.rate_hz}}) {
     if (steps_per_second % rate_hz != 0) {
       fail_at(node, block, "rate_hz",
@@ -299,12 +300,23 @@ LoadedScenario read_scenario(const YamlNode& root, const std::string& file, cons
   schema::ScenarioFields::fields(reader, s);
   reader.check_keys();
 
+  // The name becomes file names and CSV fields: the characters of robot names only.
   if (const auto name = root.find("name")) {
-    const bool control =
-        std::any_of(s.name.begin(), s.name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
-    if (s.name.empty() || control) name->fail("expected a non-empty name on one line");
+    if (!valid_name(s.name)) name->fail("expected a name of letters, digits, '_' or '-', got '" + s.name + "'");
   } else {
     s.name = std::filesystem::path(file).stem().string();
+    if (!valid_name(s.name)) {
+      throw InputError(file, "name",
+                       "the file name gives the scenario name '" + s.name +
+                           "', which is not letters, digits, '_' or '-': give a name: or rename the file");
+    }
+  }
+  if (s.steps_per_second % kSampleRateHz != 0) {
+    const auto at = root.find("steps_per_second");
+    const std::string problem = "expected a multiple of " + std::to_string(kSampleRateHz) + " (the metrics sample every robot at " +
+                                std::to_string(kSampleRateHz) + " Hz), got " + std::to_string(s.steps_per_second);
+    if (at) at->fail(problem);
+    throw InputError(file, "steps_per_second", problem);
   }
   const YamlNode environment = root["environment"];
   if (s.environment.empty()) environment.fail("expected env1, env2, env3 or a map path, got ''");
@@ -454,12 +466,15 @@ std::string write_scenario(const Scenario& s) {
   return std::string(out.c_str()) + "\n";
 }
 
-void save_scenario(const Scenario& scenario, const std::string& path) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError(path, "", "cannot write file");
-  out << write_scenario(scenario);
-  out.close();
-  if (!out) throw InputError(path, "", "cannot write file");
+void save_scenario(const Scenario& scenario, const std::string& path) { write_file(path, write_scenario(scenario)); }
+
+std::uint64_t scenario_fingerprint(const Scenario& scenario) {
+  Scenario simulated = scenario;
+  simulated.name.clear();
+  simulated.particles = 0;
+  std::uint64_t hash = 14695981039346656037ull;
+  for (const char c : write_scenario(simulated)) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  return hash;
 }
 
 int particle_count(const Scenario& scenario) {

@@ -1,15 +1,22 @@
 #include "cmcl/sim/event_log.hpp"
 
+#include <array>
 #include <bit>
+#include <cmath>
 #include <cstring>
+#include <fstream>
 #include <iterator>
 
 namespace cmcl::sim {
 namespace {
 
 constexpr char kMagic[8] = {'C', 'M', 'C', 'L', 'L', 'O', 'G', '\0'};
-constexpr std::uint32_t kVersion = 1;
-enum class Record : std::uint8_t { kGroundTruth = 1, kOdometry = 2, kScan = 3, kDetection = 4, kStepEnd = 5 };
+constexpr std::uint32_t kVersion = 2;
+enum class Record : std::uint8_t { kGroundTruth = 1, kOdometry = 2, kScan = 3, kDetection = 4, kStepEnd = 5, kEnd = 6 };
+constexpr std::size_t kBlockBytes = 1u << 20;       ///< a block is written once it holds this much, at a step end
+constexpr std::uint32_t kMaxBlockBytes = 1u << 26;  ///< what the reader accepts
+constexpr std::uint32_t kMaxRobots = 1024;
+constexpr std::uint32_t kMaxBeams = 100000;
 
 // Little-endian primitives, whatever the host.
 template <class T>
@@ -32,8 +39,12 @@ void put_pose(std::vector<char>& out, const localization::Pose2& p) {
 
 class Cursor {
  public:
-  Cursor(const std::vector<char>& bytes, std::size_t offset, const std::string& path) : bytes_(bytes), pos_(offset), path_(path) {}
-  bool at_end() const { return pos_ == bytes_.size(); }
+  Cursor(const std::vector<char>& bytes, std::size_t offset, const std::string& path)
+      : bytes_(bytes), pos_(offset), end_(bytes.size()), path_(path) {}
+  bool at_end() const { return pos_ == end_; }
+  /// Reads stop at `end` (a block's end) until the limit is lifted by another call.
+  void limit(std::size_t end) { end_ = end; }
+  const char* data() const { return bytes_.data() + pos_; }
   std::size_t position() const { return pos_; }
   template <class T>
   T get() {
@@ -58,92 +69,121 @@ class Cursor {
     pos_ += n;
   }
   void need(std::size_t n) const {
-    if (bytes_.size() - pos_ < n) fail("truncated");
+    if (end_ - pos_ < n) fail("truncated");
   }
-  [[noreturn]] void fail(const std::string& what) const {
-    throw LogError(path_ + ": byte " + std::to_string(pos_) + ": " + what + ", expected a cmcl event log (version " +
+  [[noreturn]] void fail(const std::string& what) const { fail_at(pos_, what); }
+  [[noreturn]] void fail_at(std::size_t at, const std::string& what) const {
+    throw LogError(path_ + ": byte " + std::to_string(at) + ": " + what + ", expected a cmcl event log (version " +
                    std::to_string(kVersion) + ")");
   }
 
  private:
   const std::vector<char>& bytes_;
   std::size_t pos_;
+  std::size_t end_;
   const std::string& path_;
 };
 
+std::uint32_t checksum(const std::vector<char>& bytes, std::size_t from, std::size_t to) {
+  return crc32(std::string_view(bytes.data() + from, to - from));
+}
+
+bool finite(const localization::Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
+
 }  // namespace
 
-EventLogWriter::EventLogWriter(const std::string& path, const LogHeader& header) : out_(path, std::ios::binary), path_(path) {
-  if (!out_) throw std::runtime_error(path + ": cannot write the event log");
-  buffer_.reserve(1u << 21);
-  for (char c : kMagic) buffer_.push_back(c);
-  put(buffer_, kVersion);
-  put(buffer_, header.steps_per_second);
-  put(buffer_, header.seed);
-  put(buffer_, static_cast<std::uint32_t>(header.robot_names.size()));
-  for (const auto& name : header.robot_names) {
-    put(buffer_, static_cast<std::uint16_t>(name.size()));
-    buffer_.insert(buffer_.end(), name.begin(), name.end());
-  }
+std::uint32_t crc32(std::string_view bytes) {
+  static const std::array<std::uint32_t, 256> table = [] {
+    std::array<std::uint32_t, 256> t{};
+    for (std::uint32_t i = 0; i < 256; ++i) {
+      std::uint32_t c = i;
+      for (int k = 0; k < 8; ++k) c = (c & 1u) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
+      t[i] = c;
+    }
+    return t;
+  }();
+  std::uint32_t c = 0xFFFFFFFFu;
+  for (const char b : bytes) c = table[(c ^ static_cast<unsigned char>(b)) & 0xFFu] ^ (c >> 8);
+  return c ^ 0xFFFFFFFFu;
 }
 
-EventLogWriter::~EventLogWriter() {
-  if (out_.is_open()) {
-    flush_buffer();
-    out_.close();
+EventLogWriter::EventLogWriter(const std::string& path, const LogHeader& header) : out_(path) {
+  std::vector<char> head;
+  for (char c : kMagic) head.push_back(c);
+  put(head, kVersion);
+  put(head, header.steps_per_second);
+  put(head, header.seed);
+  put(head, header.scenario_fingerprint);
+  put(head, static_cast<std::uint32_t>(header.robot_names.size()));
+  for (std::size_t i = 0; i < header.robot_names.size(); ++i) {
+    const std::string& name = header.robot_names[i];
+    put(head, static_cast<std::uint16_t>(name.size()));
+    head.insert(head.end(), name.begin(), name.end());
+    put(head, i < header.beams.size() ? header.beams[i] : std::uint32_t{0});
   }
+  put(head, checksum(head, 0, head.size()));
+  out_.write(std::string_view(head.data(), head.size()));
+  block_.reserve(kBlockBytes + (1u << 16));
 }
 
-void EventLogWriter::flush_buffer() {
-  out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
-  buffer_.clear();
+/// A block: its length and CRC-32, then its records.
+void EventLogWriter::flush_block() {
+  if (block_.empty()) return;
+  std::vector<char> prefix;
+  put(prefix, static_cast<std::uint32_t>(block_.size()));
+  put(prefix, checksum(block_, 0, block_.size()));
+  out_.write(std::string_view(prefix.data(), prefix.size()));
+  out_.write(std::string_view(block_.data(), block_.size()));
+  block_.clear();
 }
 
 void EventLogWriter::close() {
-  flush_buffer();
-  out_.close();
-  if (!out_) throw std::runtime_error(path_ + ": writing the event log failed");
+  put(block_, static_cast<std::uint8_t>(Record::kEnd));
+  put(block_, steps_);
+  flush_block();
+  out_.commit();
 }
 
 void EventLogWriter::on_ground_truth(std::int64_t step, int robot, const localization::Pose2& p) {
-  put(buffer_, static_cast<std::uint8_t>(Record::kGroundTruth));
-  put(buffer_, step);
-  put(buffer_, static_cast<std::uint16_t>(robot));
-  put_pose(buffer_, p);
+  put(block_, static_cast<std::uint8_t>(Record::kGroundTruth));
+  put(block_, step);
+  put(block_, static_cast<std::uint16_t>(robot));
+  put_pose(block_, p);
 }
 
 void EventLogWriter::on_odometry(std::int64_t step, int robot, const localization::Pose2& p) {
-  put(buffer_, static_cast<std::uint8_t>(Record::kOdometry));
-  put(buffer_, step);
-  put(buffer_, static_cast<std::uint16_t>(robot));
-  put_pose(buffer_, p);
+  put(block_, static_cast<std::uint8_t>(Record::kOdometry));
+  put(block_, step);
+  put(block_, static_cast<std::uint16_t>(robot));
+  put_pose(block_, p);
 }
 
 void EventLogWriter::on_scan(std::int64_t step, int robot, const robots::Scan& scan) {
-  put(buffer_, static_cast<std::uint8_t>(Record::kScan));
-  put(buffer_, step);
-  put(buffer_, static_cast<std::uint16_t>(robot));
-  put_double(buffer_, scan.angle_min_rad);
-  put_double(buffer_, scan.angle_increment_rad);
-  put_double(buffer_, scan.range_max_m);
-  put(buffer_, static_cast<std::uint32_t>(scan.ranges_m.size()));
-  for (float r : scan.ranges_m) put_float(buffer_, r);
-  for (std::uint8_t h : scan.hit) put(buffer_, h);
+  put(block_, static_cast<std::uint8_t>(Record::kScan));
+  put(block_, step);
+  put(block_, static_cast<std::uint16_t>(robot));
+  put_double(block_, scan.angle_min_rad);
+  put_double(block_, scan.angle_increment_rad);
+  put_double(block_, scan.range_max_m);
+  put(block_, static_cast<std::uint32_t>(scan.ranges_m.size()));
+  for (float r : scan.ranges_m) put_float(block_, r);
+  for (std::uint8_t h : scan.hit) put(block_, h);
 }
 
 void EventLogWriter::on_detection(std::int64_t step, const Detection& d) {
-  put(buffer_, static_cast<std::uint8_t>(Record::kDetection));
-  put(buffer_, step);
-  put(buffer_, static_cast<std::uint16_t>(d.observer));
-  put(buffer_, static_cast<std::uint16_t>(d.target));
-  put_double(buffer_, d.measurement.range_m);
-  put_double(buffer_, d.measurement.bearing_rad);
+  put(block_, static_cast<std::uint8_t>(Record::kDetection));
+  put(block_, step);
+  put(block_, static_cast<std::uint16_t>(d.observer));
+  put(block_, static_cast<std::uint16_t>(d.target));
+  put_double(block_, d.measurement.range_m);
+  put_double(block_, d.measurement.bearing_rad);
 }
 
 void EventLogWriter::on_step_end(std::int64_t step) {
-  put(buffer_, static_cast<std::uint8_t>(Record::kStepEnd));
-  put(buffer_, step);
-  if (buffer_.size() > (1u << 20)) flush_buffer();
+  put(block_, static_cast<std::uint8_t>(Record::kStepEnd));
+  put(block_, step);
+  steps_ = step + 1;
+  if (block_.size() >= kBlockBytes) flush_block();
 }
 
 EventLogReader::EventLogReader(const std::string& path) : path_(path) {
@@ -157,68 +197,122 @@ EventLogReader::EventLogReader(const std::string& path) : path_(path) {
   header_.version = h.get<std::uint32_t>();
   if (header_.version != kVersion) h.fail("unsupported version " + std::to_string(header_.version));
   header_.steps_per_second = h.get<std::uint32_t>();
-  if (header_.steps_per_second == 0) h.fail("zero steps per second");
+  if (header_.steps_per_second == 0 || header_.steps_per_second > 10000) h.fail("steps per second not in [1, 10000]");
   header_.seed = h.get<std::uint64_t>();
+  header_.scenario_fingerprint = h.get<std::uint64_t>();
   const auto count = h.get<std::uint32_t>();
-  if (count > 1024) h.fail("implausible robot count");
+  if (count == 0 || count > kMaxRobots) h.fail("robot count " + std::to_string(count) + " not in [1, " + std::to_string(kMaxRobots) + "]");
   for (std::uint32_t i = 0; i < count; ++i) {
     const auto len = h.get<std::uint16_t>();
     h.need(len);
-    header_.robot_names.emplace_back(bytes_.data() + h.position(), len);
+    header_.robot_names.emplace_back(h.data(), len);
     h.skip(len);
+    const auto beams = h.get<std::uint32_t>();
+    if (beams == 0 || beams > kMaxBeams) h.fail("beam count " + std::to_string(beams) + " not in [1, " + std::to_string(kMaxBeams) + "]");
+    header_.beams.push_back(beams);
   }
+  const std::size_t header_end = h.position();
+  if (h.get<std::uint32_t>() != checksum(bytes_, 0, header_end)) h.fail_at(header_end, "header checksum mismatch");
   body_offset_ = h.position();
+  walk(nullptr);  // the whole log is checked before anything is replayed
 }
 
-void EventLogReader::replay(EventSink& sink) const {
+void EventLogReader::replay(EventSink& sink) const { walk(&sink); }
+
+void EventLogReader::walk(EventSink* sink) const {
   Cursor c(bytes_, body_offset_, path_);
   const auto robots = static_cast<int>(header_.robot_names.size());
-  const auto robot_index = [&](std::uint16_t r) {
-    if (r >= robots) c.fail("robot index " + std::to_string(r) + " out of range");
-    return static_cast<int>(r);
-  };
-  while (!c.at_end()) {
-    const auto type = static_cast<Record>(c.get<std::uint8_t>());
-    const auto step = c.get<std::int64_t>();
-    switch (type) {
-      case Record::kGroundTruth: {
-        const int r = robot_index(c.get<std::uint16_t>());
-        sink.on_ground_truth(step, r, c.get_pose());
-        break;
+  std::int64_t step = 0;  // of the records until the next step end
+  bool ended = false;
+  while (!ended) {
+    // A block: length, CRC-32, records.
+    c.limit(bytes_.size());
+    if (c.at_end()) c.fail("truncated: the log has no end record");
+    const auto length = c.get<std::uint32_t>();
+    const auto crc = c.get<std::uint32_t>();
+    const std::size_t start = c.position();
+    if (length == 0 || length > kMaxBlockBytes) c.fail_at(start - 8, "block length " + std::to_string(length) + " out of range");
+    c.need(length);
+    if (checksum(bytes_, start, start + length) != crc) c.fail_at(start - 8, "block checksum mismatch");
+    c.limit(start + length);
+    while (!c.at_end()) {
+      if (ended) c.fail("records after the end record");
+      const std::size_t at = c.position();
+      const auto type = static_cast<Record>(c.get<std::uint8_t>());
+      const auto record_step = c.get<std::int64_t>();
+      if (record_step != step) c.fail_at(at, "step " + std::to_string(record_step) + ", expected " + std::to_string(step));
+      const auto robot_index = [&](std::uint16_t r) {
+        if (r >= robots) c.fail("robot index " + std::to_string(r) + " out of range");
+        return static_cast<int>(r);
+      };
+      switch (type) {
+        case Record::kGroundTruth:
+        case Record::kOdometry: {
+          const int r = robot_index(c.get<std::uint16_t>());
+          const localization::Pose2 p = c.get_pose();
+          if (!finite(p)) c.fail("a pose that is not finite");
+          if (sink && type == Record::kGroundTruth) sink->on_ground_truth(step, r, p);
+          if (sink && type == Record::kOdometry) sink->on_odometry(step, r, p);
+          break;
+        }
+        case Record::kScan: {
+          const int r = robot_index(c.get<std::uint16_t>());
+          robots::Scan scan;
+          scan.angle_min_rad = c.get_double();
+          scan.angle_increment_rad = c.get_double();
+          scan.range_max_m = c.get_double();
+          if (!std::isfinite(scan.angle_min_rad) || !std::isfinite(scan.angle_increment_rad) || !(scan.range_max_m > 0.0) ||
+              !std::isfinite(scan.range_max_m)) {
+            c.fail("scan angles or maximum range not finite and positive");
+          }
+          const auto n = c.get<std::uint32_t>();
+          if (n != header_.beams[static_cast<std::size_t>(r)]) {
+            c.fail("a scan of " + std::to_string(n) + " beams, the header says " +
+                   std::to_string(header_.beams[static_cast<std::size_t>(r)]));
+          }
+          c.need(static_cast<std::size_t>(n) * 5);
+          scan.ranges_m.resize(n);
+          scan.hit.resize(n);
+          const auto range_max = static_cast<float>(scan.range_max_m);
+          for (auto& v : scan.ranges_m) {
+            v = c.get_float();
+            if (!(v >= 0.0f && v <= range_max)) c.fail("a range outside [0, maximum range]");
+          }
+          for (auto& hit : scan.hit) {
+            hit = c.get<std::uint8_t>();
+            if (hit > 1) c.fail("a hit flag other than 0 or 1");
+          }
+          if (sink) sink->on_scan(step, r, scan);
+          break;
+        }
+        case Record::kDetection: {
+          Detection d;
+          d.observer = robot_index(c.get<std::uint16_t>());
+          d.target = robot_index(c.get<std::uint16_t>());
+          if (d.observer == d.target) c.fail("a robot detecting itself");
+          d.measurement.range_m = c.get_double();
+          d.measurement.bearing_rad = c.get_double();
+          if (!(d.measurement.range_m >= 0.0) || !std::isfinite(d.measurement.range_m) || !std::isfinite(d.measurement.bearing_rad)) {
+            c.fail("a detection range or bearing that is not finite and non-negative");
+          }
+          if (sink) sink->on_detection(step, d);
+          break;
+        }
+        case Record::kStepEnd:
+          if (sink) sink->on_step_end(step);
+          ++step;
+          break;
+        case Record::kEnd:
+          // Its step field is the number of steps, which the walk has just counted.
+          ended = true;
+          break;
+        default: c.fail_at(at, "unknown record type " + std::to_string(static_cast<int>(type)));
       }
-      case Record::kOdometry: {
-        const int r = robot_index(c.get<std::uint16_t>());
-        sink.on_odometry(step, r, c.get_pose());
-        break;
-      }
-      case Record::kScan: {
-        const int r = robot_index(c.get<std::uint16_t>());
-        robots::Scan scan;
-        scan.angle_min_rad = c.get_double();
-        scan.angle_increment_rad = c.get_double();
-        scan.range_max_m = c.get_double();
-        const auto n = c.get<std::uint32_t>();
-        c.need(static_cast<std::size_t>(n) * 5);
-        scan.ranges_m.resize(n);
-        scan.hit.resize(n);
-        for (auto& v : scan.ranges_m) v = c.get_float();
-        for (auto& h : scan.hit) h = c.get<std::uint8_t>();
-        sink.on_scan(step, r, scan);
-        break;
-      }
-      case Record::kDetection: {
-        Detection d;
-        d.observer = robot_index(c.get<std::uint16_t>());
-        d.target = robot_index(c.get<std::uint16_t>());
-        d.measurement.range_m = c.get_double();
-        d.measurement.bearing_rad = c.get_double();
-        sink.on_detection(step, d);
-        break;
-      }
-      case Record::kStepEnd: sink.on_step_end(step); break;
-      default: c.fail("unknown record type " + std::to_string(static_cast<int>(type)));
     }
   }
+  c.limit(bytes_.size());
+  if (!c.at_end()) c.fail("bytes after the end of the log");
+  if (step == 0) c.fail("a log without steps");
 }
 
 }  // namespace cmcl::sim

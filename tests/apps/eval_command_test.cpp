@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 namespace cmcl::apps {
@@ -64,6 +65,67 @@ TEST(EvalCommand, ShardsMergedEqualASingleRunAndRunsResume) {
   ASSERT_EQ(again.exit_code, 0);
   EXPECT_NE(again.err.find("4 already done"), std::string::npos) << again.err;
   EXPECT_EQ(results_without_wall_time(whole.path() / "results.csv"), expected);
+}
+
+TEST(EvalCommand, BrokenFilesAreRedoneOrRefusedAndNothingIsDoubled) {
+  testing::TempDir suite, whole, one, two, scratch;
+  std::filesystem::copy_file(std::string(CMCL_SOURCE_DIR) + "/scenarios/suites/paper/env3/env3_01.yaml", suite.path() / "env3_01.yaml");
+  const std::string common = "eval --suite " + suite.path().string() + " --methods mcl,thinning --repeats 1 --jobs 1 ";
+  ASSERT_EQ(run_cmcl(common + "-o " + whole.path().string()).exit_code, 0);
+  ASSERT_EQ(run_cmcl(common + "--shard 1/2 -o " + one.path().string()).exit_code, 0);
+  const std::string expected = results_without_wall_time(whole.path() / "results.csv");
+
+  // Merging an output with itself, or outputs that share an evaluation, is refused.
+  const auto twice = run_cmcl("eval merge " + one.path().string() + " " + one.path().string() + " -o " + scratch.path().string());
+  EXPECT_EQ(twice.exit_code, 2);
+  EXPECT_NE(twice.err.find("given twice"), std::string::npos) << twice.err;
+  const auto overlap = run_cmcl("eval merge " + whole.path().string() + " " + one.path().string() + " -o " + scratch.path().string());
+  EXPECT_EQ(overlap.exit_code, 2);
+  EXPECT_NE(overlap.err.find("is also in"), std::string::npos) << overlap.err;
+
+  // A cut file and a file of another task are done again on resume; the results do not change.
+  const auto evaluations = whole.path() / "evaluations";
+  const auto mcl = evaluations / "env3_01__mcl__r0.csv";
+  const auto thinning = evaluations / "env3_01__thinning__r0.csv";
+  const std::string thinning_rows = testing::file_bytes(thinning);
+  std::ofstream(mcl, std::ios::trunc) << thinning_rows.substr(0, thinning_rows.find('\n') + 1);  // the header only
+  std::ofstream(thinning, std::ios::trunc) << testing::file_bytes(one.path() / "evaluations" / "env3_01__mcl__r0.csv");
+  const auto resumed = run_cmcl(common + "-o " + whole.path().string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("env3_01__mcl__r0.csv: no results rows"), std::string::npos) << resumed.err;
+  EXPECT_NE(resumed.err.find("a row of evaluation env3_01__mcl__r0, expected env3_01__thinning__r0"), std::string::npos) << resumed.err;
+  EXPECT_NE(resumed.err.find("0 already done"), std::string::npos) << resumed.err;
+  EXPECT_EQ(results_without_wall_time(whole.path() / "results.csv"), expected);
+
+  // A flipped byte in the recorded log is found before anything is replayed.
+  const auto log = whole.path() / "logs" / "env3_01.log";
+  std::string bytes = testing::file_bytes(log);
+  bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x10);
+  std::ofstream(log, std::ios::binary | std::ios::trunc) << bytes;
+  std::filesystem::remove(mcl);
+  const auto corrupt = run_cmcl(common + "-o " + whole.path().string());
+  EXPECT_EQ(corrupt.exit_code, 2);
+  EXPECT_NE(corrupt.err.find("checksum mismatch"), std::string::npos) << corrupt.err;
+  EXPECT_FALSE(std::filesystem::exists(mcl));
+}
+
+TEST(EvalCommand, KilledThenResumedGivesTheSameResults) {
+  testing::TempDir suite, whole, killed;
+  std::filesystem::copy_file(std::string(CMCL_SOURCE_DIR) + "/scenarios/suites/paper/env3/env3_01.yaml", suite.path() / "env3_01.yaml");
+  const std::string common = "eval --suite " + suite.path().string() + " --methods mcl,thinning,naive --repeats 2 --jobs 2 ";
+  ASSERT_EQ(run_cmcl(common + "-o " + whole.path().string()).exit_code, 0);
+  // kill -9 at three moments: while the log is recorded, during the evaluations, near the end.
+  for (const char* after : {"0.3", "1.5", "3"}) {
+    const std::string command =
+        "timeout -s KILL " + std::string(after) + " " + CMCL_BINARY + " " + common + "-o " + killed.path().string() + " >/dev/null 2>&1";
+    [[maybe_unused]] const int status = std::system(command.c_str());
+  }
+  const auto resumed = run_cmcl(common + "-o " + killed.path().string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_EQ(results_without_wall_time(killed.path() / "results.csv"), results_without_wall_time(whole.path() / "results.csv"));
+  for (const auto& e : std::filesystem::recursive_directory_iterator(killed.path())) {
+    EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << "left over: " << e.path();
+  }
 }
 
 TEST(EvalCommand, BadOptionsExitTwo) {

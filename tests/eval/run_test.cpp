@@ -96,14 +96,5 @@ TEST(Run, EvaluationScoresEveryDelocalizedOrInformedRobot) {
   }
 }
 
-TEST(RunFiles, AWriteThatDoesNotReachTheDiskThrows) {
-  // /dev/full takes the open and fails the write; a short text fails only when it is flushed.
-  EXPECT_THROW(write_text_file("/dev/full", "x"), std::runtime_error);
-  EXPECT_THROW(write_text_file("/dev/full", std::string(1 << 20, 'x')), std::runtime_error);
-  testing::TempDir dir;
-  write_text_file(dir.file("ok.txt"), "text");
-  EXPECT_EQ(testing::file_bytes(dir.file("ok.txt")), "text");
-}
-
 }  // namespace
 }  // namespace cmcl::eval

@@ -1,10 +1,12 @@
 #include "cmcl/scenarios/scenario_io.hpp"
+#include "cmcl/output_file.hpp"
 #include "cmcl/input_error.hpp"
 #include "temp_dir.hpp"
 
 #include "invalid_corpus.hpp"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 #include <fstream>
@@ -228,7 +230,7 @@ TEST(ScenarioIo, MapPathsAreRelativeToTheScenarioFile) {
   const Scenario s = load_scenario(valid("own_map.yaml"));
   EXPECT_EQ(s.environment, "maps/two_rooms.yaml");
   EXPECT_TRUE(std::filesystem::equivalent(s.map_path, kData / "valid" / "maps" / "two_rooms.yaml"));
-  EXPECT_EQ(s.name, "through the door");
+  EXPECT_EQ(s.name, "through_the_door");
   EXPECT_EQ(s.seed, 18446744073709551615u);
   EXPECT_EQ(s.steps_per_second, 30);
   EXPECT_EQ(particle_count(s), 10000);
@@ -244,7 +246,7 @@ TEST(ScenarioIo, MapPathsAreRelativeToTheScenarioFile) {
 /// A scenario with a value other than the default in every field of every block.
 Scenario unusual_scenario() {
   Scenario s;
-  s.name = "round trip";
+  s.name = "round_trip";
   s.environment = "env1";
   s.map_path = world::resolve_map_path("env1");
   s.seed = 9007199254740993u;  // 2^53 + 1: not a double
@@ -287,7 +289,7 @@ TEST(ScenarioIo, WriteThenLoadIsIdentical) {
   EXPECT_NE(text.find("fov_deg: 270,"), std::string::npos) << text;
   EXPECT_NE(text.find("fov_rad: 1.2345,"), std::string::npos) << text;
   EXPECT_NE(text.find("seed: 9007199254740993\n"), std::string::npos) << text;
-  EXPECT_NE(text.find("name: round trip\n"), std::string::npos) << text;
+  EXPECT_NE(text.find("name: round_trip\n"), std::string::npos) << text;
 }
 
 TEST(ScenarioIo, DefaultsAreWrittenInFullAndInDegrees) {
@@ -333,7 +335,7 @@ TEST(ScenarioIo, StringsThatNeedQuotingRoundTrip) {
   std::filesystem::create_directories(dir.path() / "my maps");
   std::filesystem::copy_file(kData / "valid" / "maps" / "two_rooms.yaml", dir.path() / "my maps" / "two rooms: #1.yaml");
   Scenario s;
-  s.name = "run #1: \"A\" \\ B, [x]";
+  s.name = "quoted";
   s.environment = "my maps/two rooms: #1.yaml";
   s.map_path = dir.file("my maps/two rooms: #1.yaml");
   s.seed = 3;
@@ -344,13 +346,11 @@ TEST(ScenarioIo, StringsThatNeedQuotingRoundTrip) {
   s.robots = {r};
   save_scenario(s, dir.file("quoted.yaml"));
   expect_identical(s, load_scenario(dir.file("quoted.yaml")));
-  // Names that YAML would read as another type or as syntax, written through the emitter.
-  for (const char* name : {"null", "~", "NULL", "true", "1e3", "- x", "#x", "a: b", "'q'", "{x}", "*alias", "&anchor", "!tag", "%x", "@x",
-                           "`x", " lead", "trail ", "\xc3\xa9 \xc3\xbc"}) {
-    s.name = name;
-    save_scenario(s, dir.file("quoted.yaml"));
-    SCOPED_TRACE(name);
-    expect_identical(s, load_scenario(dir.file("quoted.yaml")));
+  // Paths that YAML would read as another type or as syntax, written through the emitter.
+  for (const char* environment : {"null", "~", "NULL", "true", "1e3", "- x", "#x", "a: b", "'q'", "{x}", "*alias", "&anchor", "!tag", "%x",
+                                  "@x", "`x", " lead", "trail ", "\xc3\xa9 \xc3\xbc"}) {
+    s.environment = environment;
+    EXPECT_EQ(YAML::Load(write_scenario(s))["environment"].as<std::string>(), environment);
   }
 }
 
@@ -366,9 +366,9 @@ TEST(ScenarioIo, ParticleCountFollowsThePaper) {
   }
 }
 
-TEST(ScenarioIo, UnwritablePathIsAnInputError) {
+TEST(ScenarioIo, UnwritablePathIsAWriteError) {
   TempDir dir;
-  EXPECT_THROW(save_scenario(unusual_scenario(), dir.file("no/such/folder/s.yaml")), cmcl::InputError);
+  EXPECT_THROW(save_scenario(unusual_scenario(), dir.file("no/such/folder/s.yaml")), cmcl::WriteError);
 }
 
 }  // namespace

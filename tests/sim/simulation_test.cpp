@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -86,6 +87,15 @@ TEST(Simulation, SameSeedSameEventsDifferentSeedSameGroundTruth) {
   EXPECT_EQ(ground_truth(a), ground_truth(c));
 }
 
+LogHeader header_of(const scenarios::Scenario& scenario, std::uint64_t seed) {
+  LogHeader h{2, static_cast<std::uint32_t>(scenario.steps_per_second), seed, 0, {}, {}};
+  for (const auto& r : scenario.robots) {
+    h.robot_names.push_back(r.name);
+    h.beams.push_back(static_cast<std::uint32_t>(r.lidar.beams));
+  }
+  return h;
+}
+
 TEST(Simulation, EventLogReplaysTheSameStream) {
   const auto scenario = testing::two_robots_env1(9, 8.0);
   const SimWorld world(scenario);
@@ -93,7 +103,7 @@ TEST(Simulation, EventLogReplaysTheSameStream) {
   Transcript live;
   {
     Simulation sim(world, 9);
-    EventLogWriter log(dir.file("events.log"), {1, 60, 9, {"A", "B"}});
+    EventLogWriter log(dir.file("events.log"), header_of(scenario, 9));
     FanOut both({&live, &log});
     sim.run(both);
     log.close();
@@ -106,33 +116,113 @@ TEST(Simulation, EventLogReplaysTheSameStream) {
   EXPECT_EQ(live.str(), replayed.str());
 }
 
-TEST(EventLog, CorruptOrTruncatedLogsAreRejected) {
-  const auto scenario = testing::two_robots_env1(2, 1.0);
-  const SimWorld world(scenario);
-  testing::TempDir dir;
-  {
-    Simulation sim(world, 2);
-    EventLogWriter log(dir.file("events.log"), {1, 60, 2, {"A", "B"}});
-    sim.run(log);
-    log.close();
+TEST(EventLog, Crc32MatchesTheStandardCheckValue) {
+  EXPECT_EQ(crc32("123456789"), 0xCBF43926u);  // the check value of CRC-32/ISO-HDLC
+  EXPECT_EQ(crc32(""), 0u);
+}
+
+/// A short recorded log's bytes, and a way to try others.
+class EventLogBytes : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto scenario = testing::two_robots_env1(2, 1.0);
+    const SimWorld world(scenario);
+    {
+      Simulation sim(world, 2);
+      EventLogWriter log(dir_.file("events.log"), header_of(scenario, 2));
+      sim.run(log);
+      log.close();
+    }
+    bytes_ = testing::file_bytes(dir_.file("events.log"));
   }
-  std::ifstream in(dir.file("events.log"), std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  const auto attempt = [&](const std::string& data) {
-    std::ofstream(dir.file("bad.log"), std::ios::binary) << data;
-    Transcript sink;
-    EventLogReader reader(dir.file("bad.log"));
-    reader.replay(sink);
+  /// The reader's message for `data`, or "" when it accepts them.
+  std::string problem(const std::string& data) const {
+    std::ofstream(dir_.file("bad.log"), std::ios::binary) << data;
+    try {
+      EventLogReader reader(dir_.file("bad.log"));
+      return "";
+    } catch (const LogError& e) {
+      return e.what();
+    }
+  }
+  /// A log written by hand: robots "A" and "B" of 3 beams each, the events of `write`, then the end.
+  template <class Write>
+  std::string handmade(Write write) const {
+    {
+      EventLogWriter log(dir_.file("handmade.log"), {2, 60, 1, 0, {"A", "B"}, {3, 3}});
+      write(log);
+      log.close();
+    }
+    return testing::file_bytes(dir_.file("handmade.log"));
+  }
+
+  testing::TempDir dir_;
+  std::string bytes_;
+};
+
+TEST_F(EventLogBytes, EveryFlippedBitAndEveryCutIsRejected) {
+  ASSERT_EQ(problem(bytes_), "");
+  const std::size_t stride = std::max<std::size_t>(1, bytes_.size() / 3000);
+  for (std::size_t at = 0; at < bytes_.size(); at += stride) {
+    std::string flipped = bytes_;
+    flipped[at] = static_cast<char>(flipped[at] ^ (1 << (at % 8)));
+    EXPECT_NE(problem(flipped), "") << "bit flipped at byte " << at;
+  }
+  for (const std::size_t keep :
+       {std::size_t{0}, std::size_t{7}, std::size_t{40}, bytes_.size() / 2, bytes_.size() - 9, bytes_.size() - 1}) {
+    EXPECT_NE(problem(bytes_.substr(0, keep)), "") << "cut at " << keep;
+  }
+  EXPECT_NE(problem(bytes_ + '\0'), "");
+  EXPECT_NE(problem("not a log at all"), "");
+}
+
+TEST_F(EventLogBytes, RecordsThatCannotComeFromTheSimulatorAreRejected) {
+  const localization::Pose2 ok{1.0, 2.0, 0.5};
+  robots::Scan scan;
+  scan.angle_min_rad = -3.14;
+  scan.angle_increment_rad = 0.1;
+  scan.range_max_m = 12.0;
+  scan.ranges_m = {1.0f, 2.0f, 12.0f};
+  scan.hit = {1, 1, 0};
+  const auto valid = [&](EventLogWriter& log) {
+    log.on_ground_truth(0, 0, ok);
+    log.on_scan(0, 0, scan);
+    log.on_detection(0, {0, 1, {2.0, 0.1}});
+    log.on_step_end(0);
   };
-  EXPECT_THROW(attempt(bytes.substr(0, bytes.size() - 3)), LogError);
-  EXPECT_THROW(attempt("not a log at all"), LogError);
-  std::string wrong_version = bytes;
-  wrong_version[8] = 9;
-  EXPECT_THROW(attempt(wrong_version), LogError);
-  std::string bad_record = bytes;
-  bad_record[bytes.size() - 9] = 42;  // the last record's type byte (step end: 1 + 8 bytes)
-  EXPECT_THROW(attempt(bad_record), LogError);
-  EXPECT_THROW(attempt(""), LogError);
+  EXPECT_EQ(problem(handmade(valid)), "");
+  EXPECT_NE(problem(handmade([&](EventLogWriter& log) {
+              log.on_ground_truth(0, 0, {std::nan(""), 0.0, 0.0});
+              log.on_step_end(0);
+            })).find("a pose that is not finite"),
+            std::string::npos);
+  EXPECT_NE(problem(handmade([&](EventLogWriter& log) {
+              log.on_detection(0, {1, 1, {2.0, 0.1}});
+              log.on_step_end(0);
+            })).find("a robot detecting itself"),
+            std::string::npos);
+  EXPECT_NE(problem(handmade([&](EventLogWriter& log) { log.on_step_end(1); })).find("step 1, expected 0"), std::string::npos);
+  EXPECT_NE(problem(handmade([&](EventLogWriter& log) {
+              log.on_step_end(0);
+              log.on_step_end(0);
+            })).find("step 0, expected 1"),
+            std::string::npos);
+  robots::Scan wide = scan;
+  wide.ranges_m.push_back(1.0f);
+  wide.hit.push_back(1);
+  EXPECT_NE(problem(handmade([&](EventLogWriter& log) {
+              log.on_scan(0, 0, wide);
+              log.on_step_end(0);
+            })).find("a scan of 4 beams, the header says 3"),
+            std::string::npos);
+  robots::Scan far = scan;
+  far.ranges_m[1] = 13.0f;
+  EXPECT_NE(problem(handmade([&](EventLogWriter& log) {
+              log.on_scan(0, 0, far);
+              log.on_step_end(0);
+            })).find("a range outside [0, maximum range]"),
+            std::string::npos);
+  EXPECT_NE(problem(handmade([](EventLogWriter&) {})).find("a log without steps"), std::string::npos);
 }
 
 TEST(Recorder, TumFileHasTenHertzSamples) {

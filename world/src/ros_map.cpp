@@ -1,4 +1,5 @@
 #include "cmcl/world/ros_map.hpp"
+#include "cmcl/output_file.hpp"
 
 #include "cmcl/world/yaml_reader.hpp"
 
@@ -150,10 +151,11 @@ std::string save_ros_map(const OccupancyGrid& grid, const std::string& yaml_path
       px[col] = v == Cell::kFree ? 254 : v == Cell::kOccupied ? 0 : 205;
     }
   }
-  if (!cv::imwrite(pgm.string(), image)) throw InputError(pgm.string(), "", "cannot write image");
+  std::vector<unsigned char> pgm_bytes;
+  if (!cv::imencode(".pgm", image, pgm_bytes)) throw InputError(pgm.string(), "", "cannot encode the image");
+  write_file(pgm, std::string_view(reinterpret_cast<const char*>(pgm_bytes.data()), pgm_bytes.size()));
 
-  std::ofstream out(yaml);
-  if (!out) throw InputError(yaml.string(), "", "cannot write file");
+  std::ostringstream out;
   out << "image: " << pgm.filename().string() << "\n"
       << "resolution: " << shortest(grid.resolution_m) << "\n"
       << "origin: [" << shortest(grid.origin_m.x()) << ", " << shortest(grid.origin_m.y()) << ", 0.0]\n"
@@ -161,7 +163,7 @@ std::string save_ros_map(const OccupancyGrid& grid, const std::string& yaml_path
       << "occupied_thresh: 0.65\n"
       << "free_thresh: 0.196\n"
       << "mode: trinary\n";
-  if (!out) throw InputError(yaml.string(), "", "cannot write file");
+  write_file(yaml, out.str());
   return pgm.string();
 }
 

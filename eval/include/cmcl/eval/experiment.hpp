@@ -54,7 +54,12 @@ std::vector<EvaluationResult> evaluate(const EvaluationTask& task, const std::st
 /// CSV of results: a header and one line per result (the per-second curve in the last column).
 std::string results_csv_header();
 std::string results_csv_row(const EvaluationResult& r);
-/// Parses rows written by results_csv_row; throws std::runtime_error naming `file` on bad rows.
+/// Parses rows written by results_csv_row; throws cmcl::InputError "file:line: column: problem"
+/// on a bad row.
 std::vector<EvaluationResult> parse_results_csv(const std::string& text, const std::string& file);
+
+/// The rows of one evaluation file, checked: this version's header, at least one row, every row
+/// of the task `key` (when given), no robot twice. Throws cmcl::InputError naming the file.
+std::vector<EvaluationResult> read_evaluation_file(const std::string& path, const std::string& key = "");
 
 }  // namespace cmcl::eval

@@ -25,14 +25,14 @@ namespace cmcl::eval {
 /// What to run.
 struct RunSpec {
   scenarios::Scenario scenario;
-  localization::MethodId method;          ///< single-robot MCL unless set
-  bool localize = true;                   ///< false: simulation only (no filters, no exchange)
-  std::optional<std::uint64_t> seed;      ///< default: the scenario's (or, replaying, the log's)
-  std::optional<int> particles;           ///< per filter; default: the scenario's
-  int threads = 1;                        ///< weighting threads per filter; results do not depend on it
-  std::optional<std::string> replay_log;  ///< the sensor data from this event log instead of the simulator
-  std::optional<std::string> record_log;  ///< write the simulated event stream here (live runs)
-  int sample_rate_hz = 10;                ///< ground truth and estimates, for the metrics; divides the step rate
+  localization::MethodId method;                  ///< single-robot MCL unless set
+  bool localize = true;                           ///< false: simulation only (no filters, no exchange)
+  std::optional<std::uint64_t> seed;              ///< default: the scenario's (or, replaying, the log's)
+  std::optional<int> particles;                   ///< per filter; default: the scenario's
+  int threads = 1;                                ///< weighting threads per filter; results do not depend on it
+  std::optional<std::string> replay_log;          ///< the sensor data from this event log instead of the simulator
+  std::optional<std::string> record_log;          ///< write the simulated event stream here (live runs)
+  int sample_rate_hz = scenarios::kSampleRateHz;  ///< ground truth and estimates, for the metrics; divides the step rate
 };
 
 /// How one robot did: the fields of `metrics.json` and of a results row, with the same names.
@@ -112,6 +112,13 @@ class Run {
 
 /// The summary of `robot` after a run.
 RobotSummary summarize_robot(const sim::LocalizationRunner& runner, const scenarios::Scenario& scenario, int robot);
+
+/// The header of an event log recorded from `scenario` with run seed `seed`.
+sim::LogHeader log_header(const scenarios::Scenario& scenario, std::uint64_t seed);
+
+/// Throws cmcl::InputError naming `log_path` unless the log was recorded from `scenario`: the same
+/// robots, step rate and beam counts, and the same scenario fingerprint (docs/event-log.md).
+void check_log_matches(const std::string& log_path, const sim::LogHeader& log, const scenarios::Scenario& scenario);
 
 /// Whether a robot is scored in an evaluation: delocalized by the scenario or sent a message.
 bool scored(const RobotSummary& summary, const scenarios::RobotSpec& spec);

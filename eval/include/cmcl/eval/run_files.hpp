@@ -11,10 +11,6 @@
 
 namespace cmcl::eval {
 
-/// Writes `text` to `path` and closes it; throws std::runtime_error naming the file when any of
-/// it could not be written (a full disk shows at the close).
-void write_text_file(const std::filesystem::path& path, const std::string& text);
-
 /// A summary's fields as a JSON object (the names of `summary_fields`).
 nlohmann::ordered_json summary_json(const RobotSummary& summary);
 
@@ -24,8 +20,8 @@ nlohmann::ordered_json metrics_json(const Run& run, const RunOutcome& outcome, c
 /// sim.json: scenario, seed, sim and wall time, real-time factor, detections, revision.
 nlohmann::ordered_json sim_json(const Run& run, const RunOutcome& outcome, const std::string& revision);
 
-/// Writes the run's files into `dir` (which exists). Throws std::runtime_error naming a file that
-/// cannot be written.
+/// Writes the run's files into `dir` (which exists), each atomically; throws cmcl::WriteError
+/// naming a file that cannot be written.
 void write_run_folder(const std::filesystem::path& dir, const Run& run, const RunOutcome& outcome, const std::string& revision);
 
 }  // namespace cmcl::eval

@@ -4,6 +4,7 @@
 
 #include "cmcl/eval/experiment.hpp"
 
+#include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
@@ -25,10 +26,26 @@ struct SuiteSpec {
 };
 
 struct SuiteProgress {
-  std::size_t tasks = 0;         ///< of this run (this shard)
-  std::size_t already_done = 0;  ///< found complete in the folder
-  std::size_t done = 0;          ///< finished by this run so far
-  std::string last;              ///< key of the task finished last
+  std::size_t tasks = 0;            ///< of this run (this shard)
+  std::size_t already_done = 0;     ///< found complete in the folder
+  std::size_t done = 0;             ///< finished by this run so far
+  std::string last;                 ///< key of the task finished last
+  std::vector<std::string> redone;  ///< why each broken evaluation file found is done again
+};
+
+/// An exclusive lock on an output folder (`DIR/.lock`, flock), held while a suite or a merge
+/// writes it; the kernel drops it when the process ends, however it ends. A second writer gets
+/// cmcl::InputError naming the process that holds it.
+class SuiteLock {
+ public:
+  explicit SuiteLock(const std::filesystem::path& dir);
+  ~SuiteLock();
+  SuiteLock(const SuiteLock&) = delete;
+  SuiteLock& operator=(const SuiteLock&) = delete;
+
+ private:
+  std::filesystem::path path_;
+  int fd_ = -1;
 };
 
 /// Runs the suite's tasks that are not done yet (each scenario's sensor data recorded once into
@@ -37,11 +54,13 @@ struct SuiteProgress {
 /// Returns the results of all the tasks.
 std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::function<void(const SuiteProgress&)>& progress = {});
 
-/// Every result stored under `dir`/evaluations; throws cmcl::InputError when it has none.
+/// Every result stored under `dir`/evaluations, each file checked (read_evaluation_file); throws
+/// cmcl::InputError when it has none or a file is broken.
 std::vector<EvaluationResult> stored_results(const std::string& dir);
 
 /// Combines the evaluations of several output folders into `output_dir` (one file per task, so it
-/// resumes like any other) and writes its report. Returns the combined results.
+/// resumes like any other) and writes its report. Throws cmcl::InputError on a broken file or an
+/// evaluation found in two inputs. Returns the combined results.
 std::vector<EvaluationResult> merge_suites(const std::vector<std::string>& inputs, const std::string& output_dir);
 
 /// Runs work(i) for i in [0, n) on `jobs` threads, taking items in order; the first exception

@@ -8,8 +8,9 @@
 
 namespace cmcl::render {
 
-/// Writes `image` (CV_8UC1, CV_8UC3 BGR or CV_8UC4 BGRA) as a PNG file. Throws
-/// std::runtime_error naming the path when the file cannot be written.
+/// Writes `image` (CV_8UC1, CV_8UC3 BGR or CV_8UC4 BGRA) as a PNG file, atomically
+/// (cmcl/output_file.hpp). Throws std::runtime_error naming the path when the image cannot be
+/// encoded, cmcl::WriteError when the file cannot be written.
 void save_png(const std::string& path, const cv::Mat& image);
 
 /// A video file of BGR frames, all of the size given to `open`.
@@ -21,7 +22,8 @@ void save_png(const std::string& path, const cv::Mat& image);
 class VideoWriter {
  public:
   VideoWriter() = default;
-  ~VideoWriter() { close(); }
+  /// Without a close(), the partial file is removed: no video appears under the path.
+  ~VideoWriter();
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
@@ -33,7 +35,9 @@ class VideoWriter {
   /// Appends one frame: CV_8UC3 BGR (or CV_8UC1 grey) of exactly the size given to `open`.
   /// Throws std::logic_error when not open and std::invalid_argument on another size or type.
   void write(const cv::Mat& frame);
-  /// Finishes the file. Safe to call twice.
+  /// Finishes the file and renames it into place (it is encoded under a hidden name until
+  /// then). Throws cmcl::WriteError when the encoder wrote nothing or the rename fails. Safe to
+  /// call twice.
   void close();
 
   bool is_open() const { return writer_.isOpened(); }

@@ -20,6 +20,10 @@ enum class FilterInit {
   kDelocalized,  ///< tracking, then global re-initialisation at its first detection by another robot (robot B)
 };
 
+/// Ground truth and estimates are sampled at this rate for the metrics (docs/metrics.md), so
+/// `steps_per_second` is a multiple of it.
+inline constexpr int kSampleRateHz = 10;
+
 struct RobotSpec {
   std::string name;
   localization::Pose2 start;           ///< map frame; theta in rad
@@ -49,7 +53,7 @@ struct Scenario {
   std::string map_path;     ///< resolved path of the map file
   std::uint64_t seed = 0;
   double duration_s = 120.0;  ///< upper bound; the run also ends when every robot is done
-  int steps_per_second = 60;  ///< physics rate; sensor rates must divide it
+  int steps_per_second = 60;  ///< physics rate, a multiple of kSampleRateHz; sensor rates divide it
   int particles = 0;          ///< 0: the paper's count for the environment
   ChannelSpec channel;
   std::vector<RobotSpec> robots;

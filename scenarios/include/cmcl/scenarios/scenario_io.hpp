@@ -5,6 +5,7 @@
 #include "cmcl/scenarios/scenario.hpp"
 #include "cmcl/world/map.hpp"
 
+#include <cstdint>
 #include <string>
 
 namespace cmcl::scenarios {
@@ -34,8 +35,13 @@ Scenario load_scenario_string(const std::string& text, const std::string& file, 
 /// The values are written as given, not validated.
 std::string write_scenario(const Scenario& scenario);
 
-/// Writes `write_scenario(scenario)` to `path`; an unwritable path is an InputError.
+/// Writes `write_scenario(scenario)` to `path` atomically; throws cmcl::WriteError when it cannot.
 void save_scenario(const Scenario& scenario, const std::string& path);
+
+/// A 64-bit FNV-1a hash of what the simulator's output depends on: `write_scenario` of the
+/// scenario without its name and particle count. Event logs carry it (docs/event-log.md), so a
+/// log is never replayed against another scenario.
+std::uint64_t scenario_fingerprint(const Scenario& scenario);
 
 /// Particles per filter: `particles`, or when it is 0 the paper's count for the environment,
 /// 2000 on env3 and 10000 on every other map.

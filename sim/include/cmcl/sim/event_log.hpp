@@ -1,43 +1,52 @@
 #pragma once
-/// Versioned binary log of a run's event stream, and its replay (docs/event-log.md).
+/// Versioned binary log of a run's event stream, and its replay (docs/event-log.md). Every block
+/// of records carries a CRC-32, and the reader checks the whole log before the first event is
+/// replayed, so a replay never stops half way.
 
+#include "cmcl/output_file.hpp"
 #include "cmcl/sim/events.hpp"
 
 #include <cstdint>
-#include <fstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace cmcl::sim {
 
 /// What a log says about its run.
 struct LogHeader {
-  std::uint32_t version = 1;
+  std::uint32_t version = 2;
   std::uint32_t steps_per_second = 60;
   std::uint64_t seed = 0;
+  std::uint64_t scenario_fingerprint = 0;  ///< scenarios::scenario_fingerprint of the recorded scenario
   std::vector<std::string> robot_names;
+  std::vector<std::uint32_t> beams;  ///< LiDAR beams of every robot, as its scans must have
 };
+
+/// CRC-32 (IEEE 802.3, reflected, as zlib's crc32) of `bytes`.
+std::uint32_t crc32(std::string_view bytes);
 
 /// An EventSink that writes every event to a file, little-endian.
 class EventLogWriter final : public EventSink {
  public:
-  /// Throws std::runtime_error when the file cannot be written.
+  /// The log appears under `path` only at close() (cmcl/output_file.hpp). Throws
+  /// cmcl::WriteError when the file cannot be written.
   EventLogWriter(const std::string& path, const LogHeader& header);
-  ~EventLogWriter() override;
 
   void on_ground_truth(std::int64_t step, int robot, const localization::Pose2& p) override;
   void on_odometry(std::int64_t step, int robot, const localization::Pose2& p) override;
   void on_scan(std::int64_t step, int robot, const robots::Scan& scan) override;
   void on_detection(std::int64_t step, const Detection& d) override;
   void on_step_end(std::int64_t step) override;
-  /// Flushes and closes; throws std::runtime_error on a write failure.
+  /// Writes the end of the log and renames it into place; throws cmcl::WriteError.
   void close();
 
  private:
-  std::ofstream out_;
-  std::string path_;
-  std::vector<char> buffer_;
-  void flush_buffer();
+  void flush_block();
+
+  OutputFile out_;
+  std::vector<char> block_;
+  std::int64_t steps_ = 0;
 };
 
 /// Bad or truncated log bytes.
@@ -46,17 +55,20 @@ class LogError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Reads a log and replays its events, in order, into a sink.
+/// Reads a log, checks all of it, and replays its events, in order, into a sink.
 class EventLogReader {
  public:
-  /// Reads the whole file; throws LogError (naming the file) when it is not a cmcl event log.
+  /// Reads and checks the whole file (checksums, record structure, steps, values: the table of
+  /// docs/event-log.md); throws LogError "PATH: byte N: problem" on the first problem.
   explicit EventLogReader(const std::string& path);
 
   const LogHeader& header() const { return header_; }
-  /// Replays every event; throws LogError on corrupt or truncated records.
+  /// Replays every event of the checked log.
   void replay(EventSink& sink) const;
 
  private:
+  void walk(EventSink* sink) const;
+
   std::string path_;
   LogHeader header_;
   std::vector<char> bytes_;

@@ -20,12 +20,12 @@ namespace cmcl::sim {
 localization::LocalizationMap make_localization_map(const world::OccupancyGrid& grid);
 
 struct RunnerConfig {
-  localization::FilterConfig filter;      ///< particles set per scenario (paper: 10000, Env3 2000)
-  int sample_rate_hz = 10;                ///< estimate and ground-truth sampling
-  localization::MethodId method;          ///< single-robot MCL unless set
-  localization::ExchangeConfig exchange;  ///< its detection noise is replaced by each observer camera's
-  double gate_distance_m = 1.0;           ///< a new message to a robot after this much observer motion ...
-  double gate_angle_rad = 0.45;           ///< ... or this much turning (paper Sec. III-B)
+  localization::FilterConfig filter;              ///< particles set per scenario (paper: 10000, Env3 2000)
+  int sample_rate_hz = scenarios::kSampleRateHz;  ///< estimate and ground-truth sampling; divides the step rate
+  localization::MethodId method;                  ///< single-robot MCL unless set
+  localization::ExchangeConfig exchange;          ///< its detection noise is replaced by each observer camera's
+  double gate_distance_m = 1.0;                   ///< a new message to a robot after this much observer motion ...
+  double gate_angle_rad = 0.45;                   ///< ... or this much turning (paper Sec. III-B)
 };
 
 /// One message of a run, as exchanges.csv reports it.

@@ -25,6 +25,7 @@ struct TimedDetection {
 /// keeps every detection.
 class GroundTruthRecorder final : public EventSink {
  public:
+  /// Throws std::invalid_argument unless `sample_rate_hz` divides `steps_per_second`.
   GroundTruthRecorder(std::size_t robots, int steps_per_second, int sample_rate_hz = 10);
 
   void on_ground_truth(std::int64_t step, int robot, const localization::Pose2& p) override;

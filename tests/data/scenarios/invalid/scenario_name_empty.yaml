@@ -1,4 +1,4 @@
-# expect: name: expected a non-empty name on one line
+# expect: name: expected a name of letters, digits, '_' or '-', got ''
 format: cmcl-scenario
 version: 1
 name: ''

@@ -1,7 +1,7 @@
 # A map of its own, given relative to this file; a slower physics rate
 format: cmcl-scenario
 version: 1
-name: through the door
+name: through_the_door
 environment: maps/two_rooms.yaml
 seed: 18446744073709551615
 duration_s: 30
