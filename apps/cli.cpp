@@ -3,7 +3,12 @@
 #include "cmcl/localization/exchange/registry.hpp"
 #include "cmcl/input_error.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
 
 namespace cmcl::apps {
@@ -54,12 +59,19 @@ int Command::run(const std::vector<std::string>& argv, const std::function<int()
       if (error || !std::filesystem::is_directory(*output_dir_)) {
         throw cmcl::InputError(output_dir_->string(), "-o", "cannot create the output folder: " + error.message());
       }
+      if (::access(output_dir_->c_str(), W_OK | X_OK) != 0) {
+        throw cmcl::InputError(output_dir_->string(), "-o", std::string("cannot write into the output folder: ") + std::strerror(errno));
+      }
     }
     return body();
   } catch (const UsageError& e) {
     std::cerr << "error: " << e.what() << "\nusage: " << usage_ << "\n(see --help)\n";
     return 2;
   } catch (const cmcl::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the system refuses (too long, a file where a folder is expected): bad input.
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -8,13 +8,21 @@
 #include "cmcl/localization/exchange_codec.hpp"
 #include "cmcl/input_error.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <fstream>
 #include <iostream>
+#include <numeric>
 #include <sstream>
 
 namespace cmcl::apps {
 namespace {
+
+/// Coordinates beyond this are refused: no map is so large, and squares of them stay finite.
+constexpr double kMaxCoordinate = 1e6;
+/// The exact MMD costs O(n^2) kernel evaluations; above this many input points it is estimated.
+constexpr std::size_t kExactMmdPoints = 20000;
 
 /// Points of a CSV file: `x,y` or `x,y,w` per line, an optional header line, '#' comments.
 localization::ParticleSet read_points(const std::string& path) {
@@ -53,6 +61,11 @@ localization::ParticleSet read_points(const std::string& path) {
       throw cmcl::InputError(path, number, "", "expected 2 or 3 columns (x,y or x,y,w), got " + std::to_string(values.size()));
     }
     if (values.size() == 3 && !(values[2] >= 0.0)) throw cmcl::InputError(path, number, "w", "expected a weight >= 0");
+    for (std::size_t c = 0; c < 2; ++c) {
+      if (!(std::abs(values[c]) <= kMaxCoordinate)) {
+        throw cmcl::InputError(path, number, c == 0 ? "x" : "y", "expected a coordinate within +-1e6 m, got " + fields[c]);
+      }
+    }
     set.x.push_back(values[0]);
     set.y.push_back(values[1]);
     set.theta.push_back(0.0);
@@ -61,7 +74,7 @@ localization::ParticleSet read_points(const std::string& path) {
   if (set.size() == 0) throw cmcl::InputError(path, "", "no points");
   double total = 0.0;
   for (double w : set.weight) total += w;
-  if (!(total > 0.0)) throw cmcl::InputError(path, "w", "the weights sum to 0");
+  if (!(total > 0.0) || !std::isfinite(total)) throw cmcl::InputError(path, "w", "expected weights with a finite sum > 0");
   return set;
 }
 
@@ -84,7 +97,7 @@ int compress_command(const std::vector<std::string>& argv) {
                   "(the encoded message), mmd (output with its weights against the input, Gaussian kernel\n"
                   "exp(-|x-y|^2 / L)) and compress_ms. M is one of:\n" +
                       methods_help(false));
-  std::string points_file, method_name, out_path;
+  std::string points_file, method_name, out_path, mmd_mode = "auto";
   std::uint64_t seed = 0;
   int k = 0;
   double lambda2 = 1.0;
@@ -96,6 +109,12 @@ int compress_command(const std::vector<std::string>& argv) {
   command->add_option("--lambda2", lambda2, "kernel bandwidth lambda^2 for the MMD and Compress++, m^2 (default 1)")
       ->type_name("L")
       ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--mmd", mmd_mode,
+                   "auto (default): exact up to " + std::to_string(kExactMmdPoints) +
+                       " input points, above that estimated on a seeded resample of that many; exact; skip")
+      ->type_name("MODE")
+      ->check(CLI::IsMember({"auto", "exact", "skip"}));
   return command.run(argv, [&] {
     const auto method = localization::MethodId::parse(method_name);
     localization::ExchangeConfig config;
@@ -130,10 +149,34 @@ int compress_command(const std::vector<std::string>& argv) {
     double total = 0.0;
     for (double w : input_weights) total += w;
     for (double& w : input_weights) w /= total;
-    const double mmd = localization::mmd(p, weights, q, input_weights, lambda2);
 
-    const nlohmann::ordered_json j = {{"method", method_name}, {"n_in", input.size()}, {"n_out", points.size()},
-                                      {"bytes", bytes.size()}, {"mmd", mmd},           {"compress_ms", compress_ms}};
+    // The MMD, exact or estimated against a resample of the input drawn by weight (docs/cli.md).
+    nlohmann::ordered_json mmd = nullptr;
+    std::string mmd_kind = "skipped";
+    if (mmd_mode == "exact" || (mmd_mode == "auto" && input.size() <= kExactMmdPoints)) {
+      mmd = localization::mmd(p, weights, q, input_weights, lambda2);
+      mmd_kind = "exact";
+    } else if (mmd_mode == "auto") {
+      localization::Rng draw(localization::derive_seed(seed, "mmd-resample"));
+      std::vector<double> cumulative(input_weights.size());
+      std::partial_sum(input_weights.begin(), input_weights.end(), cumulative.begin());
+      localization::PointSet2 sample(static_cast<Eigen::Index>(kExactMmdPoints), 2);
+      for (Eigen::Index i = 0; i < sample.rows(); ++i) {
+        const double u = draw.uniform01() * cumulative.back();
+        const auto at =
+            std::min<std::size_t>(static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), u) - cumulative.begin()),
+                                  cumulative.size() - 1);
+        sample.row(i) = q.row(static_cast<Eigen::Index>(at));
+      }
+      mmd = localization::mmd(p, weights, sample, std::vector<double>(kExactMmdPoints, 1.0 / kExactMmdPoints), lambda2);
+      mmd_kind = "estimate";
+      std::cerr << "mmd: estimated on a resample of " << kExactMmdPoints << " of the " << input.size()
+                << " input points (--mmd exact for the exact value)\n";
+    }
+
+    const nlohmann::ordered_json j = {{"method", method_name},     {"n_in", input.size()}, {"n_out", points.size()},
+                                      {"bytes", bytes.size()},     {"mmd", mmd},           {"mmd_kind", mmd_kind},
+                                      {"compress_ms", compress_ms}};
     std::cout << j.dump() << "\n";
     return 0;
   });

@@ -292,7 +292,6 @@ void check_position(const YamlNode& node, const Eigen::Vector2d& p, double clear
 }
 
 LoadedScenario read_scenario(const YamlNode& root, const std::string& file, const std::string& base_dir) {
-  root.expect_unique_keys();
   LoadedScenario out;
   Scenario& s = out.scenario;
   s.file = file;

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -55,6 +56,8 @@ TEST(RosMap, ScaleAndRawModes) {
   EXPECT_LT(mid, 100);
   EXPECT_NEAR(mid, 1 + 98 * (127.0 / 255 - 0.196) / (0.65 - 0.196), 1.0);
   EXPECT_EQ(occupancy_of_pixel(128, 200, scale), Cell::kUnknown);  // translucent: unknown
+  EXPECT_EQ(occupancy_of_pixel(255, 254, scale), Cell::kUnknown);  // even white and nearly opaque
+  EXPECT_EQ(occupancy_of_pixel(0, 0, scale), Cell::kUnknown);
   RosMapMetadata raw;
   raw.mode = MapMode::kRaw;
   EXPECT_EQ(occupancy_of_pixel(0, 255, raw), Cell::kFree);
@@ -82,19 +85,37 @@ TEST(RosMap, RowZeroIsTheTopAndOriginIsLowerLeft) {
   EXPECT_TRUE(grid.center_of({3, 2}).isApprox(Eigen::Vector2d(-0.65, 2.25)));
 }
 
-TEST(RosMap, PngColourIsAveragedAndAlphaBelow255IsUnknown) {
+TEST(RosMap, PngAlphaIsAveragedInTrinaryModeAndUnknownWhenNotOpaqueInScaleMode) {
   TempDir dir;
-  cv::Mat image(1, 4, CV_8UC4);
+  cv::Mat image(1, 6, CV_8UC4);
   image.at<cv::Vec4b>(0, 0) = {0, 0, 0, 255};        // black, opaque: occupied
-  image.at<cv::Vec4b>(0, 1) = {255, 255, 255, 255};  // white: free
-  image.at<cv::Vec4b>(0, 2) = {255, 255, 0, 255};    // average 170: p = 0.33, unknown
-  image.at<cv::Vec4b>(0, 3) = {200, 200, 200, 128};  // p = 0.216, translucent: unknown (trinary anyway)
+  image.at<cv::Vec4b>(0, 1) = {255, 255, 255, 255};  // white, opaque: free
+  image.at<cv::Vec4b>(0, 2) = {255, 255, 0, 255};    // trinary (255 + 255 + 0 + 255) / 4: p = 0.25, unknown
+  image.at<cv::Vec4b>(0, 3) = {255, 255, 255, 0};    // white, transparent: trinary p = 0.25, unknown
+  image.at<cv::Vec4b>(0, 4) = {0, 0, 0, 0};          // black, transparent: trinary p = 1, occupied
+  image.at<cv::Vec4b>(0, 5) = {255, 255, 255, 230};  // white, almost opaque: trinary p = 0.025, free
   cv::imwrite(dir.file("m.png"), image);
-  const auto grid = load_ros_map(dir.write("m.yaml", metadata("m.png")));
-  EXPECT_EQ(grid.at({0, 0}), Cell::kOccupied);
-  EXPECT_EQ(grid.at({1, 0}), Cell::kFree);
-  EXPECT_EQ(grid.at({2, 0}), Cell::kUnknown);
-  EXPECT_EQ(grid.at({3, 0}), Cell::kUnknown);
+  const auto trinary = load_ros_map(dir.write("m.yaml", metadata("m.png")));
+  const std::vector<Cell> expected_trinary = {Cell::kOccupied, Cell::kFree, Cell::kUnknown, Cell::kUnknown, Cell::kOccupied, Cell::kFree};
+  EXPECT_EQ(trinary.cells, expected_trinary);
+  // Scale: colour without the alpha; every pixel that is not opaque is unknown.
+  const auto scale = load_ros_map(dir.write("s.yaml", metadata("m.png", "mode: scale\n")));
+  EXPECT_EQ(scale.at({0, 0}), Cell::kOccupied);
+  EXPECT_EQ(scale.at({1, 0}), Cell::kFree);
+  EXPECT_GT(static_cast<int>(scale.at({2, 0})), 0);  // average 170 of the colour: p = 0.33, a scaled value
+  for (const int col : {3, 4, 5}) EXPECT_EQ(scale.at({col, 0}), Cell::kUnknown) << col;
+}
+
+TEST(RosMap, ImagesBeyondTheCellLimitAreRefusedWithTheLimit) {
+  TempDir dir;
+  cv::Mat image(1, 70000, CV_8UC1, cv::Scalar(254));  // long, but few cells
+  cv::imwrite(dir.file("wide.png"), image);
+  EXPECT_EQ(load_ros_map(dir.write("wide.yaml", metadata("wide.png"))).width, 70000);
+  EXPECT_TRUE(grid_size_allowed(16000, 16000));  // 800 x 800 m at 5 cm
+  EXPECT_FALSE(grid_size_allowed(16385, 16385));
+  EXPECT_FALSE(grid_size_allowed(4294967295.0, 1));
+  EXPECT_FALSE(grid_size_allowed(std::nan(""), 10));
+  EXPECT_FALSE(grid_size_allowed(0, 10));
 }
 
 TEST(RosMap, OptionalKeysAndImagePathRelativeToYaml) {

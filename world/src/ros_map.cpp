@@ -23,12 +23,14 @@ Cell occupancy_of_pixel(double grey, int alpha, const RosMapMetadata& meta) {
     const double v = std::round(value);
     return v >= 0.0 && v <= 100.0 ? static_cast<Cell>(static_cast<std::int8_t>(v)) : Cell::kUnknown;
   }
+  // Scale: a pixel that is not opaque is unknown, whatever its colour (map_server, nav2).
+  if (meta.mode == MapMode::kScale && alpha < 255) return Cell::kUnknown;
   const double p = (255.0 - value) / 255.0;
   // map_server: strictly greater than occupied_thresh is occupied, strictly less than
   // free_thresh is free (wiki.ros.org/map_server).
   if (p > meta.occupied_thresh) return Cell::kOccupied;
   if (p < meta.free_thresh) return Cell::kFree;
-  if (meta.mode == MapMode::kTrinary || alpha < 255) return Cell::kUnknown;
+  if (meta.mode == MapMode::kTrinary) return Cell::kUnknown;
   const double ratio = (p - meta.free_thresh) / (meta.occupied_thresh - meta.free_thresh);
   return static_cast<Cell>(static_cast<std::int8_t>(std::clamp(std::lround(1.0 + 98.0 * ratio), 1L, 99L)));
 }
@@ -50,9 +52,8 @@ cv::Mat read_image_quietly(const std::string& path) {
   cv::Mat image;
   try {
     image = cv::imread(path, cv::IMREAD_UNCHANGED);
-  } catch (...) {
-    std::cerr.rdbuf(previous);
-    throw;
+  } catch (const cv::Exception&) {
+    image = cv::Mat();  // reported by the caller as an image it cannot decode
   }
   std::cerr.rdbuf(previous);
   return image;
@@ -116,11 +117,16 @@ OccupancyGrid load_ros_map(const std::string& yaml_path, std::vector<std::string
   }
   cv::Mat image = read_image_quietly(image_path.string());
   if (image.empty()) root["image"].fail("cannot decode '" + image_path.string() + "', expected a PGM or PNG image");
+  if (!grid_size_allowed(image.cols, image.rows)) {
+    root["image"].fail(std::to_string(image.cols) + " x " + std::to_string(image.rows) +
+                       " pixels, more than the limit of 2^28 = " + std::to_string(static_cast<long long>(kMaxGridCells)) + " cells");
+  }
   if (image.depth() == CV_16U) image.convertTo(image, CV_8U, 1.0 / 257.0);
   if (image.depth() != CV_8U) root["image"].fail("expected an 8- or 16-bit image, got another pixel depth");
   const int channels = image.channels();
   const bool has_alpha = channels == 2 || channels == 4;
-  const int colour_channels = has_alpha ? channels - 1 : channels;
+  // map_server averages the alpha into the colour in trinary mode and leaves it out otherwise.
+  const int colour_channels = has_alpha && meta.mode != MapMode::kTrinary ? channels - 1 : channels;
 
   OccupancyGrid grid(image.cols, image.rows, meta.resolution_m, meta.origin_m, Cell::kUnknown);
   for (int r = 0; r < image.rows; ++r) {

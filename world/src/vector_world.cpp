@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace cmcl::world {
 namespace {
@@ -108,6 +109,13 @@ VectorWorld load_vector_world(const std::string& path) {
   world.extent_max_m = {e[2], e[3]};
   if (!(e[2] > e[0] && e[3] > e[1])) extent.fail("expected [xmin, ymin, xmax, ymax] with xmax > xmin and ymax > ymin");
   world.resolution_m = read_positive(root["resolution"]);
+  const Eigen::Vector2d cells = (world.extent_max_m - world.extent_min_m) / world.resolution_m;
+  if (!grid_size_allowed(std::ceil(cells.x()), std::ceil(cells.y()))) {
+    std::ostringstream size;
+    size << std::ceil(cells.x()) << " x " << std::ceil(cells.y());
+    root["resolution"].fail("the extent at this resolution is " + size.str() +
+                            " cells, more than the limit of 2^28 = " + std::to_string(static_cast<long long>(kMaxGridCells)) + " cells");
+  }
 
   for (const YamlNode& area : root["free"].elements()) {
     area.expect_keys({"type", "points"});

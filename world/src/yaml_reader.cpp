@@ -1,16 +1,76 @@
 #include "cmcl/world/yaml_reader.hpp"
 
+#include <yaml-cpp/anchor.h>
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
 namespace cmcl::world {
 
+namespace {
+
+constexpr std::uintmax_t kMaxYamlBytes = 16u << 20;  ///< a building's world file is far smaller
+constexpr std::size_t kMaxYamlNodes = 1000000;
+
+/// A pass over the parser's events before anything is built: one document, no anchors or aliases
+/// (they let a few bytes expand exponentially), a bounded number of nodes.
+class StructureCheck final : public YAML::EventHandler {
+ public:
+  explicit StructureCheck(const std::string& file) : file_(file) {}
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override { node(mark, anchor); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override {
+    throw InputError(file_, mark.line + 1, "", "YAML aliases (*name) are not accepted: write the value out");
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, const std::string&) override { node(mark, anchor); }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+    node(mark, anchor);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t anchor, YAML::EmitterStyle::value) override {
+    node(mark, anchor);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& mark, YAML::anchor_t anchor) {
+    if (anchor != YAML::NullAnchor)
+      throw InputError(file_, mark.line + 1, "", "YAML anchors (&name) are not accepted: write the value out");
+    if (++nodes_ > kMaxYamlNodes) {
+      throw InputError(file_, mark.line + 1, "", "more than " + std::to_string(kMaxYamlNodes) + " YAML values, the limit of a file");
+    }
+  }
+
+  const std::string& file_;
+  std::size_t nodes_ = 0;
+};
+
+void check_structure(const std::string& text, const std::string& file) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  StructureCheck check(file);
+  parser.HandleNextDocument(check);
+  if (parser.HandleNextDocument(check)) throw InputError(file, "", "more than one YAML document (---): expected one");
+}
+
+}  // namespace
+
 YamlNode YamlNode::load_file(const std::string& path) {
+  std::error_code error;
+  const auto bytes = std::filesystem::file_size(path, error);
+  if (!error && bytes > kMaxYamlBytes) {
+    throw InputError(path, "",
+                     std::to_string(bytes) + " bytes, more than the " + std::to_string(kMaxYamlBytes >> 20) + " MiB limit of a YAML file");
+  }
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open file");
+  if (!in || std::filesystem::is_directory(path, error)) throw InputError(path, "", "cannot open file");
   std::stringstream text;
   text << in.rdbuf();
   return load_string(text.str(), path);
@@ -18,15 +78,23 @@ YamlNode YamlNode::load_file(const std::string& path) {
 
 YamlNode YamlNode::load_string(const std::string& text, const std::string& file) {
   auto name = std::make_shared<const std::string>(file);
+  if (text.size() > kMaxYamlBytes) {
+    throw InputError(
+        file, "",
+        std::to_string(text.size()) + " bytes, more than the " + std::to_string(kMaxYamlBytes >> 20) + " MiB limit of a YAML file");
+  }
   YAML::Node root;
   try {
+    check_structure(text, file);
     root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(file, e.mark.line >= 0 ? e.mark.line + 1 : 0, "", "not valid YAML: " + e.msg);
   }
   if (!root || root.IsNull()) throw InputError(file, "", "empty file, expected a YAML map");
   if (!root.IsMap()) throw InputError(file, 1, "", "expected a YAML map at the top level");
-  return YamlNode(root, name, "");
+  YamlNode node(root, name, "");
+  node.expect_unique_keys();
+  return node;
 }
 
 std::string YamlNode::describe() const {

@@ -21,7 +21,25 @@ class InputError : public std::runtime_error {
     if (line > 0) text += ":" + std::to_string(line);
     text += ": ";
     if (!key.empty()) text += key + ": ";
-    return text + problem;
+    return one_line(text + problem);
+  }
+  /// Control characters (a newline of a block scalar, a tab) as escapes: a message is one line.
+  static std::string one_line(const std::string& text) {
+    std::string out;
+    for (const char c : text) {
+      const auto u = static_cast<unsigned char>(c);
+      if (c == '\n') {
+        out += "\\n";
+      } else if (u < 0x20 || u == 0x7f) {
+        constexpr const char* kHex = "0123456789abcdef";
+        out += "\\x";
+        out += kHex[u >> 4];
+        out += kHex[u & 0xf];
+      } else {
+        out += c;
+      }
+    }
+    return out;
   }
 };
 

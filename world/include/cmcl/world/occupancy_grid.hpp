@@ -16,6 +16,16 @@ namespace cmcl::world {
 /// (not sampled, not planned through, not walls of the distance field or of Box2D).
 enum class Cell : std::int8_t { kFree = 0, kOccupied = 100, kUnknown = -1 };
 
+/// The most cells a map may have: 2^28 (16384 x 16384), one byte each in the grid. Building-scale
+/// maps fit: 800 x 800 m at 5 cm is 16000 x 16000 cells (docs/reliability.md states the memory).
+inline constexpr double kMaxGridCells = 268435456.0;
+
+/// Whether a grid of `width` x `height` cells (as computed, before any conversion to int) is
+/// within kMaxGridCells; false for NaN, infinite or non-positive sizes.
+inline bool grid_size_allowed(double width, double height) {
+  return width >= 1.0 && height >= 1.0 && width <= kMaxGridCells && height <= kMaxGridCells && width * height <= kMaxGridCells;
+}
+
 /// Integer cell coordinates (column, row); row 0 is the bottom of the map.
 using CellIndex = localization::GridCell;
 

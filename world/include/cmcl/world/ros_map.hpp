@@ -22,8 +22,9 @@ struct RosMapMetadata {
   MapMode mode = MapMode::kTrinary;
 };
 
-/// Occupancy of one pixel by the map_server rules: `grey` is the channel average (0..255),
-/// `alpha` in 0..255.
+/// Occupancy of one pixel by the map_server rules: `grey` is the channel average (0..255; in
+/// trinary mode the alpha channel is one of the channels averaged, as map_server does), `alpha`
+/// in 0..255 (in scale mode a pixel that is not opaque is unknown).
 Cell occupancy_of_pixel(double grey, int alpha, const RosMapMetadata& meta);
 
 /// Loads a map_server YAML and its image. Throws InputError naming the file and key.

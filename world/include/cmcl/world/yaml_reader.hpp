@@ -1,6 +1,8 @@
 #pragma once
 /// Strict YAML reading for every input file of cmcl: typed getters that fail with
-/// "file:line: key: problem" (InputError), and a check that rejects unknown keys.
+/// "file:line: key: problem" (InputError), and a check that rejects unknown keys. Every file is
+/// one document of at most 16 MiB and 10^6 values, without anchors or aliases, and no map in it
+/// repeats a key (docs/reliability.md).
 
 #include "cmcl/input_error.hpp"
 
@@ -19,7 +21,8 @@ namespace cmcl::world {
 /// A YAML node together with the file it came from and its key path ("robots[0].start").
 class YamlNode {
  public:
-  /// Parses `path`; a missing, unreadable, empty or non-YAML file is an InputError.
+  /// Parses `path`; a missing, unreadable, empty or non-YAML file, or one beyond the limits
+  /// above, is an InputError.
   static YamlNode load_file(const std::string& path);
   /// Parses YAML text; `file` names it in errors.
   static YamlNode load_string(const std::string& text, const std::string& file);

@@ -1,0 +1,8 @@
+# expect: more than one YAML document
+image: m.pgm
+resolution: 0.05
+origin: [0, 0, 0]
+occupied_thresh: 0.65
+free_thresh: 0.196
+---
+image: other.pgm
