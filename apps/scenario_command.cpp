@@ -8,6 +8,8 @@
 #include "cmcl/input_error.hpp"
 #include "cmcl/world/planner.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -76,7 +78,16 @@ int generate(const std::vector<std::string>& argv) {
   command->add_option("--count", config.count, "number of scenarios")->type_name("N")->required()->check(CLI::Range(1, 10000));
   command->add_option("--seed", config.seed, "generator seed")->type_name("S")->required()->check(seed_check());
   command.add_output_dir(dir);
-  command->add_option("--name", config.name_prefix, "scenario names PREFIX_NN (default: the map's name)")->type_name("PREFIX");
+  command->add_option("--name", config.name_prefix, "scenario names PREFIX_NN (default: the map's name, other characters as '_')")
+      ->type_name("PREFIX")
+      ->check(
+          [](const std::string& v) {
+            const bool ok = !v.empty() && std::all_of(v.begin(), v.end(), [](char c) {
+              return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+            });
+            return ok ? std::string() : "expected letters, digits, '_' or '-', got '" + v + "'";
+          },
+          "");
   command->add_option("--min-detections", config.min_detections, "keep candidates where A detects B at least K times (default 3)")
       ->type_name("K")
       ->check(CLI::PositiveNumber);
