@@ -9,7 +9,6 @@
 #include "cmcl/world/planner.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -82,10 +81,7 @@ int generate(const std::vector<std::string>& argv) {
       ->type_name("PREFIX")
       ->check(
           [](const std::string& v) {
-            const bool ok = !v.empty() && std::all_of(v.begin(), v.end(), [](char c) {
-              return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
-            });
-            return ok ? std::string() : "expected letters, digits, '_' or '-', got '" + v + "'";
+            return scenarios::is_name(v) ? std::string() : "expected letters, digits, '_' or '-', got '" + v + "'";
           },
           "");
   command->add_option("--min-detections", config.min_detections, "keep candidates where A detects B at least K times (default 3)")

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -49,13 +48,10 @@ std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, co
   std::set<std::string> environments_seen;
   for (const auto& file : files) {
     const scenarios::Scenario s = scenarios::load_scenario(file);
-    std::string environment = s.environment == "env1" || s.environment == "env2" || s.environment == "env3"
-                                  ? s.environment
-                                  : fs::path(s.map_path).stem().string();
     // A CSV field and a table cell: a map's file name keeps only the characters of names.
-    for (char& c : environment) {
-      if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '_';
-    }
+    const std::string environment = s.environment == "env1" || s.environment == "env2" || s.environment == "env3"
+                                        ? s.environment
+                                        : scenarios::to_name(fs::path(s.map_path).stem().string());
     if (quick && !environments_seen.insert(environment).second) continue;
     for (const auto method : methods) {
       for (int r = 0; r < (quick ? 1 : repeats); ++r) tasks.push_back({file, s.name, environment, method, r});

@@ -200,16 +200,10 @@ std::optional<YamlNode> find_in(const YamlNode& robot, const char* block, const 
   throw InputError(robot.file(), robot.line(), robot.key() + "." + block + "." + key, "the default " + problem);
 }
 
-bool valid_name(const std::string& name) {
-  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
-  });
-}
-
 /// The checks across keys of one robot; defaults take part, so a problem may be with a key the
 /// file omits.
 void check_robot(const YamlNode& node, const RobotSpec& robot, int steps_per_second) {
-  if (!valid_name(robot.name)) node["name"].fail("expected a name of letters, digits, '_' or '-', got '" + robot.name + "'");
+  if (!is_name(robot.name)) node["name"].fail("expected a name of letters, digits, '_' or '-', got '" + robot.name + "'");
   for (const auto& [block, rate_hz] : {std::pair{"lidar", robot.lidar.rate_hz}, std::pair{"camera", robot.camera.rate_hz}}) {
     if (steps_per_second % rate_hz != 0) {
       fail_at(node, block, "rate_hz",
@@ -301,10 +295,10 @@ LoadedScenario read_scenario(const YamlNode& root, const std::string& file, cons
 
   // The name becomes file names and CSV fields: the characters of robot names only.
   if (const auto name = root.find("name")) {
-    if (!valid_name(s.name)) name->fail("expected a name of letters, digits, '_' or '-', got '" + s.name + "'");
+    if (!is_name(s.name)) name->fail("expected a name of letters, digits, '_' or '-', got '" + s.name + "'");
   } else {
     s.name = std::filesystem::path(file).stem().string();
-    if (!valid_name(s.name)) {
+    if (!is_name(s.name)) {
       throw InputError(file, "name",
                        "the file name gives the scenario name '" + s.name +
                            "', which is not letters, digits, '_' or '-': give a name: or rename the file");

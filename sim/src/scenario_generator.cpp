@@ -4,7 +4,6 @@
 #include "cmcl/world/box2d_geometry.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -98,11 +97,8 @@ std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& confi
   if (space.passable_cells().empty()) throw std::runtime_error(map_path + ": no free space with the robots' clearance");
   b2World statics(b2Vec2(0, 0));
   world::add_static_geometry(statics, *map);
-  std::string prefix = config.name_prefix.empty() ? std::filesystem::path(map_path).stem().string() : config.name_prefix;
-  // Scenario names take letters, digits, '_' and '-' only (docs/scenario-format.md).
-  for (char& c : prefix) {
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
-  }
+  const std::string prefix =
+      scenarios::to_name(config.name_prefix.empty() ? std::filesystem::path(map_path).stem().string() : config.name_prefix);
 
   std::vector<scenarios::Scenario> out;
   for (int index = 0; index < config.count; ++index) {

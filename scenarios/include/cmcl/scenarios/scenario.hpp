@@ -7,8 +7,10 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace cmcl::scenarios {
@@ -19,6 +21,23 @@ enum class FilterInit {
   kTracking,     ///< Gaussian around the true start pose
   kDelocalized,  ///< tracking, then global re-initialisation at its first detection by another robot (robot B)
 };
+
+/// Whether `text` is a name of a scenario or robot: letters, digits, '_' or '-', not empty. Names
+/// become file names and CSV fields, so they are never paths and hold no separators.
+inline bool is_name(std::string_view text) {
+  const auto allowed = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  };
+  return !text.empty() && std::all_of(text.begin(), text.end(), allowed);
+}
+
+/// `text` with every character that a name does not allow replaced by '_'.
+inline std::string to_name(std::string text) {
+  for (char& c : text) {
+    if (!is_name(std::string_view(&c, 1))) c = '_';
+  }
+  return text;
+}
 
 /// Ground truth and estimates are sampled at this rate for the metrics (docs/metrics.md), so
 /// `steps_per_second` is a multiple of it.
