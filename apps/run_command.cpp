@@ -43,6 +43,9 @@ int run_command(const std::vector<std::string>& argv) {
       ->type_name("T")
       ->check(CLI::Range(1, 256));
   auto* log_option = command->add_option("--from-log", from_log, "replay this event log instead of simulating")->type_name("LOG");
+  bool save_beliefs = false;
+  command->add_flag("--save-beliefs", save_beliefs,
+                    "write DIR/beliefs/message_K.csv: the sender's particles each message K was compressed from");
   add_film_options(command, film);
   return command.run(argv, [&] {
     const scenarios::Scenario scenario = scenarios::load_scenario(scenario_file);
@@ -53,6 +56,7 @@ int run_command(const std::vector<std::string>& argv) {
     if (*seed_option) spec.seed = seed;
     if (*particles_option) spec.particles = particles;
     spec.threads = threads;
+    spec.keep_sender_beliefs = save_beliefs;
     if (*log_option)
       spec.replay_log = from_log;
     else

@@ -6,6 +6,12 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
 namespace {
 
 using namespace cmcl::localization;
@@ -16,6 +22,39 @@ ParticleSet observer(std::size_t n) {
   ParticleSet p(n);
   for (std::size_t i = 0; i < n; ++i) p.set(i, {2.0 + 0.3 * rng.normal(), 1.0 + 0.3 * rng.normal(), 0.4 + 0.1 * rng.normal()});
   return p;
+}
+
+/// A real observer belief with its detection: bench/data/env2_multimodal_observer.csv, written by
+/// `cmcl run --save-beliefs` (an observer that started global, 8 modes over Env2).
+struct SavedBelief {
+  ParticleSet particles;
+  double range_m = 0.0;
+  double bearing_rad = 0.0;
+};
+
+const SavedBelief& multimodal_observer() {
+  static const SavedBelief belief = [] {
+    const std::string path = std::string(CMCL_SOURCE_DIR) + "/bench/data/env2_multimodal_observer.csv";
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error(path + ": cannot open the saved belief");
+    SavedBelief b;
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("# sender", 0) == 0) {
+        const auto at = [&](const char* key) { return std::stod(line.substr(line.find(key) + std::string(key).size())); };
+        b.range_m = at("range_m ");
+        b.bearing_rad = at("bearing_rad ");
+      }
+      if (line.empty() || line[0] == '#' || line[0] == 'x') continue;
+      double x, y, theta, w;
+      if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &x, &y, &theta, &w) != 4) throw std::runtime_error(path + ": bad line " + line);
+      b.particles.x.push_back(x);
+      b.particles.y.push_back(y);
+      b.particles.theta.push_back(theta);
+      b.particles.weight.push_back(w);
+    }
+    return b;
+  }();
+  return belief;
 }
 
 const LocalizationMap& open_map() {
@@ -41,6 +80,16 @@ void BM_Compress(benchmark::State& state, MethodId method, std::optional<int> si
     benchmark::DoNotOptimize(bytes);
   }
   state.counters["bytes"] = static_cast<double>(bytes);
+}
+
+void BM_CompressMultimodal(benchmark::State& state, MethodId method, std::optional<int> size) {
+  const SavedBelief& a = multimodal_observer();
+  const ExchangeConfig config = config_for(size);
+  Rng rng(2);
+  for (auto _ : state) {
+    const auto message = compress_belief(method, a.particles, a.range_m, a.bearing_rad, 0, 1, 0.0, config, rng);
+    benchmark::DoNotOptimize(message.payload.index());
+  }
 }
 
 void BM_Fuse(benchmark::State& state, MethodId method, std::optional<int> size) {
@@ -75,6 +124,8 @@ int main(int argc, char** argv) {
     for (const auto& [name, size] : variants) {
       benchmark::RegisterBenchmark(("BM_Compress/" + name).c_str(), BM_Compress, method, size)->Unit(benchmark::kMillisecond);
       benchmark::RegisterBenchmark(("BM_Fuse/" + name).c_str(), BM_Fuse, method, size)->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("BM_CompressMultimodal/" + name).c_str(), BM_CompressMultimodal, method, size)
+          ->Unit(benchmark::kMillisecond);
     }
   }
   benchmark::RunSpecifiedBenchmarks();

@@ -158,6 +158,7 @@ Run::Run(RunSpec spec) : spec_(std::move(spec)), world_(spec_.scenario) {
   config.filter.threads = spec_.threads;
   config.method = spec_.method;
   config.sample_rate_hz = spec_.sample_rate_hz;
+  config.keep_sender_beliefs = spec_.keep_sender_beliefs;
   runner_ = std::make_unique<sim::LocalizationRunner>(scenario, *map_, config, seed_);
 }
 

@@ -8,6 +8,22 @@ namespace cmcl::eval {
 
 namespace {
 
+/// A sender's particles as CSV `x,y,theta,w` (%.17g: they read back exactly), after a comment line
+/// with the message's sender, receiver, time and detection.
+std::string belief_csv(const sim::ExchangeRecord& e, const std::vector<scenarios::RobotSpec>& robots) {
+  const auto& p = *e.sender_belief;
+  char line[200];
+  std::snprintf(line, sizeof line, "# sender %s receiver %s sent_s %.17g range_m %.9g bearing_rad %.9g\nx,y,theta,w\n",
+                robots[static_cast<std::size_t>(e.sender)].name.c_str(), robots[static_cast<std::size_t>(e.receiver)].name.c_str(),
+                e.sent_s, static_cast<double>(e.message.range_m), static_cast<double>(e.message.bearing_rad));
+  std::string out = line;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g\n", p.x[i], p.y[i], p.theta[i], p.weight[i]);
+    out += line;
+  }
+  return out;
+}
+
 std::string exchanges_csv(const Run& run, const RunOutcome& outcome) {
   const auto& robots = run.scenario().robots;
   std::string out = "time_s,sender,receiver,method,bytes,delivered_s,compress_ms,fuse_ms\n";
@@ -73,6 +89,12 @@ void write_run_folder(const std::filesystem::path& dir, const Run& run, const Ru
   }
   if (run.runner()) {
     write_file(dir / "exchanges.csv", exchanges_csv(run, outcome));
+    for (std::size_t k = 0; k < outcome.exchanges.size(); ++k) {
+      const auto& e = outcome.exchanges[k];
+      if (!e.sender_belief) continue;
+      std::filesystem::create_directories(dir / "beliefs");
+      write_file(dir / "beliefs" / ("message_" + std::to_string(k) + ".csv"), belief_csv(e, robots));
+    }
     write_file(dir / "metrics.json", metrics_json(run, outcome, revision).dump() + "\n");
   } else {
     sim::write_detections_csv((dir / "detections.csv").string(), outcome.detections, names);

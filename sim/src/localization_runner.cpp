@@ -91,7 +91,8 @@ void LocalizationRunner::exchange(std::int64_t step, const Detection& d) {
                                     t, exchange_config(d.observer), exchange_rngs_[static_cast<std::size_t>(d.observer)]);
   auto bytes = localization::encode_message(message);
   const double compress_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-  ExchangeRecord record{t, std::nullopt, d.observer, d.target, bytes.size(), compress_ms, 0.0, std::move(message)};
+  ExchangeRecord record{t, std::nullopt, d.observer, d.target, bytes.size(), compress_ms, 0.0, std::move(message), std::nullopt};
+  if (config_.keep_sender_beliefs) record.sender_belief = filters_[static_cast<std::size_t>(d.observer)]->particles();
   record.delivered_s = channel_.send(t, d.observer, d.target, exchanges_.size(), std::move(bytes));
   exchanges_.push_back(std::move(record));
 }

@@ -44,6 +44,25 @@ TEST(Run, ReplayOfTheRecordedLogGivesTheLiveOutcome) {
   }
 }
 
+TEST(Run, SavedSenderBeliefsAreTheParticlesEachMessageWasCompressedFrom) {
+  testing::TempDir dir;
+  auto spec = spec_of(testing::two_robots_env1(3, 20.0), localization::MethodId::of<localization::KMeans>());
+  const RunOutcome plain = eval::Run(spec).execute();
+  spec.keep_sender_beliefs = true;
+  eval::Run run(spec);
+  const RunOutcome kept = run.execute();
+  ASSERT_FALSE(kept.exchanges.empty());
+  ASSERT_EQ(kept.exchanges.size(), plain.exchanges.size());
+  EXPECT_EQ(summary_json(kept.robots[1]).dump(), summary_json(plain.robots[1]).dump());  // keeping changes nothing
+  const auto& first = kept.exchanges[0];
+  ASSERT_TRUE(first.sender_belief);
+  EXPECT_EQ(first.sender_belief->size(), 800u);
+  write_run_folder(dir.path(), run, kept, "rev");
+  const std::string csv = testing::file_bytes(dir.path() / "beliefs" / "message_0.csv");
+  EXPECT_EQ(csv.rfind("# sender A receiver B sent_s ", 0), 0u) << csv.substr(0, 80);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2 + 800);
+}
+
 TEST(Run, SimulationOnlyRecordsTruthAndDetections) {
   auto spec = spec_of(testing::two_robots_env1(3, 10.0), {});
   spec.localize = false;

@@ -33,6 +33,7 @@ struct RunSpec {
   std::optional<std::string> replay_log;          ///< the sensor data from this event log instead of the simulator
   std::optional<std::string> record_log;          ///< write the simulated event stream here (live runs)
   int sample_rate_hz = scenarios::kSampleRateHz;  ///< ground truth and estimates, for the metrics; divides the step rate
+  bool keep_sender_beliefs = false;               ///< each exchange keeps the sender's particles (beliefs/ of the run folder)
 };
 
 /// How one robot did: the fields of `metrics.json` and of a results row, with the same names.

@@ -26,6 +26,7 @@ struct RunnerConfig {
   localization::ExchangeConfig exchange;          ///< its detection noise is replaced by each observer camera's
   double gate_distance_m = 1.0;                   ///< a new message to a robot after this much observer motion ...
   double gate_angle_rad = 0.45;                   ///< ... or this much turning (paper Sec. III-B)
+  bool keep_sender_beliefs = false;               ///< keep a copy of the sender's particles with every message
 };
 
 /// One message of a run, as exchanges.csv reports it.
@@ -38,6 +39,8 @@ struct ExchangeRecord {
   double compress_ms = 0.0;  ///< wall time (not deterministic)
   double fuse_ms = 0.0;
   localization::ExchangeMessage message;  ///< what was sent, for pictures
+  /// The sender's particles the message was compressed from (RunnerConfig::keep_sender_beliefs).
+  std::optional<localization::ParticleSet> sender_belief;
 };
 
 /// One filter per robot, started as the scenario says (global, tracking, or delocalized at the
