@@ -4,6 +4,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -16,6 +17,7 @@ enum class Record : std::uint8_t { kGroundTruth = 1, kOdometry = 2, kScan = 3, k
 constexpr std::size_t kBlockBytes = 1u << 20;       ///< a block is written once it holds this much, at a step end
 constexpr std::uint32_t kMaxBlockBytes = 1u << 26;  ///< what the reader accepts
 constexpr std::uint32_t kMaxRobots = 1024;
+constexpr std::uintmax_t kMaxLogBytes = std::uintmax_t{4} << 30;
 constexpr std::uint32_t kMaxBeams = 100000;
 
 // Little-endian primitives, whatever the host.
@@ -187,8 +189,13 @@ void EventLogWriter::on_step_end(std::int64_t step) {
 }
 
 EventLogReader::EventLogReader(const std::string& path) : path_(path) {
+  std::error_code error;
+  const auto size = std::filesystem::file_size(path, error);
+  if (!error && size > kMaxLogBytes) {
+    throw LogError(path + ": " + std::to_string(size) + " bytes, more than the 4 GiB limit of an event log (it is read into memory)");
+  }
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw LogError(path + ": cannot open the event log");
+  if (!in || std::filesystem::is_directory(path, error)) throw LogError(path + ": cannot open the event log");
   bytes_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   Cursor h(bytes_, 0, path_);
   h.need(sizeof kMagic);

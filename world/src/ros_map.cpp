@@ -4,9 +4,12 @@
 #include "cmcl/world/yaml_reader.hpp"
 
 #include <opencv2/imgcodecs.hpp>
+#include <unistd.h>
 
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -44,19 +47,46 @@ std::string shortest(double v) {
   return std::string(buffer, result.ptr);
 }
 
-/// cv::imread, with OpenCV 4.6's own report of a decoding failure (written to std::cerr) kept
-/// back: the caller turns the failure into an InputError that names the YAML key.
-cv::Mat read_image_quietly(const std::string& path) {
+/// A decoded image, or an empty one with what the decoders said (OpenCV on std::cerr, libpng on
+/// the stderr file itself): nothing reaches the terminal, and the caller's one-line InputError
+/// names the YAML key and carries the decoder's words.
+struct DecodedImage {
+  cv::Mat image;
+  std::string decoder_said;
+};
+
+DecodedImage read_image_quietly(const std::string& path) {
+  // OpenCV refuses to decode images of more pixels than this variable says, read at its first
+  // decode: our cell limit, so no image beyond it is ever decoded into memory.
+  static const bool limited = ::setenv("OPENCV_IO_MAX_IMAGE_PIXELS", std::to_string(static_cast<long long>(kMaxGridCells)).c_str(), 0) == 0;
+  (void)limited;
   std::ostringstream swallowed;
   std::streambuf* previous = std::cerr.rdbuf(swallowed.rdbuf());
-  cv::Mat image;
+  std::fflush(stderr);
+  std::FILE* capture = std::tmpfile();
+  const int saved_stderr = capture ? ::dup(STDERR_FILENO) : -1;
+  if (saved_stderr >= 0) ::dup2(::fileno(capture), STDERR_FILENO);
+  DecodedImage out;
   try {
-    image = cv::imread(path, cv::IMREAD_UNCHANGED);
+    out.image = cv::imread(path, cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception&) {
-    image = cv::Mat();  // reported by the caller as an image it cannot decode
+    out.image = cv::Mat();  // reported by the caller as an image it cannot decode
+  }
+  std::fflush(stderr);
+  if (saved_stderr >= 0) {
+    ::dup2(saved_stderr, STDERR_FILENO);
+    ::close(saved_stderr);
   }
   std::cerr.rdbuf(previous);
-  return image;
+  if (capture) {
+    std::rewind(capture);
+    char buffer[512];
+    const std::size_t n = std::fread(buffer, 1, sizeof buffer - 1, capture);
+    out.decoder_said.assign(buffer, n);
+    std::fclose(capture);
+  }
+  while (!out.decoder_said.empty() && (out.decoder_said.back() == '\n' || out.decoder_said.back() == ' ')) out.decoder_said.pop_back();
+  return out;
 }
 
 RosMapMetadata read_metadata(const YamlNode& root) {
@@ -115,8 +145,12 @@ OccupancyGrid load_ros_map(const std::string& yaml_path, std::vector<std::string
   if (!fs::is_regular_file(image_path)) {
     root["image"].fail("image file '" + image_path.string() + "' does not exist");
   }
-  cv::Mat image = read_image_quietly(image_path.string());
-  if (image.empty()) root["image"].fail("cannot decode '" + image_path.string() + "', expected a PGM or PNG image");
+  DecodedImage decoded = read_image_quietly(image_path.string());
+  cv::Mat& image = decoded.image;
+  if (image.empty()) {
+    root["image"].fail("cannot decode '" + image_path.string() + "', expected a PGM or PNG image" +
+                       (decoded.decoder_said.empty() ? std::string() : " (" + decoded.decoder_said + ")"));
+  }
   if (!grid_size_allowed(image.cols, image.rows)) {
     root["image"].fail(std::to_string(image.cols) + " x " + std::to_string(image.rows) +
                        " pixels, more than the limit of 2^28 = " + std::to_string(static_cast<long long>(kMaxGridCells)) + " cells");
