@@ -14,6 +14,22 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(CMCL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CMCL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(CMCL_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
+option(CMCL_FUZZ "Build the libFuzzer targets in fuzz/; needs clang (scripts/fuzz.sh)" OFF)
+
+# Sanitizers (fuzz/README.md): any report aborts, so a test or a fuzzer sees it as a failure.
+if(CMCL_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(CMCL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CMCL_FUZZ needs clang, e.g. CC=clang-14 CXX=clang++-14")
+  endif()
+  # The libraries get the coverage hooks; fuzz/ links the libFuzzer driver into its targets only.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # Warnings on for the project's own targets. No -ffast-math: results must be reproducible.
 add_library(cmcl_warnings INTERFACE)
@@ -68,4 +84,7 @@ if(CMCL_BUILD_TESTS)
 endif()
 if(CMCL_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(CMCL_FUZZ)
+  add_subdirectory(fuzz)
 endif()

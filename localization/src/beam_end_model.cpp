@@ -9,8 +9,13 @@
 namespace cmcl::localization {
 namespace {
 
-/// Grid coordinates of beam end points stay above -kShift cells (12 m beams, 0.05 m cells: 240).
+/// Grid coordinates of beam end points are clamped to [-kShift, width] and [-kShift, height]
+/// cells (real ones lie within 12 m beams of the map, 0.05 m cells: 240); NaN goes to -kShift.
 constexpr float kShift = 65536.0f;
+
+/// `v` in [-kShift, hi], NaN as -kShift: the ends stay off the map, and the int conversion below
+/// cannot overflow whatever the scan or the particle (huge, infinite or NaN coordinates).
+inline float clamp_cells(float v, float hi) { return std::min(std::max(-kShift, v), hi); }
 
 std::uint32_t quantize_squared(double d_m) {
   return static_cast<std::uint32_t>(std::lround(d_m * d_m / BeamEndModel::kSquaredDistanceUnit_m2));
@@ -21,16 +26,19 @@ std::uint32_t quantize_squared(double d_m) {
 CMCL_VECTOR_CLONES std::uint32_t sum_squared_distances(const float* ex, const float* ey, std::size_t beams, float px, float py, float cr,
                                                        float sr, const std::uint32_t* field, int width, int height, std::uint32_t off_map) {
   std::uint32_t sum = 0;
+  const auto max_col = static_cast<float>(width), max_row = static_cast<float>(height);
   for (std::size_t b = 0; b < beams; ++b) {
-    const float gx = px + cr * ex[b] - sr * ey[b];
-    const float gy = py + sr * ex[b] + cr * ey[b];
-    // floor by truncation after a shift (grid coordinates stay above -kShift), then one unsigned
-    // comparison per axis: integer-only and branch-free, so the loop vectorises.
+    const float gx = clamp_cells(px + cr * ex[b] - sr * ey[b], max_col);
+    const float gy = clamp_cells(py + sr * ex[b] + cr * ey[b], max_row);
+    // floor by truncation after a shift (grid coordinates are clamped above -kShift), then one
+    // unsigned comparison per axis: integer-only and branch-free, so the loop vectorises. The
+    // index is unsigned arithmetic: off the map it is multiplied by 0, whatever it wrapped to.
     const int col = static_cast<int>(gx + kShift) - static_cast<int>(kShift);
     const int row = static_cast<int>(gy + kShift) - static_cast<int>(kShift);
     const std::uint32_t inside = static_cast<std::uint32_t>((static_cast<unsigned>(col) < static_cast<unsigned>(width)) &
                                                             (static_cast<unsigned>(row) < static_cast<unsigned>(height)));
-    const std::uint32_t v = field[inside * static_cast<std::uint32_t>(row * width + col)];
+    const std::uint32_t index = static_cast<std::uint32_t>(row) * static_cast<std::uint32_t>(width) + static_cast<std::uint32_t>(col);
+    const std::uint32_t v = field[inside * index];
     sum += inside * v + (1u - inside) * off_map;
   }
   return sum;

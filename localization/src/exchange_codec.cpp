@@ -1,5 +1,7 @@
 #include "cmcl/localization/exchange_codec.hpp"
 
+#include "cmcl/localization/detection_noise.hpp"
+
 #include <array>
 #include <string>
 
@@ -77,7 +79,7 @@ ExchangeMessage decode_message(std::span<const std::uint8_t> bytes) {
   m.time_s = r.f64();
   m.range_m = r.f32();
   m.bearing_rad = r.f32();
-  require_valid(m.range_m >= 0.0f, "negative detection range");
+  require_valid(valid_detection(m.range_m, m.bearing_rad), "detection range not in [1 mm, 10 km] or bearing not finite");
   const std::uint32_t count = r.u32();
   require_valid(count <= kMaxElements, "implausible element count");
   require_valid(bytes.size() == kHeaderBytes + 4 + static_cast<std::size_t>(count) * Methods::kInfo[*row].element_floats * 4,

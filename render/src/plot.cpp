@@ -244,7 +244,7 @@ cv::Mat line_chart(const LineChart& chart, cv::Size size) {
   // Lines drawn inside the plot area only (a view into the image clips them), 4 bits of subpixel.
   cv::Mat area = img(plot);
   constexpr int kShift = 4;
-  const auto to_area = [&](double x, double y) {
+  const auto to_area = [&, xl = xl, xh = xh, yl = yl, yh = yh](double x, double y) {
     return cv::Point(static_cast<int>(std::lround((col_of(x, xl, xh, plot) - plot.x) * (1 << kShift))),
                      static_cast<int>(std::lround((row_of(y, yl, yh, plot) - plot.y) * (1 << kShift))));
   };

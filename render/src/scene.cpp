@@ -46,16 +46,34 @@ PixelMapping::PixelMapping(const Scene& scene) : shown_m(scene.view_m), width_px
   shown_m = {cx - half_w, cy - half_h, cx + half_w, cy + half_h};
 }
 
+namespace {
+
+/// Pixel coordinates further than this from the image's corner are clamped to it, so that huge,
+/// infinite or NaN world coordinates give a pixel far outside the image, with room for a caller's
+/// offset (a label beside a robot) before the int range ends.
+constexpr double kFarOutsidePx = 1 << 20;
+
+/// floor(v) as an int within +-kFarOutsidePx; NaN gives the lower end (far left, far below).
+int clamped_floor(double v) {
+  if (!(v > -kFarOutsidePx)) return -static_cast<int>(kFarOutsidePx);
+  if (!(v < kFarOutsidePx)) return static_cast<int>(kFarOutsidePx);
+  return static_cast<int>(std::floor(v));
+}
+
+}  // namespace
+
 cv::Point PixelMapping::pixel_of(Vec2 p_m) const {
   const double s = m_per_px();
-  const int col = static_cast<int>(std::floor((p_m.x - shown_m.xmin) / s));
-  const int row_from_bottom = static_cast<int>(std::floor((p_m.y - shown_m.ymin) / s));
+  const int col = clamped_floor((p_m.x - shown_m.xmin) / s);
+  const int row_from_bottom = clamped_floor((p_m.y - shown_m.ymin) / s);
   return {col, height_px - 1 - row_from_bottom};
 }
 
 Vec2 PixelMapping::center_of(cv::Point pixel) const {
   const double s = m_per_px();
-  return {shown_m.xmin + (pixel.x + 0.5) * s, shown_m.ymin + (height_px - 1 - pixel.y + 0.5) * s};
+  // In double: any int pixel, even at the ends of the range, maps without overflow.
+  const double row_from_bottom = static_cast<double>(height_px) - 1.0 - static_cast<double>(pixel.y);
+  return {shown_m.xmin + (static_cast<double>(pixel.x) + 0.5) * s, shown_m.ymin + (row_from_bottom + 0.5) * s};
 }
 
 }  // namespace cmcl::render

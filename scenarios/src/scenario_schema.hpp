@@ -43,6 +43,8 @@ struct Range {
 };
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
+/// A camera sees no farther than fusion can use a detection (detection_noise.hpp).
+inline constexpr Range kCameraRange{0.0, true, 1e4, "a number in (0, 10000] m"};
 inline constexpr Range kAny{-kInf, false, kInf, "a number"};
 inline constexpr Range kPositive{0.0, true, kInf, "a number > 0"};
 inline constexpr Range kNonNegative{0.0, false, kInf, "a number >= 0"};
@@ -116,7 +118,7 @@ struct CameraBlock {
     auto& c = robot.camera;
     v.flag("enabled", robot.camera_enabled);
     v.fov(c.fov_rad);
-    v.number("range_max_m", c.range_max_m, kPositive, Presence::kOptional);
+    v.number("range_max_m", c.range_max_m, kCameraRange, Presence::kOptional);
     v.integer("rate_hz", c.rate_hz, 1, kMaxRateHz, Presence::kOptional);
     v.number("sigma_range_rel", c.noise.sigma_range_rel, kNonNegative, Presence::kOptional);
     v.number("sigma_bearing_rad", c.noise.sigma_bearing_rad, kNonNegative, Presence::kOptional);

@@ -1,5 +1,7 @@
 #include "cmcl/sim/event_log.hpp"
 
+#include "cmcl/localization/detection_noise.hpp"
+
 #include <array>
 #include <bit>
 #include <cmath>
@@ -299,8 +301,8 @@ void EventLogReader::walk(EventSink* sink) const {
           if (d.observer == d.target) c.fail("a robot detecting itself");
           d.measurement.range_m = c.get_double();
           d.measurement.bearing_rad = c.get_double();
-          if (!(d.measurement.range_m >= 0.0) || !std::isfinite(d.measurement.range_m) || !std::isfinite(d.measurement.bearing_rad)) {
-            c.fail("a detection range or bearing that is not finite and non-negative");
+          if (!localization::valid_detection(d.measurement.range_m, d.measurement.bearing_rad)) {
+            c.fail("a detection range not in [1 mm, 10 km] or a bearing that is not finite");
           }
           if (sink) sink->on_detection(step, d);
           break;

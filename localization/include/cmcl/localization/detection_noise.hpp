@@ -2,7 +2,18 @@
 /// The camera's detection noise, one definition for the simulated camera and for the fusion that
 /// models it (paper Sec. V-A; docs/models.md, docs/exchange-methods.md).
 
+#include <cmath>
+
 namespace cmcl::localization {
+
+/// The detection ranges a camera can report and fusion can use: the noise is proportional to the
+/// range, so at 0 the fused likelihood would be a Dirac and beyond 10 km its variance overflows
+/// nothing useful. Scenarios, event logs and messages are checked against it.
+inline constexpr double kMinDetectionRangeM = 1e-3;
+inline constexpr double kMaxDetectionRangeM = 1e4;
+inline bool valid_detection(double range_m, double bearing_rad) {
+  return range_m >= kMinDetectionRangeM && range_m <= kMaxDetectionRangeM && std::isfinite(bearing_rad);
+}
 
 /// Zero-mean noise on a detection at range r: sigma_range = rel * r, sigma_bearing. In the map
 /// frame fusion takes it as isotropic with variance (rel r)^2 + (r sigma_bearing)^2.

@@ -1,0 +1,7 @@
+// libFuzzer program: scenario YAML (fuzz/README.md).
+#include "targets.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  cmcl::fuzz::scenario_input({data, size});
+  return 0;
+}

@@ -1,0 +1,7 @@
+// libFuzzer program: map files (cmcl-world and ROS map YAML) (fuzz/README.md).
+#include "targets.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  cmcl::fuzz::world_input({data, size});
+  return 0;
+}

@@ -1,0 +1,79 @@
+// The beam-end model on end points and particles far off the map: huge, infinite and NaN
+// coordinates count as off-map beams, with no integer overflow (fuzz/README.md, sanitizers).
+
+#include "cmcl/localization/beam_end_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace cmcl::localization {
+namespace {
+
+/// A 4 x 2 m map of 0.1 m cells, everything 0.3 m from an obstacle.
+LocalizationMap flat_map() {
+  const GridGeometry g{40, 20, 0.1, {0.0, 0.0}};
+  return LocalizationMap(g, std::vector<float>(800, 0.3f), std::vector<std::uint8_t>(800, 1));
+}
+
+/// log factor when every beam ends off the map: -clip^2 / (2 sigma^2), sigma 0.5, clip 2.
+constexpr double kAllOffMap = -4.0 / (2 * 0.25);
+
+TEST(BeamEndModel, EndPointsFarOffTheMapCountAsOffMap) {
+  const LocalizationMap map = flat_map();
+  const BeamEndModel model(map, {});
+  const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+  const float huge = std::numeric_limits<float>::max();
+  // Beyond the int range, infinite, NaN, and rows whose index row * width exceeds the int range.
+  const BeamEndModel::Endpoints ends{{1e30f, -1e30f, inf, -inf, nan, huge, 0.0f, 0.0f, -huge},
+                                     {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, huge, 1e7f, -1e7f, nan}};
+  for (const double theta : {0.0, 0.7, std::numbers::pi}) {
+    EXPECT_NEAR(model.log_factor({1.05, 1.05, theta}, ends), kAllOffMap, 1e-9) << theta;
+  }
+  // One beam on the map keeps its own distance beside them.
+  BeamEndModel::Endpoints mixed = ends;
+  mixed.x.push_back(0.5f);
+  mixed.y.push_back(0.0f);
+  const double n = static_cast<double>(mixed.size());
+  EXPECT_NEAR(model.log_factor({1.05, 1.05, 0.0}, mixed), ((n - 1) * kAllOffMap - 0.09 / (2 * 0.25)) / n, 1e-9);
+}
+
+TEST(BeamEndModel, ParticlesFarOffTheMapSeeEveryBeamOffMap) {
+  const LocalizationMap map = flat_map();
+  const BeamEndModel model(map, {});
+  const BeamEndModel::Endpoints ends{{1.0f, 0.5f, -0.5f}, {0.0f, 0.5f, 0.0f}};
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  const Pose2 poses[] = {{1e300, 1.0, 0.0}, {1.0, -1e300, 0.0}, {1e9, 1e9, 0.3}, {inf, 1.0, 0.0}, {nan, 1.0, 0.0}, {1.0, nan, 0.0}};
+  ParticleSet particles(std::size(poses));
+  for (std::size_t i = 0; i < std::size(poses); ++i) {
+    particles.set(i, poses[i]);
+    particles.weight[i] = 1.0;
+  }
+  model.weigh(particles, ends, 0, particles.size());
+  for (std::size_t i = 0; i < particles.size(); ++i) EXPECT_NEAR(std::log(particles.weight[i]), kAllOffMap, 1e-9) << i;
+  // A NaN heading turns every end point into NaN: off the map as well.
+  EXPECT_NEAR(model.log_factor({1.05, 1.05, nan}, ends), kAllOffMap, 1e-9);
+}
+
+TEST(BeamEndModel, HugeAndNonFiniteRangesInAScanGiveOffMapEndPoints) {
+  const LocalizationMap map = flat_map();
+  const BeamEndModel model(map, {});
+  const float huge = std::numeric_limits<float>::max();
+  const std::vector<float> ranges{huge, 1e20f, 0.5f};
+  const std::vector<std::uint8_t> valid{1, 1, 1};
+  // range_max infinite keeps the huge ranges; a NaN angle makes every end point NaN.
+  const RangeScan wide{0.0, 0.3, std::numeric_limits<double>::infinity(), ranges, valid};
+  const auto ends = model.endpoints(wide);
+  ASSERT_EQ(ends.size(), 3u);
+  const double n = 3.0;
+  EXPECT_NEAR(model.log_factor({1.05, 1.05, 0.0}, ends), (2 * kAllOffMap - 0.09 / (2 * 0.25)) / n, 1e-9);
+  const RangeScan nan_angles{std::numeric_limits<double>::quiet_NaN(), 0.3, 12.0, ranges, valid};
+  const auto nan_ends = model.endpoints(nan_angles);
+  ASSERT_EQ(nan_ends.size(), 1u);
+  EXPECT_NEAR(model.log_factor({1.05, 1.05, 0.0}, nan_ends), kAllOffMap, 1e-9);
+}
+
+}  // namespace
+}  // namespace cmcl::localization
