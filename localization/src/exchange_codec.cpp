@@ -79,7 +79,7 @@ ExchangeMessage decode_message(std::span<const std::uint8_t> bytes) {
   m.time_s = r.f64();
   m.range_m = r.f32();
   m.bearing_rad = r.f32();
-  require_valid(valid_detection(m.range_m, m.bearing_rad), "detection range not in [1 mm, 10 km] or bearing not finite");
+  require_valid(valid_detection(m.range_m, m.bearing_rad), "detection range not in [1 mm, 10 km] or bearing beyond +-4 pi");
   const std::uint32_t count = r.u32();
   require_valid(count <= kMaxElements, "implausible element count");
   require_valid(bytes.size() == kHeaderBytes + 4 + static_cast<std::size_t>(count) * Methods::kInfo[*row].element_floats * 4,

@@ -302,7 +302,7 @@ void EventLogReader::walk(EventSink* sink) const {
           d.measurement.range_m = c.get_double();
           d.measurement.bearing_rad = c.get_double();
           if (!localization::valid_detection(d.measurement.range_m, d.measurement.bearing_rad)) {
-            c.fail("a detection range not in [1 mm, 10 km] or a bearing that is not finite");
+            c.fail("a detection range not in [1 mm, 10 km] or a bearing beyond +-4 pi");
           }
           if (sink) sink->on_detection(step, d);
           break;

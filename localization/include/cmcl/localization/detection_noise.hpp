@@ -12,7 +12,8 @@ namespace cmcl::localization {
 inline constexpr double kMinDetectionRangeM = 1e-3;
 inline constexpr double kMaxDetectionRangeM = 1e4;
 inline bool valid_detection(double range_m, double bearing_rad) {
-  return range_m >= kMinDetectionRangeM && range_m <= kMaxDetectionRangeM && std::isfinite(bearing_rad);
+  // A bearing is an angle: within +-4 pi whatever its wrapping, and so always a finite float.
+  return range_m >= kMinDetectionRangeM && range_m <= kMaxDetectionRangeM && std::abs(bearing_rad) <= 4.0 * 3.141592653589793;
 }
 
 /// Zero-mean noise on a detection at range r: sigma_range = rel * r, sigma_bearing. In the map
