@@ -52,7 +52,7 @@ int run_command(const std::vector<std::string>& argv) {
     check_film_options(film, scenario.steps_per_second);
     eval::RunSpec spec;
     spec.scenario = scenario;
-    spec.method = *localization::MethodId::parse(method);
+    spec.methods = {*localization::MethodId::parse(method)};
     if (*seed_option) spec.seed = seed;
     if (*particles_option) spec.particles = particles;
     spec.threads = threads;
@@ -64,10 +64,12 @@ int run_command(const std::vector<std::string>& argv) {
     eval::Run run(std::move(spec));
 
     Progress progress("run " + scenario.name + " " + method);
-    viz::RunPictures pictures(scenario, run.world().map().grid, run.planned_paths(), run.runner(), run.spec().method, dir, film, true);
-    const auto outcome = run.execute({&pictures}, [&](double t, double duration) {
-      progress.update(t, duration, "sim " + std::to_string(static_cast<int>(t)) + " s,");
-    });
+    viz::RunPictures pictures(scenario, run.world().map().grid, run.planned_paths(), run.runner(), run.spec().methods.front(), dir, film,
+                              true);
+    const auto outcome =
+        run.execute({&pictures},
+                    [&](double t, double duration) { progress.update(t, duration, "sim " + std::to_string(static_cast<int>(t)) + " s,"); })
+            .front();
     pictures.finish();
     progress.finish();
     eval::write_run_folder(dir, run, outcome, CMCL_REVISION);

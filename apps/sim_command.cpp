@@ -37,11 +37,13 @@ int sim_command(const std::vector<std::string>& argv) {
     eval::Run run(std::move(spec));
     Progress progress("sim " + scenario.name);
     viz::RunPictures pictures(scenario, run.world().map().grid, run.planned_paths(), nullptr, localization::MethodId(), dir, film, false);
-    const auto outcome = run.execute({&pictures}, [&](double t, double duration) {
-      char detail[64];
-      std::snprintf(detail, sizeof detail, "sim %.0f / %.0f s,", t, duration);
-      progress.update(t, duration, detail);
-    });
+    const auto outcome = run.execute({&pictures},
+                                     [&](double t, double duration) {
+                                       char detail[64];
+                                       std::snprintf(detail, sizeof detail, "sim %.0f / %.0f s,", t, duration);
+                                       progress.update(t, duration, detail);
+                                     })
+                             .front();
     pictures.finish();
     progress.finish();
     eval::write_run_folder(dir, run, outcome, CMCL_REVISION);

@@ -11,6 +11,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 namespace cmcl::eval {
 namespace fs = std::filesystem;
@@ -44,8 +45,9 @@ std::vector<std::string> suite_files(const std::string& suite, const std::string
 
 std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, const std::vector<localization::MethodId>& methods,
                                        int repeats, bool quick, int shard_index, int shard_count) {
-  std::vector<EvaluationTask> tasks;
+  std::vector<EvaluationTask> shard;
   std::set<std::string> environments_seen;
+  std::size_t unit = 0;  // the (scenario, repeat) pairs in order; a shard keeps whole units
   for (const auto& file : files) {
     const scenarios::Scenario s = scenarios::load_scenario(file);
     // A CSV field and a table cell: a map's file name keeps only the characters of names.
@@ -53,15 +55,28 @@ std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, co
                                         ? s.environment
                                         : scenarios::to_name(fs::path(s.map_path).stem().string());
     if (quick && !environments_seen.insert(environment).second) continue;
+    const int r_count = quick ? 1 : repeats;
     for (const auto method : methods) {
-      for (int r = 0; r < (quick ? 1 : repeats); ++r) tasks.push_back({file, s.name, environment, method, r});
+      for (int r = 0; r < r_count; ++r) {
+        if (static_cast<int>((unit + static_cast<std::size_t>(r)) % static_cast<std::size_t>(shard_count)) == shard_index) {
+          shard.push_back({file, s.name, environment, method, r});
+        }
+      }
     }
-  }
-  std::vector<EvaluationTask> shard;
-  for (std::size_t i = 0; i < tasks.size(); ++i) {
-    if (static_cast<int>(i % static_cast<std::size_t>(shard_count)) == shard_index) shard.push_back(tasks[i]);
+    unit += static_cast<std::size_t>(r_count);
   }
   return shard;
+}
+
+std::vector<std::vector<EvaluationTask>> evaluation_units(const std::vector<EvaluationTask>& tasks) {
+  std::vector<std::vector<EvaluationTask>> units;
+  std::map<std::pair<std::string, int>, std::size_t> unit_of;
+  for (const auto& t : tasks) {
+    const auto [it, fresh] = unit_of.try_emplace({t.scenario_file, t.repeat}, units.size());
+    if (fresh) units.emplace_back();
+    units[it->second].push_back(t);
+  }
+  return units;
 }
 
 void record_log(const std::string& scenario_file, const std::string& log_path) {
@@ -73,22 +88,36 @@ void record_log(const std::string& scenario_file, const std::string& log_path) {
   Run(std::move(spec)).execute();
 }
 
-std::vector<EvaluationResult> evaluate(const EvaluationTask& task, const std::string& log_path, const std::string& revision, int threads) {
+std::vector<std::vector<EvaluationResult>> evaluate_unit(const std::vector<EvaluationTask>& unit, const std::string& log_path,
+                                                         const std::string& revision, int threads) {
+  if (unit.empty()) return {};
   RunSpec spec;
-  spec.scenario = scenarios::load_scenario(task.scenario_file);
-  spec.method = task.method;
+  spec.scenario = scenarios::load_scenario(unit.front().scenario_file);
+  spec.methods.clear();
+  for (const auto& task : unit) {
+    if (task.scenario_file != unit.front().scenario_file || task.repeat != unit.front().repeat) {
+      throw std::invalid_argument("evaluate_unit: tasks of different scenarios or repeats");
+    }
+    spec.methods.push_back(task.method);
+  }
   spec.replay_log = log_path;
   spec.threads = threads;
   // Repeats differ in the localization seed only; the sensor data are the recorded ones.
-  spec.seed = localization::derive_seed(spec.scenario.seed, "repeat", static_cast<std::uint64_t>(task.repeat));
+  spec.seed = localization::derive_seed(spec.scenario.seed, "repeat", static_cast<std::uint64_t>(unit.front().repeat));
   Run run(std::move(spec));
-  const RunOutcome outcome = run.execute();
-  std::vector<EvaluationResult> out;
-  for (std::size_t i = 0; i < outcome.robots.size(); ++i) {
-    if (!scored(outcome.robots[i], run.scenario().robots[i])) continue;
-    out.push_back({task, outcome.seed, outcome.robots[i], outcome.wall_s, revision});
+  const std::vector<RunOutcome> outcomes = run.execute();
+  std::vector<std::vector<EvaluationResult>> out(unit.size());
+  for (std::size_t m = 0; m < unit.size(); ++m) {
+    for (std::size_t i = 0; i < outcomes[m].robots.size(); ++i) {
+      if (!scored(outcomes[m].robots[i], run.scenario().robots[i])) continue;
+      out[m].push_back({unit[m], outcomes[m].seed, outcomes[m].robots[i], outcomes[m].wall_s, revision});
+    }
   }
   return out;
+}
+
+std::vector<EvaluationResult> evaluate(const EvaluationTask& task, const std::string& log_path, const std::string& revision, int threads) {
+  return evaluate_unit({task}, log_path, revision, threads).front();
 }
 
 namespace {

@@ -10,9 +10,9 @@ namespace cmcl::eval {
 namespace {
 
 /// Ground truth and estimate of `robot` paired per sample time, for the metrics.
-std::vector<Sample> run_samples(const sim::LocalizationRunner& runner, int robot) {
+std::vector<Sample> run_samples(const sim::LocalizationRunner& runner, int robot, std::size_t method) {
   const auto& truth = runner.ground_truth(robot);
-  const auto& estimate = runner.estimates(robot);
+  const auto& estimate = runner.estimates(robot, method);
   std::vector<Sample> out;
   out.reserve(truth.size());
   for (std::size_t k = 0; k < truth.size(); ++k) out.push_back({truth[k].t_s, truth[k].pose, estimate[k].pose});
@@ -86,14 +86,15 @@ const SummaryField kSummaryFields[] = {
 
 std::span<const SummaryField> summary_fields() { return kSummaryFields; }
 
-RobotSummary summarize_robot(const sim::LocalizationRunner& runner, const scenarios::Scenario& scenario, int robot) {
+RobotSummary summarize_robot(const sim::LocalizationRunner& runner, const scenarios::Scenario& scenario, int robot, std::size_t method) {
   RobotSummary s;
   s.robot = scenario.robots[static_cast<std::size_t>(robot)].name;
-  const std::vector<Sample> samples = run_samples(runner, robot);
+  const std::vector<Sample> samples = run_samples(runner, robot, method);
   // t0: arrival of the robot's first message (paper Sec. VI-A); from the start for a robot that never gets one.
-  s.received_message = runner.first_message_s(robot).has_value();
-  s.metrics = compute_metrics(samples, runner.first_message_s(robot).value_or(0.0));
-  for (const auto& e : runner.exchanges()) {
+  const std::optional<double> first = runner.first_message_s(robot, method);
+  s.received_message = first.has_value();
+  s.metrics = compute_metrics(samples, first.value_or(0.0));
+  for (const auto& e : runner.exchanges(method)) {
     if (e.receiver == robot && e.delivered_s) ++s.exchanges, s.bytes_total += e.bytes;
     if (e.sender == robot) ++s.exchanges_sent, s.bytes_sent += e.bytes;
   }
@@ -156,7 +157,7 @@ Run::Run(RunSpec spec) : spec_(std::move(spec)), world_(spec_.scenario) {
   sim::RunnerConfig config;
   config.filter.particles = particles_;
   config.filter.threads = spec_.threads;
-  config.method = spec_.method;
+  config.methods = spec_.methods;
   config.sample_rate_hz = spec_.sample_rate_hz;
   config.keep_sender_beliefs = spec_.keep_sender_beliefs;
   runner_ = std::make_unique<sim::LocalizationRunner>(scenario, *map_, config, seed_);
@@ -172,7 +173,7 @@ std::vector<std::vector<Eigen::Vector2d>> Run::planned_paths() const {
   return paths;
 }
 
-RunOutcome Run::execute(const std::vector<sim::EventSink*>& sinks, const std::function<void(double, double)>& progress) {
+std::vector<RunOutcome> Run::execute(const std::vector<sim::EventSink*>& sinks, const std::function<void(double, double)>& progress) {
   const auto start = std::chrono::steady_clock::now();
   const auto& scenario = spec_.scenario;
   std::optional<sim::GroundTruthRecorder> recorder;
@@ -191,34 +192,41 @@ RunOutcome Run::execute(const std::vector<sim::EventSink*>& sinks, const std::fu
   all.insert(all.end(), sinks.begin(), sinks.end());
   sim::FanOut fan_out(all);
 
-  RunOutcome out;
+  double sim_time_s = scenario.duration_s;
   if (log_) {
     log_->replay(fan_out);
-    out.sim_time_s = scenario.duration_s;
   } else {
     sim::Simulation simulation(world_, seed_);
     simulation.start(fan_out);
     while (simulation.step(fan_out)) {
       if (progress && simulation.current_step() % scenario.steps_per_second == 0) progress(simulation.time_s(), scenario.duration_s);
     }
-    out.sim_time_s = simulation.time_s();
+    sim_time_s = simulation.time_s();
     if (writer) writer->close();
   }
 
-  out.seed = seed_;
-  out.particles = particles_;
+  RunOutcome common;
+  common.seed = seed_;
+  common.particles = particles_;
+  common.sim_time_s = sim_time_s;
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
     const int r = static_cast<int>(i);
-    out.ground_truth.push_back(runner_ ? runner_->ground_truth(r) : recorder->trajectory(r));
-    if (runner_) {
-      out.estimates.push_back(runner_->estimates(r));
-      out.robots.push_back(summarize_robot(*runner_, scenario, r));
-    }
+    common.ground_truth.push_back(runner_ ? runner_->ground_truth(r) : recorder->trajectory(r));
   }
-  out.detections = runner_ ? runner_->detections() : recorder->detections();
-  if (runner_) out.exchanges = runner_->exchanges();
-  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return out;
+  common.detections = runner_ ? runner_->detections() : recorder->detections();
+  common.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!runner_) return {common};
+  std::vector<RunOutcome> outcomes;
+  for (std::size_t m = 0; m < runner_->method_count(); ++m) {
+    RunOutcome& out = outcomes.emplace_back(common);
+    out.method = spec_.methods[m];
+    for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
+      out.estimates.push_back(runner_->estimates(static_cast<int>(i), m));
+      out.robots.push_back(summarize_robot(*runner_, scenario, static_cast<int>(i), m));
+    }
+    out.exchanges = runner_->exchanges(m);
+  }
+  return outcomes;
 }
 
 }  // namespace cmcl::eval

@@ -31,7 +31,7 @@ std::string exchanges_csv(const Run& run, const RunOutcome& outcome) {
   for (const auto& e : outcome.exchanges) {
     const std::string delivered = e.delivered_s ? std::to_string(*e.delivered_s) : std::string("lost");
     std::snprintf(line, sizeof line, "%.3f,%s,%s,%s,%zu,%s,%.3f,%.3f\n", e.sent_s, robots[static_cast<std::size_t>(e.sender)].name.c_str(),
-                  robots[static_cast<std::size_t>(e.receiver)].name.c_str(), std::string(run.spec().method.name()).c_str(), e.bytes,
+                  robots[static_cast<std::size_t>(e.receiver)].name.c_str(), std::string(outcome.method.name()).c_str(), e.bytes,
                   delivered.c_str(), e.compress_ms, e.fuse_ms);
     out += line;
   }
@@ -61,7 +61,7 @@ nlohmann::ordered_json metrics_json(const Run& run, const RunOutcome& outcome, c
   nlohmann::ordered_json robots = nlohmann::ordered_json::object();
   for (const auto& r : outcome.robots) robots[r.robot] = summary_json(r);
   return {{"scenario", run.scenario().name},
-          {"method", std::string(run.spec().method.name())},
+          {"method", std::string(outcome.method.name())},
           {"seed", outcome.seed},
           {"particles", outcome.particles},
           {"revision", revision},

@@ -118,16 +118,20 @@ std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::functi
   const auto log_of = [&](const std::string& file) { return (dir / "logs" / (fs::path(file).stem().string() + ".log")).string(); };
   parallel_for(needed.size(), spec.jobs, [&](std::size_t i) { record_log(needed[i], log_of(needed[i])); });
 
+  // One replay per (scenario, repeat) for all its methods still to do.
+  const auto units = evaluation_units(todo);
   std::mutex progress_mutex;
-  parallel_for(todo.size(), spec.jobs, [&](std::size_t i) {
-    const auto& task = todo[i];
-    std::string text = results_csv_header() + "\n";
-    for (const auto& r : evaluate(task, log_of(task.scenario_file), spec.revision, spec.threads)) text += results_csv_row(r) + "\n";
-    const fs::path file = result_file(task);
-    write_file(file, text);  // atomic and synced: a resume finds complete results or none
-    const std::lock_guard lock(progress_mutex);
-    ++state.done;
-    state.last = task.key();
+  parallel_for(units.size(), spec.jobs, [&](std::size_t i) {
+    const auto& unit = units[i];
+    const auto results = evaluate_unit(unit, log_of(unit.front().scenario_file), spec.revision, spec.threads);
+    for (std::size_t m = 0; m < unit.size(); ++m) {
+      std::string text = results_csv_header() + "\n";
+      for (const auto& r : results[m]) text += results_csv_row(r) + "\n";
+      write_file(result_file(unit[m]), text);  // atomic and synced: a resume finds complete results or none
+    }
+    const std::lock_guard guard(progress_mutex);
+    state.done += unit.size();
+    state.last = unit.back().key();
     if (progress) progress(state);
   });
 

@@ -76,7 +76,7 @@ bool read_and_replay(const std::string& path) {
   const auto methods = localization::MethodId::all();
   sim::RunnerConfig config;
   config.filter.particles = scenarios::particle_count(scenario);
-  config.method = methods[log->header().seed % methods.size()];
+  config.methods = {methods[log->header().seed % methods.size()]};
   sim::LocalizationRunner runner(scenario, setup.map, config, log->header().seed);
   log->replay(runner);  // the reader checked the whole log: replaying cannot fail
   // Not a documented error: a log the reader accepts must leave the filters with finite estimates.

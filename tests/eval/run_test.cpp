@@ -17,7 +17,7 @@ namespace {
 RunSpec spec_of(const scenarios::Scenario& scenario, localization::MethodId method) {
   RunSpec spec;
   spec.scenario = scenario;
-  spec.method = method;
+  spec.methods = {method};
   spec.particles = 800;
   return spec;
 }
@@ -28,12 +28,12 @@ TEST(Run, ReplayOfTheRecordedLogGivesTheLiveOutcome) {
   auto live_spec = spec_of(testing::two_robots_env1(3, 20.0), method);
   live_spec.record_log = dir.file("events.log");
   eval::Run live(live_spec);
-  const RunOutcome a = live.execute();
+  const RunOutcome a = live.execute().front();
   auto replay_spec = spec_of(testing::two_robots_env1(3, 20.0), method);
   replay_spec.replay_log = dir.file("events.log");
   eval::Run replay(replay_spec);
   EXPECT_EQ(replay.seed(), 3u);  // the log's seed
-  const RunOutcome b = replay.execute();
+  const RunOutcome b = replay.execute().front();
   ASSERT_EQ(a.robots.size(), 2u);
   ASSERT_FALSE(a.exchanges.empty());
   EXPECT_EQ(summary_json(a.robots[1]).dump(), summary_json(b.robots[1]).dump());
@@ -47,10 +47,10 @@ TEST(Run, ReplayOfTheRecordedLogGivesTheLiveOutcome) {
 TEST(Run, SavedSenderBeliefsAreTheParticlesEachMessageWasCompressedFrom) {
   testing::TempDir dir;
   auto spec = spec_of(testing::two_robots_env1(3, 20.0), localization::MethodId::of<localization::KMeans>());
-  const RunOutcome plain = eval::Run(spec).execute();
+  const RunOutcome plain = eval::Run(spec).execute().front();
   spec.keep_sender_beliefs = true;
   eval::Run run(spec);
-  const RunOutcome kept = run.execute();
+  const RunOutcome kept = run.execute().front();
   ASSERT_FALSE(kept.exchanges.empty());
   ASSERT_EQ(kept.exchanges.size(), plain.exchanges.size());
   EXPECT_EQ(summary_json(kept.robots[1]).dump(), summary_json(plain.robots[1]).dump());  // keeping changes nothing
@@ -68,7 +68,7 @@ TEST(Run, SimulationOnlyRecordsTruthAndDetections) {
   spec.localize = false;
   eval::Run run(spec);
   EXPECT_EQ(run.runner(), nullptr);
-  const RunOutcome out = run.execute();
+  const RunOutcome out = run.execute().front();
   EXPECT_TRUE(out.robots.empty());
   ASSERT_EQ(out.ground_truth.size(), 2u);
   EXPECT_EQ(out.ground_truth[0].size(), 101u);  // 10 Hz for 10 s, both ends
@@ -77,7 +77,7 @@ TEST(Run, SimulationOnlyRecordsTruthAndDetections) {
 
 TEST(Run, OneSummaryFeedsMetricsJsonAndResultsRowsByTheSameNames) {
   eval::Run run(spec_of(testing::two_robots_env1(4, 15.0), localization::MethodId::of<localization::Thinning>()));
-  const RunOutcome out = run.execute();
+  const RunOutcome out = run.execute().front();
   const auto metrics = metrics_json(run, out, "test");
   const std::string header = results_csv_header();
   for (const auto& field : summary_fields()) {
@@ -85,7 +85,7 @@ TEST(Run, OneSummaryFeedsMetricsJsonAndResultsRowsByTheSameNames) {
     EXPECT_NE(("," + header + ",").find("," + std::string(field.name) + ","), std::string::npos) << field.name;
   }
   // A row written and parsed back is the same row.
-  const EvaluationResult r{{"file", "s", "env1", run.spec().method, 0}, out.seed, out.robots[1], 1.5, "rev"};
+  const EvaluationResult r{{"file", "s", "env1", run.spec().methods.front(), 0}, out.seed, out.robots[1], 1.5, "rev"};
   const auto back = parse_results_csv(header + "\n" + results_csv_row(r) + "\n", "results.csv");
   ASSERT_EQ(back.size(), 1u);
   EXPECT_EQ(results_csv_row(back[0]), results_csv_row(r));
@@ -113,6 +113,38 @@ TEST(Run, EvaluationScoresEveryDelocalizedOrInformedRobot) {
     a.wall_s = b.wall_s = 0.0;
     EXPECT_EQ(results_csv_row(a), results_csv_row(b));
   }
+}
+
+TEST(Run, AUnitOfMethodsGivesTheRowsOfEachMethodAlone) {
+  // Three robots that all send and receive, over a lossy, bandwidth-limited channel: every
+  // filter forks, at different times per method, and the channel stream matters.
+  testing::TempDir dir;
+  const std::string file = dir.file("three.yaml"), log = dir.file("three.log");
+  auto three = testing::three_robots_env1();
+  three.particles = 600;
+  three.channel.drop_probability = 0.2;
+  three.channel.bandwidth_bps = 20000.0;
+  scenarios::save_scenario(three, file);
+  record_log(file, log);
+  const auto row_text = [](EvaluationResult r) {
+    r.wall_s = 0.0;
+    return results_csv_row(r);
+  };
+  std::vector<EvaluationTask> unit;
+  for (const auto method : localization::MethodId::all()) unit.push_back({file, "three", "env1", method, 1});
+  const auto together = evaluate_unit(unit, log, "rev");
+  ASSERT_EQ(together.size(), unit.size());
+  for (std::size_t m = 0; m < unit.size(); ++m) {
+    const auto alone = evaluate(unit[m], log, "rev");
+    ASSERT_EQ(together[m].size(), alone.size()) << unit[m].key();
+    ASSERT_FALSE(alone.empty()) << unit[m].key();
+    for (std::size_t i = 0; i < alone.size(); ++i) EXPECT_EQ(row_text(together[m][i]), row_text(alone[i])) << unit[m].key();
+  }
+  // Any subset, in any order, gives the same rows.
+  const std::vector<EvaluationTask> pair{unit.back(), unit.front()};
+  const auto both = evaluate_unit(pair, log, "rev");
+  for (std::size_t i = 0; i < both[0].size(); ++i) EXPECT_EQ(row_text(both[0][i]), row_text(together.back()[i]));
+  for (std::size_t i = 0; i < both[1].size(); ++i) EXPECT_EQ(row_text(both[1][i]), row_text(together.front()[i]));
 }
 
 }  // namespace

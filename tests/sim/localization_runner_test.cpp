@@ -98,7 +98,7 @@ TEST(LocalizationRunner, ExchangesFlowBothWaysBetweenThreeRobots) {
   const auto map = make_localization_map(world.map().grid);
   RunnerConfig config;
   config.filter.particles = 1000;
-  config.method = localization::MethodId::of<localization::Thinning>();
+  config.methods = {localization::MethodId::of<localization::Thinning>()};
   LocalizationRunner runner(scenario, map, config, 8);
   Simulation simulation(world, 8);
   simulation.run(runner);
@@ -116,6 +116,48 @@ TEST(LocalizationRunner, ExchangesFlowBothWaysBetweenThreeRobots) {
     const bool got = std::any_of(pairs.begin(), pairs.end(), [r](const auto& p) { return p.second == r; });
     EXPECT_EQ(runner.first_message_s(r).has_value(), got) << r;
   }
+}
+
+TEST(LocalizationRunner, MethodsSideBySideShareFiltersUntilTheirFirstMessage) {
+  // A tracks and never receives; B is delocalized by A's detection and receives from A.
+  const auto scenario = testing::two_robots_env1(5, 30.0);
+  const SimWorld world(scenario);
+  const auto map = make_localization_map(world.map().grid);
+  RunnerConfig config;
+  config.filter.particles = 1000;
+  config.methods = localization::MethodId::all();
+  LocalizationRunner together(scenario, map, config, 5);
+  Simulation(world, 5).run(together);
+  const std::size_t methods = config.methods.size();
+  for (std::size_t m = 0; m < methods; ++m) {
+    RunnerConfig one = config;
+    one.methods = {config.methods[m]};
+    LocalizationRunner alone(scenario, map, one, 5);
+    Simulation(world, 5).run(alone);
+    const std::string name(config.methods[m].name());
+    for (int r = 0; r < 2; ++r) {
+      const auto& a = together.estimates(r, m);
+      const auto& b = alone.estimates(r);
+      ASSERT_EQ(a.size(), b.size()) << name;
+      for (std::size_t k = 0; k < a.size(); ++k) {
+        ASSERT_EQ(a[k].pose.x, b[k].pose.x) << name << " robot " << r << " sample " << k;
+        ASSERT_EQ(a[k].pose.y, b[k].pose.y) << name << " robot " << r << " sample " << k;
+        ASSERT_EQ(a[k].pose.theta, b[k].pose.theta) << name << " robot " << r << " sample " << k;
+      }
+      EXPECT_EQ(together.first_message_s(r, m), alone.first_message_s(r)) << name;
+    }
+    ASSERT_EQ(together.exchanges(m).size(), alone.exchanges().size()) << name;
+    for (std::size_t k = 0; k < alone.exchanges().size(); ++k) {
+      EXPECT_EQ(together.exchanges(m)[k].bytes, alone.exchanges()[k].bytes) << name;
+      EXPECT_EQ(together.exchanges(m)[k].delivered_s, alone.exchanges()[k].delivered_s) << name;
+    }
+  }
+  // A's filter is one for all methods; B's is the shared one (still MCL's) plus one per method
+  // that delivered it a message.
+  ASSERT_TRUE(config.methods.front().is_mcl());
+  ASSERT_FALSE(together.exchanges(1).empty());
+  EXPECT_EQ(together.distinct_filters(), 1 + methods);
+  EXPECT_EQ(&together.filter(0, 0), &together.filter(0, methods - 1));
 }
 
 }  // namespace

@@ -76,10 +76,11 @@ TEST(RunPictures, StillsOfAShortRunShowEveryRobotsColour) {
   testing::TempDir dir;
   eval::RunSpec spec;
   spec.scenario = testing::two_robots_env1(2, 12.0);
-  spec.method = localization::MethodId::of<localization::Gmm>();
+  spec.methods = {localization::MethodId::of<localization::Gmm>()};
   spec.particles = 500;
   eval::Run run(spec);
-  RunPictures pictures(run.scenario(), run.world().map().grid, run.planned_paths(), run.runner(), spec.method, dir.path(), {}, true);
+  RunPictures pictures(run.scenario(), run.world().map().grid, run.planned_paths(), run.runner(), spec.methods.front(), dir.path(), {},
+                       true);
   run.execute({&pictures});
   pictures.finish();
   for (const char* still : {"summary.png", "first_detection.png"}) {

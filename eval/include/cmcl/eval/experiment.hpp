@@ -39,15 +39,24 @@ struct EvaluationResult {
 std::vector<std::string> suite_files(const std::string& suite, const std::string& paper_suite_dir);
 
 /// Tasks for the files: every method and repeat; `quick` keeps one scenario per environment and
-/// one repeat; a shard (index in [0, count)) keeps every count-th task.
+/// one repeat; a shard (index in [0, count)) keeps every count-th (scenario, repeat) pair with all
+/// its methods, so that its evaluation units stay whole.
 std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, const std::vector<localization::MethodId>& methods,
                                        int repeats, bool quick, int shard_index, int shard_count);
+
+/// The tasks grouped into evaluation units, one per (scenario, repeat), in order of first appearance.
+std::vector<std::vector<EvaluationTask>> evaluation_units(const std::vector<EvaluationTask>& tasks);
 
 /// Records the scenario's event log (simulating once) into `log_path` unless it exists.
 void record_log(const std::string& scenario_file, const std::string& log_path);
 
-/// Replays the scenario's log with one method and repeat, `threads` weighting threads per filter.
-/// Results are byte-identical whatever runs beside it and whatever the thread count.
+/// Replays the scenario's log once for all tasks of `unit` (one scenario and repeat, any methods):
+/// the methods share each filter until their first difference (docs/determinism.md). One list of
+/// results per task; each equals what evaluating the task alone gives, but wall_s, which is the
+/// unit's. Results are byte-identical whatever runs beside it and whatever the thread count.
+std::vector<std::vector<EvaluationResult>> evaluate_unit(const std::vector<EvaluationTask>& unit, const std::string& log_path,
+                                                         const std::string& revision, int threads = 1);
+/// One task alone: evaluate_unit of a unit of one.
 std::vector<EvaluationResult> evaluate(const EvaluationTask& task, const std::string& log_path, const std::string& revision,
                                        int threads = 1);
 

@@ -25,7 +25,9 @@ namespace cmcl::eval {
 /// What to run.
 struct RunSpec {
   scenarios::Scenario scenario;
-  localization::MethodId method;                  ///< single-robot MCL unless set
+  /// The exchange methods, run side by side on the same events (one outcome each, equal to that
+  /// of a run of the method alone). Default: single-robot MCL.
+  std::vector<localization::MethodId> methods{localization::MethodId{}};
   bool localize = true;                           ///< false: simulation only (no filters, no exchange)
   std::optional<std::uint64_t> seed;              ///< default: the scenario's (or, replaying, the log's)
   std::optional<int> particles;                   ///< per filter; default: the scenario's
@@ -64,8 +66,9 @@ std::span<const SummaryField> summary_fields();
 /// Seconds after t0 covered by the within-per-second curve.
 inline constexpr int kCurveSeconds = 120;
 
-/// What a run produced.
+/// What a run produced with one method.
 struct RunOutcome {
+  localization::MethodId method;
   std::uint64_t seed = 0;
   int particles = 0;
   double sim_time_s = 0.0;
@@ -98,8 +101,9 @@ class Run {
   std::vector<std::vector<Eigen::Vector2d>> planned_paths() const;
 
   /// Streams the run's events into the filters and `sinks`; `progress(sim_time_s, duration_s)`
-  /// is called once per simulated second of a live run. Call once.
-  RunOutcome execute(const std::vector<sim::EventSink*>& sinks = {}, const std::function<void(double, double)>& progress = {});
+  /// is called once per simulated second of a live run. One outcome per method of the spec (one
+  /// without localization); `wall_s` is the whole run's. Call once.
+  std::vector<RunOutcome> execute(const std::vector<sim::EventSink*>& sinks = {}, const std::function<void(double, double)>& progress = {});
 
  private:
   RunSpec spec_;
@@ -111,8 +115,8 @@ class Run {
   std::unique_ptr<sim::LocalizationRunner> runner_;
 };
 
-/// The summary of `robot` after a run.
-RobotSummary summarize_robot(const sim::LocalizationRunner& runner, const scenarios::Scenario& scenario, int robot);
+/// The summary of `robot` under the runner's `method`-th method after a run.
+RobotSummary summarize_robot(const sim::LocalizationRunner& runner, const scenarios::Scenario& scenario, int robot, std::size_t method);
 
 /// The header of an event log recorded from `scenario` with run seed `seed`.
 sim::LogHeader log_header(const scenarios::Scenario& scenario, std::uint64_t seed);

@@ -1,6 +1,8 @@
 #pragma once
 /// Runs every robot's particle filter on the event stream (live or replayed) and records the
-/// estimates beside the ground truth, on the same timestamps.
+/// estimates beside the ground truth, on the same timestamps. Several exchange methods can run
+/// side by side on one event stream: each robot's filter is shared by the methods until a method
+/// delivers the robot its first message, and copied for that method then (docs/determinism.md).
 
 #include "cmcl/localization/exchange.hpp"
 #include "cmcl/localization/particle_filter.hpp"
@@ -22,11 +24,13 @@ localization::LocalizationMap make_localization_map(const world::OccupancyGrid& 
 struct RunnerConfig {
   localization::FilterConfig filter;              ///< particles set per scenario (paper: 10000, Env3 2000)
   int sample_rate_hz = scenarios::kSampleRateHz;  ///< estimate and ground-truth sampling; divides the step rate
-  localization::MethodId method;                  ///< single-robot MCL unless set
-  localization::ExchangeConfig exchange;          ///< its detection noise is replaced by each observer camera's
-  double gate_distance_m = 1.0;                   ///< a new message to a robot after this much observer motion ...
-  double gate_angle_rad = 0.45;                   ///< ... or this much turning (paper Sec. III-B)
-  bool keep_sender_beliefs = false;               ///< keep a copy of the sender's particles with every message
+  /// Run side by side on the same events, each with its own exchange and channel; the results of
+  /// every method are those of a runner with that method alone. Default: single-robot MCL.
+  std::vector<localization::MethodId> methods{localization::MethodId{}};
+  localization::ExchangeConfig exchange;  ///< its detection noise is replaced by each observer camera's
+  double gate_distance_m = 1.0;           ///< a new message to a robot after this much observer motion ...
+  double gate_angle_rad = 0.45;           ///< ... or this much turning (paper Sec. III-B)
+  bool keep_sender_beliefs = false;       ///< keep a copy of the sender's particles with every message
 };
 
 /// One message of a run, as exchanges.csv reports it.
@@ -45,6 +49,7 @@ struct ExchangeRecord {
 
 /// One filter per robot, started as the scenario says (global, tracking, or delocalized at the
 /// robot's first detection by another robot). Filter streams are "<robot>/filter" of `seed`.
+/// Accessors take the index of a method in RunnerConfig::methods.
 class LocalizationRunner : public EventSink {
  public:
   LocalizationRunner(const scenarios::Scenario& scenario, const localization::LocalizationMap& map, const RunnerConfig& config,
@@ -56,38 +61,55 @@ class LocalizationRunner : public EventSink {
   void on_detection(std::int64_t step, const Detection& d) override;
   void on_step_end(std::int64_t step) override;
 
-  std::size_t robot_count() const { return filters_.size(); }
-  const localization::ParticleFilter& filter(int robot) const { return *filters_[static_cast<std::size_t>(robot)]; }
-  localization::ParticleFilter& filter_mut(int robot) { return *filters_[static_cast<std::size_t>(robot)]; }
+  std::size_t robot_count() const { return scenario_.robots.size(); }
+  std::size_t method_count() const { return branches_.size(); }
+  const localization::ParticleFilter& filter(int robot, std::size_t method = 0) const { return *branches_[method].filters[index(robot)]; }
   const std::vector<TimedPose>& ground_truth(int robot) const { return truth_.trajectory(robot); }
-  const std::vector<TimedPose>& estimates(int robot) const { return estimates_[static_cast<std::size_t>(robot)]; }
+  const std::vector<TimedPose>& estimates(int robot, std::size_t method = 0) const { return branches_[method].estimates[index(robot)]; }
   const std::vector<TimedDetection>& detections() const { return truth_.detections(); }
   /// Sim time of the robot's delocalization (first detection of it), or a negative value.
-  double delocalized_at_s(int robot) const { return delocalized_at_s_[static_cast<std::size_t>(robot)]; }
+  double delocalized_at_s(int robot) const { return delocalized_at_s_[index(robot)]; }
   /// t0 of the paper's metrics: arrival of the robot's first message (for single-robot MCL, when
   /// it would have arrived); nothing when the robot never got or would have got one.
-  std::optional<double> first_message_s(int robot) const { return first_message_s_[static_cast<std::size_t>(robot)]; }
-  const std::vector<ExchangeRecord>& exchanges() const { return exchanges_; }
+  std::optional<double> first_message_s(int robot, std::size_t method = 0) const { return branches_[method].first_message_s[index(robot)]; }
+  const std::vector<ExchangeRecord>& exchanges(std::size_t method = 0) const { return branches_[method].exchanges; }
+  /// Filters updated per event: one per robot, plus one per method that has delivered it a message.
+  std::size_t distinct_filters() const;
 
  private:
-  void exchange(std::int64_t step, const Detection& d);
-  void deliver(double now_s);
+  using FilterPtr = std::shared_ptr<localization::ParticleFilter>;
+  /// One method's side of the run: its exchange streams, channel, messages and results, and per
+  /// robot the filter it sees (shared with other methods until the robot's first message).
+  struct Branch {
+    localization::MethodId method;
+    std::vector<FilterPtr> filters;
+    std::vector<localization::Rng> exchange_rngs;
+    Channel channel;
+    std::vector<ExchangeRecord> exchanges;
+    std::vector<std::optional<double>> first_message_s;
+    std::vector<std::vector<TimedPose>> estimates;
+  };
+
+  static std::size_t index(int robot) { return static_cast<std::size_t>(robot); }
+  void exchange(Branch& branch, double t, const Detection& d);
+  void deliver(Branch& branch, double now_s);
+  /// The filter of `robot` that `branch` alone will change: a copy when other methods share it.
+  localization::ParticleFilter& own_filter(Branch& branch, int robot);
+  /// Calls `f` once for every distinct filter of `robot`.
+  template <class F>
+  void for_each_filter(int robot, F&& f);
   /// The exchange configuration with the detection noise of `observer`'s camera.
-  const localization::ExchangeConfig& exchange_config(int observer) const { return exchange_configs_[static_cast<std::size_t>(observer)]; }
+  const localization::ExchangeConfig& exchange_config(int observer) const { return exchange_configs_[index(observer)]; }
 
   const scenarios::Scenario& scenario_;
   RunnerConfig config_;
-  std::vector<std::unique_ptr<localization::ParticleFilter>> filters_;
   GroundTruthRecorder truth_;
-  std::vector<std::vector<TimedPose>> estimates_;
   std::vector<double> delocalized_at_s_;
-  std::vector<std::optional<double>> first_message_s_;
   std::vector<localization::Pose2> odometry_;
-  std::vector<localization::Rng> exchange_rngs_;
   std::vector<localization::ExchangeConfig> exchange_configs_;         ///< per observer
   std::map<std::pair<int, int>, localization::Pose2> last_sent_from_;  ///< (observer, target): observer odometry at the last send
-  Channel channel_;
-  std::vector<ExchangeRecord> exchanges_;
+  std::vector<Branch> branches_;
+  std::vector<std::vector<localization::ParticleFilter*>> distinct_;  ///< per robot, the filters of all branches once each
 };
 
 }  // namespace cmcl::sim
