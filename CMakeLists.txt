@@ -65,15 +65,23 @@ function(cmcl_module name)
 endfunction()
 
 cmcl_module(localization Eigen3::Eigen)
-cmcl_module(world cmcl::localization Eigen3::Eigen box2d::box2d yaml-cpp opencv_core opencv_imgproc opencv_imgcodecs)
+cmcl_module(world cmcl::localization cmcl::render Eigen3::Eigen box2d::box2d yaml-cpp opencv_core opencv_imgproc)
 target_compile_definitions(cmcl_world PRIVATE CMCL_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/world/maps")
 cmcl_module(robots cmcl::world cmcl::localization box2d::box2d)
 cmcl_module(scenarios cmcl::world cmcl::robots yaml-cpp)
 cmcl_module(sim cmcl::world cmcl::robots cmcl::scenarios cmcl::localization box2d::box2d)
-cmcl_module(eval cmcl::localization cmcl::sim cmcl::render nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
+cmcl_module(eval cmcl::localization cmcl::sim cmcl::render nlohmann_json::nlohmann_json opencv_core opencv_imgproc)
+# The media plugin (render/include/cmcl/render/media.hpp): OSMesa, image codecs and video encoders,
+# loaded at first use from the executables' folder, so that nothing else loads them.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-cmcl_module(render cmcl::localization PkgConfig::OSMESA opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio)
+add_library(cmcl_media MODULE render/plugin/gl_context.cpp render/plugin/media_plugin.cpp render/src/scene.cpp)
+target_include_directories(cmcl_media PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/render/include)
+target_link_libraries(cmcl_media PRIVATE PkgConfig::OSMESA opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio cmcl_warnings)
+set_target_properties(cmcl_media PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin CXX_VISIBILITY_PRESET hidden
+                                            VISIBILITY_INLINES_HIDDEN ON)
+cmcl_module(render cmcl::localization opencv_core opencv_imgproc ${CMAKE_DL_LIBS})
+add_dependencies(cmcl_render cmcl_media)
 cmcl_module(viz cmcl::render cmcl::sim cmcl::localization)
 
 add_subdirectory(apps)

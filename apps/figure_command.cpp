@@ -7,8 +7,6 @@
 #include "cmcl/eval/clustering_figure.hpp"
 #include "cmcl/input_error.hpp"
 
-#include <opencv2/imgcodecs.hpp>
-
 #include <fstream>
 #include <iostream>
 

@@ -21,14 +21,16 @@ function(cmcl_module_tests module)
 endfunction()
 
 cmcl_module_tests(localization cmcl::localization)
-cmcl_module_tests(world cmcl::world)
+# Tests read back images and videos with OpenCV itself; the project's code loads its codecs
+# through the media plugin only (cmcl/render/media.hpp).
+cmcl_module_tests(world cmcl::world opencv_imgcodecs)
 cmcl_module_tests(robots cmcl::robots)
 cmcl_module_tests(scenarios cmcl::scenarios)
 cmcl_module_tests(sim cmcl::sim)
 cmcl_module_tests(eval cmcl::eval)
-cmcl_module_tests(render cmcl::render)
-cmcl_module_tests(viz cmcl::viz cmcl::eval)
-cmcl_module_tests(apps cmcl::world opencv_videoio nlohmann_json::nlohmann_json)
+cmcl_module_tests(render cmcl::render opencv_imgcodecs opencv_videoio)
+cmcl_module_tests(viz cmcl::viz cmcl::eval opencv_imgcodecs)
+cmcl_module_tests(apps cmcl::world opencv_imgcodecs opencv_videoio nlohmann_json::nlohmann_json)
 # The fuzz targets' entry points on their seeds and findings (fuzz/README.md).
 include(${PROJECT_SOURCE_DIR}/fuzz/targets.cmake)
 cmcl_module_tests(fuzz cmcl_fuzz_targets)

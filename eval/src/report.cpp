@@ -5,8 +5,6 @@
 #include "cmcl/render/plot.hpp"
 #include "cmcl/render/video.hpp"
 
-#include <opencv2/imgcodecs.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>

@@ -1,8 +1,8 @@
 #include "cmcl/render/video.hpp"
 
 #include "cmcl/output_file.hpp"
+#include "cmcl/render/media.hpp"
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <filesystem>
@@ -34,14 +34,18 @@ void save_png(const std::string& path, const cv::Mat& image) {
   if (image.empty() || image.depth() != CV_8U) {
     throw std::runtime_error("save_png: " + path + ": expected a non-empty 8-bit image");
   }
-  std::vector<unsigned char> bytes;
+  std::vector<std::uint8_t> bytes;
   try {
-    if (!cv::imencode(".png", image, bytes)) throw std::runtime_error("save_png: " + path + ": cannot encode the image");
-  } catch (const cv::Exception& e) {
+    bytes = media::backend().encode(".png", image);
+  } catch (const std::runtime_error& e) {
     throw std::runtime_error("save_png: " + path + ": " + e.what());
   }
   write_file(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()), Durability::kAtomic);
 }
+
+VideoWriter::VideoWriter() = default;
+
+bool VideoWriter::is_open() const { return encoder_ && encoder_->is_open(); }
 
 std::string VideoWriter::open(const std::string& path, double fps, cv::Size frame_size) {
   if (!(fps > 0) || frame_size.width <= 0 || frame_size.height <= 0) {
@@ -53,6 +57,7 @@ std::string VideoWriter::open(const std::string& path, double fps, cv::Size fram
     throw std::runtime_error("VideoWriter: " + path + ": the folder " + parent.string() + " does not exist");
   }
   close();
+  if (!encoder_) encoder_ = media::backend().video_encoder();
   frame_size_ = frame_size;
   encoded_size_ = {frame_size.width + frame_size.width % 2, frame_size.height + frame_size.height % 2};
   frames_ = 0;
@@ -60,14 +65,14 @@ std::string VideoWriter::open(const std::string& path, double fps, cv::Size fram
   // MPEG-4 part 2 in an MP4 container first, Motion-JPEG in AVI (OpenCV's own encoder) second.
   // Both are written under a hidden name and renamed into place by close().
   const std::string mp4 = with_extension(path, ".mp4");
-  if (writer_.open(partial_name(mp4), cv::VideoWriter::fourcc('m', 'p', '4', 'v'), fps, encoded_size_, true)) {
+  if (encoder_->open(partial_name(mp4), media::Codec::kMp4v, fps, encoded_size_)) {
     path_ = mp4;
     return path_;
   }
   const std::string avi = with_extension(path, ".avi");
   std::cerr << "VideoWriter: cannot encode MP4 ('mp4v') to " << mp4 << ", the codec is probably missing; writing Motion-JPEG to " << avi
             << " instead\n";
-  if (writer_.open(partial_name(avi), cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, encoded_size_, true)) {
+  if (encoder_->open(partial_name(avi), media::Codec::kMotionJpeg, fps, encoded_size_)) {
     path_ = avi;
     return path_;
   }
@@ -75,7 +80,7 @@ std::string VideoWriter::open(const std::string& path, double fps, cv::Size fram
 }
 
 void VideoWriter::write(const cv::Mat& frame) {
-  if (!writer_.isOpened()) throw std::logic_error("VideoWriter::write: no video is open");
+  if (!is_open()) throw std::logic_error("VideoWriter::write: no video is open");
   if (frame.size() != frame_size_ || (frame.type() != CV_8UC3 && frame.type() != CV_8UC1)) {
     throw std::invalid_argument("VideoWriter: " + path_ + ": frame " + size_text(frame.size()) + " of type " +
                                 std::to_string(frame.type()) + ", expected " + size_text(frame_size_) + " CV_8UC3 or CV_8UC1");
@@ -92,13 +97,13 @@ void VideoWriter::write(const cv::Mat& frame) {
     padded_ = bordered;
     out = &padded_;
   }
-  writer_.write(*out);
+  encoder_->write(*out);
   ++frames_;
 }
 
 void VideoWriter::close() {
-  if (!writer_.isOpened()) return;
-  writer_.release();
+  if (!is_open()) return;
+  encoder_->release();
   const std::string partial = partial_name(path_);
   std::error_code error;
   const auto bytes = std::filesystem::file_size(partial, error);
@@ -112,8 +117,8 @@ void VideoWriter::close() {
 
 VideoWriter::~VideoWriter() {
   // Closing can fail; here it must not throw, so the partial file is removed instead.
-  if (!writer_.isOpened()) return;
-  writer_.release();
+  if (!is_open()) return;
+  encoder_->release();
   std::error_code ignored;
   std::filesystem::remove(partial_name(path_), ignored);
 }

@@ -1,9 +1,9 @@
 #include "cmcl/world/ros_map.hpp"
 #include "cmcl/output_file.hpp"
 
+#include "cmcl/render/media.hpp"
 #include "cmcl/world/yaml_reader.hpp"
 
-#include <opencv2/imgcodecs.hpp>
 #include <unistd.h>
 
 #include <algorithm>
@@ -60,6 +60,7 @@ DecodedImage read_image_quietly(const std::string& path) {
   // decode: our cell limit, so no image beyond it is ever decoded into memory.
   static const bool limited = ::setenv("OPENCV_IO_MAX_IMAGE_PIXELS", std::to_string(static_cast<long long>(kMaxGridCells)).c_str(), 0) == 0;
   (void)limited;
+  const render::media::Backend& codecs = render::media::backend();
   std::ostringstream swallowed;
   std::streambuf* previous = std::cerr.rdbuf(swallowed.rdbuf());
   std::fflush(stderr);
@@ -67,11 +68,7 @@ DecodedImage read_image_quietly(const std::string& path) {
   const int saved_stderr = capture ? ::dup(STDERR_FILENO) : -1;
   if (saved_stderr >= 0) ::dup2(::fileno(capture), STDERR_FILENO);
   DecodedImage out;
-  try {
-    out.image = cv::imread(path, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception&) {
-    out.image = cv::Mat();  // reported by the caller as an image it cannot decode
-  }
+  out.image = codecs.read(path);  // empty when it cannot be decoded, which the caller reports
   std::fflush(stderr);
   if (saved_stderr >= 0) {
     ::dup2(saved_stderr, STDERR_FILENO);
@@ -191,8 +188,7 @@ std::string save_ros_map(const OccupancyGrid& grid, const std::string& yaml_path
       px[col] = v == Cell::kFree ? 254 : v == Cell::kOccupied ? 0 : 205;
     }
   }
-  std::vector<unsigned char> pgm_bytes;
-  if (!cv::imencode(".pgm", image, pgm_bytes)) throw InputError(pgm.string(), "", "cannot encode the image");
+  const std::vector<std::uint8_t> pgm_bytes = render::media::backend().encode(".pgm", image);
   write_file(pgm, std::string_view(reinterpret_cast<const char*>(pgm_bytes.data()), pgm_bytes.size()));
 
   std::ostringstream out;

@@ -1,12 +1,16 @@
 #pragma once
-/// PNG frames and video files through OpenCV (imgcodecs, videoio).
+/// PNG frames and video files through OpenCV (imgcodecs, videoio) in the media plugin
+/// (cmcl/render/media.hpp).
 
 #include <opencv2/core.hpp>
-#include <opencv2/videoio.hpp>
 
+#include <memory>
 #include <string>
 
 namespace cmcl::render {
+namespace media {
+class VideoEncoder;
+}
 
 /// Writes `image` (CV_8UC1, CV_8UC3 BGR or CV_8UC4 BGRA) as a PNG file, atomically
 /// (cmcl/output_file.hpp). Throws std::runtime_error naming the path when the image cannot be
@@ -21,7 +25,7 @@ void save_png(const std::string& path, const cv::Mat& image);
 /// on the right or at the bottom.
 class VideoWriter {
  public:
-  VideoWriter() = default;
+  VideoWriter();
   /// Without a close(), the partial file is removed: no video appears under the path.
   ~VideoWriter();
   VideoWriter(const VideoWriter&) = delete;
@@ -40,7 +44,7 @@ class VideoWriter {
   /// call twice.
   void close();
 
-  bool is_open() const { return writer_.isOpened(); }
+  bool is_open() const;
   /// The path being written, empty when never opened.
   const std::string& path() const { return path_; }
   /// Size of the frames in the file, the requested size padded to even dimensions.
@@ -49,7 +53,7 @@ class VideoWriter {
   int frames_written() const { return frames_; }
 
  private:
-  cv::VideoWriter writer_;
+  std::unique_ptr<media::VideoEncoder> encoder_;  ///< made at the first open
   std::string path_;
   cv::Size frame_size_;
   cv::Size encoded_size_;
