@@ -153,4 +153,67 @@ std::optional<RayHit> cast_ray_closest(const b2World& world, const Eigen::Vector
   return RayHit{from_m + fraction * (to_m - from_m), fraction * (to_m - from_m).norm(), callback.fixture_};
 }
 
+RayCaster::RayCaster(b2World& world) : world_(&world) {
+  for (b2Body* body = world.GetBodyList(); body != nullptr; body = body->GetNext()) {
+    if (body->GetType() != b2_staticBody) continue;
+    for (b2Fixture* f = body->GetFixtureList(); f != nullptr; f = f->GetNext()) {
+      if (f->IsSensor()) continue;
+      for (int child = 0; child < f->GetShape()->GetChildCount(); ++child) proxies_.push_back({f, child});
+    }
+  }
+  for (Proxy& p : proxies_) {
+    b2AABB box;
+    p.fixture->GetShape()->ComputeAABB(&box, p.fixture->GetBody()->GetTransform(), p.child);
+    statics_.CreateProxy(box, &p);
+  }
+  statics_.RebuildBottomUp();
+}
+
+namespace {
+
+/// The closest hit so far of one ray, as b2World::RayCast keeps it: each hit clips the ray, so
+/// only closer ones are taken after it.
+struct ClosestOfRay {
+  b2RayCastInput input;
+  b2Fixture* hit = nullptr;
+
+  void test(b2Fixture* fixture, int child) {
+    b2RayCastOutput out;
+    if (!fixture->RayCast(&out, input, child)) return;
+    hit = fixture;
+    input.maxFraction = out.fraction;
+  }
+};
+
+/// The tree walk's callback over the static proxies.
+struct StaticVisitor {
+  const b2DynamicTree& tree;
+  const b2Body* ignore;
+  ClosestOfRay& ray;
+
+  float RayCastCallback(const b2RayCastInput&, int32 id) const {
+    const auto* p = static_cast<const RayCaster::Proxy*>(tree.GetUserData(id));
+    if (p->fixture->GetBody() != ignore) ray.test(p->fixture, p->child);
+    return ray.input.maxFraction;  // the walk skips boxes beyond the closest hit so far
+  }
+};
+
+}  // namespace
+
+std::optional<RayHit> RayCaster::closest(const Eigen::Vector2d& from_m, const Eigen::Vector2d& to_m, const b2Body* ignore) const {
+  ClosestOfRay ray{{to_b2(from_m), to_b2(to_m), 1.0f}};
+  const StaticVisitor visitor{statics_, ignore, ray};
+  statics_.RayCast(&visitor, ray.input);
+  for (b2Body* body = world_->GetBodyList(); body != nullptr; body = body->GetNext()) {
+    if (body->GetType() == b2_staticBody || body == ignore) continue;
+    for (b2Fixture* f = body->GetFixtureList(); f != nullptr; f = f->GetNext()) {
+      if (f->IsSensor()) continue;
+      for (int child = 0; child < f->GetShape()->GetChildCount(); ++child) ray.test(f, child);
+    }
+  }
+  if (ray.hit == nullptr) return std::nullopt;
+  const double fraction = ray.input.maxFraction;
+  return RayHit{from_m + fraction * (to_m - from_m), fraction * (to_m - from_m).norm(), ray.hit};
+}
+
 }  // namespace cmcl::world
