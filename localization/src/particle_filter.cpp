@@ -46,7 +46,7 @@ bool ParticleFilter::on_scan(const RangeScan& scan) {
 }
 
 void ParticleFilter::predict(const Pose2& u) {
-  config_.motion.sample(particles_, u, rng_);
+  config_.motion.sample(particles_, u, rng_, noise_);
   if (config_.redraw_outside_free) {
     const double w = 1.0 / static_cast<double>(particles_.size());
     for (std::size_t i = 0; i < particles_.size(); ++i) {

@@ -32,7 +32,8 @@ TEST(MotionModel, SampleMeanAndCovarianceMatchTheAnalyticValues) {
   const Pose2 u{0.4, -0.1, 0.2};
   ParticleSet p(200000);
   Rng rng(3);
-  model.sample(p, u, rng);
+  std::vector<double> noise;
+  model.sample(p, u, rng, noise);
   const double n = static_cast<double>(p.size());
   double mx = 0, my = 0, mt = 0;
   for (std::size_t i = 0; i < p.size(); ++i) mx += p.x[i], my += p.y[i], mt += p.theta[i];
@@ -59,7 +60,8 @@ TEST(MotionModel, MovesInTheParticleFrame) {
   ParticleSet p(1);
   p.set(0, {1.0, 1.0, std::numbers::pi / 2});
   Rng rng(1);
-  exact.sample(p, {0.5, 0.2, 0.1}, rng);
+  std::vector<double> noise;
+  exact.sample(p, {0.5, 0.2, 0.1}, rng, noise);
   EXPECT_NEAR(p.x[0], 1.0 - 0.2, 1e-12);
   EXPECT_NEAR(p.y[0], 1.5, 1e-12);
   EXPECT_NEAR(p.theta[0], std::numbers::pi / 2 + 0.1, 1e-12);

@@ -92,5 +92,23 @@ TEST(Random, DistributionMoments) {
   for (int c : counts) EXPECT_NEAR(c, 10000, 4 * std::sqrt(10000.0));
 }
 
+TEST(Random, BlockNormalsAreTheSingleDraws) {
+  // Any count, with or without a spare from before: the same values to the bit, and the
+  // generator left as the single calls leave it (its next uniforms and normals agree).
+  for (const std::size_t n : {0, 1, 2, 3, 63, 64, 65, 127, 128, 129, 1000, 30000}) {
+    for (const bool spare_first : {false, true}) {
+      Rng block(n + 17), single(n + 17);
+      if (spare_first) block.normal(), single.normal();
+      std::vector<double> out(n);
+      block.normals(out);
+      for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(out[i], single.normal()) << n << " " << i;
+      for (int k = 0; k < 3; ++k) {
+        ASSERT_EQ(block.normal(), single.normal()) << n;
+        ASSERT_EQ(block.uniform01(), single.uniform01()) << n;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace cmcl::localization

@@ -5,6 +5,7 @@
 #include "cmcl/localization/random.hpp"
 
 #include <array>
+#include <vector>
 
 namespace cmcl::localization {
 
@@ -13,11 +14,15 @@ namespace cmcl::localization {
 struct OmniMotionModel {
   std::array<double, 3> alpha{0.05, 0.05, 0.05};  ///< forward, sideways, rotation (Table II)
 
-  /// Moves every particle by a noisy copy of `u` (expressed in the robot frame).
-  void sample(ParticleSet& particles, const Pose2& u, Rng& rng) const {
+  /// Moves every particle by a noisy copy of `u` (expressed in the robot frame): three normal
+  /// draws per particle, forward, sideways, rotation, particle after particle. `noise` is a
+  /// scratch buffer, reused between calls.
+  void sample(ParticleSet& particles, const Pose2& u, Rng& rng, std::vector<double>& noise) const {
     const double sf = alpha[0] * std::abs(u.x), ss = alpha[1] * std::abs(u.y), sr = alpha[2] * std::abs(u.theta);
+    noise.resize(3 * particles.size());
+    rng.normals(noise);
     for (std::size_t i = 0; i < particles.size(); ++i) {
-      const Pose2 noisy{u.x + sf * rng.normal(), u.y + ss * rng.normal(), u.theta + sr * rng.normal()};
+      const Pose2 noisy{u.x + sf * noise[3 * i], u.y + ss * noise[3 * i + 1], u.theta + sr * noise[3 * i + 2]};
       particles.set(i, particles.pose(i) * noisy);
     }
   }

@@ -68,6 +68,7 @@ class ParticleFilter {
   Rng rng_;
   ParticleSet particles_;
   ParticleSet scratch_;
+  std::vector<double> noise_;  ///< the motion model's normal draws
   std::optional<Pose2> last_odometry_;
   bool predicted_since_correction_ = false;
   std::size_t corrections_ = 0;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <span>
 #include <string_view>
 
 namespace cmcl::localization {
@@ -102,6 +103,11 @@ class Rng {
     has_spare_ = true;
     return u * factor;
   }
+
+  /// Fills `out` with exactly what as many calls of normal() would give, leaving the generator
+  /// as they would; faster for many samples (the candidate pairs are drawn and tested in blocks,
+  /// without a branch per candidate, and the generator rewound past the ones not needed).
+  void normals(std::span<double> out);
 
   /// Normal sample with mean `mean` and standard deviation `stddev`.
   double normal(double mean, double stddev) { return mean + stddev * normal(); }
