@@ -19,12 +19,17 @@ void ExchangeConfig::set_size(int k) {
   });
 }
 
-std::vector<Eigen::Vector2d> detection_hypotheses(const ParticleSet& observer, double range_m, double bearing_rad) {
-  std::vector<Eigen::Vector2d> out(observer.size());
+void detection_hypotheses(const ParticleSet& observer, double range_m, double bearing_rad, std::vector<Eigen::Vector2d>& out) {
+  out.resize(observer.size());
   for (std::size_t j = 0; j < observer.size(); ++j) {
     const double a = observer.theta[j] + bearing_rad;
     out[j] = {observer.x[j] + range_m * std::cos(a), observer.y[j] + range_m * std::sin(a)};
   }
+}
+
+std::vector<Eigen::Vector2d> detection_hypotheses(const ParticleSet& observer, double range_m, double bearing_rad) {
+  std::vector<Eigen::Vector2d> out;
+  detection_hypotheses(observer, range_m, bearing_rad, out);
   return out;
 }
 
@@ -38,10 +43,13 @@ ExchangeMessage compress_belief(MethodId method, const ParticleSet& observer, do
   msg.bearing_rad = static_cast<float>(bearing_rad);
 
   // Every method works on equal weights: resample a copy of the observer's set (low variance).
-  ParticleSet resampled = observer, scratch;
+  // The copies are kept per thread: fresh ones cost more in page faults than the work in them.
+  thread_local ParticleSet resampled, scratch;
+  thread_local std::vector<Eigen::Vector2d> hypotheses;
+  resampled = observer;
   resampled.normalize();
   low_variance_resample(resampled, rng, scratch);
-  const auto hypotheses = detection_hypotheses(resampled, range_m, bearing_rad);
+  detection_hypotheses(resampled, range_m, bearing_rad, hypotheses);
   const CompressInput input{resampled, hypotheses, range_m, bearing_rad, config.noise};
   msg.payload = method.visit(
       [&]<class M>(std::type_identity<M>) -> MessagePayload { return MethodPayload<M>{M::compress(input, config.of<M>(), rng)}; });

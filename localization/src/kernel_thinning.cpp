@@ -275,7 +275,7 @@ void KernelMatrix::resize(std::size_t n) {
   // Rows a multiple of 4 kB apart share cache sets, which makes the strided accesses of the mirror
   // thrash; pad such rows by one cache line.
   stride_ = n >= 64 && n % 64 == 0 ? n + 8 : n;
-  if (data_.size() < n * stride_) data_.resize(n * stride_);
+  data_.reserve(n * stride_);
   if (xs_.size() < n) {
     xs_.resize(n);
     ys_.resize(n);
@@ -339,8 +339,8 @@ void KernelMatrix::assign(const Eigen::Ref<const Eigen::MatrixXd>& values) {
   std::fill(row_means_.begin(), row_means_.begin() + static_cast<std::ptrdiff_t>(size_), 0.0);
   for (std::size_t i = 0; i < size_; ++i) {
     for (std::size_t j = 0; j < size_; ++j) {
-      data_[i * stride_ + j] = values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
-      row_means_[i] += data_[i * stride_ + j];
+      data_.data()[i * stride_ + j] = values(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+      row_means_[i] += data_.data()[i * stride_ + j];
     }
   }
   for (std::size_t i = 0; i < size_; ++i) row_means_[i] /= static_cast<double>(size_);

@@ -1,13 +1,53 @@
 #include "cmcl/localization/exchange/kmeans.hpp"
+#include "cmcl/localization/vector_clones.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 
 namespace cmcl::localization {
+namespace {
+
+/// Lloyd's assignment step: label[i] is the first centre of least squared distance to point i.
+/// Blocks of points go through all centres with their best distances in registers, so the
+/// block's loop vectorises; the expression and the order of the centres are those of a point by
+/// point search, so the labels are the same.
+CMCL_VECTOR_CLONES void assign_nearest(const double* __restrict px, const double* __restrict py, std::size_t n, const double* __restrict cx,
+                                       const double* __restrict cy, std::size_t kc, std::uint32_t* __restrict label) {
+  constexpr std::size_t kBlock = 64;
+  std::size_t i0 = 0;
+  for (; i0 + kBlock <= n; i0 += kBlock) {
+    double best[kBlock];
+    std::uint32_t nearest[kBlock];
+    for (std::size_t j = 0; j < kBlock; ++j) best[j] = std::numeric_limits<double>::infinity(), nearest[j] = 0;
+    for (std::size_t c = 0; c < kc; ++c) {
+      const double x = cx[c], y = cy[c];
+      const auto index = static_cast<std::uint32_t>(c);
+      for (std::size_t j = 0; j < kBlock; ++j) {
+        const double dx = px[i0 + j] - x, dy = py[i0 + j] - y;
+        const double d = dx * dx + dy * dy;
+        nearest[j] = d < best[j] ? index : nearest[j];
+        best[j] = std::min(best[j], d);  // d where d < best[j]
+      }
+    }
+    for (std::size_t j = 0; j < kBlock; ++j) label[i0 + j] = nearest[j];
+  }
+  for (std::size_t i = i0; i < n; ++i) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t c = 0; c < kc; ++c) {
+      const double dx = px[i] - cx[c], dy = py[i] - cy[c];
+      const double d = dx * dx + dy * dy;
+      if (d < best) best = d, label[i] = static_cast<std::uint32_t>(c);
+    }
+  }
+}
+
+}  // namespace
 
 std::vector<Eigen::Vector2d> kmeans_plus_plus(std::span<const Eigen::Vector2d> points, int k, Rng& rng) {
   const std::size_t n = points.size();
@@ -42,15 +82,12 @@ GaussianMixturePayload kmeans_clusters(std::span<const Eigen::Vector2d> points, 
   std::vector<Eigen::Vector2d> centres = kmeans_plus_plus(points, k, rng);
   // Lloyd iterations; an empty cluster keeps its centre (and is dropped at the end if still empty).
   const std::size_t kc = centres.size();
-  std::vector<std::size_t> label(n, 0);
+  std::vector<double> px(n), py(n), cx(kc), cy(kc);
+  for (std::size_t i = 0; i < n; ++i) px[i] = points[i].x(), py[i] = points[i].y();
+  std::vector<std::uint32_t> label(n, 0);
   const auto assign = [&] {
-    for (std::size_t i = 0; i < n; ++i) {
-      double best = std::numeric_limits<double>::infinity();
-      for (std::size_t c = 0; c < kc; ++c) {
-        const double d = (points[i] - centres[c]).squaredNorm();
-        if (d < best) best = d, label[i] = c;
-      }
-    }
+    for (std::size_t c = 0; c < kc; ++c) cx[c] = centres[c].x(), cy[c] = centres[c].y();
+    assign_nearest(px.data(), py.data(), n, cx.data(), cy.data(), kc, label.data());
   };
   for (int it = 0; it < iterations; ++it) {
     assign();

@@ -31,6 +31,8 @@ struct ExchangeConfig {
 /// Hypotheses of the detected robot's position, one per observer particle:
 /// T(d; x_j) = (x + r cos(theta + phi), y + r sin(theta + phi)).
 std::vector<Eigen::Vector2d> detection_hypotheses(const ParticleSet& observer, double range_m, double bearing_rad);
+/// The same into `out`, reusing its memory.
+void detection_hypotheses(const ParticleSet& observer, double range_m, double bearing_rad, std::vector<Eigen::Vector2d>& out);
 
 /// Observer side: resamples a copy of `observer` (low variance) and compresses the hypotheses
 /// with `method` (not MCL).

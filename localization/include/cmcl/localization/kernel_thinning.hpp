@@ -12,6 +12,8 @@
 /// the input points. Randomness comes only from an injected uniform source; each function states
 /// how many values it draws and in which order, so a fixed sequence reproduces a fixed result.
 
+#include "cmcl/localization/huge_buffer.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <functional>
@@ -53,7 +55,7 @@ class KernelMatrix {
   std::size_t size() const { return size_; }
 
   /// K[i][j].
-  double operator()(std::size_t i, std::size_t j) const { return data_[i * stride_ + j]; }
+  double operator()(std::size_t i, std::size_t j) const { return data_.data()[i * stride_ + j]; }
 
   /// Row i: n contiguous values K[i][0 ... n-1].
   const double* row(std::size_t i) const { return data_.data() + i * stride_; }
@@ -65,7 +67,7 @@ class KernelMatrix {
   void resize(std::size_t n);
   void fill_gaussian(double lambda2);
 
-  std::vector<double> data_;
+  HugeBuffer data_;  ///< size_ rows of stride_ values
   std::vector<double> row_means_;
   std::vector<double> xs_;
   std::vector<double> ys_;
