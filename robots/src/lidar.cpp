@@ -19,14 +19,14 @@ Scan empty_scan(const LidarConfig& config) {
   return scan;
 }
 
-Scan simulate_scan(const world::RayCaster& rays, const b2Body* own_body, const localization::Pose2& map_T_robot, const LidarConfig& config,
+Scan simulate_scan(const b2World& world, const b2Body* own_body, const localization::Pose2& map_T_robot, const LidarConfig& config,
                    localization::Rng& rng) {
   Scan scan = empty_scan(config);
   const Eigen::Vector2d origin = map_T_robot.translation();
   for (int i = 0; i < config.beams; ++i) {
     const double angle = map_T_robot.theta + scan.angle_min_rad + i * scan.angle_increment_rad;
     const Eigen::Vector2d end = origin + config.range_max_m * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-    const auto hit = rays.closest(origin, end, own_body);
+    const auto hit = world::cast_ray_closest(world, origin, end, own_body);
     if (!hit) continue;
     const double noisy = hit->distance_m + config.noise_m * rng.normal();
     scan.ranges_m[static_cast<std::size_t>(i)] = static_cast<float>(std::clamp(noisy, 0.0, config.range_max_m));

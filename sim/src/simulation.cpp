@@ -20,7 +20,6 @@ const world::Traversability& SimWorld::space(double clearance_m) const {
 
 Simulation::Simulation(const SimWorld& world, std::uint64_t seed) : world_(world), physics_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
   world::add_static_geometry(*physics_, world.map());
-  rays_ = std::make_unique<world::RayCaster>(*physics_);  // the walls, indexed once
   const auto& scenario = world.scenario();
   robots_.reserve(scenario.robots.size());
   for (const auto& spec : scenario.robots) {
@@ -84,7 +83,7 @@ void Simulation::emit(EventSink& sink) {
     if (step_ > 0) r.odometry.update(pose);
     sink.on_odometry(step_, index, r.odometry.pose());
     if (step_ % (rate / r.spec->lidar.rate_hz) == 0) {
-      sink.on_scan(step_, index, robots::simulate_scan(*rays_, r.body.body(), pose, r.spec->lidar, r.lidar_rng));
+      sink.on_scan(step_, index, robots::simulate_scan(*physics_, r.body.body(), pose, r.spec->lidar, r.lidar_rng));
     }
   }
   for (std::size_t i = 0; i < robots_.size(); ++i) {
@@ -93,7 +92,7 @@ void Simulation::emit(EventSink& sink) {
     for (std::size_t j = 0; j < robots_.size(); ++j) {
       if (j == i) continue;
       const auto& target = robots_[j];
-      const auto seen = robots::detect(*rays_, observer.body.body(), target.body.body(), observer.body.pose(), target.body.pose(),
+      const auto seen = robots::detect(*physics_, observer.body.body(), target.body.body(), observer.body.pose(), target.body.pose(),
                                        observer.spec->camera, observer.camera_rng);
       if (seen) sink.on_detection(step_, Detection{static_cast<int>(i), static_cast<int>(j), *seen});
     }

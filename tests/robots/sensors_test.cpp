@@ -28,9 +28,7 @@ struct SegmentWorld {
       edge.SetTwoSided(b2Vec2(float(s.a.x()), float(s.a.y())), b2Vec2(float(s.b.x()), float(s.b.y())));
       body->CreateFixture(&edge, 0.0f);
     }
-    rays = std::make_unique<world::RayCaster>(physics);
   }
-  std::unique_ptr<world::RayCaster> rays;  ///< over the segments; robots added later are tested apart
   /// Exact ray/segment oracle: distance to the first crossing, or infinity.
   double oracle(const Eigen::Vector2d& o, double angle) const {
     const Eigen::Vector2d d(std::cos(angle), std::sin(angle));
@@ -55,7 +53,7 @@ TEST(Lidar, MatchesAnExactRaySegmentOracle) {
   config.range_max_m = 5.0;
   localization::Rng rng(1);
   for (const Pose2 pose : {Pose2{1.0, 1.0, 0.3}, Pose2{5.0, 3.0, -2.0}, Pose2{2.0, 3.5, 3.1}}) {
-    const Scan scan = simulate_scan(*w.rays, nullptr, pose, config, rng);
+    const Scan scan = simulate_scan(w.physics, nullptr, pose, config, rng);
     ASSERT_EQ(scan.ranges_m.size(), 667u);
     int hits = 0;
     for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
@@ -93,7 +91,7 @@ TEST(Lidar, SeesOtherRobotsButNotItself) {
   LidarConfig config;
   config.noise_m = 0.0;
   localization::Rng rng(2);
-  const Scan scan = simulate_scan(*w.rays, self.body(), self.pose(), config, rng);
+  const Scan scan = simulate_scan(w.physics, self.body(), self.pose(), config, rng);
   const std::size_t forward = 333;  // angle_min = -pi, so beam 333.5 points along +x
   EXPECT_NEAR(scan.angle_min_rad + forward * scan.angle_increment_rad, -0.5 * scan.angle_increment_rad, 1e-12);
   EXPECT_NEAR(scan.ranges_m[forward], 1.0 - 0.16, 1e-3);  // the other robot's back face
@@ -109,7 +107,7 @@ TEST(Lidar, RangeNoiseHasTheConfiguredSpread) {
   double sum = 0, sum2 = 0;
   const int n = 4000;
   for (int i = 0; i < n; ++i) {
-    const double e = simulate_scan(*w.rays, nullptr, {1.0, 2.0, 0.0}, config, rng).ranges_m[0] - 1.0;
+    const double e = simulate_scan(w.physics, nullptr, {1.0, 2.0, 0.0}, config, rng).ranges_m[0] - 1.0;
     sum += e;
     sum2 += e * e;
   }
@@ -128,7 +126,7 @@ TEST(Camera, FieldOfViewRangeAndOcclusion) {
   const CameraConfig config;
   const auto visible = [&](Pose2 target_pose, const CameraConfig& c) {
     const RobotBody target(s.w.physics, BodyConfig{}, target_pose);
-    const bool seen = can_see(*s.w.rays, s.observer.body(), target.body(), s.observer.pose(), target.pose(), c);
+    const bool seen = can_see(s.w.physics, s.observer.body(), target.body(), s.observer.pose(), target.pose(), c);
     s.w.physics.DestroyBody(const_cast<b2Body*>(target.body()));
     return seen;
   };
@@ -152,7 +150,7 @@ TEST(Camera, NoiseIsZeroMeanWithRangeDependentSpread) {
   const int n = 4000;
   double sr = 0, sr2 = 0, sb = 0, sb2 = 0;
   for (int i = 0; i < n; ++i) {
-    const auto m = detect(*s.w.rays, s.observer.body(), target.body(), s.observer.pose(), target.pose(), config, rng);
+    const auto m = detect(s.w.physics, s.observer.body(), target.body(), s.observer.pose(), target.pose(), config, rng);
     ASSERT_TRUE(m);
     sr += m->range_m - truth.range_m, sr2 += std::pow(m->range_m - truth.range_m, 2);
     sb += m->bearing_rad - truth.bearing_rad, sb2 += std::pow(m->bearing_rad - truth.bearing_rad, 2);

@@ -111,52 +111,5 @@ TEST(Box2DGeometry, IgnoredBodyIsSkipped) {
   EXPECT_NEAR(through->point_m.x(), 1.5, 1e-5);
 }
 
-TEST(Box2DGeometry, TheStaticTreeCastsExactlyAsTheWorld) {
-  // Env2's walls (boxes and discs) and three robots: every ray, from free poses in all
-  // directions, gets the same distance to the bit and the same body from both casts (where two
-  // wall shapes are hit at the same point, either may be named).
-  b2World world(b2Vec2(0, 0));
-  const Map map = load_map(resolve_map_path("env2"));
-  add_static_geometry(world, map);
-  std::vector<b2Body*> robots;
-  localization::Rng rng(11);
-  const auto& g = map.grid;
-  const auto free_point = [&] {
-    while (true) {
-      const Eigen::Vector2d p =
-          g.origin_m + Eigen::Vector2d(rng.uniform(0, g.width * g.resolution_m), rng.uniform(0, g.height * g.resolution_m));
-      if (g.is_free(p)) return p;
-    }
-  };
-  const RayCaster rays(world);
-  for (int i = 0; i < 3; ++i) {
-    b2BodyDef def;
-    def.type = b2_dynamicBody;
-    const Eigen::Vector2d p = free_point();
-    def.position.Set(static_cast<float>(p.x()), static_cast<float>(p.y()));
-    b2PolygonShape box;
-    box.SetAsBox(0.16f, 0.12f);
-    robots.push_back(world.CreateBody(&def));
-    robots.back()->CreateFixture(&box, 1.0f);
-  }
-  int hits = 0, robot_hits = 0;
-  for (int k = 0; k < 20000; ++k) {
-    const Eigen::Vector2d o = free_point();
-    const double a = rng.uniform(-3.2, 3.2), range = rng.uniform(0.5, 12.0);
-    const Eigen::Vector2d end = o + range * Eigen::Vector2d(std::cos(a), std::sin(a));
-    const b2Body* ignore = k % 4 == 0 ? robots[static_cast<std::size_t>(k / 4) % 3] : nullptr;
-    const auto expected = cast_ray_closest(world, o, end, ignore);
-    const auto got = rays.closest(o, end, ignore);
-    ASSERT_EQ(expected.has_value(), got.has_value()) << k;
-    if (!expected) continue;
-    ++hits;
-    robot_hits += expected->fixture->GetBody()->GetType() != b2_staticBody;
-    ASSERT_EQ(expected->distance_m, got->distance_m) << k;
-    ASSERT_EQ(expected->fixture->GetBody(), got->fixture->GetBody()) << k;
-  }
-  EXPECT_GT(hits, 10000);
-  EXPECT_GT(robot_hits, 10);
-}
-
 }  // namespace
 }  // namespace cmcl::world

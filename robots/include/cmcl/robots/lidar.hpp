@@ -4,7 +4,6 @@
 #include "cmcl/localization/pose.hpp"
 #include "cmcl/localization/random.hpp"
 #include "cmcl/robots/sensors_config.hpp"
-#include "cmcl/world/box2d_geometry.hpp"
 
 #include <box2d/box2d.h>
 
@@ -29,7 +28,7 @@ Scan empty_scan(const LidarConfig& config);
 
 /// Casts every beam from the robot's centre, ignoring `own_body`; other robots are seen.
 /// Hits get Gaussian range noise (clamped to [0, range_max]).
-Scan simulate_scan(const world::RayCaster& rays, const b2Body* own_body, const localization::Pose2& map_T_robot, const LidarConfig& config,
+Scan simulate_scan(const b2World& world, const b2Body* own_body, const localization::Pose2& map_T_robot, const LidarConfig& config,
                    localization::Rng& rng);
 
 }  // namespace cmcl::robots

@@ -7,7 +7,6 @@
 #include "cmcl/robots/robot_body.hpp"
 #include "cmcl/scenarios/scenario.hpp"
 #include "cmcl/sim/events.hpp"
-#include "cmcl/world/box2d_geometry.hpp"
 #include "cmcl/world/map.hpp"
 #include "cmcl/world/planner.hpp"
 
@@ -74,7 +73,6 @@ class Simulation {
 
   const SimWorld& world_;
   std::unique_ptr<b2World> physics_;
-  std::unique_ptr<world::RayCaster> rays_;  ///< the LiDARs and cameras cast through it
   std::vector<RobotState> robots_;
   std::int64_t step_ = 0;
   std::int64_t last_step_ = 0;

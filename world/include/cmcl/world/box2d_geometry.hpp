@@ -6,7 +6,6 @@
 #include <box2d/box2d.h>
 
 #include <optional>
-#include <vector>
 
 namespace cmcl::world {
 
@@ -36,31 +35,5 @@ struct RayHit {
 /// Closest hit of the ray from `from_m` to `to_m`, skipping fixtures of `ignore` (may be null).
 std::optional<RayHit> cast_ray_closest(const b2World& world, const Eigen::Vector2d& from_m, const Eigen::Vector2d& to_m,
                                        const b2Body* ignore = nullptr);
-
-/// The same closest-hit ray casts for a world whose static fixtures never change: the statics in
-/// a tree of their own, built once and rebuilt bottom-up (a tighter tree than the one Box2D grows
-/// while fixtures are added, and no moving proxies in it), and the bodies that move tested one by
-/// one (a handful of robots). The distances are those of cast_ray_closest: a shape's hit fraction
-/// does not depend on the order the shapes are tried in (BM_Env2Box2DScan667, docs/benchmarks.md).
-class RayCaster {
- public:
-  /// Indexes the fixtures of the world's static bodies as they are now; the world must outlive it.
-  explicit RayCaster(b2World& world);
-  RayCaster(const RayCaster&) = delete;
-  RayCaster& operator=(const RayCaster&) = delete;
-
-  std::optional<RayHit> closest(const Eigen::Vector2d& from_m, const Eigen::Vector2d& to_m, const b2Body* ignore = nullptr) const;
-
-  /// A static fixture's child shape, the user data of a tree proxy.
-  struct Proxy {
-    b2Fixture* fixture;
-    int child;
-  };
-
- private:
-  b2World* world_;
-  b2DynamicTree statics_;
-  std::vector<Proxy> proxies_;  ///< the tree's user data points here
-};
 
 }  // namespace cmcl::world
