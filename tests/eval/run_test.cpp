@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "scenario_fixtures.hpp"
 #include "temp_dir.hpp"
 
@@ -145,6 +147,23 @@ TEST(Run, AUnitOfMethodsGivesTheRowsOfEachMethodAlone) {
   const auto both = evaluate_unit(pair, log, "rev");
   for (std::size_t i = 0; i < both[0].size(); ++i) EXPECT_EQ(row_text(both[0][i]), row_text(together.back()[i]));
   for (std::size_t i = 0; i < both[1].size(); ++i) EXPECT_EQ(row_text(both[1][i]), row_text(together.front()[i]));
+}
+
+TEST(Run, ShardsKeepEvaluationUnitsWhole) {
+  const std::string dir = std::string(CMCL_SOURCE_DIR) + "/scenarios/suites/paper/env3/";
+  const std::vector<std::string> files{dir + "env3_00.yaml", dir + "env3_01.yaml"};
+  const std::vector<localization::MethodId> methods{localization::MethodId{}, localization::MethodId::of<localization::Thinning>()};
+  const auto all = make_tasks(files, methods, 3, false, 0, 1);
+  ASSERT_EQ(all.size(), 12u);
+  ASSERT_EQ(evaluation_units(all).size(), 6u);
+  std::set<std::string> seen;
+  for (int shard = 0; shard < 4; ++shard) {
+    for (const auto& unit : evaluation_units(make_tasks(files, methods, 3, false, shard, 4))) {
+      EXPECT_EQ(unit.size(), methods.size());  // every method of a (scenario, repeat) in the same shard
+      for (const auto& t : unit) EXPECT_TRUE(seen.insert(t.key()).second) << t.key();
+    }
+  }
+  EXPECT_EQ(seen.size(), all.size());
 }
 
 }  // namespace
