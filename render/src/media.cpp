@@ -25,8 +25,8 @@ const Backend* load() {
   void* handle = ::dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {
     const char* reason = ::dlerror();
-    throw std::runtime_error(path.string() + ": cannot load the media plugin (drawing, images and video): " +
-                             (reason != nullptr ? reason : "unknown reason") + "; it is built with cmcl, into the same folder");
+    throw std::runtime_error(std::string("cannot load cmcl's media plugin (drawing, images and video): ") +
+                             (reason != nullptr ? reason : path.string()) + " (it is built with cmcl, into the folder of the executable)");
   }
   using Entry = const Backend* (*)();
   const auto entry = reinterpret_cast<Entry>(::dlsym(handle, "cmcl_media_backend"));

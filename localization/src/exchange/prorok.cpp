@@ -2,6 +2,7 @@
 
 #include "cmcl/localization/pose.hpp"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -29,7 +30,11 @@ ProrokPayload prorok_clusters(const ParticleSet& observer, std::span<const Eigen
     return std::pair{m, var / w};
   };
 
-  // Split the cluster of largest single-axis variance at its weighted mean, K - 1 times.
+  // Split the cluster of largest single-axis variance at its weighted mean, K - 1 times. A
+  // cluster's statistics are kept until it is split: only the two new halves are computed.
+  using AxisStats = std::array<std::pair<double, double>, 2>;
+  const auto cluster_stats = [&](const std::vector<std::size_t>& c) { return AxisStats{axis_stats(c, 0), axis_stats(c, 1)}; };
+  std::vector<AxisStats> stats{cluster_stats(clusters[0])};
   while (static_cast<int>(clusters.size()) < k) {
     double best_var = 0.0;
     std::size_t best = clusters.size();
@@ -37,7 +42,7 @@ ProrokPayload prorok_clusters(const ParticleSet& observer, std::span<const Eigen
     double best_mean = 0.0;
     for (std::size_t c = 0; c < clusters.size(); ++c) {
       for (int axis = 0; axis < 2; ++axis) {
-        const auto [mean, var] = axis_stats(clusters[c], axis);
+        const auto [mean, var] = stats[c][static_cast<std::size_t>(axis)];
         if (var > best_var) best_var = var, best = c, best_axis = axis, best_mean = mean;
       }
     }
@@ -46,8 +51,11 @@ ProrokPayload prorok_clusters(const ParticleSet& observer, std::span<const Eigen
     const auto& v = best_axis == 0 ? observer.x : observer.y;
     for (std::size_t i : clusters[best]) (v[i] < best_mean ? left : right).push_back(i);
     if (left.empty() || right.empty()) break;
+    const auto at = static_cast<std::ptrdiff_t>(best) + 1;
+    stats[best] = cluster_stats(left);
+    stats.insert(stats.begin() + at, cluster_stats(right));
     clusters[best] = std::move(left);
-    clusters.insert(clusters.begin() + static_cast<std::ptrdiff_t>(best) + 1, std::move(right));
+    clusters.insert(clusters.begin() + at, std::move(right));
   }
 
   ProrokPayload out;
