@@ -2,14 +2,11 @@
 
 #include <dlfcn.h>
 
-#include <atomic>
 #include <filesystem>
 #include <stdexcept>
 
 namespace cmcl::render::media {
 namespace {
-
-std::atomic<bool> g_loaded{false};
 
 /// cmcl_media.so beside the running executable (symbolic links resolved).
 std::filesystem::path plugin_path() {
@@ -31,9 +28,7 @@ const Backend* load() {
   using Entry = const Backend* (*)();
   const auto entry = reinterpret_cast<Entry>(::dlsym(handle, "cmcl_media_backend"));
   if (entry == nullptr) throw std::runtime_error(path.string() + ": not a cmcl media plugin (no cmcl_media_backend)");
-  const Backend* backend = entry();
-  g_loaded = true;
-  return backend;
+  return entry();
 }
 
 }  // namespace
@@ -42,7 +37,5 @@ const Backend& backend() {
   static const Backend* const loaded_backend = load();  // once, thread-safe; a failed load is tried again
   return *loaded_backend;
 }
-
-bool loaded() { return g_loaded; }
 
 }  // namespace cmcl::render::media

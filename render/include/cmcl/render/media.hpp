@@ -62,9 +62,6 @@ class Backend {
 /// and the loader's reason when it cannot be loaded.
 const Backend& backend();
 
-/// Whether this process has loaded the plugin.
-bool loaded();
-
 }  // namespace cmcl::render::media
 
 /// The plugin's one exported symbol.
