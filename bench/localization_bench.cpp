@@ -2,8 +2,11 @@
 // prediction and resampling of 10000 particles, on Env2's distance field.
 
 #include "cmcl/localization/particle_filter.hpp"
+#include "cmcl/robots/lidar.hpp"
 #include "cmcl/sim/localization_runner.hpp"
+#include "cmcl/world/box2d_geometry.hpp"
 #include "cmcl/world/map.hpp"
+#include "cmcl/world/planner.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -13,9 +16,13 @@ namespace {
 
 using namespace cmcl;
 
+const world::Map& env2_world() {
+  static const world::Map map = world::load_map(std::string(CMCL_SOURCE_DIR) + "/world/maps/env2.yaml");
+  return map;
+}
+
 const localization::LocalizationMap& env2() {
-  static const localization::LocalizationMap map =
-      sim::make_localization_map(world::load_map(std::string(CMCL_SOURCE_DIR) + "/world/maps/env2.yaml").grid);
+  static const localization::LocalizationMap map = sim::make_localization_map(env2_world().grid);
   return map;
 }
 
@@ -56,6 +63,30 @@ void BM_Correction_10000x667(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()) * 10000 * 667, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_Correction_10000x667)->Arg(1)->Unit(benchmark::kMillisecond);
+
+/// Beam-end weights for a LiDAR scan cast in Env2's world from a free pose: arg 0, 10000 particles
+/// spread globally (a delocalized robot); arg 1, around the true pose with 0.2 m and 0.1 rad (tracking).
+void BM_CorrectionRealScan_10000x667(benchmark::State& state) {
+  b2World world(b2Vec2(0.0f, 0.0f));
+  world::add_static_geometry(world, env2_world());
+  localization::Rng rng(11);
+  const world::Traversability space(env2_world().grid, 0.2);
+  const Eigen::Vector2d at = world::sample_passable(space, [&] { return rng.uniform01(); });
+  const localization::Pose2 truth{at.x(), at.y(), 0.7};
+  const robots::LidarConfig lidar;
+  const robots::Scan scan = robots::simulate_scan(world, nullptr, truth, lidar, rng);
+  auto filter = make_filter(1);
+  if (state.range(0) == 1) filter.init_tracking(truth, {0.2, 0.2, 0.1});
+  const localization::BeamEndModel model(env2(), filter.config().beam);
+  const auto ends = model.endpoints({scan.angle_min_rad, scan.angle_increment_rad, scan.range_max_m, scan.ranges_m, scan.hit});
+  for (auto _ : state) {
+    filter.particles_mut().reset_weights();
+    model.weigh(filter.particles_mut(), ends, 0, filter.particles().size());
+    benchmark::DoNotOptimize(filter.particles().weight.data());
+  }
+  state.counters["beams"] = static_cast<double>(ends.size());
+}
+BENCHMARK(BM_CorrectionRealScan_10000x667)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_CorrectStep_10000x667(benchmark::State& state) {
   auto filter = make_filter(static_cast<int>(state.range(0)));

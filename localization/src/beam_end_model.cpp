@@ -1,7 +1,5 @@
 #include "cmcl/localization/beam_end_model.hpp"
 
-#include "cmcl/localization/vector_clones.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -9,50 +7,21 @@
 namespace cmcl::localization {
 namespace {
 
-/// Grid coordinates of beam end points are clamped to [-kShift, width] and [-kShift, height]
-/// cells (real ones lie within 12 m beams of the map, 0.05 m cells: 240); NaN goes to -kShift.
-constexpr float kShift = 65536.0f;
-
-/// `v` in [-kShift, hi], NaN as -kShift: the ends stay off the map, and the int conversion below
-/// cannot overflow whatever the scan or the particle (huge, infinite or NaN coordinates).
-inline float clamp_cells(float v, float hi) { return std::min(std::max(-kShift, v), hi); }
-
 std::uint32_t quantize_squared(double d_m) {
   return static_cast<std::uint32_t>(std::lround(d_m * d_m / BeamEndModel::kSquaredDistanceUnit_m2));
 }
 
-/// Sum over beams of the quantized squared distances for one pose given in cell units:
-/// (px, py) the particle in cells, (cr, sr) its cos and sin divided by the resolution.
-CMCL_VECTOR_CLONES std::uint32_t sum_squared_distances(const float* ex, const float* ey, std::size_t beams, float px, float py, float cr,
-                                                       float sr, const std::uint32_t* field, int width, int height, std::uint32_t off_map) {
-  std::uint32_t sum = 0;
-  const auto max_col = static_cast<float>(width), max_row = static_cast<float>(height);
-  for (std::size_t b = 0; b < beams; ++b) {
-    const float gx = clamp_cells(px + cr * ex[b] - sr * ey[b], max_col);
-    const float gy = clamp_cells(py + sr * ex[b] + cr * ey[b], max_row);
-    // floor by truncation after a shift (grid coordinates are clamped above -kShift), then one
-    // unsigned comparison per axis: integer-only and branch-free, so the loop vectorises. The
-    // index is unsigned arithmetic: off the map it is multiplied by 0, whatever it wrapped to.
-    const int col = static_cast<int>(gx + kShift) - static_cast<int>(kShift);
-    const int row = static_cast<int>(gy + kShift) - static_cast<int>(kShift);
-    const std::uint32_t inside = static_cast<std::uint32_t>((static_cast<unsigned>(col) < static_cast<unsigned>(width)) &
-                                                            (static_cast<unsigned>(row) < static_cast<unsigned>(height)));
-    const std::uint32_t index = static_cast<std::uint32_t>(row) * static_cast<std::uint32_t>(width) + static_cast<std::uint32_t>(col);
-    const std::uint32_t v = field[inside * index];
-    sum += inside * v + (1u - inside) * off_map;
-  }
-  return sum;
-}
-
 }  // namespace
 
-BeamEndModel::BeamEndModel(const LocalizationMap& map, const BeamEndModelConfig& config) : map_(&map), config_(config) {
-  if (!(config.max_distance_m > 0.0 && config.max_distance_m <= 20.0)) {
-    throw std::invalid_argument("BeamEndModel: max_distance_m must be in (0, 20] m");
+BeamEndModel::BeamEndModel(const LocalizationMap& map, const BeamEndModelConfig& config)
+    : map_(&map), config_(config), sum_(fastest_beam_sum_kernel()) {
+  if (!(config.max_distance_m > 0.0 && config.max_distance_m <= kMaxDistance_m)) {
+    throw std::invalid_argument("BeamEndModel: max_distance_m must be in (0, 2.5] m");
   }
-  clipped_sq_.resize(map.distances().size());
+  // One cell of padding: the vector versions read a 32-bit word at the last cell.
+  clipped_sq_.assign(map.distances().size() + 1, 0);
   std::transform(map.distances().begin(), map.distances().end(), clipped_sq_.begin(),
-                 [&](float d) { return quantize_squared(std::min<double>(d, config.max_distance_m)); });
+                 [&](float d) { return static_cast<std::uint16_t>(quantize_squared(std::min<double>(d, config.max_distance_m))); });
   off_map_sq_ = quantize_squared(config.max_distance_m);
 }
 
@@ -75,15 +44,14 @@ void BeamEndModel::weigh(ParticleSet& particles, const Endpoints& endpoints, std
     throw std::invalid_argument("BeamEndModel: too many beams for the distance clip (the integer sum would overflow)");
   }
   const GridGeometry& g = map_->geometry();
+  const BeamSumInput in{endpoints.x.data(), endpoints.y.data(), endpoints.size(), clipped_sq_.data(), g.width, g.height, off_map_sq_};
   const float inv_res = static_cast<float>(1.0 / g.resolution_m);
   const double scale = -kSquaredDistanceUnit_m2 / (2.0 * config_.sigma_m * config_.sigma_m * static_cast<double>(endpoints.size()));
   for (std::size_t i = begin; i < end; ++i) {
     const float c = static_cast<float>(std::cos(particles.theta[i])), s = static_cast<float>(std::sin(particles.theta[i]));
     const auto px = static_cast<float>((particles.x[i] - g.origin_m.x()) / g.resolution_m);
     const auto py = static_cast<float>((particles.y[i] - g.origin_m.y()) / g.resolution_m);
-    const std::uint32_t sum = sum_squared_distances(endpoints.x.data(), endpoints.y.data(), endpoints.size(), px, py, c * inv_res,
-                                                    s * inv_res, clipped_sq_.data(), g.width, g.height, off_map_sq_);
-    particles.weight[i] *= std::exp(scale * static_cast<double>(sum));
+    particles.weight[i] *= std::exp(scale * static_cast<double>(sum_(in, px, py, c * inv_res, s * inv_res)));
   }
 }
 

@@ -1,7 +1,9 @@
 // The beam-end model on end points and particles far off the map: huge, infinite and NaN
-// coordinates count as off-map beams, with no integer overflow (fuzz/README.md, sanitizers).
+// coordinates count as off-map beams, with no integer overflow (fuzz/README.md, sanitizers);
+// every vector version of its inner sum equals the portable one.
 
 #include "cmcl/localization/beam_end_model.hpp"
+#include "cmcl/localization/random.hpp"
 
 #include <gtest/gtest.h>
 
@@ -73,6 +75,41 @@ TEST(BeamEndModel, HugeAndNonFiniteRangesInAScanGiveOffMapEndPoints) {
   const auto nan_ends = model.endpoints(nan_angles);
   ASSERT_EQ(nan_ends.size(), 1u);
   EXPECT_NEAR(model.log_factor({1.05, 1.05, 0.0}, nan_ends), kAllOffMap, 1e-9);
+}
+
+TEST(BeamEndModel, ClipAboveTheSixteenBitRangeIsRefused) {
+  const LocalizationMap map = flat_map();
+  EXPECT_NO_THROW(BeamEndModel(map, {0.5, BeamEndModel::kMaxDistance_m, 1}));
+  EXPECT_THROW(BeamEndModel(map, {0.5, 2.6, 1}), std::invalid_argument);
+}
+
+/// Every version this CPU runs gives the portable version's sum: particles on, beside and far off
+/// a 37 x 23 field of random values (odd sizes, so rows do not align), end point counts around
+/// the vector widths, and non-finite coordinates.
+TEST(BeamEndModel, EveryKernelVersionGivesThePortableSum) {
+  const auto kernels = supported_beam_sum_kernels();
+  ASSERT_EQ(std::string(kernels.front().name), "portable");
+  Rng rng(21);
+  const int width = 37, height = 23;
+  std::vector<std::uint16_t> field(static_cast<std::size_t>(width * height) + 1, 0);
+  for (std::size_t i = 0; i + 1 < field.size(); ++i) field[i] = static_cast<std::uint16_t>(rng.uniform(0.0, 40000.0));
+  const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+  for (const std::size_t beams : {1u, 7u, 8u, 9u, 15u, 16u, 17u, 33u, 667u}) {
+    std::vector<float> ex(beams), ey(beams);
+    for (std::size_t b = 0; b < beams; ++b) {
+      ex[b] = static_cast<float>(rng.uniform(-3.0, 3.0));
+      ey[b] = static_cast<float>(rng.uniform(-3.0, 3.0));
+    }
+    if (beams > 8) ex[3] = nan, ey[5] = inf, ex[7] = -1e30f;
+    const BeamSumInput in{ex.data(), ey.data(), beams, field.data(), width, height, 40000};
+    for (int trial = 0; trial < 200; ++trial) {
+      const auto px = static_cast<float>(rng.uniform(-10.0, 47.0)), py = static_cast<float>(rng.uniform(-10.0, 33.0));
+      const double theta = rng.uniform(-4.0, 4.0);
+      const auto cr = static_cast<float>(10.0 * std::cos(theta)), sr = static_cast<float>(10.0 * std::sin(theta));
+      const std::uint32_t expected = kernels.front().sum(in, px, py, cr, sr);
+      for (const auto& kernel : kernels) EXPECT_EQ(kernel.sum(in, px, py, cr, sr), expected) << kernel.name << " " << beams << " " << trial;
+    }
+  }
 }
 
 }  // namespace

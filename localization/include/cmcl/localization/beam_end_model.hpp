@@ -2,6 +2,7 @@
 /// Beam-end (likelihood-field) sensor model over the map's distance field (paper Sec. III-A):
 /// weight factor = exp(-mean_b(d_b^2) / (2 sigma^2)), the geometric mean of per-beam Gaussians.
 
+#include "cmcl/localization/beam_sum_kernels.hpp"
 #include "cmcl/localization/localization_map.hpp"
 #include "cmcl/localization/particles.hpp"
 
@@ -22,7 +23,7 @@ struct RangeScan {
 
 struct BeamEndModelConfig {
   double sigma_m = 0.5;         ///< sigma_obs (Table II)
-  double max_distance_m = 2.0;  ///< distances are clipped here; off-map endpoints count as this
+  double max_distance_m = 2.0;  ///< distances are clipped here (at most 2.5 m); off-map endpoints count as this
   int beam_stride = 1;          ///< use every k-th beam (1: all)
 };
 
@@ -45,17 +46,21 @@ class BeamEndModel {
   /// log of the factor for one pose: -mean(d^2) / (2 sigma^2).
   double log_factor(const Pose2& map_T_robot, const Endpoints& endpoints) const;
 
-  /// Squared clipped distances are stored in units of this many m^2, as integers, so the sum
-  /// over beams is exact in any order and the loop vectorises with identical results.
+  /// Squared clipped distances are stored in units of this many m^2, as 16-bit integers, so the
+  /// sum over beams is exact in any order (identical in every vector version) and Env2's field
+  /// (640 x 640 cells) takes 0.8 MB.
   static constexpr double kSquaredDistanceUnit_m2 = 1e-4;
+  /// The largest clip whose square fits 16 bits in those units.
+  static constexpr double kMaxDistance_m = 2.5;
 
   const BeamEndModelConfig& config() const { return config_; }
 
  private:
   const LocalizationMap* map_;
   BeamEndModelConfig config_;
-  std::vector<std::uint32_t> clipped_sq_;  ///< per cell, min(d, max)^2 in kSquaredDistanceUnit_m2 (BM_Correction_10000x667)
+  std::vector<std::uint16_t> clipped_sq_;  ///< per cell, min(d, max)^2 in kSquaredDistanceUnit_m2, and one of padding
   std::uint32_t off_map_sq_ = 0;
+  BeamSumKernel sum_;  ///< the fastest version this CPU runs (BM_Correction_10000x667)
 };
 
 }  // namespace cmcl::localization
