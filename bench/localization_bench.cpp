@@ -74,7 +74,7 @@ void BM_CorrectionRealScan_10000x667(benchmark::State& state) {
   const Eigen::Vector2d at = world::sample_passable(space, [&] { return rng.uniform01(); });
   const localization::Pose2 truth{at.x(), at.y(), 0.7};
   const robots::LidarConfig lidar;
-  const robots::Scan scan = robots::simulate_scan(world, nullptr, truth, lidar, rng);
+  const robots::Scan scan = robots::simulate_scan(world, nullptr, truth, lidar, rng, rng);
   auto filter = make_filter(1);
   if (state.range(0) == 1) filter.init_tracking(truth, {0.2, 0.2, 0.1});
   const localization::BeamEndModel model(env2(), filter.config().beam);

@@ -157,6 +157,7 @@ Run::Run(RunSpec spec) : spec_(std::move(spec)), world_(spec_.scenario) {
   sim::RunnerConfig config;
   config.filter.particles = particles_;
   config.filter.threads = spec_.threads;
+  config.filter.beam.z_rand = scenario.observation.z_rand;
   config.methods = spec_.methods;
   config.sample_rate_hz = spec_.sample_rate_hz;
   config.keep_sender_beliefs = spec_.keep_sender_beliefs;

@@ -18,11 +18,23 @@ BeamEndModel::BeamEndModel(const LocalizationMap& map, const BeamEndModelConfig&
   if (!(config.max_distance_m > 0.0 && config.max_distance_m <= kMaxDistance_m)) {
     throw std::invalid_argument("BeamEndModel: max_distance_m must be in (0, 2.5] m");
   }
+  if (!(config.z_rand == 0.0 || (config.z_rand >= kMinOutlierWeight && config.z_rand < 1.0))) {
+    throw std::invalid_argument("BeamEndModel: z_rand must be 0 or in [0.002, 1)");
+  }
+  // The per-cell value of a clipped distance d: its quantized square (the paper's model, where
+  // the factor is exp(-mean(d^2) / (2 sigma^2))) or its quantized -log of the mixture.
+  const double two_sigma2 = 2.0 * config.sigma_m * config.sigma_m;
+  const auto cell_value = [&](double d) -> std::uint32_t {
+    d = std::min(d, config.max_distance_m);
+    if (config.z_rand == 0.0) return quantize_squared(d);
+    const double likelihood = (1.0 - config.z_rand) * std::exp(-d * d / two_sigma2) + config.z_rand;
+    return static_cast<std::uint32_t>(std::lround(-std::log(likelihood) / kLogUnit));
+  };
   // One cell of padding: the vector versions read a 32-bit word at the last cell.
   clipped_sq_.assign(map.distances().size() + 1, 0);
   std::transform(map.distances().begin(), map.distances().end(), clipped_sq_.begin(),
-                 [&](float d) { return static_cast<std::uint16_t>(quantize_squared(std::min<double>(d, config.max_distance_m))); });
-  off_map_sq_ = quantize_squared(config.max_distance_m);
+                 [&](float d) { return static_cast<std::uint16_t>(cell_value(d)); });
+  off_map_sq_ = cell_value(config.max_distance_m);
 }
 
 BeamEndModel::Endpoints BeamEndModel::endpoints(const RangeScan& scan) const {
@@ -46,7 +58,9 @@ void BeamEndModel::weigh(ParticleSet& particles, const Endpoints& endpoints, std
   const GridGeometry& g = map_->geometry();
   const BeamSumInput in{endpoints.x.data(), endpoints.y.data(), endpoints.size(), clipped_sq_.data(), g.width, g.height, off_map_sq_};
   const float inv_res = static_cast<float>(1.0 / g.resolution_m);
-  const double scale = -kSquaredDistanceUnit_m2 / (2.0 * config_.sigma_m * config_.sigma_m * static_cast<double>(endpoints.size()));
+  const auto beams = static_cast<double>(endpoints.size());
+  const double scale =
+      config_.z_rand == 0.0 ? -kSquaredDistanceUnit_m2 / (2.0 * config_.sigma_m * config_.sigma_m * beams) : -kLogUnit / beams;
   for (std::size_t i = begin; i < end; ++i) {
     const float c = static_cast<float>(std::cos(particles.theta[i])), s = static_cast<float>(std::sin(particles.theta[i]));
     const auto px = static_cast<float>((particles.x[i] - g.origin_m.x()) / g.resolution_m);

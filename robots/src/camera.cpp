@@ -2,6 +2,7 @@
 
 #include "cmcl/world/box2d_geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace cmcl::robots {
@@ -27,6 +28,21 @@ std::optional<RangeBearing> detect(const b2World& world, const b2Body* observer,
   const double range = truth.range_m + config.noise.sigma_range_rel * truth.range_m * rng.normal();
   const double bearing = localization::wrap_angle(truth.bearing_rad + config.noise.sigma_bearing_rad * rng.normal());
   return RangeBearing{std::max(range, 0.0), bearing};
+}
+
+bool detection_kept(const CameraConfig& config, localization::Rng& faults) {
+  return config.miss_probability <= 0.0 || faults.uniform01() >= config.miss_probability;
+}
+
+std::optional<FalseDetection> false_detection(const CameraConfig& config, int observer, int robots, localization::Rng& faults) {
+  if (config.false_detection_rate_hz <= 0.0 || robots < 2) return std::nullopt;
+  if (faults.uniform01() >= config.false_detection_rate_hz / config.rate_hz) return std::nullopt;
+  // One of the robots-1 others: index k among them, skipping the observer.
+  const int k = std::min(robots - 2, static_cast<int>(faults.uniform01() * (robots - 1)));
+  const int target = k < observer ? k : k + 1;
+  const double range = config.range_max_m * faults.uniform01();
+  const double bearing = config.fov_rad * (faults.uniform01() - 0.5);
+  return FalseDetection{target, {range, bearing}};
 }
 
 }  // namespace cmcl::robots

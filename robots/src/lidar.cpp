@@ -19,18 +19,47 @@ Scan empty_scan(const LidarConfig& config) {
   return scan;
 }
 
+bool in_sector(const AngleSector& sector, double angle_rad) {
+  const double turn = 2.0 * std::numbers::pi;
+  const auto ccw_from = [&](double deg) {
+    const double a = std::fmod(angle_rad - deg * std::numbers::pi / 180.0, turn);
+    return a < 0.0 ? a + turn : a;
+  };
+  const double width = std::fmod(sector.to_deg - sector.from_deg + 360.0, 360.0) * std::numbers::pi / 180.0;
+  return ccw_from(sector.from_deg) < (width == 0.0 ? turn : width);
+}
+
 Scan simulate_scan(const b2World& world, const b2Body* own_body, const localization::Pose2& map_T_robot, const LidarConfig& config,
-                   localization::Rng& rng) {
+                   localization::Rng& rng, localization::Rng& faults) {
   Scan scan = empty_scan(config);
   const Eigen::Vector2d origin = map_T_robot.translation();
+  const double p_drop = config.dropout_probability, p_max = p_drop + config.max_range_probability,
+               p_short = p_max + config.short_return_probability;
   for (int i = 0; i < config.beams; ++i) {
+    const auto blocks = [&](const AngleSector& s) { return in_sector(s, scan.angle_min_rad + i * scan.angle_increment_rad); };
+    if (std::any_of(config.blocked_sectors.begin(), config.blocked_sectors.end(), blocks)) continue;
     const double angle = map_T_robot.theta + scan.angle_min_rad + i * scan.angle_increment_rad;
     const Eigen::Vector2d end = origin + config.range_max_m * Eigen::Vector2d(std::cos(angle), std::sin(angle));
     const auto hit = world::cast_ray_closest(world, origin, end, own_body);
-    if (!hit) continue;
-    const double noisy = hit->distance_m + config.noise_m * rng.normal();
-    scan.ranges_m[static_cast<std::size_t>(i)] = static_cast<float>(std::clamp(noisy, 0.0, config.range_max_m));
-    scan.hit[static_cast<std::size_t>(i)] = 1;
+    double range = config.range_max_m;
+    if (hit)
+      range = std::clamp(hit->distance_m + (config.noise_m + config.noise_rel * hit->distance_m) * rng.normal(), 0.0, config.range_max_m);
+    bool returned = hit.has_value();
+    if (p_short > 0.0) {
+      const double u = faults.uniform01();
+      if (u < p_drop) {
+        returned = false;
+        range = config.range_max_m;
+      } else if (u < p_max) {
+        returned = true;
+        range = config.range_max_m;
+      } else if (u < p_short) {
+        returned = true;
+        range = (hit ? hit->distance_m : config.range_max_m) * faults.uniform01();
+      }
+    }
+    scan.ranges_m[static_cast<std::size_t>(i)] = static_cast<float>(range);
+    scan.hit[static_cast<std::size_t>(i)] = returned ? 1 : 0;
   }
   return scan;
 }

@@ -9,8 +9,11 @@ void Odometry::update(const localization::Pose2& map_T_robot) {
   true_prev_ = map_T_robot;
   // Variance alpha_i^2 * |u_i| per increment (per metre or radian travelled), so the drift does not
   // depend on how finely the motion is sampled.
-  const auto noisy = [&](double value, double alpha) { return value + alpha * std::sqrt(std::abs(value)) * rng_.normal(); };
-  const localization::Pose2 noisy_u{noisy(u.x, config_.alpha[0]), noisy(u.y, config_.alpha[1]), noisy(u.theta, config_.alpha[2])};
+  // A systematic scale error multiplies the increment (exactly 1 at its default of 0).
+  const auto noisy = [&](double value, int i) {
+    return value * (1.0 + config_.scale_error[i]) + config_.alpha[i] * std::sqrt(std::abs(value)) * rng_.normal();
+  };
+  const localization::Pose2 noisy_u{noisy(u.x, 0), noisy(u.y, 1), noisy(u.theta, 2)};
   odom_T_robot_ = odom_T_robot_ * noisy_u;
 }
 

@@ -1,6 +1,7 @@
 #include "cmcl/scenarios/scenario_io.hpp"
 #include "cmcl/output_file.hpp"
 
+#include "cmcl/localization/beam_end_model.hpp"
 #include "cmcl/world/distance_field.hpp"
 #include "cmcl/input_error.hpp"
 #include "cmcl/world/planner.hpp"
@@ -61,6 +62,7 @@ struct KeyList {
   template <class... A> void flag(const char* key, A&&...) { keys.push_back(key); }
   template <class... A> void robots(A&&...) { keys.push_back("robots"); }
   template <class... A> void fov(A&&...) { keys.insert(keys.end(), {"fov_deg", "fov_rad"}); }
+  template <class... A> void sectors(const char* key, A&&...) { keys.push_back(key); }
   template <class Block, class Owner> void block(Owner&) { keys.push_back(Block::kKey); }
   // clang-format on
 };
@@ -143,6 +145,18 @@ class Reader {
   void flag(const char* key, bool& value) {
     if (const auto node = child(key, Presence::kOptional)) value = node->as_bool();
   }
+  void sectors(const char* key, std::vector<robots::AngleSector>& value) {
+    const auto node = child(key, Presence::kOptional);
+    if (!node) return;
+    for (const YamlNode& item : node->elements()) {
+      const auto ends = item.as_numbers(2);
+      for (const YamlNode& end : item.elements()) in_range(end, schema::kSectorEndDeg);
+      if (ends[0] == ends[1])
+        item.fail("expected [from, to] with two different angles (degrees, counter-clockwise), got [" + number_text(ends[0]) + ", " +
+                  number_text(ends[1]) + "]");
+      value.push_back({ends[0], ends[1]});
+    }
+  }
   template <class Block, class Owner>
   void block(Owner& owner) {
     const auto node = child(Block::kKey, Presence::kOptional);
@@ -209,6 +223,21 @@ void check_robot(const YamlNode& node, const RobotSpec& robot, int steps_per_sec
       fail_at(node, block, "rate_hz",
               std::to_string(rate_hz) + " Hz does not divide steps_per_second (" + std::to_string(steps_per_second) + ")");
     }
+  }
+  const robots::LidarConfig& lidar = robot.lidar;
+  if (lidar.dropout_probability + lidar.max_range_probability + lidar.short_return_probability > 1.0) {
+    const char* last_given = "dropout_probability";
+    for (const char* key : {"max_range_probability", "short_return_probability"}) {
+      if (find_in(node, "lidar", key)) last_given = key;
+    }
+    fail_at(node, "lidar", last_given,
+            "fault probabilities sum above 1 (dropout_probability + max_range_probability + short_return_probability: one beam has one "
+            "fault at most)");
+  }
+  if (robot.camera.false_detection_rate_hz > robot.camera.rate_hz) {
+    fail_at(node, "camera", "false_detection_rate_hz",
+            number_text(robot.camera.false_detection_rate_hz) + " Hz is above camera.rate_hz (" + std::to_string(robot.camera.rate_hz) +
+                " Hz): at most one phantom per frame");
   }
   if (robot.drive.cruise_speed_mps > robot.body.max_speed_mps) {
     const std::string cruise = number_text(robot.drive.cruise_speed_mps);
@@ -311,6 +340,9 @@ LoadedScenario read_scenario(const YamlNode& root, const std::string& file, cons
     if (at) at->fail(problem);
     throw InputError(file, "steps_per_second", problem);
   }
+  if (const double z = s.observation.z_rand; z != 0.0 && (z < localization::kMinOutlierWeight || z >= 1.0)) {
+    root["observation"]["z_rand"].fail("expected 0 or a number in [0.002, 1), got " + number_text(z));
+  }
   const YamlNode environment = root["environment"];
   if (s.environment.empty()) environment.fail("expected env1, env2, env3 or a map path, got ''");
   const std::vector<YamlNode>& robot_nodes = reader.robot_nodes;
@@ -383,12 +415,18 @@ class Writer {
     out_ << YAML::Key << key << YAML::Value << value;
   }
   void seed(const char* key, std::uint64_t value) { out_ << YAML::Key << key << YAML::Value << std::to_string(value); }
-  void number(const char* key, double value, Range, Presence) { out_ << YAML::Key << key << YAML::Value << number_text(value); }
+  void number(const char* key, double value, Range, Presence presence) {
+    if (presence == Presence::kOmittedAtDefault && value == 0.0) return;
+    out_ << YAML::Key << key << YAML::Value << number_text(value);
+  }
   void integer(const char* key, int value, int, int, Presence presence) {
     if (presence == Presence::kOmittedAtDefault && value == 0) return;
     out_ << YAML::Key << key << YAML::Value << std::to_string(value);
   }
-  void numbers(const char* key, const std::array<double, 3>& value, Range, Presence) { list(key, {value[0], value[1], value[2]}); }
+  void numbers(const char* key, const std::array<double, 3>& value, Range, Presence presence) {
+    if (presence == Presence::kOmittedAtDefault && value == std::array<double, 3>{}) return;
+    list(key, {value[0], value[1], value[2]});
+  }
   void pose(const char* key, const localization::Pose2& value) { list(key, {value.x, value.y, value.theta}); }
   void points(const char* key, const std::vector<Eigen::Vector2d>& value) {
     out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
@@ -406,6 +444,12 @@ class Writer {
     out_ << YAML::Key << key << YAML::Value << value;
   }
   void flag(const char* key, bool value) { out_ << YAML::Key << key << YAML::Value << value; }
+  void sectors(const char* key, const std::vector<robots::AngleSector>& value) {
+    if (value.empty()) return;
+    out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const auto& s : value) out_ << YAML::Flow << YAML::BeginSeq << number_text(s.from_deg) << number_text(s.to_deg) << YAML::EndSeq;
+    out_ << YAML::EndSeq;
+  }
   template <class Block, class Owner>
   void block(const Owner& owner) {
     if constexpr (requires { Block::at_default(owner); }) {
@@ -465,6 +509,7 @@ std::uint64_t scenario_fingerprint(const Scenario& scenario) {
   Scenario simulated = scenario;
   simulated.name.clear();
   simulated.particles = 0;
+  simulated.observation = {};
   std::uint64_t hash = 14695981039346656037ull;
   for (const char c : write_scenario(simulated)) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
   return hash;

@@ -15,6 +15,7 @@
 ///   choice(key, v, names)                an enum by name
 ///   pose(key, v)                         a required [x, y, theta]
 ///   fov(v)                               a field of view, `fov_deg` or `fov_rad`
+///   sectors(key, vector<AngleSector>)    a list of [from, to] in degrees, each in [0, 360]
 ///   flag(key, v)                         a boolean
 ///   block<Block>(owner)                  a nested map of Block::fields(visitor, owner)
 ///   robots(list)                         the robot list, each by RobotFields::fields
@@ -49,9 +50,14 @@ inline constexpr Range kAny{-kInf, false, kInf, "a number"};
 inline constexpr Range kPositive{0.0, true, kInf, "a number > 0"};
 inline constexpr Range kNonNegative{0.0, false, kInf, "a number >= 0"};
 inline constexpr Range kProbability{0.0, false, 1.0, "a number in [0, 1]"};
+/// The outlier weight of the robust observation model: 0 (off) or in [0.002, 1), checked by the reader.
+inline constexpr Range kOutlierWeight{0.0, false, 1.0, "0 or a number in [0.002, 1)"};
+/// A systematic scale error: the measured increment is (1 + e) times the true one.
+inline constexpr Range kScaleError{-1.0, true, 1.0, "a number in (-1, 1]"};
 inline constexpr Range kHalfTurn{0.0, true, std::numbers::pi, "an angle in (0, pi] rad"};
 /// Fields of view, in the unit of their key (the reader converts degrees).
 inline constexpr Range kFovDeg{0.0, true, 360.0, "a field of view in (0, 360] degrees"};
+inline constexpr Range kSectorEndDeg{0.0, false, 360.0, "an angle in [0, 360] degrees"};
 inline constexpr Range kFovRad{0.0, true, 2.0 * std::numbers::pi, "a field of view in (0, 2 pi] rad"};
 
 inline constexpr int kMaxStepsPerSecond = 10000;
@@ -108,6 +114,11 @@ struct LidarBlock {
     v.number("range_max_m", l.range_max_m, kPositive, Presence::kOptional);
     v.integer("rate_hz", l.rate_hz, 1, kMaxRateHz, Presence::kOptional);
     v.number("noise_m", l.noise_m, kNonNegative, Presence::kOptional);
+    v.number("noise_rel", l.noise_rel, kNonNegative, Presence::kOmittedAtDefault);
+    v.sectors("blocked_sectors_deg", l.blocked_sectors);
+    v.number("dropout_probability", l.dropout_probability, kProbability, Presence::kOmittedAtDefault);
+    v.number("max_range_probability", l.max_range_probability, kProbability, Presence::kOmittedAtDefault);
+    v.number("short_return_probability", l.short_return_probability, kProbability, Presence::kOmittedAtDefault);
   }
 };
 
@@ -122,6 +133,8 @@ struct CameraBlock {
     v.integer("rate_hz", c.rate_hz, 1, kMaxRateHz, Presence::kOptional);
     v.number("sigma_range_rel", c.noise.sigma_range_rel, kNonNegative, Presence::kOptional);
     v.number("sigma_bearing_rad", c.noise.sigma_bearing_rad, kNonNegative, Presence::kOptional);
+    v.number("miss_probability", c.miss_probability, kProbability, Presence::kOmittedAtDefault);
+    v.number("false_detection_rate_hz", c.false_detection_rate_hz, kNonNegative, Presence::kOmittedAtDefault);
   }
 };
 
@@ -130,6 +143,7 @@ struct OdometryBlock {
   template <class V, class R>
   static void fields(V& v, R& robot) {
     v.numbers("alpha", robot.odometry.alpha, kNonNegative, Presence::kOptional);
+    v.numbers("scale_error", robot.odometry.scale_error, kScaleError, Presence::kOmittedAtDefault);
   }
 };
 
@@ -165,6 +179,19 @@ struct ChannelBlock {
   }
 };
 
+/// The filters' observation model; left out at the paper's.
+struct ObservationBlock {
+  static constexpr const char* kKey = "observation";
+  template <class V, class S>
+  static void fields(V& v, S& scenario) {
+    v.number("z_rand", scenario.observation.z_rand, kOutlierWeight, Presence::kOptional);
+  }
+  template <class S>
+  static bool at_default(const S& scenario) {
+    return scenario.observation == ObservationSpec{};
+  }
+};
+
 struct ScenarioFields {
   template <class V, class S>
   static void fields(V& v, S& s) {
@@ -177,6 +204,7 @@ struct ScenarioFields {
     v.integer("steps_per_second", s.steps_per_second, 1, kMaxStepsPerSecond, Presence::kOptional);
     v.integer("particles", s.particles, 1, kMaxParticles, Presence::kOmittedAtDefault);
     v.template block<ChannelBlock>(s);
+    v.template block<ObservationBlock>(s);
     v.robots(s.robots);
   }
 };

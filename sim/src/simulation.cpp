@@ -28,7 +28,9 @@ Simulation::Simulation(const SimWorld& world, std::uint64_t seed) : world_(world
         robots::PathFollower(spec.drive, world.space(spec.drive.clearance_m), spec.start.translation(), spec.goals),
         robots::Odometry(spec.odometry, spec.start, localization::Rng::stream(seed, spec.name + "/odometry")),
         localization::Rng::stream(seed, spec.name + "/lidar"),
+        localization::Rng::stream(seed, spec.name + "/lidar/faults"),
         localization::Rng::stream(seed, spec.name + "/camera"),
+        localization::Rng::stream(seed, spec.name + "/camera/faults"),
         &spec,
     });
   }
@@ -83,18 +85,25 @@ void Simulation::emit(EventSink& sink) {
     if (step_ > 0) r.odometry.update(pose);
     sink.on_odometry(step_, index, r.odometry.pose());
     if (step_ % (rate / r.spec->lidar.rate_hz) == 0) {
-      sink.on_scan(step_, index, robots::simulate_scan(*physics_, r.body.body(), pose, r.spec->lidar, r.lidar_rng));
+      sink.on_scan(step_, index, robots::simulate_scan(*physics_, r.body.body(), pose, r.spec->lidar, r.lidar_rng, r.lidar_faults_rng));
     }
   }
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     auto& observer = robots_[i];
-    if (!observer.spec->camera_enabled || step_ % (rate / observer.spec->camera.rate_hz) != 0) continue;
+    const robots::CameraConfig& camera = observer.spec->camera;
+    if (!observer.spec->camera_enabled || step_ % (rate / camera.rate_hz) != 0) continue;
     for (std::size_t j = 0; j < robots_.size(); ++j) {
       if (j == i) continue;
       const auto& target = robots_[j];
       const auto seen = robots::detect(*physics_, observer.body.body(), target.body.body(), observer.body.pose(), target.body.pose(),
-                                       observer.spec->camera, observer.camera_rng);
-      if (seen) sink.on_detection(step_, Detection{static_cast<int>(i), static_cast<int>(j), *seen});
+                                       camera, observer.camera_rng);
+      if (seen && robots::detection_kept(camera, observer.camera_faults_rng)) {
+        sink.on_detection(step_, Detection{static_cast<int>(i), static_cast<int>(j), *seen});
+      }
+    }
+    if (const auto phantom =
+            robots::false_detection(camera, static_cast<int>(i), static_cast<int>(robots_.size()), observer.camera_faults_rng)) {
+      sink.on_detection(step_, Detection{static_cast<int>(i), phantom->target, phantom->seen});
     }
   }
   sink.on_step_end(step_);

@@ -77,6 +77,23 @@ TEST(BeamEndModel, HugeAndNonFiniteRangesInAScanGiveOffMapEndPoints) {
   EXPECT_NEAR(model.log_factor({1.05, 1.05, 0.0}, nan_ends), kAllOffMap, 1e-9);
 }
 
+TEST(BeamEndModel, RobustFormIsTheGeometricMeanOfGaussianAndUniformMixtures) {
+  const LocalizationMap map = flat_map();
+  BeamEndModelConfig config;
+  config.z_rand = 0.05;
+  const BeamEndModel model(map, config);
+  const auto mixture = [](double d) { return 0.95 * std::exp(-d * d / 0.5) + 0.05; };
+  // Two beams on the map (0.3 m from an obstacle), one off it (the 2 m clip).
+  const BeamEndModel::Endpoints ends{{0.5f, -0.5f, 100.0f}, {0.0f, 0.0f, 0.0f}};
+  const double expected = (2 * std::log(mixture(0.3)) + std::log(mixture(2.0))) / 3;
+  EXPECT_NEAR(model.log_factor({1.05, 1.05, 0.0}, ends), expected, 1e-4);  // quantized in 1e-4 per beam
+  // An outlier costs the robust model at most -log(z_rand) per beam, the Gaussian 8 (2 m clip).
+  EXPECT_LT(-model.log_factor({1.05, 1.05, 0.0}, {{100.0f}, {0.0f}}), -std::log(0.05) + 1e-3);
+  EXPECT_NEAR(BeamEndModel(map, {}).log_factor({1.05, 1.05, 0.0}, {{100.0f}, {0.0f}}), -8.0, 1e-9);
+  EXPECT_THROW(BeamEndModel(map, {0.5, 2.0, 1, 0.001}), std::invalid_argument);
+  EXPECT_THROW(BeamEndModel(map, {0.5, 2.0, 1, 1.0}), std::invalid_argument);
+}
+
 TEST(BeamEndModel, ClipAboveTheSixteenBitRangeIsRefused) {
   const LocalizationMap map = flat_map();
   EXPECT_NO_THROW(BeamEndModel(map, {0.5, BeamEndModel::kMaxDistance_m, 1}));

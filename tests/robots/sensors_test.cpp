@@ -53,7 +53,7 @@ TEST(Lidar, MatchesAnExactRaySegmentOracle) {
   config.range_max_m = 5.0;
   localization::Rng rng(1);
   for (const Pose2 pose : {Pose2{1.0, 1.0, 0.3}, Pose2{5.0, 3.0, -2.0}, Pose2{2.0, 3.5, 3.1}}) {
-    const Scan scan = simulate_scan(w.physics, nullptr, pose, config, rng);
+    const Scan scan = simulate_scan(w.physics, nullptr, pose, config, rng, rng);
     ASSERT_EQ(scan.ranges_m.size(), 667u);
     int hits = 0;
     for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
@@ -91,7 +91,7 @@ TEST(Lidar, SeesOtherRobotsButNotItself) {
   LidarConfig config;
   config.noise_m = 0.0;
   localization::Rng rng(2);
-  const Scan scan = simulate_scan(w.physics, self.body(), self.pose(), config, rng);
+  const Scan scan = simulate_scan(w.physics, self.body(), self.pose(), config, rng, rng);
   const std::size_t forward = 333;  // angle_min = -pi, so beam 333.5 points along +x
   EXPECT_NEAR(scan.angle_min_rad + forward * scan.angle_increment_rad, -0.5 * scan.angle_increment_rad, 1e-12);
   EXPECT_NEAR(scan.ranges_m[forward], 1.0 - 0.16, 1e-3);  // the other robot's back face
@@ -107,13 +107,90 @@ TEST(Lidar, RangeNoiseHasTheConfiguredSpread) {
   double sum = 0, sum2 = 0;
   const int n = 4000;
   for (int i = 0; i < n; ++i) {
-    const double e = simulate_scan(w.physics, nullptr, {1.0, 2.0, 0.0}, config, rng).ranges_m[0] - 1.0;
+    const double e = simulate_scan(w.physics, nullptr, {1.0, 2.0, 0.0}, config, rng, rng).ranges_m[0] - 1.0;
     sum += e;
     sum2 += e * e;
   }
   const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
   EXPECT_NEAR(mean, 0.0, 4 * 0.05 / std::sqrt(n));
   EXPECT_NEAR(sd, 0.05, 0.05 * 4 / std::sqrt(2.0 * n));
+}
+
+/// Half-width of a 4.5-sigma interval of a binomial count's mean, n trials of probability p.
+double binomial_tolerance(double n, double p) { return 4.5 * std::sqrt(n * p * (1 - p)); }
+
+TEST(Lidar, RangeProportionalNoiseAddsToTheFixedPart) {
+  SegmentWorld w;
+  LidarConfig config;
+  config.noise_m = 0.01;
+  config.noise_rel = 0.02;
+  config.beams = 1;  // along -pi: the wall 3 m away
+  localization::Rng rng(6);
+  double sum2 = 0;
+  const int n = 4000;
+  for (int i = 0; i < n; ++i) sum2 += std::pow(simulate_scan(w.physics, nullptr, {3.0, 2.0, 0.0}, config, rng, rng).ranges_m[0] - 3.0, 2);
+  const double sigma = 0.01 + 0.02 * 3.0;
+  EXPECT_NEAR(std::sqrt(sum2 / n), sigma, sigma * 4 / std::sqrt(2.0 * n));
+}
+
+TEST(Lidar, NoReturnsInsideABlockedSector) {
+  SegmentWorld w;
+  LidarConfig config;
+  config.noise_m = 0.0;
+  // Behind the robot (the paper's arm: 300 deg left), and one sector wrapping through 0 deg.
+  config.blocked_sectors = {{150.0, 210.0}, {350.0, 5.0}};
+  localization::Rng rng(7), faults(8);
+  const Scan scan = simulate_scan(w.physics, nullptr, {3.0, 0.5, 0.4}, config, rng, faults);
+  int blocked = 0;
+  for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
+    double deg =
+        std::fmod((scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad) * 180.0 / std::numbers::pi + 360.0, 360.0);
+    const bool inside = (deg >= 150.0 && deg < 210.0) || deg >= 350.0 || deg < 5.0;
+    // The room's walls are everywhere within 12 m: every beam outside the sectors returns.
+    EXPECT_EQ(scan.hit[i], inside ? 0 : 1) << i << " at " << deg << " deg";
+    if (inside) {
+      EXPECT_FLOAT_EQ(scan.ranges_m[i], static_cast<float>(config.range_max_m));
+    }
+    blocked += inside;
+  }
+  EXPECT_NEAR(blocked, 667.0 * 75.0 / 360.0, 2.0);
+  EXPECT_TRUE(in_sector({350.0, 5.0}, -0.05));
+  EXPECT_TRUE(in_sector({350.0, 5.0}, 2.0 * std::numbers::pi + 0.05));
+  EXPECT_FALSE(in_sector({350.0, 5.0}, 0.1));
+  EXPECT_TRUE(in_sector({0.0, 360.0}, 1.0));
+}
+
+TEST(Lidar, FaultsAtTheirRatesAndTheOtherBeamsAsWithoutThem) {
+  SegmentWorld w;
+  LidarConfig clean;
+  clean.noise_m = 0.02;
+  LidarConfig faulty = clean;
+  faulty.dropout_probability = 0.1;
+  faulty.max_range_probability = 0.05;
+  faulty.short_return_probability = 0.2;
+  localization::Rng rng_clean(9), rng_faulty(9), faults(10);
+  int beams = 0, dropped = 0, max_range = 0, short_returns = 0;
+  for (int k = 0; k < 30; ++k) {
+    const Pose2 pose{1.0 + 0.1 * k, 0.5 + 0.1 * k, 0.2 * k};
+    const Scan a = simulate_scan(w.physics, nullptr, pose, clean, rng_clean, faults);
+    const Scan b = simulate_scan(w.physics, nullptr, pose, faulty, rng_faulty, faults);
+    for (std::size_t i = 0; i < a.ranges_m.size(); ++i) {
+      ASSERT_EQ(a.hit[i], 1);  // every beam of the room hits a wall
+      ++beams;
+      if (b.hit[i] == 0) {
+        ++dropped;
+        EXPECT_FLOAT_EQ(b.ranges_m[i], 12.0f);
+      } else if (b.ranges_m[i] == 12.0f) {
+        ++max_range;
+      } else if (b.ranges_m[i] != a.ranges_m[i]) {
+        ++short_returns;
+        EXPECT_LT(b.ranges_m[i], a.ranges_m[i] + 0.2f) << i;  // below the true range (plus the noise a carries)
+      }
+    }
+  }
+  EXPECT_NEAR(dropped, beams * 0.1, binomial_tolerance(beams, 0.1));
+  EXPECT_NEAR(max_range, beams * 0.05, binomial_tolerance(beams, 0.05));
+  EXPECT_NEAR(short_returns, beams * 0.2, binomial_tolerance(beams, 0.2));
 }
 
 struct CameraScene {
@@ -160,6 +237,45 @@ TEST(Camera, NoiseIsZeroMeanWithRangeDependentSpread) {
   EXPECT_NEAR(std::sqrt(sr2 / n), sigma_r, 4 * sigma_r / std::sqrt(2.0 * n));
   EXPECT_NEAR(sb / n, 0.0, 4 * 0.03 / std::sqrt(n));
   EXPECT_NEAR(std::sqrt(sb2 / n), 0.03, 4 * 0.03 / std::sqrt(2.0 * n));
+}
+
+TEST(Camera, MissesAndPhantomsAtTheirRates) {
+  CameraConfig config;
+  config.miss_probability = 0.3;
+  config.false_detection_rate_hz = 1.0;  // at 5 Hz: one frame in five
+  localization::Rng faults(11);
+  const int frames = 20000;
+  int kept = 0, phantoms = 0;
+  for (int f = 0; f < frames; ++f) {
+    kept += detection_kept(config, faults);
+    if (const auto p = false_detection(config, 1, 3, faults)) {
+      ++phantoms;
+      EXPECT_TRUE(p->target == 0 || p->target == 2);
+      EXPECT_GE(p->seen.range_m, 0.0);
+      EXPECT_LT(p->seen.range_m, config.range_max_m);
+      EXPECT_LE(std::abs(p->seen.bearing_rad), 0.5 * config.fov_rad);
+    }
+  }
+  EXPECT_NEAR(kept, frames * 0.7, binomial_tolerance(frames, 0.7));
+  EXPECT_NEAR(phantoms, frames * 0.2, binomial_tolerance(frames, 0.2));
+  // The defaults draw nothing: the stream is untouched.
+  localization::Rng untouched(11);
+  EXPECT_TRUE(detection_kept(CameraConfig{}, untouched));
+  EXPECT_FALSE(false_detection(CameraConfig{}, 0, 2, untouched));
+  EXPECT_EQ(untouched.uniform01(), localization::Rng(11).uniform01());
+}
+
+TEST(Odometry, ScaleErrorMultipliesTheIncrements) {
+  OdometryConfig config;
+  config.alpha = {0.0, 0.0, 0.0};
+  config.scale_error = {0.05, -0.1, 0.02};
+  Odometry odom(config, {0, 0, 0}, localization::Rng(12));
+  for (int i = 1; i <= 100; ++i) odom.update({0.04 * i, 0.0, 0.0});  // 4 m straight ahead
+  EXPECT_NEAR(odom.pose().x, 4.0 * 1.05, 1e-9);
+  EXPECT_NEAR(odom.pose().y, 0.0, 1e-12);
+  Odometry turning(config, {0, 0, 0}, localization::Rng(12));
+  for (int i = 1; i <= 100; ++i) turning.update({0.0, 0.0, 0.01 * i});  // a 1 rad turn in place
+  EXPECT_NEAR(turning.pose().theta, 1.02, 1e-9);
 }
 
 TEST(Odometry, DriftVarianceGrowsWithDistanceNotWithSteps) {

@@ -1,5 +1,6 @@
 #include "cmcl/sim/event_log.hpp"
 #include "cmcl/sim/recorder.hpp"
+#include "cmcl/robots/lidar.hpp"
 #include "cmcl/sim/simulation.hpp"
 #include "scenario_fixtures.hpp"
 #include "temp_dir.hpp"
@@ -114,6 +115,119 @@ TEST(Simulation, EventLogReplaysTheSameStream) {
   Transcript replayed;
   reader.replay(replayed);
   EXPECT_EQ(live.str(), replayed.str());
+}
+
+/// Every event of a run, kept for counting.
+struct Events final : public EventSink {
+  std::vector<std::pair<int, robots::Scan>> scans;
+  std::vector<std::pair<int, localization::Pose2>> truth, odometry;
+  std::vector<Detection> detections;
+  void on_ground_truth(std::int64_t, int robot, const localization::Pose2& p) override { truth.emplace_back(robot, p); }
+  void on_odometry(std::int64_t, int robot, const localization::Pose2& p) override { odometry.emplace_back(robot, p); }
+  void on_scan(std::int64_t, int robot, const robots::Scan& scan) override { scans.emplace_back(robot, scan); }
+  void on_detection(std::int64_t, const Detection& d) override { detections.push_back(d); }
+  void on_step_end(std::int64_t) override {}
+  /// Path length of robot 0's poses in `poses`.
+  static double path_length(const std::vector<std::pair<int, localization::Pose2>>& poses) {
+    double length = 0.0;
+    const localization::Pose2* previous = nullptr;
+    for (const auto& [robot, p] : poses) {
+      if (robot != 0) continue;
+      if (previous) length += (p.translation() - previous->translation()).norm();
+      previous = &p;
+    }
+    return length;
+  }
+};
+
+Events run_events(const scenarios::Scenario& scenario) {
+  const SimWorld world(scenario);
+  Simulation sim(world, scenario.seed);
+  Events events;
+  sim.run(events);
+  return events;
+}
+
+/// A's sensors with faults, in a seeded run: each shows in the recorded events, against the same
+/// run without them (the physics, and so the ground truth, do not depend on the sensors).
+TEST(Simulation, SensorFaultsShowInTheRecordedEvents) {
+  const auto clean = testing::two_robots_env1(13, 20.0);
+  auto faulty = clean;
+  robots::LidarConfig& lidar = faulty.robots[0].lidar;
+  lidar.dropout_probability = 0.1;
+  faulty.robots[0].odometry.alpha = {0.0, 0.0, 0.0};
+  faulty.robots[0].odometry.scale_error = {0.1, 0.1, 0.0};
+  faulty.robots[0].camera.miss_probability = 1.0;  // every detection of A is a phantom
+  faulty.robots[0].camera.false_detection_rate_hz = 1.0;
+  const Events a = run_events(clean), b = run_events(faulty);
+  ASSERT_EQ(a.scans.size(), b.scans.size());
+  ASSERT_EQ(a.truth.size(), b.truth.size());
+  // Dropout: of the clean run's returns, about 10 % lost, the rest read the same.
+  double returns = 0, dropped = 0;
+  for (std::size_t k = 0; k < a.scans.size(); ++k) {
+    if (a.scans[k].first != 0) {
+      EXPECT_EQ(a.scans[k].second.ranges_m, b.scans[k].second.ranges_m);  // B's LiDAR is as before
+      continue;
+    }
+    for (std::size_t i = 0; i < a.scans[k].second.hit.size(); ++i) {
+      if (!a.scans[k].second.hit[i]) continue;
+      ++returns;
+      if (!b.scans[k].second.hit[i]) {
+        ++dropped;
+      } else {
+        EXPECT_EQ(b.scans[k].second.ranges_m[i], a.scans[k].second.ranges_m[i]);
+      }
+    }
+  }
+  ASSERT_GT(returns, 10000);
+  EXPECT_NEAR(dropped / returns, 0.1, 4.5 * std::sqrt(0.1 * 0.9 / returns));
+  // Odometry scale: A's odometry path is 1.1 times its true path.
+  const double true_length = Events::path_length(b.truth);
+  ASSERT_GT(true_length, 4.0);
+  EXPECT_NEAR(Events::path_length(b.odometry) / true_length, 1.1, 1e-9);
+  // Phantoms only: one in five camera frames (5 Hz, 1 Hz of phantoms), of B, the only other robot.
+  const double frames = std::floor(static_cast<double>(b.truth.size() / 2 - 1) / 12.0) + 1;  // 60 steps/s, a frame every 12
+  EXPECT_GT(a.detections.size(), 3u);
+  for (const Detection& d : b.detections) EXPECT_EQ(d.target, 1);
+  EXPECT_NEAR(static_cast<double>(b.detections.size()), 0.2 * frames, 4.5 * std::sqrt(frames * 0.2 * 0.8));
+}
+
+TEST(Simulation, ABlockedSectorHasNoReturnsAndFaultyRunsReplayIdentically) {
+  auto scenario = testing::two_robots_env1(14, 8.0);
+  robots::LidarConfig& lidar = scenario.robots[0].lidar;
+  lidar.blocked_sectors = {{150.0, 210.0}};
+  lidar.noise_rel = 0.01;
+  lidar.max_range_probability = 0.02;
+  lidar.short_return_probability = 0.05;
+  scenario.robots[0].camera.miss_probability = 0.5;
+  scenario.robots[0].camera.false_detection_rate_hz = 0.5;
+  scenario.robots[0].odometry.scale_error = {0.02, -0.01, 0.03};
+  const SimWorld world(scenario);
+  testing::TempDir dir;
+  Transcript live;
+  Events events;
+  {
+    Simulation sim(world, 14);
+    EventLogWriter log(dir.file("events.log"), header_of(scenario, 14));
+    FanOut all({&live, &log, &events});
+    sim.run(all);
+    log.close();
+  }
+  int in_sector = 0;
+  for (const auto& [robot, scan] : events.scans) {
+    if (robot != 0) continue;
+    for (std::size_t i = 0; i < scan.hit.size(); ++i) {
+      const double angle = scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
+      if (!robots::in_sector(lidar.blocked_sectors[0], angle)) continue;
+      ++in_sector;
+      EXPECT_EQ(scan.hit[i], 0);
+    }
+  }
+  EXPECT_GT(in_sector, 1000);
+  Transcript replayed;
+  EventLogReader(dir.file("events.log")).replay(replayed);
+  EXPECT_EQ(live.str(), replayed.str());
+  EXPECT_EQ(live.str(), run_transcript(scenario, 14));
 }
 
 TEST(EventLog, Crc32MatchesTheStandardCheckValue) {

@@ -1,6 +1,7 @@
 #pragma once
 /// Beam-end (likelihood-field) sensor model over the map's distance field (paper Sec. III-A):
-/// weight factor = exp(-mean_b(d_b^2) / (2 sigma^2)), the geometric mean of per-beam Gaussians.
+/// weight factor = exp(-mean_b(d_b^2) / (2 sigma^2)), the geometric mean of per-beam Gaussians;
+/// or, robust, the geometric mean of per-beam mixtures (1 - z_rand) exp(-d^2 / (2 sigma^2)) + z_rand.
 
 #include "cmcl/localization/beam_sum_kernels.hpp"
 #include "cmcl/localization/localization_map.hpp"
@@ -25,7 +26,13 @@ struct BeamEndModelConfig {
   double sigma_m = 0.5;         ///< sigma_obs (Table II)
   double max_distance_m = 2.0;  ///< distances are clipped here (at most 2.5 m); off-map endpoints count as this
   int beam_stride = 1;          ///< use every k-th beam (1: all)
+  /// Weight of a uniform outlier term beside the Gaussian (likelihood-field z_rand, z_hit = 1 -
+  /// z_rand): 0 is the paper's model; else in [kMinOutlierWeight, 1).
+  double z_rand = 0.0;
 };
+
+/// The smallest non-zero z_rand: -log(z_rand) must fit 16 bits in units of 1e-4.
+inline constexpr double kMinOutlierWeight = 0.002;
 
 /// Evaluates the beam-end model for particle sets.
 class BeamEndModel {
@@ -43,7 +50,7 @@ class BeamEndModel {
   /// Multiplies weight[i] by the model's factor for particles [begin, end) given the end points.
   void weigh(ParticleSet& particles, const Endpoints& endpoints, std::size_t begin, std::size_t end) const;
 
-  /// log of the factor for one pose: -mean(d^2) / (2 sigma^2).
+  /// log of the factor for one pose: -mean(d^2) / (2 sigma^2), or mean(log mixture(d)).
   double log_factor(const Pose2& map_T_robot, const Endpoints& endpoints) const;
 
   /// Squared clipped distances are stored in units of this many m^2, as 16-bit integers, so the
@@ -52,13 +59,17 @@ class BeamEndModel {
   static constexpr double kSquaredDistanceUnit_m2 = 1e-4;
   /// The largest clip whose square fits 16 bits in those units.
   static constexpr double kMaxDistance_m = 2.5;
+  /// The robust model's per-beam -log likelihood is stored in these units.
+  static constexpr double kLogUnit = 1e-4;
 
   const BeamEndModelConfig& config() const { return config_; }
 
  private:
   const LocalizationMap* map_;
   BeamEndModelConfig config_;
-  std::vector<std::uint16_t> clipped_sq_;  ///< per cell, min(d, max)^2 in kSquaredDistanceUnit_m2, and one of padding
+  /// Per cell, min(d, max)^2 in kSquaredDistanceUnit_m2 (the paper's model) or -log(mixture) in
+  /// units of kLogUnit (robust), and one cell of padding.
+  std::vector<std::uint16_t> clipped_sq_;
   std::uint32_t off_map_sq_ = 0;
   BeamSumKernel sum_;  ///< the fastest version this CPU runs (BM_Correction_10000x667)
 };

@@ -31,4 +31,19 @@ std::optional<RangeBearing> detect(const b2World& world, const b2Body* observer,
                                    const localization::Pose2& map_T_observer, const localization::Pose2& map_T_target,
                                    const CameraConfig& config, localization::Rng& rng);
 
+/// Whether a detection of a visible robot is kept: always at miss_probability 0 (no draw), else
+/// unless one draw from `faults` falls below it.
+bool detection_kept(const CameraConfig& config, localization::Rng& faults);
+
+/// A phantom: a detection of robot `target` where it is not.
+struct FalseDetection {
+  int target = 0;
+  RangeBearing seen;
+};
+
+/// At most one phantom per frame, with probability false_detection_rate_hz / rate_hz (no draw at
+/// rate 0): of one of the other `robots` robots than `observer`, uniformly, at a range uniform in
+/// [0, range_max_m) and a bearing uniform over the field of view.
+std::optional<FalseDetection> false_detection(const CameraConfig& config, int observer, int robots, localization::Rng& faults);
+
 }  // namespace cmcl::robots

@@ -26,9 +26,14 @@ struct Scan {
 /// first direction; a partial field of view spans it end to end, centred on the x axis.
 Scan empty_scan(const LidarConfig& config);
 
-/// Casts every beam from the robot's centre, ignoring `own_body`; other robots are seen.
-/// Hits get Gaussian range noise (clamped to [0, range_max]).
+/// Whether the direction `angle_rad` (robot frame, any value) lies in the sector.
+bool in_sector(const AngleSector& sector, double angle_rad);
+
+/// Casts every beam outside the blocked sectors from the robot's centre, ignoring `own_body`;
+/// other robots are seen. Hits get Gaussian range noise (sigma noise_m + noise_rel * range,
+/// clamped to [0, range_max]) from `rng`; the faults draw from `faults` only when one has a
+/// probability above 0, so the noise of the other beams stays as without them.
 Scan simulate_scan(const b2World& world, const b2Body* own_body, const localization::Pose2& map_T_robot, const LidarConfig& config,
-                   localization::Rng& rng);
+                   localization::Rng& rng, localization::Rng& faults);
 
 }  // namespace cmcl::robots

@@ -5,6 +5,7 @@
 #include "cmcl/localization/detection_noise.hpp"
 
 #include <array>
+#include <vector>
 
 namespace cmcl::robots {
 
@@ -31,28 +32,47 @@ struct DriveConfig {
   double clearance_m = 0.25;          ///< inflation radius of the planner
 };
 
-/// 2-D LiDAR: closest-hit ray casts, Gaussian range noise; no hit reads max range, flagged.
+/// Directions from `from_deg` counter-clockwise to `to_deg`, in the robot frame (0 deg: its x
+/// axis), both in [0, 360]; from > to wraps through 0 deg.
+struct AngleSector {
+  double from_deg = 0.0;
+  double to_deg = 0.0;
+  bool operator==(const AngleSector&) const = default;
+};
+
+/// 2-D LiDAR: closest-hit ray casts, Gaussian range noise; no hit reads max range, flagged. The
+/// faults (docs/models.md) default to none: a beam is dropped, reads max range or returns short
+/// with their probabilities (one draw per beam, so they exclude each other).
 struct LidarConfig {
   int beams = 667;                     ///< over the field of view
   double fov_rad = 6.283185307179586;  ///< 360 deg; the paper's real robot saw 300 deg
   double range_max_m = 12.0;
   int rate_hz = 6;
-  double noise_m = 0.01;  ///< range noise standard deviation
+  double noise_m = 0.01;                     ///< range noise standard deviation
+  double noise_rel = 0.0;                    ///< plus this fraction of the range
+  std::vector<AngleSector> blocked_sectors;  ///< no returns there (the paper's arm left 300 deg)
+  double dropout_probability = 0.0;          ///< a return lost: no hit
+  double max_range_probability = 0.0;        ///< a reading of range_max_m, flagged as a return
+  double short_return_probability = 0.0;     ///< a return uniform in [0, true range), as from unmapped things
 };
 
-/// Forward camera that detects other robots: range and bearing with range-dependent noise.
+/// Forward camera that detects other robots: range and bearing with range-dependent noise; a
+/// visible robot may be missed, and phantom detections of another robot appear at a rate.
 struct CameraConfig {
   double fov_rad = 1.780235837034216;  ///< 102 deg horizontal
   double range_max_m = 10.0;
   int rate_hz = 5;
-  localization::DetectionNoise noise;  ///< sigma_r = 0.05 r, sigma_bearing = 0.03 rad; fusion models the same
+  localization::DetectionNoise noise;    ///< sigma_r = 0.05 r, sigma_bearing = 0.03 rad; fusion models the same
+  double miss_probability = 0.0;         ///< a visible robot is not detected in a frame
+  double false_detection_rate_hz = 0.0;  ///< phantoms per second, at most one per frame (at most rate_hz)
 };
 
-/// Odometry integrated from the body's true motion with noise proportional to it: each
+/// Odometry integrated from the body's true motion, scaled, with noise proportional to it: each
 /// increment's component i gets variance alpha_i^2 * |u_i| * (1 m or 1 rad), so the drift's
 /// variance grows with distance travelled and does not depend on the step rate.
 struct OdometryConfig {
-  std::array<double, 3> alpha{0.02, 0.02, 0.03};  ///< forward, sideways, rotation
+  std::array<double, 3> alpha{0.02, 0.02, 0.03};     ///< forward, sideways, rotation
+  std::array<double, 3> scale_error{0.0, 0.0, 0.0};  ///< systematic: each increment component times (1 + e_i)
 };
 
 }  // namespace cmcl::robots

@@ -65,6 +65,13 @@ struct ChannelSpec {
   bool operator==(const ChannelSpec&) const = default;
 };
 
+/// The filters' observation model (docs/models.md): the paper's beam-end Gaussian, or with an
+/// outlier term. It changes what the filters compute, never what the simulator senses.
+struct ObservationSpec {
+  double z_rand = 0.0;  ///< 0: the paper's model; else the uniform term's weight, in [0.002, 1)
+  bool operator==(const ObservationSpec&) const = default;
+};
+
 struct Scenario {
   std::string file;  ///< where it was loaded from ("" when built in code)
   std::string name;
@@ -75,6 +82,7 @@ struct Scenario {
   int steps_per_second = 60;  ///< physics rate, a multiple of kSampleRateHz; sensor rates divide it
   int particles = 0;          ///< 0: the paper's count for the environment
   ChannelSpec channel;
+  ObservationSpec observation;
   std::vector<RobotSpec> robots;
 };
 

@@ -39,7 +39,7 @@ std::string write_scenario(const Scenario& scenario);
 void save_scenario(const Scenario& scenario, const std::string& path);
 
 /// A 64-bit FNV-1a hash of what the simulator's output depends on: `write_scenario` of the
-/// scenario without its name and particle count. Event logs carry it (docs/event-log.md), so a
+/// scenario without its name, particle count and observation model. Event logs carry it (docs/event-log.md), so a
 /// log is never replayed against another scenario.
 std::uint64_t scenario_fingerprint(const Scenario& scenario);
 

@@ -66,7 +66,9 @@ class Simulation {
     robots::PathFollower follower;
     robots::Odometry odometry;
     localization::Rng lidar_rng;
+    localization::Rng lidar_faults_rng;
     localization::Rng camera_rng;
+    localization::Rng camera_faults_rng;
     const scenarios::RobotSpec* spec;
   };
   void emit(EventSink& sink);

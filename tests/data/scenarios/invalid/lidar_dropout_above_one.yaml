@@ -1,0 +1,11 @@
+# expect: robots[0].lidar.dropout_probability: expected a number in [0, 1], got 1.5
+format: cmcl-scenario
+version: 1
+environment: env1
+seed: 7
+duration_s: 120
+robots:
+  - name: A
+    start: [-12, 3.5, 0]
+    goals: [[10, 3.5]]
+    lidar: {dropout_probability: 1.5}
