@@ -23,6 +23,7 @@ const char* filter_name(scenarios::FilterInit init) {
     case scenarios::FilterInit::kGlobal: return "global";
     case scenarios::FilterInit::kTracking: return "tracking";
     case scenarios::FilterInit::kDelocalized: return "delocalized";
+    case scenarios::FilterInit::kHypotheses: return "hypotheses";
   }
   return "?";
 }

@@ -26,13 +26,14 @@ std::string belief_csv(const sim::ExchangeRecord& e, const std::vector<scenarios
 
 std::string exchanges_csv(const Run& run, const RunOutcome& outcome) {
   const auto& robots = run.scenario().robots;
-  std::string out = "time_s,sender,receiver,method,bytes,delivered_s,compress_ms,fuse_ms\n";
-  char line[256];
+  std::string out = "time_s,sender,receiver,method,bytes,delivered_s,compress_ms,fuse_ms,sender_n_eff,sender_modes,sender_spread_m\n";
+  char line[320];
   for (const auto& e : outcome.exchanges) {
     const std::string delivered = e.delivered_s ? std::to_string(*e.delivered_s) : std::string("lost");
-    std::snprintf(line, sizeof line, "%.3f,%s,%s,%s,%zu,%s,%.3f,%.3f\n", e.sent_s, robots[static_cast<std::size_t>(e.sender)].name.c_str(),
-                  robots[static_cast<std::size_t>(e.receiver)].name.c_str(), std::string(outcome.method.name()).c_str(), e.bytes,
-                  delivered.c_str(), e.compress_ms, e.fuse_ms);
+    std::snprintf(line, sizeof line, "%.3f,%s,%s,%s,%zu,%s,%.3f,%.3f,%.1f,%d,%.3f\n", e.sent_s,
+                  robots[static_cast<std::size_t>(e.sender)].name.c_str(), robots[static_cast<std::size_t>(e.receiver)].name.c_str(),
+                  std::string(outcome.method.name()).c_str(), e.bytes, delivered.c_str(), e.compress_ms, e.fuse_ms, e.sender_shape.n_eff,
+                  e.sender_shape.modes, e.sender_shape.spread_m);
     out += line;
   }
   return out;

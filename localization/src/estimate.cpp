@@ -1,6 +1,9 @@
 #include "cmcl/localization/estimate.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <vector>
 #include <unordered_map>
 
 namespace cmcl::localization {
@@ -63,6 +66,46 @@ Pose2 mode_estimate(const ParticleSet& p, double bin_m) {
     }
   }
   return weighted_mean(cluster).pose;
+}
+
+BeliefShape belief_shape(const ParticleSet& p, double bin_m) {
+  BeliefShape shape;
+  double total = 0.0, sum2 = 0.0;
+  for (const double w : p.weight) total += w, sum2 += w * w;
+  if (!(total > 0.0)) return shape;
+  shape.n_eff = total * total / sum2;
+  const PoseEstimate mean = weighted_mean(p);
+  shape.spread_m = std::sqrt(std::max(0.0, mean.covariance_xy.trace()));
+  // Bins holding at least 0.1 % of the weight, then their 8-connected clusters (a flood fill).
+  std::map<std::pair<long long, long long>, double> bins;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    bins[{static_cast<long long>(std::floor(p.x[k] / bin_m)), static_cast<long long>(std::floor(p.y[k] / bin_m))}] += p.weight[k];
+  }
+  std::map<std::pair<long long, long long>, bool> seen;
+  for (const auto& [cell, w] : bins) {
+    if (w >= 1e-3 * total) seen[cell] = false;
+  }
+  for (auto& [start, visited] : seen) {
+    if (visited) continue;
+    visited = true;
+    double cluster = 0.0;
+    std::vector<std::pair<long long, long long>> stack{start};
+    while (!stack.empty()) {
+      const auto [i, j] = stack.back();
+      stack.pop_back();
+      cluster += bins[{i, j}];
+      for (long long di = -1; di <= 1; ++di) {
+        for (long long dj = -1; dj <= 1; ++dj) {
+          const auto next = seen.find({i + di, j + dj});
+          if (next == seen.end() || next->second) continue;
+          next->second = true;
+          stack.push_back(next->first);
+        }
+      }
+    }
+    if (cluster >= 0.05 * total) ++shape.modes;
+  }
+  return shape;
 }
 
 }  // namespace cmcl::localization

@@ -1,5 +1,7 @@
 #include "cmcl/localization/particle_filter.hpp"
 
+#include <stdexcept>
+
 #include <cmath>
 #include <numbers>
 #include <thread>
@@ -17,12 +19,30 @@ void ParticleFilter::init_global() {
   particles_.reset_weights();
 }
 
+Pose2 ParticleFilter::draw_around(const Pose2& mean, const std::array<double, 3>& sigma) {
+  const double x = mean.x + sigma[0] * rng_.normal();
+  const double y = mean.y + sigma[1] * rng_.normal();
+  const double t = mean.theta + sigma[2] * rng_.normal();
+  return {x, y, wrap_angle(t)};
+}
+
 void ParticleFilter::init_tracking(const Pose2& mean, const std::array<double, 3>& sigma) {
+  for (std::size_t i = 0; i < particles_.size(); ++i) particles_.set(i, draw_around(mean, sigma));
+  particles_.reset_weights();
+}
+
+void ParticleFilter::init_hypotheses(const std::vector<Pose2>& means, const std::vector<double>& weights,
+                                     const std::array<double, 3>& sigma) {
+  if (means.empty() || means.size() != weights.size())
+    throw std::invalid_argument("init_hypotheses: one weight per hypothesis, at least one");
+  double total = 0.0;
+  for (const double w : weights) total += w;
   for (std::size_t i = 0; i < particles_.size(); ++i) {
-    const double x = mean.x + sigma[0] * rng_.normal();
-    const double y = mean.y + sigma[1] * rng_.normal();
-    const double t = mean.theta + sigma[2] * rng_.normal();
-    particles_.set(i, {x, y, wrap_angle(t)});
+    const double u = rng_.uniform01() * total;
+    std::size_t k = 0;
+    for (double cumulative = weights[0]; k + 1 < means.size() && u >= cumulative; cumulative += weights[++k]) {
+    }
+    particles_.set(i, draw_around(means[k], sigma));
   }
   particles_.reset_weights();
 }

@@ -63,6 +63,7 @@ struct KeyList {
   template <class... A> void robots(A&&...) { keys.push_back("robots"); }
   template <class... A> void fov(A&&...) { keys.insert(keys.end(), {"fov_deg", "fov_rad"}); }
   template <class... A> void sectors(const char* key, A&&...) { keys.push_back(key); }
+  template <class... A> void hypotheses(const char* key, A&&...) { keys.push_back(key); }
   template <class Block, class Owner> void block(Owner&) { keys.push_back(Block::kKey); }
   // clang-format on
 };
@@ -157,6 +158,16 @@ class Reader {
       value.push_back({ends[0], ends[1]});
     }
   }
+  void hypotheses(const char* key, std::vector<PoseHypothesis>& value) {
+    const auto node = child(key, Presence::kOptional);
+    if (!node) return;
+    for (const YamlNode& item : node->elements()) {
+      const auto v = item.as_numbers(4);
+      if (!(v[3] > 0.0)) item.elements()[3].fail("expected a weight > 0, got " + number_text(v[3]));
+      value.push_back({{v[0], v[1], v[2]}, v[3]});
+    }
+    if (value.empty()) node->fail("expected at least one hypothesis [x, y, theta, weight]");
+  }
   template <class Block, class Owner>
   void block(Owner& owner) {
     const auto node = child(Block::kKey, Presence::kOptional);
@@ -223,6 +234,12 @@ void check_robot(const YamlNode& node, const RobotSpec& robot, int steps_per_sec
       fail_at(node, block, "rate_hz",
               std::to_string(rate_hz) + " Hz does not divide steps_per_second (" + std::to_string(steps_per_second) + ")");
     }
+  }
+  if (robot.filter_init == FilterInit::kHypotheses && robot.prior.empty()) {
+    node["filter"].fail("hypotheses needs a prior: [[x, y, theta, weight], ...]");
+  }
+  if (robot.filter_init != FilterInit::kHypotheses && !robot.prior.empty()) {
+    node["prior"].fail("a prior is used only with filter: hypotheses");
   }
   const robots::LidarConfig& lidar = robot.lidar;
   if (lidar.dropout_probability + lidar.max_range_probability + lidar.short_return_probability > 1.0) {
@@ -444,6 +461,15 @@ class Writer {
     out_ << YAML::Key << key << YAML::Value << value;
   }
   void flag(const char* key, bool value) { out_ << YAML::Key << key << YAML::Value << value; }
+  void hypotheses(const char* key, const std::vector<PoseHypothesis>& value) {
+    if (value.empty()) return;
+    out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const auto& h : value) {
+      out_ << YAML::Flow << YAML::BeginSeq << number_text(h.pose.x) << number_text(h.pose.y) << number_text(h.pose.theta)
+           << number_text(h.weight) << YAML::EndSeq;
+    }
+    out_ << YAML::EndSeq;
+  }
   void sectors(const char* key, const std::vector<robots::AngleSector>& value) {
     if (value.empty()) return;
     out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;

@@ -16,6 +16,7 @@
 ///   pose(key, v)                         a required [x, y, theta]
 ///   fov(v)                               a field of view, `fov_deg` or `fov_rad`
 ///   sectors(key, vector<AngleSector>)    a list of [from, to] in degrees, each in [0, 360]
+///   hypotheses(key, vector<PoseHypothesis>)  a list of [x, y, theta, weight], weight > 0
 ///   flag(key, v)                         a boolean
 ///   block<Block>(owner)                  a nested map of Block::fields(visitor, owner)
 ///   robots(list)                         the robot list, each by RobotFields::fields
@@ -65,10 +66,11 @@ inline constexpr int kMaxRateHz = 10000;
 inline constexpr int kMaxBeams = 100000;
 inline constexpr int kMaxParticles = 10000000;
 
-inline constexpr std::array<std::pair<const char*, FilterInit>, 3> kFilterNames{{
+inline constexpr std::array<std::pair<const char*, FilterInit>, 4> kFilterNames{{
     {"global", FilterInit::kGlobal},
     {"tracking", FilterInit::kTracking},
     {"delocalized", FilterInit::kDelocalized},
+    {"hypotheses", FilterInit::kHypotheses},
 }};
 
 // Each block names its key and lists its fields on the robot (or scenario) that owns it.
@@ -155,6 +157,7 @@ struct RobotFields {
     v.points("goals", robot.goals);
     v.choice("filter", robot.filter_init, kFilterNames);
     v.numbers("tracking_sigma", robot.tracking_sigma, kPositive, Presence::kOptional);
+    v.hypotheses("prior", robot.prior);
     v.template block<BodyBlock>(robot);
     v.template block<DriveBlock>(robot);
     v.template block<LidarBlock>(robot);

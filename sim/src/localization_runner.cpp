@@ -33,6 +33,11 @@ LocalizationRunner::LocalizationRunner(const scenarios::Scenario& scenario, cons
         std::make_shared<localization::ParticleFilter>(map, config.filter, localization::Rng::stream(seed, spec.name + "/filter"));
     if (spec.filter_init == scenarios::FilterInit::kGlobal) {
       filter->init_global();
+    } else if (spec.filter_init == scenarios::FilterInit::kHypotheses) {
+      std::vector<localization::Pose2> means;
+      std::vector<double> weights;
+      for (const auto& h : spec.prior) means.push_back(h.pose), weights.push_back(h.weight);
+      filter->init_hypotheses(means, weights, spec.tracking_sigma);
     } else {
       filter->init_tracking(spec.start, spec.tracking_sigma);
     }
@@ -125,7 +130,10 @@ void LocalizationRunner::exchange(Branch& branch, double t, const Detection& d) 
                                                exchange_config(d.observer), branch.exchange_rngs[index(d.observer)]);
   auto bytes = localization::encode_message(message);
   const double compress_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-  ExchangeRecord record{t, std::nullopt, d.observer, d.target, bytes.size(), compress_ms, 0.0, std::move(message), std::nullopt};
+  ExchangeRecord record{t,           std::nullopt,       d.observer,
+                        d.target,    bytes.size(),       compress_ms,
+                        0.0,         std::move(message), localization::belief_shape(sender.particles()),
+                        std::nullopt};
   if (config_.keep_sender_beliefs) record.sender_belief = sender.particles();
   record.delivered_s = branch.channel.send(t, d.observer, d.target, branch.exchanges.size(), std::move(bytes));
   branch.exchanges.push_back(std::move(record));

@@ -171,6 +171,45 @@ TEST(Estimate, ModeFindsTheHeaviestCluster) {
   EXPECT_NEAR(weighted_mean(p).pose.x, 5.0 / 3, 0.05);  // the mean lies between the modes
 }
 
+TEST(Estimate, BeliefShapeCountsModesAndMeasuresTheSpread) {
+  // 600 particles at x = -2.5 and 380 at +2.5 (0.1 m spread), 20 stray ones far apart: two modes.
+  ParticleSet p(1000);
+  Rng rng(5);
+  for (std::size_t i = 0; i < 1000; ++i) {
+    const double x = i < 600 ? -2.5 : i < 980 ? 2.5 : 40.0 + 3.0 * static_cast<double>(i - 980);
+    p.set(i, {x + 0.1 * rng.normal(), 0.1 * rng.normal(), 0.0});
+  }
+  p.reset_weights();
+  const BeliefShape shape = belief_shape(p);
+  EXPECT_EQ(shape.modes, 2);  // each stray particle is 0.1 % of the weight, a cluster of its own below 5 %
+  EXPECT_NEAR(shape.n_eff, 1000.0, 1e-9);
+  EXPECT_NEAR(shape.spread_m, std::sqrt(weighted_mean(p).covariance_xy.trace()), 1e-12);
+  // Weights decide: the +2.5 cluster at 4 % of the weight is no mode; n_eff follows the weights.
+  for (std::size_t i = 0; i < 1000; ++i) p.weight[i] = i < 600 ? 0.96 / 600 : i < 980 ? 0.04 / 380 : 0.0;
+  const BeliefShape one = belief_shape(p);
+  EXPECT_EQ(one.modes, 1);
+  EXPECT_NEAR(one.n_eff, 1.0 / (600 * std::pow(0.96 / 600, 2) + 380 * std::pow(0.04 / 380, 2)), 1e-6);
+  // A single tight blob.
+  for (std::size_t i = 0; i < 1000; ++i) p.set(i, {0.1 * rng.normal(), 0.1 * rng.normal(), 0.0});
+  p.reset_weights();
+  EXPECT_EQ(belief_shape(p).modes, 1);
+  EXPECT_NEAR(belief_shape(p).spread_m, 0.1 * std::sqrt(2.0), 0.01);
+}
+
+TEST(ParticleFilter, HypothesesPriorIsAWeightedMixture) {
+  const LocalizationMap map = wall_map();
+  FilterConfig config;
+  config.particles = 4000;
+  ParticleFilter filter(map, config, Rng(6));
+  filter.init_hypotheses({{1.0, 1.0, 0.0}, {3.0, 1.0, 1.0}}, {3.0, 1.0}, {0.05, 0.05, 0.02});
+  const ParticleSet& p = filter.particles();
+  double near_first = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) near_first += p.x[i] < 2.0;
+  EXPECT_NEAR(near_first / 4000, 0.75, 4.5 * std::sqrt(0.75 * 0.25 / 4000));
+  EXPECT_EQ(belief_shape(p).modes, 2);
+  EXPECT_THROW(filter.init_hypotheses({}, {}, {0.1, 0.1, 0.1}), std::invalid_argument);
+}
+
 TEST(ParticleFilter, TriggerDistancesGatePrediction) {
   const LocalizationMap map = wall_map();
   FilterConfig config;

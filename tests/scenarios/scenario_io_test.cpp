@@ -85,6 +85,13 @@ void expect_identical(const Scenario& expected, const Scenario& actual) {
     EXPECT_EQ(a.odometry.alpha, e.odometry.alpha);
     EXPECT_EQ(a.filter_init, e.filter_init);
     EXPECT_EQ(a.tracking_sigma, e.tracking_sigma);
+    ASSERT_EQ(a.prior.size(), e.prior.size());
+    for (std::size_t k = 0; k < e.prior.size(); ++k) {
+      EXPECT_EQ(a.prior[k].pose.x, e.prior[k].pose.x);
+      EXPECT_EQ(a.prior[k].pose.y, e.prior[k].pose.y);
+      EXPECT_EQ(a.prior[k].pose.theta, e.prior[k].pose.theta);
+      EXPECT_EQ(a.prior[k].weight, e.prior[k].weight);
+    }
     EXPECT_EQ(a.camera_enabled, e.camera_enabled);
   }
 }
@@ -282,7 +289,8 @@ Scenario unusual_scenario() {
   a.camera.false_detection_rate_hz = 0.5;
   a.odometry.alpha = {0.01, 0.03, 0.05};
   a.odometry.scale_error = {0.01, -0.02, 0.003};
-  a.filter_init = FilterInit::kTracking;
+  a.filter_init = FilterInit::kHypotheses;
+  a.prior = {{{-12.0, 3.5, 0.1}, 2.0}, {{10.0, 3.5, 0.1 + 0.2}, 0.5}};
   a.tracking_sigma = {0.3, 0.2, 0.1};
   a.camera_enabled = false;
   RobotSpec b;

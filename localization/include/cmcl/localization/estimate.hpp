@@ -20,4 +20,13 @@ PoseEstimate weighted_mean(const ParticleSet& particles);
 /// bins taken, its weighted mean returned. Robust when the belief is multimodal.
 Pose2 mode_estimate(const ParticleSet& particles, double bin_m = 0.5);
 
+/// How spread and how many-peaked a belief is (docs/metrics.md, "Sender belief shape").
+struct BeliefShape {
+  double n_eff = 0.0;     ///< effective sample size 1 / sum(w^2) of the normalised weights
+  int modes = 0;          ///< clusters of `bin_m` bins (8-connected, each bin >= 0.1 % of the weight) holding >= 5 % each
+  double spread_m = 0.0;  ///< sqrt of the trace of the xy covariance
+};
+
+BeliefShape belief_shape(const ParticleSet& particles, double bin_m = 0.5);
+
 }  // namespace cmcl::localization

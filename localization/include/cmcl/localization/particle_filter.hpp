@@ -32,6 +32,9 @@ class ParticleFilter {
   void init_global();
   /// Gaussian around `mean` with standard deviations (x m, y m, theta rad), w = 1/N.
   void init_tracking(const Pose2& mean, const std::array<double, 3>& sigma);
+  /// A mixture: each particle picks hypothesis k with probability weights[k] / sum(weights) (one
+  /// uniform draw), then is drawn as init_tracking around it. w = 1/N.
+  void init_hypotheses(const std::vector<Pose2>& means, const std::vector<double>& weights, const std::array<double, 3>& sigma);
 
   /// Feeds an odometry pose; predicts when it has moved by the trigger distance since the last
   /// prediction. Returns whether it predicted. The first pose only sets the reference.
@@ -60,6 +63,9 @@ class ParticleFilter {
   std::size_t corrections() const { return corrections_; }
 
  private:
+  /// A pose drawn around `mean` with the given standard deviations (x, y, theta in that order).
+  Pose2 draw_around(const Pose2& mean, const std::array<double, 3>& sigma);
+
   void weigh(const BeamEndModel::Endpoints& endpoints);
 
   const LocalizationMap* map_;

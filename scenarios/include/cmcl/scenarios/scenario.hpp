@@ -20,6 +20,13 @@ enum class FilterInit {
   kGlobal,       ///< uniform over free space from the start
   kTracking,     ///< Gaussian around the true start pose
   kDelocalized,  ///< tracking, then global re-initialisation at its first detection by another robot (robot B)
+  kHypotheses,   ///< a mixture of Gaussians (tracking_sigma) around the `prior` poses: a multimodal belief
+};
+
+/// One pose hypothesis of a multimodal prior and its weight (any scale; normalised over the list).
+struct PoseHypothesis {
+  localization::Pose2 pose;
+  double weight = 1.0;
 };
 
 /// Whether `text` is a name of a scenario or robot: letters, digits, '_' or '-', not empty. Names
@@ -54,6 +61,7 @@ struct RobotSpec {
   robots::OdometryConfig odometry;
   FilterInit filter_init = FilterInit::kGlobal;
   std::array<double, 3> tracking_sigma{0.1, 0.1, 0.05};  ///< x m, y m, theta rad
+  std::vector<PoseHypothesis> prior;                     ///< with FilterInit::kHypotheses only
   bool camera_enabled = true;
 };
 

@@ -4,6 +4,7 @@
 /// side by side on one event stream: each robot's filter is shared by the methods until a method
 /// delivers the robot its first message, and copied for that method then (docs/determinism.md).
 
+#include "cmcl/localization/estimate.hpp"
 #include "cmcl/localization/exchange.hpp"
 #include "cmcl/localization/particle_filter.hpp"
 #include "cmcl/scenarios/scenario.hpp"
@@ -42,7 +43,8 @@ struct ExchangeRecord {
   std::size_t bytes = 0;
   double compress_ms = 0.0;  ///< wall time (not deterministic)
   double fuse_ms = 0.0;
-  localization::ExchangeMessage message;  ///< what was sent, for pictures
+  localization::ExchangeMessage message;   ///< what was sent, for pictures
+  localization::BeliefShape sender_shape;  ///< of the sender's particles it was compressed from
   /// The sender's particles the message was compressed from (RunnerConfig::keep_sender_beliefs).
   std::optional<localization::ParticleSet> sender_belief;
 };

@@ -1,4 +1,4 @@
-# expect: robots[0].filter: expected one of global, tracking, delocalized, got 'kidnapped'
+# expect: robots[0].filter: expected one of global, tracking, delocalized, hypotheses, got 'kidnapped'
 format: cmcl-scenario
 version: 1
 environment: env1

@@ -1,0 +1,11 @@
+# expect: robots[0].filter: hypotheses needs a prior
+format: cmcl-scenario
+version: 1
+environment: env1
+seed: 7
+duration_s: 120
+robots:
+  - name: A
+    start: [-12, 3.5, 0]
+    goals: [[10, 3.5]]
+    filter: hypotheses
