@@ -3,6 +3,7 @@
 
 #include "cmcl/localization/beam_end_model.hpp"
 #include "cmcl/world/distance_field.hpp"
+#include "cmcl/world/geometry.hpp"
 #include "cmcl/input_error.hpp"
 #include "cmcl/world/planner.hpp"
 #include "cmcl/world/yaml_reader.hpp"
@@ -64,6 +65,7 @@ struct KeyList {
   template <class... A> void fov(A&&...) { keys.insert(keys.end(), {"fov_deg", "fov_rad"}); }
   template <class... A> void sectors(const char* key, A&&...) { keys.push_back(key); }
   template <class... A> void hypotheses(const char* key, A&&...) { keys.push_back(key); }
+  template <class... A> void polygons(const char* key, A&&...) { keys.push_back(key); }
   template <class Block, class Owner> void block(Owner&) { keys.push_back(Block::kKey); }
   // clang-format on
 };
@@ -167,6 +169,23 @@ class Reader {
       value.push_back({{v[0], v[1], v[2]}, v[3]});
     }
     if (value.empty()) node->fail("expected at least one hypothesis [x, y, theta, weight]");
+  }
+  void polygons(const char* key, std::vector<std::vector<Eigen::Vector2d>>& value) {
+    const auto node = child(key, Presence::kOptional);
+    if (!node) return;
+    for (const YamlNode& item : node->elements()) {
+      std::vector<Eigen::Vector2d> polygon;
+      for (const YamlNode& point : item.elements()) polygon.push_back(point.as_vec2());
+      if (polygon.size() < 3 || polygon.size() > 8) {
+        item.fail("expected a convex polygon of 3 to 8 points [x, y], got " + std::to_string(polygon.size()) + " points");
+      }
+      // Kept counter-clockwise, as the physics and the pictures take polygons.
+      if (world::signed_area(polygon) < 0.0) std::reverse(polygon.begin(), polygon.end());
+      if (!world::is_convex(polygon) || world::signed_area(polygon) < 1e-6) {
+        item.fail("expected a convex polygon with an area, its points in order around it");
+      }
+      value.push_back(std::move(polygon));
+    }
   }
   template <class Block, class Owner>
   void block(Owner& owner) {
@@ -360,6 +379,13 @@ LoadedScenario read_scenario(const YamlNode& root, const std::string& file, cons
   if (const double z = s.observation.z_rand; z != 0.0 && (z < localization::kMinOutlierWeight || z >= 1.0)) {
     root["observation"]["z_rand"].fail("expected 0 or a number in [0.002, 1), got " + number_text(z));
   }
+  if (s.world.clutter.size_min_m > s.world.clutter.size_max_m) {
+    const std::string problem =
+        number_text(s.world.clutter.size_min_m) + " m is above size_max_m (" + number_text(s.world.clutter.size_max_m) + " m)";
+    if (const auto at = root["world"]["clutter"].find("size_min_m")) at->fail(problem);
+    root["world"]["clutter"]["size_max_m"].fail(number_text(s.world.clutter.size_max_m) + " m is below size_min_m (" +
+                                                number_text(s.world.clutter.size_min_m) + " m)");
+  }
   const YamlNode environment = root["environment"];
   if (s.environment.empty()) environment.fail("expected env1, env2, env3 or a map path, got ''");
   const std::vector<YamlNode>& robot_nodes = reader.robot_nodes;
@@ -461,6 +487,17 @@ class Writer {
     out_ << YAML::Key << key << YAML::Value << value;
   }
   void flag(const char* key, bool value) { out_ << YAML::Key << key << YAML::Value << value; }
+  void polygons(const char* key, const std::vector<std::vector<Eigen::Vector2d>>& value) {
+    if (value.empty()) return;
+    out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const auto& polygon : value) {
+      out_ << YAML::Flow << YAML::BeginSeq;
+      for (const Eigen::Vector2d& p : polygon)
+        out_ << YAML::Flow << YAML::BeginSeq << number_text(p.x()) << number_text(p.y()) << YAML::EndSeq;
+      out_ << YAML::EndSeq;
+    }
+    out_ << YAML::EndSeq;
+  }
   void hypotheses(const char* key, const std::vector<PoseHypothesis>& value) {
     if (value.empty()) return;
     out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;

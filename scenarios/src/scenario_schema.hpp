@@ -17,6 +17,7 @@
 ///   fov(v)                               a field of view, `fov_deg` or `fov_rad`
 ///   sectors(key, vector<AngleSector>)    a list of [from, to] in degrees, each in [0, 360]
 ///   hypotheses(key, vector<PoseHypothesis>)  a list of [x, y, theta, weight], weight > 0
+///   polygons(key, vector<vector<Vector2d>>)   a list of convex polygons, each 3 to 8 [x, y]
 ///   flag(key, v)                         a boolean
 ///   block<Block>(owner)                  a nested map of Block::fields(visitor, owner)
 ///   robots(list)                         the robot list, each by RobotFields::fields
@@ -65,6 +66,7 @@ inline constexpr int kMaxStepsPerSecond = 10000;
 inline constexpr int kMaxRateHz = 10000;
 inline constexpr int kMaxBeams = 100000;
 inline constexpr int kMaxParticles = 10000000;
+inline constexpr int kMaxClutter = 1000;
 
 inline constexpr std::array<std::pair<const char*, FilterInit>, 4> kFilterNames{{
     {"global", FilterInit::kGlobal},
@@ -195,6 +197,36 @@ struct ObservationBlock {
   }
 };
 
+struct ClutterBlock {
+  static constexpr const char* kKey = "clutter";
+  template <class V, class S>
+  static void fields(V& v, S& scenario) {
+    auto& c = scenario.world.clutter;
+    v.integer("count", c.count, 0, kMaxClutter, Presence::kOptional);
+    v.number("size_min_m", c.size_min_m, kPositive, Presence::kOptional);
+    v.number("size_max_m", c.size_max_m, kPositive, Presence::kOptional);
+    v.number("clearance_m", c.clearance_m, kNonNegative, Presence::kOptional);
+  }
+  template <class S>
+  static bool at_default(const S& scenario) {
+    return scenario.world.clutter == ClutterSpec{};
+  }
+};
+
+/// The simulated world beyond the map; left out when there is nothing beyond it.
+struct WorldBlock {
+  static constexpr const char* kKey = "world";
+  template <class V, class S>
+  static void fields(V& v, S& scenario) {
+    v.polygons("objects", scenario.world.objects);
+    v.template block<ClutterBlock>(scenario);
+  }
+  template <class S>
+  static bool at_default(const S& scenario) {
+    return scenario.world == WorldSpec{};
+  }
+};
+
 struct ScenarioFields {
   template <class V, class S>
   static void fields(V& v, S& s) {
@@ -208,6 +240,7 @@ struct ScenarioFields {
     v.integer("particles", s.particles, 1, kMaxParticles, Presence::kOmittedAtDefault);
     v.template block<ChannelBlock>(s);
     v.template block<ObservationBlock>(s);
+    v.template block<WorldBlock>(s);
     v.robots(s.robots);
   }
 };

@@ -1,8 +1,15 @@
 #include "cmcl/sim/simulation.hpp"
 
+#include "cmcl/input_error.hpp"
+#include "cmcl/robots/path_follower.hpp"
 #include "cmcl/world/box2d_geometry.hpp"
+#include "cmcl/world/geometry.hpp"
+#include "cmcl/world/planner.hpp"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace cmcl::sim {
 
@@ -10,7 +17,46 @@ SimWorld::SimWorld(scenarios::Scenario scenario)
     : SimWorld(scenario, std::make_shared<const world::Map>(world::load_map(scenario.map_path))) {}
 
 SimWorld::SimWorld(scenarios::Scenario scenario, std::shared_ptr<const world::Map> map)
-    : scenario_(std::move(scenario)), map_(std::move(map)) {}
+    : scenario_(std::move(scenario)), map_(std::move(map)), unmapped_(scenario_.world.objects) {
+  place_clutter();
+}
+
+void SimWorld::place_clutter() {
+  const scenarios::ClutterSpec& clutter = scenario_.world.clutter;
+  if (clutter.count == 0) return;
+  // Every robot's way: its start, then its planned path through its goals.
+  std::vector<std::vector<Eigen::Vector2d>> ways;
+  for (const auto& spec : scenario_.robots) {
+    auto way = robots::PathFollower(spec.drive, space(spec.drive.clearance_m), spec.start.translation(), spec.goals).path();
+    way.insert(way.begin(), spec.start.translation());
+    ways.push_back(std::move(way));
+  }
+  // Centres in the free space inflated by the largest box's half diagonal, so every box fits.
+  const world::Traversability& fits = space(clutter.size_max_m * std::sqrt(0.5));
+  localization::Rng rng = localization::Rng::stream(scenario_.seed, "world/clutter");
+  std::vector<std::pair<Eigen::Vector2d, double>> placed;  // centre, half diagonal
+  for (int attempt = 0; attempt < 200 * clutter.count && static_cast<int>(placed.size()) < clutter.count; ++attempt) {
+    const double a = rng.uniform(clutter.size_min_m, clutter.size_max_m), b = rng.uniform(clutter.size_min_m, clutter.size_max_m);
+    const double angle = rng.uniform(0.0, std::numbers::pi);
+    const Eigen::Vector2d centre = world::sample_passable(fits, [&] { return rng.uniform01(); });
+    const double r = 0.5 * std::hypot(a, b);
+    const auto clear_of_way = [&](const auto& way) { return world::distance_to_polyline(centre, way, false) >= r + clutter.clearance_m; };
+    const auto clear_of_box = [&](const auto& box) { return (centre - box.first).norm() >= r + box.second; };
+    if (!std::all_of(ways.begin(), ways.end(), clear_of_way) || !std::all_of(placed.begin(), placed.end(), clear_of_box)) continue;
+    placed.emplace_back(centre, r);
+    const Eigen::Rotation2Dd rotation(angle);
+    std::vector<Eigen::Vector2d> box;
+    for (const auto& corner : {Eigen::Vector2d(-a, -b), Eigen::Vector2d(a, -b), Eigen::Vector2d(a, b), Eigen::Vector2d(-a, b)}) {
+      box.push_back(centre + rotation * (0.5 * corner));
+    }
+    unmapped_.push_back(std::move(box));
+  }
+  if (static_cast<int>(placed.size()) < clutter.count) {
+    throw InputError(scenario_.file, "world.clutter.count",
+                     "placed " + std::to_string(placed.size()) + " of " + std::to_string(clutter.count) +
+                         " boxes: too little free space away from the robots' ways (lower count, size_max_m or clearance_m)");
+  }
+}
 
 const world::Traversability& SimWorld::space(double clearance_m) const {
   auto& slot = spaces_[clearance_m];
@@ -20,6 +66,7 @@ const world::Traversability& SimWorld::space(double clearance_m) const {
 
 Simulation::Simulation(const SimWorld& world, std::uint64_t seed) : world_(world), physics_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
   world::add_static_geometry(*physics_, world.map());
+  if (!world.unmapped_objects().empty()) world::add_solid_polygons(*physics_, world.unmapped_objects());
   const auto& scenario = world.scenario();
   robots_.reserve(scenario.robots.size());
   for (const auto& spec : scenario.robots) {

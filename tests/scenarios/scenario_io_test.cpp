@@ -39,6 +39,8 @@ void expect_identical(const Scenario& expected, const Scenario& actual) {
   EXPECT_EQ(actual.duration_s, expected.duration_s);
   EXPECT_EQ(actual.steps_per_second, expected.steps_per_second);
   EXPECT_EQ(actual.particles, expected.particles);
+  EXPECT_TRUE(actual.observation == expected.observation);
+  EXPECT_TRUE(actual.world == expected.world);
   ASSERT_EQ(actual.robots.size(), expected.robots.size());
   for (std::size_t i = 0; i < expected.robots.size(); ++i) {
     SCOPED_TRACE("robot " + std::to_string(i));
@@ -268,6 +270,9 @@ Scenario unusual_scenario() {
   s.duration_s = 77.125;
   s.steps_per_second = 120;
   s.particles = 1234;
+  s.observation.z_rand = 0.05;
+  s.world.objects = {{{-1.0, 0.0}, {0.5, 0.0}, {0.5, 0.25}}, {{3.0, 3.0}, {3.5, 3.0}, {3.5, 3.5}, {3.0, 3.5}}};
+  s.world.clutter = {7, 0.25, 0.5, 0.75};
   RobotSpec a;
   a.name = "obs-1";
   a.start = {-12.0, 3.5, -2.9000000000000004};

@@ -1,6 +1,10 @@
 #include "cmcl/sim/event_log.hpp"
 #include "cmcl/sim/recorder.hpp"
+#include "cmcl/input_error.hpp"
 #include "cmcl/robots/lidar.hpp"
+#include "cmcl/robots/path_follower.hpp"
+#include "cmcl/world/distance_field.hpp"
+#include "cmcl/world/geometry.hpp"
 #include "cmcl/sim/simulation.hpp"
 #include "scenario_fixtures.hpp"
 #include "temp_dir.hpp"
@@ -8,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <fstream>
 #include <sstream>
 
@@ -228,6 +233,53 @@ TEST(Simulation, ABlockedSectorHasNoReturnsAndFaultyRunsReplayIdentically) {
   EventLogReader(dir.file("events.log")).replay(replayed);
   EXPECT_EQ(live.str(), replayed.str());
   EXPECT_EQ(live.str(), run_transcript(scenario, 14));
+}
+
+/// A box the map lacks, 1 m north of A's start: A's LiDAR sees it, the filters' map does not.
+TEST(Simulation, UnmappedObjectsAreInTheScansButNotInTheMap) {
+  auto scenario = testing::two_robots_env1(15, 2.0);
+  const auto ranges_north = [](const scenarios::Scenario& s) {
+    const SimWorld world(s);
+    Simulation sim(world, s.seed);
+    Events events;
+    sim.run(events);
+    const robots::Scan& first = events.scans.front().second;  // robot A at (-6, 2), heading 0
+    return first
+        .ranges_m[static_cast<std::size_t>(std::lround((0.5 * std::numbers::pi - first.angle_min_rad) / first.angle_increment_rad))];
+  };
+  const float without = ranges_north(scenario);
+  scenario.world.objects = {{{-6.3, 2.8}, {-5.7, 2.8}, {-5.7, 3.2}, {-6.3, 3.2}}};
+  const float with = ranges_north(scenario);
+  EXPECT_NEAR(with, 0.8, 0.05);
+  EXPECT_GT(without, 1.2f);
+  // The map the filters get: nothing near the box's face.
+  const auto grid = world::load_map(scenario.map_path).grid;
+  EXPECT_GT(world::compute_distance_field(grid).at(grid.cell_at({-6.0, 2.8})), 0.5f);
+}
+
+TEST(Simulation, ClutterIsPlacedAwayFromTheWaysAndTheSameForASeed) {
+  auto scenario = testing::two_robots_env1(16, 5.0);
+  scenario.world.clutter = {12, 0.2, 0.5, 0.6};
+  const SimWorld a(scenario), b(scenario);
+  ASSERT_EQ(a.unmapped_objects().size(), 12u);
+  EXPECT_EQ(a.unmapped_objects(), b.unmapped_objects());
+  const auto& grid = a.map().grid;
+  for (const auto& box : a.unmapped_objects()) {
+    ASSERT_EQ(box.size(), 4u);
+    const Eigen::Vector2d centre = 0.25 * (box[0] + box[1] + box[2] + box[3]);
+    EXPECT_EQ(grid.at(grid.cell_at(centre)), world::Cell::kFree);
+    const double r = 0.5 * (box[2] - box[0]).norm();
+    for (const auto& robot : scenario.robots) {
+      const auto path = robots::PathFollower(robot.drive, a.space(robot.drive.clearance_m), robot.start.translation(), robot.goals).path();
+      EXPECT_GE(world::distance_to_polyline(centre, path, false), r + 0.6 - 1e-9);
+      EXPECT_GE((centre - robot.start.translation()).norm(), r + 0.6 - 1e-9);
+    }
+  }
+  auto other = scenario;
+  other.seed = 17;
+  EXPECT_NE(SimWorld(other).unmapped_objects(), a.unmapped_objects());
+  other.world.clutter.clearance_m = 30.0;  // no room that far from the ways
+  EXPECT_THROW(SimWorld{other}, cmcl::InputError);
 }
 
 TEST(EventLog, Crc32MatchesTheStandardCheckValue) {

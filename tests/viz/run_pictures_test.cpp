@@ -76,18 +76,19 @@ TEST(RunPictures, StillsOfAShortRunShowEveryRobotsColour) {
   testing::TempDir dir;
   eval::RunSpec spec;
   spec.scenario = testing::two_robots_env1(2, 12.0);
+  spec.scenario.world.objects = {{{-4.0, -3.0}, {-3.0, -3.0}, {-3.0, -2.4}, {-4.0, -2.4}}};  // not in the map
   spec.methods = {localization::MethodId::of<localization::Gmm>()};
   spec.particles = 500;
   eval::Run run(spec);
-  RunPictures pictures(run.scenario(), run.world().map().grid, run.planned_paths(), run.runner(), spec.methods.front(), dir.path(), {},
-                       true);
+  RunPictures pictures(run.scenario(), run.world().map().grid, run.planned_paths(), run.world().unmapped_objects(), run.runner(),
+                       spec.methods.front(), dir.path(), {}, true);
   run.execute({&pictures});
   pictures.finish();
   for (const char* still : {"summary.png", "first_detection.png"}) {
     const cv::Mat image = cv::imread((dir.path() / still).string());
     ASSERT_FALSE(image.empty()) << still;
-    for (std::size_t robot = 0; robot < 2; ++robot) {
-      const render::Color c = robot_color(robot);
+    for (std::size_t robot = 0; robot < 3; ++robot) {  // and the unmapped object's colour
+      const render::Color c = robot < 2 ? robot_color(robot) : kUnmappedColor;
       const cv::Vec3b bgr(static_cast<std::uint8_t>(c.b * 255 + 0.5), static_cast<std::uint8_t>(c.g * 255 + 0.5),
                           static_cast<std::uint8_t>(c.r * 255 + 0.5));
       int pixels = 0;

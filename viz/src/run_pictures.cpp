@@ -237,6 +237,14 @@ void add_panel(render::Scene& scene, const PictureLayout& layout, const RunView&
   scene.add(render::Segments{{{mid(0), mid(26)}}, render::with_alpha(kDetection, frame ? 0.9f : 0.35f), frame ? 2.0f : 1.0f});
   scene.add(render::Markers{{mid(28)}, render::MarkerShape::kCross, kDetection, 9, true, 2});
   entry(frame ? "detection (observer to target)" : "detections (seen positions)");
+  if (!run.unmapped.empty()) {
+    scene.add(render::Polygon{
+        {layout.at_px(sx + 8, y + 12), layout.at_px(sx + 24, y + 12), layout.at_px(sx + 24, y + 2), layout.at_px(sx + 8, y + 2)},
+        kUnmappedColor,
+        darker(kUnmappedColor),
+        1});
+    entry("object not in the map");
+  }
   if (filters && frame) {
     scene.add(render::Markers{{mid(16)}, render::MarkerShape::kCircle, kMessage, 8, true, 1});
     scene.add(render::Markers{{mid(16)}, render::MarkerShape::kCircle, darker(kMessage, 0.5f), 9, false, 1});
@@ -322,6 +330,11 @@ render::Scene build_scene(const PictureLayout& layout, const render::MapImage& m
   const bool frame = run.kind == PictureKind::kFrame;
   render::Scene scene = layout.scene();
   scene.add(map);
+  for (const auto& object : run.unmapped) {
+    std::vector<Vec2> vertices;
+    for (const auto& p : object) vertices.push_back(vec(p));
+    scene.add(render::Polygon{std::move(vertices), kUnmappedColor, darker(kUnmappedColor, 0.7f), 1});
+  }
 
   // Under everything else: camera fields of view, planned paths, LiDAR beams.
   if (frame) {
@@ -416,10 +429,12 @@ render::Scene build_scene(const PictureLayout& layout, const render::MapImage& m
 }
 
 RunPictures::RunPictures(const scenarios::Scenario& scenario, const world::OccupancyGrid& grid,
-                         std::vector<std::vector<Eigen::Vector2d>> paths, const sim::LocalizationRunner* runner,
-                         localization::MethodId method, std::filesystem::path dir, const FilmOptions& film, bool first_detection)
+                         std::vector<std::vector<Eigen::Vector2d>> paths, std::vector<std::vector<Eigen::Vector2d>> unmapped,
+                         const sim::LocalizationRunner* runner, localization::MethodId method, std::filesystem::path dir,
+                         const FilmOptions& film, bool first_detection)
     : scenario_(scenario),
       paths_(std::move(paths)),
+      unmapped_(std::move(unmapped)),
       runner_(runner),
       method_(method),
       dir_(std::move(dir)),
@@ -498,6 +513,7 @@ RunView RunPictures::view(PictureKind kind, std::string title) {
   v.method = runner_ != nullptr ? method_.name() : std::string_view();
   v.title = std::move(title);
   v.t_s = now_s();
+  v.unmapped = unmapped_;
   for (std::size_t i = 0; i < scenario_.robots.size(); ++i) {
     const auto& spec = scenario_.robots[i];
     const int r = static_cast<int>(i);

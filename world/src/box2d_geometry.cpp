@@ -77,6 +77,12 @@ b2Body* add_static_geometry(b2World& world, const VectorWorld& vector_world) {
   return body;
 }
 
+b2Body* add_solid_polygons(b2World& world, const std::vector<std::vector<Eigen::Vector2d>>& ccw_polygons) {
+  b2Body* body = create_static_body(world);
+  for (const auto& polygon : ccw_polygons) add_solid_polygon(body, polygon);
+  return body;
+}
+
 std::vector<Segment> occupied_boundary(const OccupancyGrid& grid) {
   const auto occupied = [&](int col, int row) {
     return col >= 0 && row >= 0 && col < grid.width && row < grid.height && grid.at({col, row}) == Cell::kOccupied;

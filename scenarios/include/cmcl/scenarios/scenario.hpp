@@ -80,6 +80,23 @@ struct ObservationSpec {
   bool operator==(const ObservationSpec&) const = default;
 };
 
+/// Boxes the simulator places at random in free space, away from the robots' ways; the filters'
+/// map does not have them (docs/scenario-format.md, "The world is not the map").
+struct ClutterSpec {
+  int count = 0;
+  double size_min_m = 0.2;  ///< side lengths uniform in [size_min_m, size_max_m]
+  double size_max_m = 0.6;
+  double clearance_m = 0.5;  ///< from every robot's start, goals and planned path, beyond the box itself
+  bool operator==(const ClutterSpec&) const = default;
+};
+
+/// What the simulator builds beyond the map; never what the filters see.
+struct WorldSpec {
+  std::vector<std::vector<Eigen::Vector2d>> objects;  ///< unmapped convex polygons, 3 to 8 vertices, m
+  ClutterSpec clutter;
+  bool operator==(const WorldSpec&) const = default;
+};
+
 struct Scenario {
   std::string file;  ///< where it was loaded from ("" when built in code)
   std::string name;
@@ -91,6 +108,7 @@ struct Scenario {
   int particles = 0;          ///< 0: the paper's count for the environment
   ChannelSpec channel;
   ObservationSpec observation;
+  WorldSpec world;
   std::vector<RobotSpec> robots;
 };
 

@@ -30,10 +30,16 @@ class SimWorld {
   /// The grid inflated by `clearance_m` (computed once per clearance).
   const world::Traversability& space(double clearance_m) const;
   double dt_s() const { return 1.0 / scenario_.steps_per_second; }
+  /// What the simulator builds beyond the map: the scenario's objects, then its clutter boxes
+  /// (placed from the stream "world/clutter" of the scenario seed), counter-clockwise polygons.
+  const std::vector<std::vector<Eigen::Vector2d>>& unmapped_objects() const { return unmapped_; }
 
  private:
+  void place_clutter();
+
   scenarios::Scenario scenario_;
   std::shared_ptr<const world::Map> map_;
+  std::vector<std::vector<Eigen::Vector2d>> unmapped_;
   mutable std::map<double, std::unique_ptr<world::Traversability>> spaces_;
 };
 

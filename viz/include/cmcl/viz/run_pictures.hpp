@@ -31,6 +31,9 @@ namespace cmcl::viz {
 /// grey, repeating (green is kept for messages, red for detections).
 render::Color robot_color(std::size_t i);
 
+/// Fill of the objects the simulator has and the map lacks (amber, apart from every robot colour).
+inline constexpr render::Color kUnmappedColor = render::rgba8(240, 180, 0);
+
 /// The cells of `grid` inside `shown_m` (a rectangle whose edges lie on cell edges, e.g. a
 /// `PictureLayout::map_m`) as an image layer: free white, occupied black, unknown grey, values 1 to
 /// 99 shades in between; row 0 of the grid is the bottom, as the layer expects.
@@ -94,6 +97,7 @@ struct RunView {
   std::string title;          ///< first line of the panel, e.g. "first exchange"
   double t_s = 0.0;
   std::vector<RobotView> robots;
+  std::span<const std::vector<Eigen::Vector2d>> unmapped;  ///< objects not in the map, in their own colour
   std::span<const DetectionMark> detections;               ///< drawn as rays (frame) or markers (summary)
   std::size_t detection_count = 0;                         ///< detections so far, for the HUD
   const localization::ExchangeMessage* message = nullptr;  ///< drawn with its sending time `message_sent_s`
@@ -123,13 +127,14 @@ struct FilmOptions {
 /// beyond the one first_detection still.
 class RunPictures final : public sim::EventSink {
  public:
-  /// `paths` are the robots' planned paths; `runner` gives particles, estimates and messages (null
+  /// `paths` are the robots' planned paths, `unmapped` the objects the simulator has beyond the
+  /// map (sim::SimWorld::unmapped_objects); `runner` gives particles, estimates and messages (null
   /// in `cmcl sim`); `method` is the exchange method (unused in `cmcl sim`). With
   /// `first_detection`, DIR/first_detection.png is drawn at the first message sent (for mcl, at the
   /// first detection). Throws std::runtime_error when the video or the frames folder cannot be made.
   RunPictures(const scenarios::Scenario& scenario, const world::OccupancyGrid& grid, std::vector<std::vector<Eigen::Vector2d>> paths,
-              const sim::LocalizationRunner* runner, localization::MethodId method, std::filesystem::path dir, const FilmOptions& film,
-              bool first_detection);
+              std::vector<std::vector<Eigen::Vector2d>> unmapped, const sim::LocalizationRunner* runner, localization::MethodId method,
+              std::filesystem::path dir, const FilmOptions& film, bool first_detection);
   ~RunPictures() override;
   RunPictures(const RunPictures&) = delete;
   RunPictures& operator=(const RunPictures&) = delete;
@@ -156,6 +161,7 @@ class RunPictures final : public sim::EventSink {
 
   const scenarios::Scenario& scenario_;
   std::vector<std::vector<Eigen::Vector2d>> paths_;
+  std::vector<std::vector<Eigen::Vector2d>> unmapped_;
   const sim::LocalizationRunner* runner_;
   localization::MethodId method_;
   std::filesystem::path dir_;

@@ -25,6 +25,10 @@ b2Body* add_static_geometry(b2World& world, const Map& map);
 b2Body* add_static_geometry(b2World& world, const VectorWorld& vector_world);
 b2Body* add_static_geometry(b2World& world, const OccupancyGrid& grid);
 
+/// Adds one static body of solid convex counter-clockwise polygons (at most 8 vertices each),
+/// e.g. a scenario's unmapped objects, and returns it.
+b2Body* add_solid_polygons(b2World& world, const std::vector<std::vector<Eigen::Vector2d>>& ccw_polygons);
+
 /// Where a ray hit, m, and what.
 struct RayHit {
   Eigen::Vector2d point_m;
