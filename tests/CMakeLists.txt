@@ -30,7 +30,7 @@ cmcl_module_tests(sim cmcl::sim)
 cmcl_module_tests(eval cmcl::eval)
 cmcl_module_tests(render cmcl::render opencv_imgcodecs opencv_videoio)
 cmcl_module_tests(viz cmcl::viz cmcl::eval opencv_imgcodecs)
-cmcl_module_tests(apps cmcl::world opencv_imgcodecs opencv_videoio nlohmann_json::nlohmann_json)
+cmcl_module_tests(apps cmcl::world cmcl::scenarios opencv_imgcodecs opencv_videoio nlohmann_json::nlohmann_json)
 # The fuzz targets' entry points on their seeds and findings (fuzz/README.md).
 include(${PROJECT_SOURCE_DIR}/fuzz/targets.cmake)
 cmcl_module_tests(fuzz cmcl_fuzz_targets)

@@ -1,10 +1,13 @@
+#include "cmcl/scenarios/scenario_io.hpp"
 #include "run_binary.hpp"
+#include "temp_dir.hpp"
 
 #include "invalid_corpus.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -77,6 +80,37 @@ TEST(ScenarioCommand, InvalidCorpusExitsTwoWithTheMessageOnOneLine) {
     ++cases;
   }
   EXPECT_GE(cases, 30);
+}
+
+/// The realistic copy of a folder (one scenario by path to its own map, two on bundled maps): same
+/// starts, goals and seeds, clutter and faults added, every copy valid, the map path still found.
+TEST(ScenarioCommand, PerturbWritesHarderCopiesThatLoad) {
+  testing::TempDir src, out;
+  std::filesystem::copy(kScenarios / "valid", src.path(), std::filesystem::copy_options::recursive);
+  std::ofstream(src.file("index.yaml")) << "scenarios:\n  - env1_two_robots.yaml\n  - minimal_env3.yaml\n  - own_map.yaml\n";
+  const auto r = run_cmcl("scenario perturb --profile realistic " + src.file("index.yaml") + " -o " + out.path().string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream index(out.file("index.yaml"));
+  std::string line;
+  int copies = 0;
+  while (std::getline(index, line)) {
+    if (line.rfind("  - ", 0) != 0) continue;
+    const std::string relative = line.substr(4);
+    const auto original = scenarios::load_scenario(src.file(relative));
+    const auto copy = scenarios::load_scenario(out.file(relative));
+    EXPECT_EQ(copy.seed, original.seed) << relative;
+    EXPECT_EQ(copy.map_path.empty(), false);
+    EXPECT_TRUE(std::filesystem::equivalent(copy.map_path, original.map_path)) << relative;
+    ASSERT_EQ(copy.robots.size(), original.robots.size());
+    EXPECT_EQ(copy.robots[0].goals, original.robots[0].goals);
+    EXPECT_GT(copy.world.clutter.count, 0) << relative;
+    EXPECT_EQ(copy.robots[0].lidar.dropout_probability, 0.02);
+    EXPECT_EQ(copy.robots[0].camera.miss_probability, 0.1);
+    EXPECT_EQ(copy.robots[0].odometry.scale_error, (std::array<double, 3>{0.02, -0.02, 0.03}));
+    ++copies;
+  }
+  EXPECT_EQ(copies, 3);
+  EXPECT_EQ(run_cmcl("scenario perturb --profile gentle " + src.file("index.yaml") + " -o " + out.path().string()).exit_code, 2);
 }
 
 }  // namespace

@@ -1,0 +1,33 @@
+#pragma once
+/// Harder copies of scenarios: a named profile of world and sensor conditions applied to every
+/// robot of a scenario (docs/scenario-format.md, "Perturbed copies"). The simulated world and the
+/// sensors change; starts, goals, seeds and the filters stay.
+
+#include "cmcl/scenarios/scenario.hpp"
+
+#include <string>
+#include <vector>
+
+namespace cmcl::scenarios {
+
+/// The conditions one profile sets.
+struct PerturbProfile {
+  std::string name;
+  ClutterSpec clutter;  ///< its count is the most boxes; fewer where the free space holds fewer
+  double lidar_noise_rel = 0.0;
+  double lidar_dropout_probability = 0.0;
+  double lidar_max_range_probability = 0.0;
+  double lidar_short_return_probability = 0.0;
+  double camera_miss_probability = 0.0;
+  double camera_false_detection_rate_hz = 0.0;
+  std::array<double, 3> odometry_scale_error{0.0, 0.0, 0.0};
+};
+
+/// The profiles by name: "realistic".
+const std::vector<PerturbProfile>& perturb_profiles();
+
+/// `scenario` with the profile's conditions; the clutter count as given (the caller lowers it
+/// where the boxes do not fit).
+Scenario perturbed(const Scenario& scenario, const PerturbProfile& profile);
+
+}  // namespace cmcl::scenarios
