@@ -157,6 +157,7 @@ int perturb(const std::vector<std::string>& argv) {
       scenarios::Scenario s = scenarios::perturbed(loaded.scenario, profile);
       // As many clutter boxes as fit away from the robots' ways, up to the profile's count.
       const auto map = std::make_shared<const world::Map>(std::move(loaded.map));
+      if (!map->vector) s.world.wall_offset_sigma_m = 0.0;  // an occupancy grid has no walls to move
       for (;; --s.world.clutter.count) {
         try {
           const sim::SimWorld fits(s, map);

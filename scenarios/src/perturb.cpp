@@ -4,11 +4,12 @@ namespace cmcl::scenarios {
 
 const std::vector<PerturbProfile>& perturb_profiles() {
   // A lab as the paper's real runs met it (Sec. V-B, VI-A): things on the floor that no map has,
-  // a LiDAR that misses and returns short, a camera that misses and now and then sees a robot that
-  // is not there, wheels whose odometry is a few percent off.
+  // walls a couple of centimetres off the plan, a LiDAR that misses and returns short, a camera that misses and now and then sees a robot
+  // that is not there, wheels whose odometry is a few percent off.
   static const std::vector<PerturbProfile> profiles{{
       "realistic",
       ClutterSpec{10, 0.2, 0.6, 0.5},
+      0.02,
       0.01,
       0.02,
       0.01,
@@ -23,6 +24,7 @@ const std::vector<PerturbProfile>& perturb_profiles() {
 Scenario perturbed(const Scenario& scenario, const PerturbProfile& profile) {
   Scenario out = scenario;
   out.world.clutter = profile.clutter;
+  out.world.wall_offset_sigma_m = profile.wall_offset_sigma_m;
   for (RobotSpec& robot : out.robots) {
     robot.lidar.noise_rel = profile.lidar_noise_rel;
     robot.lidar.dropout_probability = profile.lidar_dropout_probability;

@@ -401,6 +401,10 @@ LoadedScenario read_scenario(const YamlNode& root, const std::string& file, cons
   // The map, then every start and goal on it.
   s.map_path = resolve_environment(s.environment, base_dir);
   out.map = load_environment(environment, s.map_path);
+  if (s.world.wall_offset_sigma_m > 0.0 && !out.map.vector) {
+    root["world"]["wall_offset_sigma_m"].fail("needs a cmcl-world map, whose walls are shapes to move; " + s.map_path +
+                                              " is an occupancy grid");
+  }
   FreeSpace space(out.map.grid);
   for (std::size_t i = 0; i < s.robots.size(); ++i) {
     const RobotSpec& robot = s.robots[i];

@@ -220,6 +220,7 @@ struct WorldBlock {
   static void fields(V& v, S& scenario) {
     v.polygons("objects", scenario.world.objects);
     v.template block<ClutterBlock>(scenario);
+    v.number("wall_offset_sigma_m", scenario.world.wall_offset_sigma_m, kNonNegative, Presence::kOmittedAtDefault);
   }
   template <class S>
   static bool at_default(const S& scenario) {

@@ -19,6 +19,20 @@ SimWorld::SimWorld(scenarios::Scenario scenario)
 SimWorld::SimWorld(scenarios::Scenario scenario, std::shared_ptr<const world::Map> map)
     : scenario_(std::move(scenario)), map_(std::move(map)), unmapped_(scenario_.world.objects) {
   place_clutter();
+  displace_walls();
+}
+
+void SimWorld::displace_walls() {
+  const double sigma = scenario_.world.wall_offset_sigma_m;
+  if (sigma == 0.0 || !map_->vector) return;
+  displaced_ = *map_->vector;
+  localization::Rng rng = localization::Rng::stream(scenario_.seed, "world/walls");
+  for (world::Shape& shape : displaced_->shapes) {
+    const double dx = sigma * rng.normal();
+    const Eigen::Vector2d offset(dx, sigma * rng.normal());
+    for (Eigen::Vector2d& p : shape.points) p += offset;
+    shape.center_m += offset;
+  }
 }
 
 void SimWorld::place_clutter() {
@@ -65,7 +79,11 @@ const world::Traversability& SimWorld::space(double clearance_m) const {
 }
 
 Simulation::Simulation(const SimWorld& world, std::uint64_t seed) : world_(world), physics_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
-  world::add_static_geometry(*physics_, world.map());
+  if (world.displaced_walls()) {
+    world::add_static_geometry(*physics_, *world.displaced_walls());
+  } else {
+    world::add_static_geometry(*physics_, world.map());
+  }
   if (!world.unmapped_objects().empty()) world::add_solid_polygons(*physics_, world.unmapped_objects());
   const auto& scenario = world.scenario();
   robots_.reserve(scenario.robots.size());

@@ -273,6 +273,7 @@ Scenario unusual_scenario() {
   s.observation.z_rand = 0.05;
   s.world.objects = {{{-1.0, 0.0}, {0.5, 0.0}, {0.5, 0.25}}, {{3.0, 3.0}, {3.5, 3.0}, {3.5, 3.5}, {3.0, 3.5}}};
   s.world.clutter = {7, 0.25, 0.5, 0.75};
+  s.world.wall_offset_sigma_m = 0.03;
   RobotSpec a;
   a.name = "obs-1";
   a.start = {-12.0, 3.5, -2.9000000000000004};

@@ -282,6 +282,24 @@ TEST(Simulation, ClutterIsPlacedAwayFromTheWaysAndTheSameForASeed) {
   EXPECT_THROW(SimWorld{other}, cmcl::InputError);
 }
 
+TEST(Simulation, ConstructionErrorMovesTheBuiltWallsNotTheMap) {
+  auto scenario = testing::two_robots_env1(18, 2.0);
+  const auto first_scan = [](const scenarios::Scenario& s) { return run_events(s).scans.front().second.ranges_m; };
+  const auto clean = first_scan(scenario);
+  scenario.world.wall_offset_sigma_m = 0.05;
+  const auto moved = first_scan(scenario);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < clean.size(); ++i) sum += std::abs(static_cast<double>(moved[i]) - clean[i]);
+  EXPECT_GT(sum / static_cast<double>(clean.size()), 0.005);  // same noise stream: the walls moved
+  EXPECT_LT(sum / static_cast<double>(clean.size()), 0.5);
+  const SimWorld a(scenario), b(scenario);
+  ASSERT_TRUE(a.displaced_walls().has_value());
+  ASSERT_TRUE(a.map().vector.has_value());
+  EXPECT_EQ(a.displaced_walls()->shapes.front().points, b.displaced_walls()->shapes.front().points);
+  EXPECT_NE(a.displaced_walls()->shapes.front().points, a.map().vector->shapes.front().points);  // the map stays
+  EXPECT_FALSE(SimWorld(testing::two_robots_env1(18, 2.0)).displaced_walls().has_value());
+}
+
 TEST(EventLog, Crc32MatchesTheStandardCheckValue) {
   EXPECT_EQ(crc32("123456789"), 0xCBF43926u);  // the check value of CRC-32/ISO-HDLC
   EXPECT_EQ(crc32(""), 0u);

@@ -13,7 +13,8 @@ namespace cmcl::scenarios {
 /// The conditions one profile sets.
 struct PerturbProfile {
   std::string name;
-  ClutterSpec clutter;  ///< its count is the most boxes; fewer where the free space holds fewer
+  ClutterSpec clutter;               ///< its count is the most boxes; fewer where the free space holds fewer
+  double wall_offset_sigma_m = 0.0;  ///< on cmcl-world maps only
   double lidar_noise_rel = 0.0;
   double lidar_dropout_probability = 0.0;
   double lidar_max_range_probability = 0.0;

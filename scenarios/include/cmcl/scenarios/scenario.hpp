@@ -95,6 +95,7 @@ struct ClutterSpec {
 struct WorldSpec {
   std::vector<std::vector<Eigen::Vector2d>> objects;  ///< unmapped convex polygons, 3 to 8 vertices, m
   ClutterSpec clutter;
+  double wall_offset_sigma_m = 0.0;  ///< construction error: each shape of a cmcl-world map moved by N(0, sigma^2) per axis
   bool operator==(const WorldSpec&) const = default;
 };
 

@@ -13,6 +13,7 @@
 #include <box2d/box2d.h>
 
 #include <map>
+#include <optional>
 #include <memory>
 
 namespace cmcl::sim {
@@ -33,13 +34,18 @@ class SimWorld {
   /// What the simulator builds beyond the map: the scenario's objects, then its clutter boxes
   /// (placed from the stream "world/clutter" of the scenario seed), counter-clockwise polygons.
   const std::vector<std::vector<Eigen::Vector2d>>& unmapped_objects() const { return unmapped_; }
+  /// The map's shapes as built, each moved by the scenario's construction error (stream
+  /// "world/walls" of the scenario seed); nothing when there is none.
+  const std::optional<world::VectorWorld>& displaced_walls() const { return displaced_; }
 
  private:
   void place_clutter();
+  void displace_walls();
 
   scenarios::Scenario scenario_;
   std::shared_ptr<const world::Map> map_;
   std::vector<std::vector<Eigen::Vector2d>> unmapped_;
+  std::optional<world::VectorWorld> displaced_;
   mutable std::map<double, std::unique_ptr<world::Traversability>> spaces_;
 };
 
