@@ -476,9 +476,8 @@ class Writer {
   }
   void pose(const char* key, const localization::Pose2& value) { list(key, {value.x, value.y, value.theta}); }
   void points(const char* key, const std::vector<Eigen::Vector2d>& value) {
-    out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (const Eigen::Vector2d& p : value) out_ << YAML::Flow << YAML::BeginSeq << number_text(p.x()) << number_text(p.y()) << YAML::EndSeq;
-    out_ << YAML::EndSeq;
+    out_ << YAML::Key << key << YAML::Value;
+    number_rows(rows_of(value));
   }
   template <class Enum, std::size_t N>
   void choice(const char* key, Enum value, const std::array<std::pair<const char*, Enum>, N>& names) {
@@ -494,28 +493,22 @@ class Writer {
   void polygons(const char* key, const std::vector<std::vector<Eigen::Vector2d>>& value) {
     if (value.empty()) return;
     out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (const auto& polygon : value) {
-      out_ << YAML::Flow << YAML::BeginSeq;
-      for (const Eigen::Vector2d& p : polygon)
-        out_ << YAML::Flow << YAML::BeginSeq << number_text(p.x()) << number_text(p.y()) << YAML::EndSeq;
-      out_ << YAML::EndSeq;
-    }
+    for (const auto& polygon : value) number_rows(rows_of(polygon));
     out_ << YAML::EndSeq;
   }
   void hypotheses(const char* key, const std::vector<PoseHypothesis>& value) {
     if (value.empty()) return;
-    out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (const auto& h : value) {
-      out_ << YAML::Flow << YAML::BeginSeq << number_text(h.pose.x) << number_text(h.pose.y) << number_text(h.pose.theta)
-           << number_text(h.weight) << YAML::EndSeq;
-    }
-    out_ << YAML::EndSeq;
+    std::vector<std::vector<double>> rows;
+    for (const auto& h : value) rows.push_back({h.pose.x, h.pose.y, h.pose.theta, h.weight});
+    out_ << YAML::Key << key << YAML::Value;
+    number_rows(rows);
   }
   void sectors(const char* key, const std::vector<robots::AngleSector>& value) {
     if (value.empty()) return;
-    out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (const auto& s : value) out_ << YAML::Flow << YAML::BeginSeq << number_text(s.from_deg) << number_text(s.to_deg) << YAML::EndSeq;
-    out_ << YAML::EndSeq;
+    std::vector<std::vector<double>> rows;
+    for (const auto& sector : value) rows.push_back({sector.from_deg, sector.to_deg});
+    out_ << YAML::Key << key << YAML::Value;
+    number_rows(rows);
   }
   template <class Block, class Owner>
   void block(const Owner& owner) {
@@ -537,6 +530,21 @@ class Writer {
   }
 
  private:
+  /// A flow list of flow lists of numbers, e.g. [[1, 2], [3, 4]].
+  void number_rows(const std::vector<std::vector<double>>& rows) {
+    out_ << YAML::Flow << YAML::BeginSeq;
+    for (const auto& row : rows) {
+      out_ << YAML::Flow << YAML::BeginSeq;
+      for (const double v : row) out_ << number_text(v);
+      out_ << YAML::EndSeq;
+    }
+    out_ << YAML::EndSeq;
+  }
+  static std::vector<std::vector<double>> rows_of(const std::vector<Eigen::Vector2d>& points) {
+    std::vector<std::vector<double>> rows;
+    for (const Eigen::Vector2d& p : points) rows.push_back({p.x(), p.y()});
+    return rows;
+  }
   void list(const char* key, std::initializer_list<double> values) {
     out_ << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
     for (const double v : values) out_ << number_text(v);
