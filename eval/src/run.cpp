@@ -166,13 +166,7 @@ Run::Run(RunSpec spec) : spec_(std::move(spec)), world_(spec_.scenario) {
 
 Run::~Run() = default;
 
-std::vector<std::vector<Eigen::Vector2d>> Run::planned_paths() const {
-  std::vector<std::vector<Eigen::Vector2d>> paths;
-  for (const auto& spec : scenario().robots) {
-    paths.push_back(robots::PathFollower(spec.drive, world_.space(spec.drive.clearance_m), spec.start.translation(), spec.goals).path());
-  }
-  return paths;
-}
+std::vector<std::vector<Eigen::Vector2d>> Run::planned_paths() const { return world_.planned_paths(); }
 
 std::vector<RunOutcome> Run::execute(const std::vector<sim::EventSink*>& sinks, const std::function<void(double, double)>& progress) {
   const auto start = std::chrono::steady_clock::now();

@@ -31,10 +31,10 @@ BeamEndModel::BeamEndModel(const LocalizationMap& map, const BeamEndModelConfig&
     return static_cast<std::uint32_t>(std::lround(-std::log(likelihood) / kLogUnit));
   };
   // One cell of padding: the vector versions read a 32-bit word at the last cell.
-  clipped_sq_.assign(map.distances().size() + 1, 0);
-  std::transform(map.distances().begin(), map.distances().end(), clipped_sq_.begin(),
+  cell_values_.assign(map.distances().size() + 1, 0);
+  std::transform(map.distances().begin(), map.distances().end(), cell_values_.begin(),
                  [&](float d) { return static_cast<std::uint16_t>(cell_value(d)); });
-  off_map_sq_ = cell_value(config.max_distance_m);
+  off_map_value_ = cell_value(config.max_distance_m);
 }
 
 BeamEndModel::Endpoints BeamEndModel::endpoints(const RangeScan& scan) const {
@@ -52,11 +52,11 @@ BeamEndModel::Endpoints BeamEndModel::endpoints(const RangeScan& scan) const {
 
 void BeamEndModel::weigh(ParticleSet& particles, const Endpoints& endpoints, std::size_t begin, std::size_t end) const {
   if (endpoints.size() == 0) return;
-  if (static_cast<double>(endpoints.size()) * off_map_sq_ >= 4294967295.0) {
+  if (static_cast<double>(endpoints.size()) * off_map_value_ >= 4294967295.0) {
     throw std::invalid_argument("BeamEndModel: too many beams for the distance clip (the integer sum would overflow)");
   }
   const GridGeometry& g = map_->geometry();
-  const BeamSumInput in{endpoints.x.data(), endpoints.y.data(), endpoints.size(), clipped_sq_.data(), g.width, g.height, off_map_sq_};
+  const BeamSumInput in{endpoints.x.data(), endpoints.y.data(), endpoints.size(), cell_values_.data(), g.width, g.height, off_map_value_};
   const float inv_res = static_cast<float>(1.0 / g.resolution_m);
   const auto beams = static_cast<double>(endpoints.size());
   const double scale =

@@ -39,12 +39,8 @@ void SimWorld::place_clutter() {
   const scenarios::ClutterSpec& clutter = scenario_.world.clutter;
   if (clutter.count == 0) return;
   // Every robot's way: its start, then its planned path through its goals.
-  std::vector<std::vector<Eigen::Vector2d>> ways;
-  for (const auto& spec : scenario_.robots) {
-    auto way = robots::PathFollower(spec.drive, space(spec.drive.clearance_m), spec.start.translation(), spec.goals).path();
-    way.insert(way.begin(), spec.start.translation());
-    ways.push_back(std::move(way));
-  }
+  std::vector<std::vector<Eigen::Vector2d>> ways = planned_paths();
+  for (std::size_t i = 0; i < ways.size(); ++i) ways[i].insert(ways[i].begin(), scenario_.robots[i].start.translation());
   // Centres in the free space inflated by the largest box's half diagonal, so every box fits.
   const world::Traversability& fits = space(clutter.size_max_m * std::sqrt(0.5));
   localization::Rng rng = localization::Rng::stream(scenario_.seed, "world/clutter");
@@ -70,6 +66,14 @@ void SimWorld::place_clutter() {
                      "placed " + std::to_string(placed.size()) + " of " + std::to_string(clutter.count) +
                          " boxes: too little free space away from the robots' ways (lower count, size_max_m or clearance_m)");
   }
+}
+
+std::vector<std::vector<Eigen::Vector2d>> SimWorld::planned_paths() const {
+  std::vector<std::vector<Eigen::Vector2d>> paths;
+  for (const auto& spec : scenario_.robots) {
+    paths.push_back(robots::PathFollower(spec.drive, space(spec.drive.clearance_m), spec.start.translation(), spec.goals).path());
+  }
+  return paths;
 }
 
 const world::Traversability& SimWorld::space(double clearance_m) const {

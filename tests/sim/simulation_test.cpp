@@ -2,7 +2,6 @@
 #include "cmcl/sim/recorder.hpp"
 #include "cmcl/input_error.hpp"
 #include "cmcl/robots/lidar.hpp"
-#include "cmcl/robots/path_follower.hpp"
 #include "cmcl/world/distance_field.hpp"
 #include "cmcl/world/geometry.hpp"
 #include "cmcl/sim/simulation.hpp"
@@ -269,10 +268,9 @@ TEST(Simulation, ClutterIsPlacedAwayFromTheWaysAndTheSameForASeed) {
     const Eigen::Vector2d centre = 0.25 * (box[0] + box[1] + box[2] + box[3]);
     EXPECT_EQ(grid.at(grid.cell_at(centre)), world::Cell::kFree);
     const double r = 0.5 * (box[2] - box[0]).norm();
-    for (const auto& robot : scenario.robots) {
-      const auto path = robots::PathFollower(robot.drive, a.space(robot.drive.clearance_m), robot.start.translation(), robot.goals).path();
-      EXPECT_GE(world::distance_to_polyline(centre, path, false), r + 0.6 - 1e-9);
-      EXPECT_GE((centre - robot.start.translation()).norm(), r + 0.6 - 1e-9);
+    for (std::size_t k = 0; k < scenario.robots.size(); ++k) {
+      EXPECT_GE(world::distance_to_polyline(centre, a.planned_paths()[k], false), r + 0.6 - 1e-9);
+      EXPECT_GE((centre - scenario.robots[k].start.translation()).norm(), r + 0.6 - 1e-9);
     }
   }
   auto other = scenario;

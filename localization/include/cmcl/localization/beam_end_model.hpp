@@ -69,8 +69,8 @@ class BeamEndModel {
   BeamEndModelConfig config_;
   /// Per cell, min(d, max)^2 in kSquaredDistanceUnit_m2 (the paper's model) or -log(mixture) in
   /// units of kLogUnit (robust), and one cell of padding.
-  std::vector<std::uint16_t> clipped_sq_;
-  std::uint32_t off_map_sq_ = 0;
+  std::vector<std::uint16_t> cell_values_;
+  std::uint32_t off_map_value_ = 0;
   BeamSumKernel sum_;  ///< the fastest version this CPU runs (BM_Correction_10000x667)
 };
 

@@ -1,6 +1,6 @@
 #pragma once
 /// The beam-end model's inner loop (beam_end_model.hpp, docs/benchmarks.md): for one particle,
-/// the sum over beams of the quantized squared clipped distances at the beams' end cells. One
+/// the sum over beams of the field's quantized values at the beams' end cells. One
 /// portable version and, on x86-64, AVX2 and AVX-512 versions with explicit 32-bit gathers from
 /// the 16-bit field; all sum integers, so every version gives the same sum.
 
@@ -10,8 +10,9 @@
 
 namespace cmcl::localization {
 
-/// What the sum reads: robot-frame end points, and the field of min(d, clip)^2 in units of
-/// BeamEndModel::kSquaredDistanceUnit_m2, row-major, `width * height` cells plus one of padding.
+/// What the sum reads: robot-frame end points, and the field of per-cell values of the beam-end
+/// model (a quantized squared clipped distance, or a quantized -log likelihood in its robust
+/// form; BeamEndModel), row-major, `width * height` cells plus one of padding.
 struct BeamSumInput {
   const float* ex = nullptr;
   const float* ey = nullptr;

@@ -31,6 +31,8 @@ class SimWorld {
   /// The grid inflated by `clearance_m` (computed once per clearance).
   const world::Traversability& space(double clearance_m) const;
   double dt_s() const { return 1.0 / scenario_.steps_per_second; }
+  /// Each robot's planned path through its goals (A* on the grid inflated by its clearance).
+  std::vector<std::vector<Eigen::Vector2d>> planned_paths() const;
   /// What the simulator builds beyond the map: the scenario's objects, then its clutter boxes
   /// (placed from the stream "world/clutter" of the scenario seed), counter-clockwise polygons.
   const std::vector<std::vector<Eigen::Vector2d>>& unmapped_objects() const { return unmapped_; }
