@@ -64,8 +64,7 @@ int run_command(const std::vector<std::string>& argv) {
     eval::Run run(std::move(spec));
 
     Progress progress("run " + scenario.name + " " + method);
-    viz::RunPictures pictures(scenario, run.world().map().grid, run.planned_paths(), run.world().unmapped_objects(), run.runner(),
-                              run.spec().methods.front(), dir, film, true);
+    viz::RunPictures pictures(run.world(), run.runner(), run.spec().methods.front(), dir, film, true);
     const auto outcome =
         run.execute({&pictures},
                     [&](double t, double duration) { progress.update(t, duration, "sim " + std::to_string(static_cast<int>(t)) + " s,"); })

@@ -36,8 +36,7 @@ int sim_command(const std::vector<std::string>& argv) {
     spec.record_log = (dir / "events.log").string();
     eval::Run run(std::move(spec));
     Progress progress("sim " + scenario.name);
-    viz::RunPictures pictures(scenario, run.world().map().grid, run.planned_paths(), run.world().unmapped_objects(), nullptr,
-                              localization::MethodId(), dir, film, false);
+    viz::RunPictures pictures(run.world(), nullptr, localization::MethodId(), dir, film, false);
     const auto outcome = run.execute({&pictures},
                                      [&](double t, double duration) {
                                        char detail[64];

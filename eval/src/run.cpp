@@ -166,8 +166,6 @@ Run::Run(RunSpec spec) : spec_(std::move(spec)), world_(spec_.scenario) {
 
 Run::~Run() = default;
 
-std::vector<std::vector<Eigen::Vector2d>> Run::planned_paths() const { return world_.planned_paths(); }
-
 std::vector<RunOutcome> Run::execute(const std::vector<sim::EventSink*>& sinks, const std::function<void(double, double)>& progress) {
   const auto start = std::chrono::steady_clock::now();
   const auto& scenario = spec_.scenario;

@@ -61,7 +61,7 @@ struct KeyList {
   template <class... A> void points(const char* key, A&&...) { keys.push_back(key); }
   template <class... A> void choice(const char* key, A&&...) { keys.push_back(key); }
   template <class... A> void flag(const char* key, A&&...) { keys.push_back(key); }
-  template <class... A> void robots(A&&...) { keys.push_back("robots"); }
+  template <class Fields, class... A> void list(const char* key, A&&...) { keys.push_back(key); }
   template <class... A> void fov(A&&...) { keys.insert(keys.end(), {"fov_deg", "fov_rad"}); }
   template <class... A> void sectors(const char* key, A&&...) { keys.push_back(key); }
   template <class... A> void hypotheses(const char* key, A&&...) { keys.push_back(key); }
@@ -87,9 +87,6 @@ const std::vector<const char*>& keys_of() {
 class Reader {
  public:
   Reader(const YamlNode& node, const std::vector<const char*>& allowed) : node_(node), allowed_(allowed) {}
-
-  /// Every robot's node, in order, once `robots` is read.
-  std::vector<YamlNode> robot_nodes;
 
   void constant(const char* key, const char* text) {
     const YamlNode node = node_[key];
@@ -118,10 +115,10 @@ class Reader {
     const auto xyt = child(key, Presence::kRequired)->as_numbers(3);
     value = {xyt[0], xyt[1], xyt[2]};
   }
-  void points(const char* key, std::vector<Eigen::Vector2d>& value) {
+  void points(const char* key, std::vector<Eigen::Vector2d>& value, std::size_t min, const char* what) {
     const auto node = child(key, Presence::kRequired);
     for (const YamlNode& point : node->elements()) value.push_back(point.as_vec2());
-    if (value.empty()) node->fail("expected at least one goal [x, y]");
+    if (value.size() < min) node->fail(std::string("expected at least ") + what + " [x, y]");
   }
   template <class Enum, std::size_t N>
   void choice(const char* key, Enum& value, const std::array<std::pair<const char*, Enum>, N>& names) {
@@ -195,17 +192,19 @@ class Reader {
     Block::fields(inner, owner);
     inner.check_keys();
   }
-  void robots(std::vector<RobotSpec>& robots) {
-    const auto node = child("robots", Presence::kRequired);
-    robot_nodes = node->elements();
-    if (robot_nodes.empty()) node->fail("expected at least one robot");
-    for (const YamlNode& robot_node : robot_nodes) {
-      Reader inner(robot_node, keys_of<schema::RobotFields, RobotSpec>());
-      RobotSpec robot;
-      schema::RobotFields::fields(inner, robot);
+  /// A list of maps; required when it needs at least one.
+  template <class Fields, class T>
+  void list(const char* key, std::vector<T>& value, std::size_t min, const char* what) {
+    const auto node = child(key, min > 0 ? Presence::kRequired : Presence::kOptional);
+    if (!node) return;
+    for (const YamlNode& item_node : node->elements()) {
+      Reader inner(item_node, keys_of<Fields, T>());
+      T item;
+      Fields::fields(inner, item);
       inner.check_keys();
-      robots.push_back(std::move(robot));
+      value.push_back(std::move(item));
     }
+    if (value.size() < min) node->fail(std::string("expected at least ") + what);
   }
 
   /// Fails at the first key of the map that the schema does not list (once).
@@ -327,7 +326,9 @@ class FreeSpace {
 };
 
 /// Fails unless `p` is in a free cell at least `clearance_m` from every non-free cell.
-void check_position(const YamlNode& node, const Eigen::Vector2d& p, double clearance_m, FreeSpace& space) {
+/// Fails unless `p` is free on the map and at least `clearance_m` (the value of `clearance_key`)
+/// from every non-free cell.
+void check_position(const YamlNode& node, const Eigen::Vector2d& p, double clearance_m, const char* clearance_key, FreeSpace& space) {
   const world::OccupancyGrid& grid = space.grid();
   const world::CellIndex c = grid.cell_at(p);
   if (!grid.contains(c)) {
@@ -345,8 +346,31 @@ void check_position(const YamlNode& node, const Eigen::Vector2d& p, double clear
     std::ostringstream distance;
     distance.precision(3);
     distance << space.distance_to_non_free_m(c);
-    node.fail(point_text(p) + " is closer than drive.clearance_m (" + number_text(clearance_m) +
+    node.fail(point_text(p) + " is closer than " + clearance_key + " (" + number_text(clearance_m) +
               " m) to a wall or unknown space: the nearest non-free cell is about " + distance.str() + " m away");
+  }
+}
+
+/// Fails unless a walker's loop (its points, then back to the first) keeps its radius from every
+/// wall and unknown cell all along, checked every half cell.
+void check_walker(const YamlNode& node, const WalkerSpec& walker, FreeSpace& space) {
+  const YamlNode path = node["path"];
+  const std::vector<YamlNode> points = path.elements();
+  for (std::size_t i = 0; i < walker.path.size(); ++i) check_position(points[i], walker.path[i], walker.radius_m, "radius_m", space);
+  const world::Traversability& passable = space.at(walker.radius_m);
+  const double step = 0.5 * space.grid().resolution_m;
+  for (std::size_t i = 0; i < walker.path.size(); ++i) {
+    const Eigen::Vector2d a = walker.path[i], b = walker.path[(i + 1) % walker.path.size()];
+    const int n = static_cast<int>(std::ceil((b - a).norm() / step));
+    for (int k = 1; k < n; ++k) {
+      const Eigen::Vector2d p = a + (b - a) * (static_cast<double>(k) / n);
+      if (passable.passable(p)) continue;
+      const std::string problem = "the walk from " + point_text(a) + " to " + point_text(b) +
+                                  " passes through a wall or closer than radius_m (" + number_text(walker.radius_m) + " m) to one, near " +
+                                  point_text((100.0 * p).array().round() / 100.0);
+      if (i + 1 < walker.path.size()) points[i + 1].fail(problem);
+      path.fail(problem + " (the loop back to the first point)");
+    }
   }
 }
 
@@ -388,7 +412,7 @@ LoadedScenario read_scenario(const YamlNode& root, const std::string& file, cons
   }
   const YamlNode environment = root["environment"];
   if (s.environment.empty()) environment.fail("expected env1, env2, env3 or a map path, got ''");
-  const std::vector<YamlNode>& robot_nodes = reader.robot_nodes;
+  const std::vector<YamlNode> robot_nodes = root["robots"].elements();
   for (std::size_t i = 0; i < s.robots.size(); ++i) {
     check_robot(robot_nodes[i], s.robots[i], s.steps_per_second);
     for (std::size_t j = 0; j < i; ++j) {
@@ -410,17 +434,21 @@ LoadedScenario read_scenario(const YamlNode& root, const std::string& file, cons
     const RobotSpec& robot = s.robots[i];
     const double clearance = robot.drive.clearance_m;
     const YamlNode start = robot_nodes[i]["start"];
-    check_position(start, robot.start.translation(), clearance, space);
+    check_position(start, robot.start.translation(), clearance, "drive.clearance_m", space);
     const world::Traversability& passable = space.at(clearance);
     const int region = passable.region(out.map.grid.cell_at(robot.start.translation()));
     const std::vector<YamlNode> goals = robot_nodes[i]["goals"].elements();
     for (std::size_t g = 0; g < robot.goals.size(); ++g) {
-      check_position(goals[g], robot.goals[g], clearance, space);
+      check_position(goals[g], robot.goals[g], clearance, "drive.clearance_m", space);
       if (passable.region(out.map.grid.cell_at(robot.goals[g])) != region) {
         goals[g].fail(point_text(robot.goals[g]) + " is not reachable from the start: it lies in another free region than " + start.key() +
                       " at drive.clearance_m " + number_text(clearance) + " m");
       }
     }
+  }
+  if (!s.world.walkers.empty()) {
+    const std::vector<YamlNode> walker_nodes = root["world"]["walkers"].elements();
+    for (std::size_t i = 0; i < s.world.walkers.size(); ++i) check_walker(walker_nodes[i], s.world.walkers[i], space);
   }
   return out;
 }
@@ -475,7 +503,7 @@ class Writer {
     list(key, {value[0], value[1], value[2]});
   }
   void pose(const char* key, const localization::Pose2& value) { list(key, {value.x, value.y, value.theta}); }
-  void points(const char* key, const std::vector<Eigen::Vector2d>& value) {
+  void points(const char* key, const std::vector<Eigen::Vector2d>& value, std::size_t, const char*) {
     out_ << YAML::Key << key << YAML::Value;
     number_rows(rows_of(value));
   }
@@ -519,11 +547,13 @@ class Writer {
     Block::fields(*this, owner);
     out_ << YAML::EndMap;
   }
-  void robots(const std::vector<RobotSpec>& robots) {
-    out_ << YAML::Key << "robots" << YAML::Value << YAML::BeginSeq;
-    for (const RobotSpec& robot : robots) {
+  template <class Fields, class T>
+  void list(const char* key, const std::vector<T>& value, std::size_t min, const char*) {
+    if (min == 0 && value.empty()) return;
+    out_ << YAML::Key << key << YAML::Value << YAML::BeginSeq;
+    for (const T& item : value) {
       out_ << YAML::BeginMap;
-      schema::RobotFields::fields(*this, robot);
+      Fields::fields(*this, item);
       out_ << YAML::EndMap;
     }
     out_ << YAML::EndSeq;

@@ -11,7 +11,7 @@
 ///   number(key, v, range, presence)      a double within `range`
 ///   integer(key, v, lo, hi, presence)    an int within [lo, hi]
 ///   numbers(key, array<double, 3>, range, presence)
-///   points(key, vector<Vector2d>)        a non-empty list of [x, y]
+///   points(key, vector<Vector2d>, n, what)  a list of at least n [x, y], `what` naming n of them
 ///   choice(key, v, names)                an enum by name
 ///   pose(key, v)                         a required [x, y, theta]
 ///   fov(v)                               a field of view, `fov_deg` or `fov_rad`
@@ -20,7 +20,7 @@
 ///   polygons(key, vector<vector<Vector2d>>)   a list of convex polygons, each 3 to 8 [x, y]
 ///   flag(key, v)                         a boolean
 ///   block<Block>(owner)                  a nested map of Block::fields(visitor, owner)
-///   robots(list)                         the robot list, each by RobotFields::fields
+///   list<Fields>(key, vector<T>, n, what) a list of at least n maps, each by Fields::fields
 /// Cross-key checks (sensor rates against the physics rate, cruise against top speed, names,
 /// positions on the map) are the reader's, after the table.
 
@@ -56,6 +56,7 @@ inline constexpr Range kProbability{0.0, false, 1.0, "a number in [0, 1]"};
 inline constexpr Range kOutlierWeight{0.0, false, 1.0, "0 or a number in [0.002, 1)"};
 /// A systematic scale error: the measured increment is (1 + e) times the true one.
 inline constexpr Range kScaleError{-1.0, true, 1.0, "a number in (-1, 1]"};
+inline constexpr Range kWalkerRadius{0.0, true, 2.0, "a radius in (0, 2] m"};
 inline constexpr Range kHalfTurn{0.0, true, std::numbers::pi, "an angle in (0, pi] rad"};
 /// Fields of view, in the unit of their key (the reader converts degrees).
 inline constexpr Range kFovDeg{0.0, true, 360.0, "a field of view in (0, 360] degrees"};
@@ -156,7 +157,7 @@ struct RobotFields {
   static void fields(V& v, R& robot) {
     v.text("name", robot.name, Presence::kRequired);
     v.pose("start", robot.start);
-    v.points("goals", robot.goals);
+    v.points("goals", robot.goals, 1, "one goal");
     v.choice("filter", robot.filter_init, kFilterNames);
     v.numbers("tracking_sigma", robot.tracking_sigma, kPositive, Presence::kOptional);
     v.hypotheses("prior", robot.prior);
@@ -213,6 +214,15 @@ struct ClutterBlock {
   }
 };
 
+struct WalkerFields {
+  template <class V, class W>
+  static void fields(V& v, W& walker) {
+    v.number("radius_m", walker.radius_m, kWalkerRadius, Presence::kOptional);
+    v.number("speed_mps", walker.speed_mps, kPositive, Presence::kOptional);
+    v.points("path", walker.path, 2, "two points");
+  }
+};
+
 /// The simulated world beyond the map; left out when there is nothing beyond it.
 struct WorldBlock {
   static constexpr const char* kKey = "world";
@@ -220,6 +230,7 @@ struct WorldBlock {
   static void fields(V& v, S& scenario) {
     v.polygons("objects", scenario.world.objects);
     v.template block<ClutterBlock>(scenario);
+    v.template list<WalkerFields>("walkers", scenario.world.walkers, 0, "");
     v.number("wall_offset_sigma_m", scenario.world.wall_offset_sigma_m, kNonNegative, Presence::kOmittedAtDefault);
   }
   template <class S>
@@ -242,7 +253,7 @@ struct ScenarioFields {
     v.template block<ChannelBlock>(s);
     v.template block<ObservationBlock>(s);
     v.template block<WorldBlock>(s);
-    v.robots(s.robots);
+    v.template list<RobotFields>("robots", s.robots, 1, "one robot");
   }
 };
 

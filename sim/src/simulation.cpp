@@ -20,6 +20,7 @@ SimWorld::SimWorld(scenarios::Scenario scenario, std::shared_ptr<const world::Ma
     : scenario_(std::move(scenario)), map_(std::move(map)), unmapped_(scenario_.world.objects) {
   place_clutter();
   displace_walls();
+  for (const auto& walker : scenario_.world.walkers) walker_routes_.emplace_back(walker);
 }
 
 void SimWorld::displace_walls() {
@@ -38,9 +39,16 @@ void SimWorld::displace_walls() {
 void SimWorld::place_clutter() {
   const scenarios::ClutterSpec& clutter = scenario_.world.clutter;
   if (clutter.count == 0) return;
-  // Every robot's way: its start, then its planned path through its goals.
+  // Every robot's way: its start, then its planned path through its goals ...
   std::vector<std::vector<Eigen::Vector2d>> ways = planned_paths();
   for (std::size_t i = 0; i < ways.size(); ++i) ways[i].insert(ways[i].begin(), scenario_.robots[i].start.translation());
+  // ... and every walker's loop, with its radius added to the clearance below.
+  std::vector<double> margins(ways.size(), 0.0);
+  for (const auto& walker : scenario_.world.walkers) {
+    ways.push_back(walker.path);
+    ways.back().push_back(walker.path.front());
+    margins.push_back(walker.radius_m);
+  }
   // Centres in the free space inflated by the largest box's half diagonal, so every box fits.
   const world::Traversability& fits = space(clutter.size_max_m * std::sqrt(0.5));
   localization::Rng rng = localization::Rng::stream(scenario_.seed, "world/clutter");
@@ -50,9 +58,12 @@ void SimWorld::place_clutter() {
     const double angle = rng.uniform(0.0, std::numbers::pi);
     const Eigen::Vector2d centre = world::sample_passable(fits, [&] { return rng.uniform01(); });
     const double r = 0.5 * std::hypot(a, b);
-    const auto clear_of_way = [&](const auto& way) { return world::distance_to_polyline(centre, way, false) >= r + clutter.clearance_m; };
+    bool clear_of_ways = true;
+    for (std::size_t w = 0; w < ways.size() && clear_of_ways; ++w) {
+      clear_of_ways = world::distance_to_polyline(centre, ways[w], false) >= r + clutter.clearance_m + margins[w];
+    }
     const auto clear_of_box = [&](const auto& box) { return (centre - box.first).norm() >= r + box.second; };
-    if (!std::all_of(ways.begin(), ways.end(), clear_of_way) || !std::all_of(placed.begin(), placed.end(), clear_of_box)) continue;
+    if (!clear_of_ways || !std::all_of(placed.begin(), placed.end(), clear_of_box)) continue;
     placed.emplace_back(centre, r);
     const Eigen::Rotation2Dd rotation(angle);
     std::vector<Eigen::Vector2d> box;
@@ -90,6 +101,17 @@ Simulation::Simulation(const SimWorld& world, std::uint64_t seed) : world_(world
   }
   if (!world.unmapped_objects().empty()) world::add_solid_polygons(*physics_, world.unmapped_objects());
   const auto& scenario = world.scenario();
+  for (const auto& walker : scenario.world.walkers) {
+    b2BodyDef def;
+    def.type = b2_kinematicBody;
+    def.position.Set(static_cast<float>(walker.path.front().x()), static_cast<float>(walker.path.front().y()));
+    b2Body* body = physics_->CreateBody(&def);
+    b2CircleShape disc;
+    disc.m_radius = static_cast<float>(walker.radius_m);
+    body->CreateFixture(&disc, 1.0f);
+    walkers_.push_back(body);
+    walker_s_m_.push_back(0.0);
+  }
   robots_.reserve(scenario.robots.size());
   for (const auto& spec : scenario.robots) {
     robots_.push_back(RobotState{
@@ -104,6 +126,11 @@ Simulation::Simulation(const SimWorld& world, std::uint64_t seed) : world_(world
     });
   }
   last_step_ = static_cast<std::int64_t>(std::llround(scenario.duration_s * scenario.steps_per_second));
+}
+
+Eigen::Vector2d Simulation::walker_position(std::size_t i) const {
+  const b2Vec2 p = walkers_[i]->GetPosition();
+  return {p.x, p.y};
 }
 
 bool Simulation::finished() const {
@@ -124,11 +151,20 @@ bool Simulation::step(EventSink& sink) {
   const double dt = world_.dt_s();
   std::vector<Eigen::Vector2d> positions;
   for (const auto& r : robots_) positions.push_back(r.body.pose().translation());
+  // Each walker heads for where its loop has it at the end of the step (it waits for a robot in
+  // front of it); robots yield to walkers as to each other.
+  for (std::size_t w = 0; w < walkers_.size(); ++w) {
+    const WalkerRoute& route = world_.walker_routes()[w];
+    walker_s_m_[w] = route.advance(walker_s_m_[w], positions, dt);
+    const Eigen::Vector2d velocity = (route.at(walker_s_m_[w]) - walker_position(w)) / dt;
+    walkers_[w]->SetLinearVelocity(b2Vec2(static_cast<float>(velocity.x()), static_cast<float>(velocity.y())));
+  }
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     std::vector<Eigen::Vector2d> others;
     for (std::size_t j = 0; j < robots_.size(); ++j) {
       if (j != i) others.push_back(positions[j]);
     }
+    for (std::size_t w = 0; w < walkers_.size(); ++w) others.push_back(walker_position(w));
     auto& r = robots_[i];
     r.body.apply(r.follower.update(r.body.pose(), others, dt), dt);
   }

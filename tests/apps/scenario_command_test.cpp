@@ -104,6 +104,7 @@ TEST(ScenarioCommand, PerturbWritesHarderCopiesThatLoad) {
     ASSERT_EQ(copy.robots.size(), original.robots.size());
     EXPECT_EQ(copy.robots[0].goals, original.robots[0].goals);
     EXPECT_GT(copy.world.clutter.count, 0) << relative;
+    EXPECT_EQ(copy.world.walkers.size(), 2u) << relative;
     EXPECT_EQ(copy.world.wall_offset_sigma_m, 0.02) << relative;  // every map here is a cmcl-world
     EXPECT_EQ(copy.robots[0].lidar.dropout_probability, 0.02);
     EXPECT_EQ(copy.robots[0].camera.miss_probability, 0.1);

@@ -298,6 +298,91 @@ TEST(Simulation, ConstructionErrorMovesTheBuiltWallsNotTheMap) {
   EXPECT_FALSE(SimWorld(testing::two_robots_env1(18, 2.0)).displaced_walls().has_value());
 }
 
+/// A and B drive towards each other for a metre each, B 4 m ahead of A at the start.
+scenarios::Scenario facing_pair() {
+  auto s = testing::three_robots_env1(21, 3.0);
+  s.robots.pop_back();
+  s.robots[0].goals = {{-5.0, 2.0}};
+  s.robots[0].drive.max_wait_s = 100.0;
+  s.robots[1].start = {-2.0, 2.0, std::numbers::pi};
+  s.robots[1].goals = {{-3.0, 2.0}};
+  return s;
+}
+
+scenarios::WalkerSpec standing_walker(const Eigen::Vector2d& at) {
+  scenarios::WalkerSpec w;
+  w.speed_mps = 0.001;
+  w.path = {at - Eigen::Vector2d(0.0, 0.005), at + Eigen::Vector2d(0.0, 0.005)};
+  return w;
+}
+
+TEST(Simulation, WalkersAreSeenHideRobotsAndAreYieldedTo) {
+  auto scenario = facing_pair();
+  const Events clear = run_events(scenario);
+  scenario.world.walkers = {standing_walker({-4.0, 2.0})};
+  const Events blocked = run_events(scenario);
+  const auto ahead = [](const robots::Scan& scan) {
+    return scan.ranges_m[static_cast<std::size_t>(std::lround(-scan.angle_min_rad / scan.angle_increment_rad))];
+  };
+  EXPECT_GT(ahead(clear.scans.front().second), 3.5f);  // B's body at about 3.8 m
+  EXPECT_NEAR(ahead(blocked.scans.front().second), 1.75, 0.05);
+  const auto seen_by_a = [](const Events& e) {
+    return std::count_if(e.detections.begin(), e.detections.end(), [](const Detection& d) { return d.observer == 0; });
+  };
+  EXPECT_GE(seen_by_a(clear), 10);
+  EXPECT_EQ(seen_by_a(blocked), 0);
+
+  // A drives east through where a walker stands: without it A passes, with it A waits in front.
+  auto drive = testing::two_robots_env1(22, 8.0);
+  drive.robots[0].drive.max_wait_s = 100.0;
+  const auto final_x = [](const scenarios::Scenario& s) {
+    const SimWorld world(s);
+    Simulation sim(world, s.seed);
+    Events events;
+    sim.run(events);
+    return sim.true_pose(0).x;
+  };
+  EXPECT_GT(final_x(drive), -3.0);
+  drive.world.walkers = {standing_walker({-4.0, 2.0})};
+  EXPECT_LT(final_x(drive), -4.0 - 0.5);
+}
+
+TEST(Simulation, WalkersFollowTheirLoopsAndRunsReplayIdentically) {
+  auto scenario = testing::two_robots_env1(23, 4.0);
+  scenarios::WalkerSpec walker;
+  walker.speed_mps = 0.5;
+  walker.path = {{-4.0, 1.5}, {-4.0, 2.5}};
+  scenario.world.walkers = {walker};
+  const SimWorld world(scenario);
+  EXPECT_DOUBLE_EQ(world.walker_routes()[0].loop_length_m(), 2.0);
+  const WalkerRoute& route = world.walker_routes()[0];
+  EXPECT_TRUE(route.at(1.5).isApprox(Eigen::Vector2d(-4.0, 2.0)));  // on the way back
+  EXPECT_TRUE(route.at(2.5).isApprox(Eigen::Vector2d(-4.0, 2.0)));  // wrapped: 0.5 m out
+  EXPECT_DOUBLE_EQ(route.advance(1.9, {}, 0.5), 0.1 + 0.05);        // wraps: 1.9 + 0.25 - 2
+  // At s = 0.1 the walker is at (-4, 1.6), walking north: it waits for a robot ahead, not behind.
+  const std::vector<Eigen::Vector2d> ahead{{-4.0, 2.2}}, behind{{-4.0, 1.2}};
+  EXPECT_EQ(route.advance(0.1, ahead, 0.5), 0.1);
+  EXPECT_DOUBLE_EQ(route.advance(0.1, behind, 0.5), 0.35);
+  Simulation sim(world, 23);
+  Transcript live;
+  testing::TempDir dir;
+  {
+    EventLogWriter log(dir.file("events.log"), header_of(scenario, 23));
+    FanOut both({&live, &log});
+    sim.start(both);
+    for (int step = 0; step < 150; ++step) sim.step(both);
+    EXPECT_LT((sim.walker_position(0) - route.at(0.5 * sim.time_s())).norm(), 1e-4);  // no robot in its way
+    EXPECT_GT((sim.walker_position(0) - walker.path.front()).norm(), 0.5);
+    while (sim.step(both)) {
+    }
+    log.close();
+  }
+  Transcript replayed;
+  EventLogReader(dir.file("events.log")).replay(replayed);
+  EXPECT_EQ(live.str(), replayed.str());
+  EXPECT_EQ(live.str(), run_transcript(scenario, 23));
+}
+
 TEST(EventLog, Crc32MatchesTheStandardCheckValue) {
   EXPECT_EQ(crc32("123456789"), 0xCBF43926u);  // the check value of CRC-32/ISO-HDLC
   EXPECT_EQ(crc32(""), 0u);

@@ -80,8 +80,7 @@ TEST(RunPictures, StillsOfAShortRunShowEveryRobotsColour) {
   spec.methods = {localization::MethodId::of<localization::Gmm>()};
   spec.particles = 500;
   eval::Run run(spec);
-  RunPictures pictures(run.scenario(), run.world().map().grid, run.planned_paths(), run.world().unmapped_objects(), run.runner(),
-                       spec.methods.front(), dir.path(), {}, true);
+  RunPictures pictures(run.world(), run.runner(), spec.methods.front(), dir.path(), {}, true);
   run.execute({&pictures});
   pictures.finish();
   for (const char* still : {"summary.png", "first_detection.png"}) {

@@ -245,6 +245,14 @@ void add_panel(render::Scene& scene, const PictureLayout& layout, const RunView&
         1});
     entry("object not in the map");
   }
+  if (!run.walkers.empty()) {
+    if (frame) {
+      scene.add(render::Markers{{mid(16)}, render::MarkerShape::kCircle, kWalkerColor, 11, true, 1});
+    } else {
+      scene.add(render::Polyline{{mid(0), mid(32)}, render::with_alpha(kWalkerColor, 0.6f), 1});
+    }
+    entry(frame ? "person walking (not in the map)" : "walkers' loops");
+  }
   if (filters && frame) {
     scene.add(render::Markers{{mid(16)}, render::MarkerShape::kCircle, kMessage, 8, true, 1});
     scene.add(render::Markers{{mid(16)}, render::MarkerShape::kCircle, darker(kMessage, 0.5f), 9, false, 1});
@@ -334,6 +342,16 @@ render::Scene build_scene(const PictureLayout& layout, const render::MapImage& m
     std::vector<Vec2> vertices;
     for (const auto& p : object) vertices.push_back(vec(p));
     scene.add(render::Polygon{std::move(vertices), kUnmappedColor, darker(kUnmappedColor, 0.7f), 1});
+  }
+  for (const WalkerView& w : run.walkers) {
+    if (frame) {
+      const double r2 = w.radius_m * w.radius_m;
+      scene.add(render::Ellipse{vec(w.position_m), r2, 0.0, r2, 1.0, kWalkerColor, darker(kWalkerColor, 0.6f), 1});
+    } else {
+      std::vector<Vec2> loop;
+      for (const auto& p : w.loop_m) loop.push_back(vec(p));
+      scene.add(render::Polyline{std::move(loop), render::with_alpha(kWalkerColor, 0.6f), 1, true});
+    }
   }
 
   // Under everything else: camera fields of view, planned paths, LiDAR beams.
@@ -428,26 +446,25 @@ render::Scene build_scene(const PictureLayout& layout, const render::MapImage& m
   return scene;
 }
 
-RunPictures::RunPictures(const scenarios::Scenario& scenario, const world::OccupancyGrid& grid,
-                         std::vector<std::vector<Eigen::Vector2d>> paths, std::vector<std::vector<Eigen::Vector2d>> unmapped,
-                         const sim::LocalizationRunner* runner, localization::MethodId method, std::filesystem::path dir,
-                         const FilmOptions& film, bool first_detection)
-    : scenario_(scenario),
-      paths_(std::move(paths)),
-      unmapped_(std::move(unmapped)),
+RunPictures::RunPictures(const sim::SimWorld& world, const sim::LocalizationRunner* runner, localization::MethodId method,
+                         std::filesystem::path dir, const FilmOptions& film, bool first_detection)
+    : world_(world),
+      scenario_(world.scenario()),
+      paths_(world.planned_paths()),
       runner_(runner),
       method_(method),
       dir_(std::move(dir)),
       film_(film),
       first_detection_pending_(first_detection),
-      layout_(PictureLayout::of(grid)),
-      map_(map_image(grid, layout_.map_m)),
-      truth_(scenario.robots.size(), scenario.steps_per_second),
-      pose_(scenario.robots.size()),
-      scan_(scenario.robots.size()),
-      scan_pose_(scenario.robots.size()),
-      has_scan_(scenario.robots.size(), false) {
-  paths_.resize(scenario.robots.size());
+      layout_(PictureLayout::of(world.map().grid)),
+      map_(map_image(world.map().grid, layout_.map_m)),
+      truth_(scenario_.robots.size(), scenario_.steps_per_second),
+      pose_(scenario_.robots.size()),
+      scan_(scenario_.robots.size()),
+      scan_pose_(scenario_.robots.size()),
+      has_scan_(scenario_.robots.size(), false),
+      walker_s_m_(scenario_.world.walkers.size(), 0.0) {
+  paths_.resize(scenario_.robots.size());
   if (film_.frames) {
     std::error_code error;
     std::filesystem::create_directories(dir_ / "frames", error);
@@ -493,6 +510,12 @@ void RunPictures::on_step_end(std::int64_t step) {
     // Frame n at the first step at or after n / fps seconds.
     next_frame_step_ = static_cast<std::int64_t>(std::ceil(frames_ * scenario_.steps_per_second / film_.fps - 1e-9));
   }
+  // The walkers move as in the simulator, from the robots' true positions of this step.
+  std::vector<Eigen::Vector2d> robots_m;
+  for (const auto& pose : pose_) robots_m.push_back(pose.translation());
+  for (std::size_t w = 0; w < walker_s_m_.size(); ++w) {
+    walker_s_m_[w] = world_.walker_routes()[w].advance(walker_s_m_[w], robots_m, 1.0 / scenario_.steps_per_second);
+  }
 }
 
 void RunPictures::finish() {
@@ -513,7 +536,11 @@ RunView RunPictures::view(PictureKind kind, std::string title) {
   v.method = runner_ != nullptr ? method_.name() : std::string_view();
   v.title = std::move(title);
   v.t_s = now_s();
-  v.unmapped = unmapped_;
+  v.unmapped = world_.unmapped_objects();
+  for (std::size_t w = 0; w < scenario_.world.walkers.size(); ++w) {
+    const auto& walker = scenario_.world.walkers[w];
+    v.walkers.push_back({world_.walker_routes()[w].at(walker_s_m_[w]), walker.radius_m, walker.path});
+  }
   for (std::size_t i = 0; i < scenario_.robots.size(); ++i) {
     const auto& spec = scenario_.robots[i];
     const int r = static_cast<int>(i);

@@ -81,7 +81,7 @@ struct RunOutcome {
 };
 
 /// A prepared run: built from its specification (map, filters, source of sensor data), so extra
-/// sinks can look at it (`runner()`, `planned_paths()`) before `execute` streams the events.
+/// sinks can look at it (`runner()`, `world()`) before `execute` streams the events.
 class Run {
  public:
   /// Throws cmcl::InputError for a log that cannot be read or does not match the scenario.
@@ -97,8 +97,6 @@ class Run {
   int particles() const { return particles_; }
   /// The filters and exchanges; null without localization.
   const sim::LocalizationRunner* runner() const { return runner_.get(); }
-  /// Every robot's planned path (A* on its inflated map), as the simulator drives it.
-  std::vector<std::vector<Eigen::Vector2d>> planned_paths() const;
 
   /// Streams the run's events into the filters and `sinks`; `progress(sim_time_s, duration_s)`
   /// is called once per simulated second of a live run. One outcome per method of the spec (one

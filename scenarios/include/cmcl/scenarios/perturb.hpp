@@ -4,6 +4,7 @@
 /// sensors change; starts, goals, seeds and the filters stay.
 
 #include "cmcl/scenarios/scenario.hpp"
+#include "cmcl/world/occupancy_grid.hpp"
 
 #include <string>
 #include <vector>
@@ -22,13 +23,17 @@ struct PerturbProfile {
   double camera_miss_probability = 0.0;
   double camera_false_detection_rate_hz = 0.0;
   std::array<double, 3> odometry_scale_error{0.0, 0.0, 0.0};
+  int walkers = 0;    ///< people, each walking back and forth on a shortest path
+  WalkerSpec walker;  ///< their radius and speed
 };
 
 /// The profiles by name: "realistic".
 const std::vector<PerturbProfile>& perturb_profiles();
 
 /// `scenario` with the profile's conditions; the clutter count as given (the caller lowers it
-/// where the boxes do not fit).
-Scenario perturbed(const Scenario& scenario, const PerturbProfile& profile);
+/// where the boxes do not fit). Each walker walks to and fro between two points of `grid` 4 to
+/// 15 m apart by the shortest path at its radius plus 0.1 m (its turns to the centimetre), starting at least 1 m from every
+/// robot's start; the points come from the stream "perturb/walkers" of the scenario seed.
+Scenario perturbed(const Scenario& scenario, const PerturbProfile& profile, const world::OccupancyGrid& grid);
 
 }  // namespace cmcl::scenarios

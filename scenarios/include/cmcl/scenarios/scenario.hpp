@@ -91,10 +91,20 @@ struct ClutterSpec {
   bool operator==(const ClutterSpec&) const = default;
 };
 
+/// A person walking a closed loop through `path` (back to its first point) at constant speed,
+/// from its first point at t = 0; seen by the LiDAR, blocking the camera, yielded to by robots.
+struct WalkerSpec {
+  double radius_m = 0.25;
+  double speed_mps = 1.0;
+  std::vector<Eigen::Vector2d> path;  ///< at least two points, m
+  bool operator==(const WalkerSpec&) const = default;
+};
+
 /// What the simulator builds beyond the map; never what the filters see.
 struct WorldSpec {
   std::vector<std::vector<Eigen::Vector2d>> objects;  ///< unmapped convex polygons, 3 to 8 vertices, m
   ClutterSpec clutter;
+  std::vector<WalkerSpec> walkers;
   double wall_offset_sigma_m = 0.0;  ///< construction error: each shape of a cmcl-world map moved by N(0, sigma^2) per axis
   bool operator==(const WorldSpec&) const = default;
 };

@@ -7,6 +7,7 @@
 #include "cmcl/robots/robot_body.hpp"
 #include "cmcl/scenarios/scenario.hpp"
 #include "cmcl/sim/events.hpp"
+#include "cmcl/sim/walker_route.hpp"
 #include "cmcl/world/map.hpp"
 #include "cmcl/world/planner.hpp"
 
@@ -39,6 +40,8 @@ class SimWorld {
   /// The map's shapes as built, each moved by the scenario's construction error (stream
   /// "world/walls" of the scenario seed); nothing when there is none.
   const std::optional<world::VectorWorld>& displaced_walls() const { return displaced_; }
+  /// The scenario's walkers' loops, in its order.
+  const std::vector<WalkerRoute>& walker_routes() const { return walker_routes_; }
 
  private:
   void place_clutter();
@@ -48,6 +51,7 @@ class SimWorld {
   std::shared_ptr<const world::Map> map_;
   std::vector<std::vector<Eigen::Vector2d>> unmapped_;
   std::optional<world::VectorWorld> displaced_;
+  std::vector<WalkerRoute> walker_routes_;
   mutable std::map<double, std::unique_ptr<world::Traversability>> spaces_;
 };
 
@@ -73,6 +77,8 @@ class Simulation {
   localization::Pose2 true_pose(int robot) const { return robots_[static_cast<std::size_t>(robot)].body.pose(); }
   const robots::PathFollower& follower(int robot) const { return robots_[static_cast<std::size_t>(robot)].follower; }
   const b2World& physics() const { return *physics_; }
+  /// Where walker `i` is now, as the physics has it.
+  Eigen::Vector2d walker_position(std::size_t i) const;
 
  private:
   struct RobotState {
@@ -90,6 +96,8 @@ class Simulation {
   const SimWorld& world_;
   std::unique_ptr<b2World> physics_;
   std::vector<RobotState> robots_;
+  std::vector<b2Body*> walkers_;    ///< kinematic discs, driven along SimWorld::walker_routes
+  std::vector<double> walker_s_m_;  ///< each walker's arc length along its loop
   std::int64_t step_ = 0;
   std::int64_t last_step_ = 0;
 };

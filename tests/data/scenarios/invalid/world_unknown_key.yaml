@@ -1,10 +1,10 @@
-# expect: world.walkers: unknown key
+# expect: world.crowd: unknown key
 format: cmcl-scenario
 version: 1
 environment: env1
 seed: 7
 duration_s: 120
-world: {walkers: []}
+world: {crowd: []}
 robots:
   - name: A
     start: [-12, 3.5, 0]

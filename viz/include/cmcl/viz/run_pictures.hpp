@@ -33,6 +33,8 @@ render::Color robot_color(std::size_t i);
 
 /// Fill of the objects the simulator has and the map lacks (amber, apart from every robot colour).
 inline constexpr render::Color kUnmappedColor = render::rgba8(240, 180, 0);
+/// Walkers, not in the map either.
+inline constexpr render::Color kWalkerColor = render::rgba8(214, 39, 40);
 
 /// The cells of `grid` inside `shown_m` (a rectangle whose edges lie on cell edges, e.g. a
 /// `PictureLayout::map_m`) as an image layer: free white, occupied black, unknown grey, values 1 to
@@ -89,6 +91,13 @@ enum class PictureKind {
   kSummary,  ///< the whole run: trajectories, every detection as a marker, final particles
 };
 
+/// A person of the simulated world: a disc where it is (frames), its loop (summary).
+struct WalkerView {
+  Eigen::Vector2d position_m = Eigen::Vector2d::Zero();
+  double radius_m = 0.0;
+  std::span<const Eigen::Vector2d> loop_m;
+};
+
 /// A run's state at one moment, as the scene builder reads it.
 struct RunView {
   PictureKind kind = PictureKind::kFrame;
@@ -98,6 +107,7 @@ struct RunView {
   double t_s = 0.0;
   std::vector<RobotView> robots;
   std::span<const std::vector<Eigen::Vector2d>> unmapped;  ///< objects not in the map, in their own colour
+  std::vector<WalkerView> walkers;
   std::span<const DetectionMark> detections;               ///< drawn as rays (frame) or markers (summary)
   std::size_t detection_count = 0;                         ///< detections so far, for the HUD
   const localization::ExchangeMessage* message = nullptr;  ///< drawn with its sending time `message_sent_s`
@@ -127,14 +137,13 @@ struct FilmOptions {
 /// beyond the one first_detection still.
 class RunPictures final : public sim::EventSink {
  public:
-  /// `paths` are the robots' planned paths, `unmapped` the objects the simulator has beyond the
-  /// map (sim::SimWorld::unmapped_objects); `runner` gives particles, estimates and messages (null
-  /// in `cmcl sim`); `method` is the exchange method (unused in `cmcl sim`). With
+  /// `world` gives the scenario, the map, the robots' planned paths, the unmapped objects and the
+  /// walkers; `runner` gives particles, estimates and messages (null in `cmcl sim`); `method` is
+  /// the exchange method (unused in `cmcl sim`). With
   /// `first_detection`, DIR/first_detection.png is drawn at the first message sent (for mcl, at the
   /// first detection). Throws std::runtime_error when the video or the frames folder cannot be made.
-  RunPictures(const scenarios::Scenario& scenario, const world::OccupancyGrid& grid, std::vector<std::vector<Eigen::Vector2d>> paths,
-              std::vector<std::vector<Eigen::Vector2d>> unmapped, const sim::LocalizationRunner* runner, localization::MethodId method,
-              std::filesystem::path dir, const FilmOptions& film, bool first_detection);
+  RunPictures(const sim::SimWorld& world, const sim::LocalizationRunner* runner, localization::MethodId method, std::filesystem::path dir,
+              const FilmOptions& film, bool first_detection);
   ~RunPictures() override;
   RunPictures(const RunPictures&) = delete;
   RunPictures& operator=(const RunPictures&) = delete;
@@ -159,9 +168,9 @@ class RunPictures final : public sim::EventSink {
   void take_frame();
   double now_s() const;
 
+  const sim::SimWorld& world_;
   const scenarios::Scenario& scenario_;
   std::vector<std::vector<Eigen::Vector2d>> paths_;
-  std::vector<std::vector<Eigen::Vector2d>> unmapped_;
   const sim::LocalizationRunner* runner_;
   localization::MethodId method_;
   std::filesystem::path dir_;
@@ -179,6 +188,7 @@ class RunPictures final : public sim::EventSink {
   std::vector<robots::Scan> scan_;              ///< latest scan per robot
   std::vector<localization::Pose2> scan_pose_;  ///< true pose at that scan
   std::vector<bool> has_scan_;
+  std::vector<double> walker_s_m_;         ///< each walker's arc length, advanced as sim::Simulation does
   std::vector<DetectionMark> detections_;  ///< every detection so far
   std::vector<DetectionMark> recent_;      ///< those a frame shows
   std::int64_t step_ = 0;
