@@ -102,7 +102,27 @@ int generate(const std::vector<std::string>& argv) {
       ->type_name("M")
       ->check(CLI::PositiveNumber);
   command->add_option("--goals", config.goals, "goals per robot (default 1)")->type_name("K")->check(CLI::Range(1, 20));
+  std::vector<double> start_box;
+  command->add_option("--start-box", start_box, "A starts inside this box, m (e.g. one room)")
+      ->type_name("XMIN,YMIN,XMAX,YMAX")
+      ->delimiter(',')
+      ->expected(4);
+  command->add_option("--group", config.group, "the scenarios' results group (their environment column in the tables)")
+      ->type_name("NAME")
+      ->check(
+          [](const std::string& v) {
+            return scenarios::is_name(v) ? std::string() : "expected letters, digits, '_' or '-', got '" + v + "'";
+          },
+          "");
   return command.run(argv, [&] {
+    if (!start_box.empty()) {
+      if (!(start_box[0] < start_box[2] && start_box[1] < start_box[3])) {
+        std::string given;
+        for (const double v : start_box) given += (given.empty() ? "" : ",") + std::to_string(v);
+        throw cmcl::InputError(given, "--start-box", "expected XMIN < XMAX and YMIN < YMAX");
+      }
+      config.start_box = std::array<double, 4>{start_box[0], start_box[1], start_box[2], start_box[3]};
+    }
     // A map path is written relative to the output folder, so the files keep working beside it.
     config.environment = env;
     const std::string resolved = world::resolve_map_path(env);
@@ -136,12 +156,15 @@ int perturb(const std::vector<std::string>& argv) {
                   "index.yaml) to DST, in the same relative paths, with DST/index.yaml: the profile's clutter and\n"
                   "walkers in the simulated world and its LiDAR, camera and odometry faults on every robot; starts, goals,\n"
                   "seeds and the filters unchanged (docs/scenario-format.md, \"Perturbed copies\"). Profiles:\n"
-                  "realistic.");
+                  "realistic, lab.");
   std::string profile_name, src;
   std::filesystem::path dir;
   std::vector<std::string> names;
   for (const auto& p : scenarios::perturb_profiles()) names.push_back(p.name);
-  command->add_option("--profile", profile_name, "the conditions: realistic")->type_name("P")->required()->check(CLI::IsMember(names));
+  command->add_option("--profile", profile_name, "the conditions: realistic or lab")
+      ->type_name("P")
+      ->required()
+      ->check(CLI::IsMember(names));
   command->add_option("SRC", src, "paper, a folder of scenario files or an index.yaml")->type_name("")->required();
   command.add_output_dir(dir);
   return command.run(argv, [&] {

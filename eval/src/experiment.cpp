@@ -51,7 +51,8 @@ std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, co
   for (const auto& file : files) {
     const scenarios::Scenario s = scenarios::load_scenario(file);
     // A CSV field and a table cell: a map's file name keeps only the characters of names.
-    const std::string environment = s.environment == "env1" || s.environment == "env2" || s.environment == "env3"
+    const std::string environment = !s.group.empty() ? s.group
+                                    : s.environment == "env1" || s.environment == "env2" || s.environment == "env3"
                                         ? s.environment
                                         : scenarios::to_name(fs::path(s.map_path).stem().string());
     if (quick && !environments_seen.insert(environment).second) continue;

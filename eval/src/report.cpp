@@ -16,19 +16,20 @@
 namespace cmcl::eval {
 namespace {
 
-/// Paper Table III (simulated environments): success rate % and convergence time s.
+/// Paper Table III: success rate % and convergence time s; env3_real is its Env3 (real) column,
+/// the group of scenarios/suites/env3_real.
 struct PaperCell {
   double success_pct;
   double convergence_s;  ///< NaN where the paper has none
 };
 const std::map<std::string, std::map<std::string, PaperCell>> kPaperTable = {
-    {"mcl", {{"env1", {17.8, 11.2}}, {"env2", {16.7, 7.8}}, {"env3", {0.0, NAN}}}},
-    {"thinning", {{"env1", {51.1, 32.4}}, {"env2", {90.0, 24.5}}, {"env3", {100.0, 45.6}}}},
-    {"naive", {{"env1", {51.1, 29.7}}, {"env2", {90.0, 24.6}}, {"env3", {90.0, 53.1}}}},
-    {"fox", {{"env1", {46.7, 34.8}}, {"env2", {76.7, 17.4}}, {"env3", {10.0, 91.1}}}},
-    {"prorok", {{"env1", {40.0, 43.3}}, {"env2", {93.3, 18.3}}, {"env3", {95.0, 41.0}}}},
-    {"kmeans", {{"env1", {33.3, 51.9}}, {"env2", {70.0, 16.5}}, {"env3", {0.0, NAN}}}},
-    {"compresspp", {{"env1", {60.0, 34.2}}, {"env2", {100.0, 23.1}}, {"env3", {100.0, 47.9}}}},
+    {"mcl", {{"env1", {17.8, 11.2}}, {"env2", {16.7, 7.8}}, {"env3", {0.0, NAN}}, {"env3_real", {0.0, NAN}}}},
+    {"thinning", {{"env1", {51.1, 32.4}}, {"env2", {90.0, 24.5}}, {"env3", {100.0, 45.6}}, {"env3_real", {70.6, 43.8}}}},
+    {"naive", {{"env1", {51.1, 29.7}}, {"env2", {90.0, 24.6}}, {"env3", {90.0, 53.1}}, {"env3_real", {76.5, 38.2}}}},
+    {"fox", {{"env1", {46.7, 34.8}}, {"env2", {76.7, 17.4}}, {"env3", {10.0, 91.1}}, {"env3_real", {5.9, 39.5}}}},
+    {"prorok", {{"env1", {40.0, 43.3}}, {"env2", {93.3, 18.3}}, {"env3", {95.0, 41.0}}, {"env3_real", {17.6, 27.5}}}},
+    {"kmeans", {{"env1", {33.3, 51.9}}, {"env2", {70.0, 16.5}}, {"env3", {0.0, NAN}}, {"env3_real", {5.9, 39.9}}}},
+    {"compresspp", {{"env1", {60.0, 34.2}}, {"env2", {100.0, 23.1}}, {"env3", {100.0, 47.9}}, {"env3_real", {88.2, 41.2}}}},
 };
 /// Paper's message sizes for 10000 particles, bytes (Sec. VI-B).
 const std::map<std::string, std::string> kPaperBytes = {{"naive", "120 kB"}, {"thinning", "-"},   {"fox", "about 1 kB"},

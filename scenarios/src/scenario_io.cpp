@@ -393,6 +393,9 @@ LoadedScenario read_scenario(const YamlNode& root, const std::string& file, cons
                            "', which is not letters, digits, '_' or '-': give a name: or rename the file");
     }
   }
+  if (const auto group = root.find("group"); group && !is_name(s.group)) {
+    group->fail("expected a name of letters, digits, '_' or '-', got '" + s.group + "'");
+  }
   if (s.steps_per_second % kSampleRateHz != 0) {
     const auto at = root.find("steps_per_second");
     const std::string problem = "expected a multiple of " + std::to_string(kSampleRateHz) + " (the metrics sample every robot at " +
@@ -613,6 +616,7 @@ void save_scenario(const Scenario& scenario, const std::string& path) { write_fi
 std::uint64_t scenario_fingerprint(const Scenario& scenario) {
   Scenario simulated = scenario;
   simulated.name.clear();
+  simulated.group.clear();
   simulated.particles = 0;
   simulated.observation = {};
   std::uint64_t hash = 14695981039346656037ull;

@@ -245,6 +245,7 @@ struct ScenarioFields {
     v.constant("format", "cmcl-scenario");
     v.constant("version", 1);
     v.text("name", s.name, Presence::kOmittedAtDefault);
+    v.text("group", s.group, Presence::kOmittedAtDefault);
     v.text("environment", s.environment, Presence::kRequired);
     v.seed("seed", s.seed);
     v.number("duration_s", s.duration_s, kPositive, Presence::kRequired);

@@ -107,6 +107,10 @@ std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& confi
     for (int attempt = 0; attempt < config.max_attempts && !found; ++attempt) {
       // Robot A: random start, random goal, shortest path.
       const Eigen::Vector2d a_start = rounded(world::sample_passable(space, [&] { return rng.uniform01(); }));
+      if (const auto& box = config.start_box;
+          box && (a_start.x() < (*box)[0] || a_start.y() < (*box)[1] || a_start.x() > (*box)[2] || a_start.y() > (*box)[3])) {
+        continue;
+      }
       std::vector<Eigen::Vector2d> a_goals, b_goals;
       const auto a_leg = random_tour(space, a_start, config.min_path_m, config.goals, rng, a_goals);
       if (!a_leg) continue;
@@ -128,6 +132,7 @@ std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& confi
 
       scenarios::Scenario s;
       s.name = prefix + "_" + (index < 10 ? "0" : "") + std::to_string(index);
+      s.group = config.group;
       s.environment = config.environment;
       s.map_path = map_path;
       s.seed = Rng::stream(config.seed, "scenario seed", static_cast<std::uint64_t>(index))() >> 32;

@@ -115,5 +115,30 @@ TEST(ScenarioCommand, PerturbWritesHarderCopiesThatLoad) {
   EXPECT_EQ(run_cmcl("scenario perturb --profile gentle " + src.file("index.yaml") + " -o " + out.path().string()).exit_code, 2);
 }
 
+/// The bundled Env3 (real) suite: 17 valid runs in Env3's west room, built as the lab was.
+TEST(ScenarioCommand, TheEnv3RealSuiteHasSeventeenLabRuns) {
+  const std::filesystem::path suite = std::filesystem::path(CMCL_SOURCE_DIR) / "scenarios/suites/env3_real";
+  int runs = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(suite)) {
+    if (entry.path().filename() == "index.yaml") continue;
+    const auto r = run_cmcl("scenario check " + entry.path().string());
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const auto s = scenarios::load_scenario(entry.path().string());
+    EXPECT_EQ(s.group, "env3_real");
+    EXPECT_EQ(s.environment, "env3");
+    EXPECT_GT(s.world.clutter.count, 0);
+    EXPECT_EQ(s.world.wall_offset_sigma_m, 0.03);
+    EXPECT_EQ(s.robots[0].filter_init, scenarios::FilterInit::kTracking);
+    EXPECT_EQ(s.robots[1].filter_init, scenarios::FilterInit::kDelocalized);
+    for (const auto& robot : s.robots) {
+      ASSERT_EQ(robot.lidar.blocked_sectors.size(), 1u);  // 60 degrees of 360: the paper's 300-degree LiDAR
+      const auto& sector = robot.lidar.blocked_sectors[0];
+      EXPECT_EQ(std::fmod(sector.to_deg - sector.from_deg + 360.0, 360.0), 60.0);
+    }
+    ++runs;
+  }
+  EXPECT_EQ(runs, 17);
+}
+
 }  // namespace
 }  // namespace cmcl::apps

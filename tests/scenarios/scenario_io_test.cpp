@@ -264,6 +264,7 @@ TEST(ScenarioIo, MapPathsAreRelativeToTheScenarioFile) {
 Scenario unusual_scenario() {
   Scenario s;
   s.name = "round_trip";
+  s.group = "lab-runs";
   s.environment = "env1";
   s.map_path = world::resolve_map_path("env1");
   s.seed = 9007199254740993u;  // 2^53 + 1: not a double

@@ -16,6 +16,7 @@ struct PerturbProfile {
   std::string name;
   ClutterSpec clutter;               ///< its count is the most boxes; fewer where the free space holds fewer
   double wall_offset_sigma_m = 0.0;  ///< on cmcl-world maps only
+  std::vector<robots::AngleSector> lidar_blocked_sectors;
   double lidar_noise_rel = 0.0;
   double lidar_dropout_probability = 0.0;
   double lidar_max_range_probability = 0.0;
@@ -27,7 +28,7 @@ struct PerturbProfile {
   WalkerSpec walker;  ///< their radius and speed
 };
 
-/// The profiles by name: "realistic".
+/// The profiles by name: "realistic", "lab".
 const std::vector<PerturbProfile>& perturb_profiles();
 
 /// `scenario` with the profile's conditions; the clutter count as given (the caller lowers it

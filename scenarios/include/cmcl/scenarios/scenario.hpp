@@ -112,6 +112,7 @@ struct WorldSpec {
 struct Scenario {
   std::string file;  ///< where it was loaded from ("" when built in code)
   std::string name;
+  std::string group;        ///< the results' environment column ("" : the environment's)
   std::string environment;  ///< as written: env1, env2, env3 or a map path
   std::string map_path;     ///< resolved path of the map file
   std::uint64_t seed = 0;

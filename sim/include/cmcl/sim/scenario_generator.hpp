@@ -5,7 +5,9 @@
 
 #include "cmcl/scenarios/scenario.hpp"
 
+#include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,9 @@ struct GeneratorConfig {
   double b_path_gap_m = 0.7;   ///< B's start this far from A's path, so B does not block it
   int min_detections = 3;      ///< kept only if A detects B at least this often
   int max_attempts = 400;      ///< candidates tried per scenario before giving up
+  /// A starts inside [xmin, ymin, xmax, ymax] m, e.g. one room of a map; empty: anywhere.
+  std::optional<std::array<double, 4>> start_box;
+  std::string group;  ///< the scenarios' results group (Scenario::group)
 };
 
 /// Generates `count` scenarios; throws std::runtime_error when a scenario cannot be found in

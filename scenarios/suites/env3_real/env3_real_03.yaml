@@ -1,0 +1,30 @@
+format: cmcl-scenario
+version: 1
+name: env3_real_03
+group: env3_real
+environment: env3
+seed: 2980769255
+duration_s: 102
+steps_per_second: 60
+world: {clutter: {count: 4, size_min_m: 0.2, size_max_m: 0.4, clearance_m: 0.4}, wall_offset_sigma_m: 0.03}
+robots:
+  - name: A
+    start: [-2.172, 1.782, -0.8813000000000001]
+    goals: [[2.22, -1.6280000000000001], [-2.65, -2.3040000000000003], [0.389, -2.541]]
+    filter: tracking
+    tracking_sigma: [0.1, 0.1, 0.05]
+    body: {length_m: 0.32, width_m: 0.24, mass_kg: 3.3, max_speed_mps: 0.8, max_accel_mps2: 1, max_omega_radps: 2, max_alpha_radps2: 4}
+    drive: {cruise_speed_mps: 0.4, lookahead_m: 0.5, goal_tolerance_m: 0.15, heading_gain: 2, yield_distance_m: 0.9, yield_half_angle_rad: 0.8, max_wait_s: 4, clearance_m: 0.25}
+    lidar: {beams: 667, fov_deg: 360, range_max_m: 12, rate_hz: 6, noise_m: 0.01, noise_rel: 0.01, blocked_sectors_deg: [[330, 30]], dropout_probability: 0.02, max_range_probability: 0.01, short_return_probability: 0.03}
+    camera: {enabled: true, fov_deg: 102, range_max_m: 10, rate_hz: 5, sigma_range_rel: 0.05, sigma_bearing_rad: 0.03, miss_probability: 0.1, false_detection_rate_hz: 0.05}
+    odometry: {alpha: [0.02, 0.02, 0.03], scale_error: [0.02, -0.02, 0.03]}
+  - name: B
+    start: [1.8820000000000001, -2.616, 0.7024]
+    goals: [[-2.625, 1.195], [-1.165, -1.6440000000000001], [-1.437, 1.838]]
+    filter: delocalized
+    tracking_sigma: [0.1, 0.1, 0.05]
+    body: {length_m: 0.32, width_m: 0.24, mass_kg: 3.3, max_speed_mps: 0.8, max_accel_mps2: 1, max_omega_radps: 2, max_alpha_radps2: 4}
+    drive: {cruise_speed_mps: 0.4, lookahead_m: 0.5, goal_tolerance_m: 0.15, heading_gain: 2, yield_distance_m: 0.9, yield_half_angle_rad: 0.8, max_wait_s: 4, clearance_m: 0.25}
+    lidar: {beams: 667, fov_deg: 360, range_max_m: 12, rate_hz: 6, noise_m: 0.01, noise_rel: 0.01, blocked_sectors_deg: [[330, 30]], dropout_probability: 0.02, max_range_probability: 0.01, short_return_probability: 0.03}
+    camera: {enabled: false, fov_deg: 102, range_max_m: 10, rate_hz: 5, sigma_range_rel: 0.05, sigma_bearing_rad: 0.03, miss_probability: 0.1, false_detection_rate_hz: 0.05}
+    odometry: {alpha: [0.02, 0.02, 0.03], scale_error: [0.02, -0.02, 0.03]}

@@ -1,0 +1,30 @@
+format: cmcl-scenario
+version: 1
+name: env3_real_16
+group: env3_real
+environment: env3
+seed: 1886496655
+duration_s: 78
+steps_per_second: 60
+world: {clutter: {count: 4, size_min_m: 0.2, size_max_m: 0.4, clearance_m: 0.4}, wall_offset_sigma_m: 0.03}
+robots:
+  - name: A
+    start: [-0.886, -0.59, -0.5209]
+    goals: [[2.302, -2.136], [0.029, -0.209], [1.9140000000000001, -2.82]]
+    filter: tracking
+    tracking_sigma: [0.1, 0.1, 0.05]
+    body: {length_m: 0.32, width_m: 0.24, mass_kg: 3.3, max_speed_mps: 0.8, max_accel_mps2: 1, max_omega_radps: 2, max_alpha_radps2: 4}
+    drive: {cruise_speed_mps: 0.4, lookahead_m: 0.5, goal_tolerance_m: 0.15, heading_gain: 2, yield_distance_m: 0.9, yield_half_angle_rad: 0.8, max_wait_s: 4, clearance_m: 0.25}
+    lidar: {beams: 667, fov_deg: 360, range_max_m: 12, rate_hz: 6, noise_m: 0.01, noise_rel: 0.01, blocked_sectors_deg: [[330, 30]], dropout_probability: 0.02, max_range_probability: 0.01, short_return_probability: 0.03}
+    camera: {enabled: true, fov_deg: 102, range_max_m: 10, rate_hz: 5, sigma_range_rel: 0.05, sigma_bearing_rad: 0.03, miss_probability: 0.1, false_detection_rate_hz: 0.05}
+    odometry: {alpha: [0.02, 0.02, 0.03], scale_error: [0.02, -0.02, 0.03]}
+  - name: B
+    start: [1.729, 0.20800000000000002, 2.2404]
+    goals: [[-2.199, -0.982], [2.747, 1.708], [-0.001, 0.512]]
+    filter: delocalized
+    tracking_sigma: [0.1, 0.1, 0.05]
+    body: {length_m: 0.32, width_m: 0.24, mass_kg: 3.3, max_speed_mps: 0.8, max_accel_mps2: 1, max_omega_radps: 2, max_alpha_radps2: 4}
+    drive: {cruise_speed_mps: 0.4, lookahead_m: 0.5, goal_tolerance_m: 0.15, heading_gain: 2, yield_distance_m: 0.9, yield_half_angle_rad: 0.8, max_wait_s: 4, clearance_m: 0.25}
+    lidar: {beams: 667, fov_deg: 360, range_max_m: 12, rate_hz: 6, noise_m: 0.01, noise_rel: 0.01, blocked_sectors_deg: [[330, 30]], dropout_probability: 0.02, max_range_probability: 0.01, short_return_probability: 0.03}
+    camera: {enabled: false, fov_deg: 102, range_max_m: 10, rate_hz: 5, sigma_range_rel: 0.05, sigma_bearing_rad: 0.03, miss_probability: 0.1, false_detection_rate_hz: 0.05}
+    odometry: {alpha: [0.02, 0.02, 0.03], scale_error: [0.02, -0.02, 0.03]}

@@ -1,0 +1,53 @@
+#include "cmcl/sim/scenario_generator.hpp"
+
+#include "cmcl/scenarios/scenario_io.hpp"
+
+#include <gtest/gtest.h>
+
+namespace cmcl::sim {
+namespace {
+
+/// Env3's west room, as scenarios/suites/env3_real uses it.
+constexpr std::array<double, 4> kWestRoom{-2.975, -3.475, 3.025, 2.525};
+
+GeneratorConfig west_room(std::uint64_t seed) {
+  GeneratorConfig config;
+  config.environment = "env3";
+  config.count = 3;
+  config.seed = seed;
+  config.goals = 2;
+  config.min_path_m = 3.0;
+  config.start_box = kWestRoom;
+  config.group = "west";
+  return config;
+}
+
+bool inside(const Eigen::Vector2d& p, const std::array<double, 4>& box) {
+  return p.x() >= box[0] && p.y() >= box[1] && p.x() <= box[2] && p.y() <= box[3];
+}
+
+TEST(ScenarioGenerator, StartBoxKeepsTheRunsInOneRoomAndTheSeedDecides) {
+  const auto scenarios = generate_scenarios(west_room(5));
+  ASSERT_EQ(scenarios.size(), 3u);
+  for (const auto& s : scenarios) {
+    EXPECT_EQ(s.group, "west");
+    ASSERT_EQ(s.robots.size(), 2u);
+    EXPECT_EQ(s.robots[0].filter_init, scenarios::FilterInit::kTracking);
+    EXPECT_EQ(s.robots[1].filter_init, scenarios::FilterInit::kDelocalized);
+    // The rooms have no doors: every start and goal of both robots is in the west room.
+    for (const auto& robot : s.robots) {
+      EXPECT_TRUE(inside(robot.start.translation(), kWestRoom)) << s.name;
+      for (const auto& goal : robot.goals) EXPECT_TRUE(inside(goal, kWestRoom)) << s.name;
+    }
+    // What is written reads back as the same scenario.
+    EXPECT_EQ(scenarios::write_scenario(scenarios::load_scenario_string(scenarios::write_scenario(s), "s.yaml", "")),
+              scenarios::write_scenario(s));
+  }
+  const auto again = generate_scenarios(west_room(5));
+  for (std::size_t i = 0; i < scenarios.size(); ++i)
+    EXPECT_EQ(scenarios::write_scenario(again[i]), scenarios::write_scenario(scenarios[i]));
+  EXPECT_NE(scenarios::write_scenario(generate_scenarios(west_room(6))[0]), scenarios::write_scenario(scenarios[0]));
+}
+
+}  // namespace
+}  // namespace cmcl::sim
