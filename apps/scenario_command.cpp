@@ -102,6 +102,13 @@ int generate(const std::vector<std::string>& argv) {
       ->type_name("M")
       ->check(CLI::PositiveNumber);
   command->add_option("--goals", config.goals, "goals per robot (default 1)")->type_name("K")->check(CLI::Range(1, 20));
+  std::string observer = "tracking";
+  command->add_option("--observer", observer, "how A's filter starts: tracking (default) or global")
+      ->type_name("F")
+      ->check(CLI::IsMember({"tracking", "global"}));
+  command->add_option("--min-modes", config.min_modes, "keep candidates where A's belief has at least K modes when it first sees B")
+      ->type_name("K")
+      ->check(CLI::Range(1, 100));
   std::vector<double> start_box;
   command->add_option("--start-box", start_box, "A starts inside this box, m (e.g. one room)")
       ->type_name("XMIN,YMIN,XMAX,YMAX")
@@ -115,6 +122,7 @@ int generate(const std::vector<std::string>& argv) {
           },
           "");
   return command.run(argv, [&] {
+    config.observer_filter = observer == "global" ? scenarios::FilterInit::kGlobal : scenarios::FilterInit::kTracking;
     if (!start_box.empty()) {
       if (!(start_box[0] < start_box[2] && start_box[1] < start_box[3])) {
         std::string given;

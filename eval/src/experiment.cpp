@@ -19,7 +19,9 @@ namespace fs = std::filesystem;
 std::string EvaluationTask::key() const { return scenario + "__" + std::string(method.name()) + "__r" + std::to_string(repeat); }
 
 std::vector<std::string> suite_files(const std::string& suite, const std::string& paper_suite_dir) {
-  const fs::path root = suite == "paper" ? fs::path(paper_suite_dir) : fs::path(suite);
+  fs::path root = suite == "paper" ? fs::path(paper_suite_dir) : fs::path(suite);
+  // A folder with an index lists its scenarios there (beside them may lie maps).
+  if (fs::is_directory(root) && fs::is_regular_file(root / "index.yaml")) root /= "index.yaml";
   std::vector<std::string> files;
   if (fs::is_regular_file(root)) {
     // An index file: "scenarios:" then "  - relative/path.yaml" lines.

@@ -78,6 +78,7 @@ const SummaryField kSummaryFields[] = {
     CMCL_FIELD("exchanges_sent", exchanges_sent, parse_count),
     CMCL_FIELD("bytes_sent", bytes_sent, parse_count),
     CMCL_FIELD("delocalized_at_s", delocalized_at_s, parse_optional),
+    CMCL_FIELD("first_sender_modes", first_sender_modes, parse_optional),
     CMCL_FIELD("within_per_second", within_per_second, parse_curve),
 };
 #undef CMCL_FIELD
@@ -95,7 +96,10 @@ RobotSummary summarize_robot(const sim::LocalizationRunner& runner, const scenar
   s.received_message = first.has_value();
   s.metrics = compute_metrics(samples, first.value_or(0.0));
   for (const auto& e : runner.exchanges(method)) {
-    if (e.receiver == robot && e.delivered_s) ++s.exchanges, s.bytes_total += e.bytes;
+    if (e.receiver == robot && e.delivered_s) {
+      if (s.exchanges == 0) s.first_sender_modes = e.sender_shape.modes;
+      ++s.exchanges, s.bytes_total += e.bytes;
+    }
     if (e.sender == robot) ++s.exchanges_sent, s.bytes_sent += e.bytes;
   }
   if (runner.delocalized_at_s(robot) >= 0.0) s.delocalized_at_s = runner.delocalized_at_s(robot);

@@ -1,5 +1,8 @@
 #include "cmcl/sim/scenario_generator.hpp"
 
+#include "cmcl/localization/estimate.hpp"
+#include "cmcl/scenarios/scenario_io.hpp"
+#include "cmcl/sim/localization_runner.hpp"
 #include "cmcl/sim/simulation.hpp"
 #include "cmcl/world/box2d_geometry.hpp"
 
@@ -20,6 +23,34 @@ class DetectionCounter final : public EventSink {
   void on_detection(std::int64_t, const Detection& d) override { count += d.observer == 0 && d.target == 1; }
   int count = 0;
 };
+
+/// A's belief when it first detects B, in a run with the scenario seed: single-robot MCL, which is
+/// every method's A up to then (nothing has reached A). Nothing when A never detects B.
+struct FirstSighting {
+  localization::BeliefShape shape;
+  double weight_near_truth = 0.0;  ///< within 1 m of A's true position
+};
+std::optional<FirstSighting> observer_at_first_detection(const SimWorld& world, const localization::LocalizationMap& map) {
+  const scenarios::Scenario& s = world.scenario();
+  RunnerConfig config;
+  config.filter.particles = scenarios::particle_count(s);
+  config.filter.beam.z_rand = s.observation.z_rand;
+  LocalizationRunner runner(s, map, config, s.seed);
+  Simulation sim(world, s.seed);
+  DetectionCounter counter;
+  FanOut both({&runner, &counter});
+  sim.start(both);
+  while (counter.count == 0 && sim.step(both)) {
+  }
+  if (counter.count == 0) return std::nullopt;
+  const localization::ParticleSet& particles = runner.filter(0).particles();
+  FirstSighting out{localization::belief_shape(particles), 0.0};
+  const Eigen::Vector2d truth = sim.true_pose(0).translation();
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    if ((Eigen::Vector2d(particles.x[i], particles.y[i]) - truth).norm() <= 1.0) out.weight_near_truth += particles.weight[i];
+  }
+  return out;
+}
 
 /// Point and direction at arc length `s` of a polyline.
 std::pair<Eigen::Vector2d, double> along(const std::vector<Eigen::Vector2d>& path, double s) {
@@ -95,6 +126,8 @@ std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& confi
   const scenarios::RobotSpec defaults;
   const world::Traversability space(map->grid, defaults.drive.clearance_m);
   if (space.passable_cells().empty()) throw std::runtime_error(map_path + ": no free space with the robots' clearance");
+  std::optional<localization::LocalizationMap> filter_map;
+  if (config.min_modes > 0) filter_map.emplace(make_localization_map(map->grid));
   b2World statics(b2Vec2(0, 0));
   world::add_static_geometry(statics, *map);
   const std::string prefix =
@@ -143,7 +176,7 @@ std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& confi
       const double a_theta = std::atan2(a_path[1].y() - a_path[0].y(), a_path[1].x() - a_path[0].x());
       a.start = {a_start.x(), a_start.y(), rounded(a_theta, 1e-4)};
       a.goals = a_goals;
-      a.filter_init = scenarios::FilterInit::kTracking;
+      a.filter_init = config.observer_filter;
       b.name = "B";
       b.start = {b_start.x(), b_start.y(), rounded(rng.uniform(-M_PI, M_PI), 1e-4)};
       b.goals = b_goals;
@@ -157,6 +190,10 @@ std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& confi
       DetectionCounter counter;
       sim.run(counter);
       if (counter.count < config.min_detections || !sim.follower(0).done() || !sim.follower(1).done()) continue;
+      if (filter_map) {
+        const auto seen = observer_at_first_detection(world, *filter_map);
+        if (!seen || seen->shape.modes < config.min_modes || seen->weight_near_truth < 0.05) continue;
+      }
       out.push_back(std::move(s));
       found = true;
     }

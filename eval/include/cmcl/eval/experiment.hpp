@@ -34,8 +34,9 @@ struct EvaluationResult {
   std::string revision;
 };
 
-/// Scenario files of a suite: "paper" (the bundled suite), a folder (its *.yaml files but
-/// index.yaml, and those of its subfolders), or an index.yaml file. Sorted. Throws cmcl::InputError.
+/// Scenario files of a suite: "paper" (the bundled suite), a folder (those its index.yaml lists
+/// when it has one, else its *.yaml files and those of its subfolders), or an index.yaml file.
+/// Sorted. Throws cmcl::InputError.
 std::vector<std::string> suite_files(const std::string& suite, const std::string& paper_suite_dir);
 
 /// Tasks for the files: every method and repeat; `quick` keeps one scenario per environment and

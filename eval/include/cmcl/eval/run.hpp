@@ -48,6 +48,8 @@ struct RobotSummary {
   std::size_t exchanges_sent = 0;
   std::size_t bytes_sent = 0;
   std::optional<double> delocalized_at_s;
+  /// Modes of the sender's belief behind the first message it received (docs/metrics.md).
+  std::optional<double> first_sender_modes;
   std::string within_per_second;  ///< '1' / '0' within the thresholds at t0 + 0, 1, 2 ... s, to the run's end
 };
 

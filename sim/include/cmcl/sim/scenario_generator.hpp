@@ -1,7 +1,8 @@
 #pragma once
 /// The paper's scenario procedure (Sec. V-E): A gets a random start and goal with clearance and
 /// its shortest path; B a start from which A sees B somewhere along that path, and a random goal.
-/// Each candidate is simulated and kept only if A detects B often enough.
+/// Each candidate is simulated and kept only if A detects B often enough (and, on request, A's
+/// belief is multimodal when it first sees B).
 
 #include "cmcl/scenarios/scenario.hpp"
 
@@ -29,6 +30,12 @@ struct GeneratorConfig {
   /// A starts inside [xmin, ymin, xmax, ymax] m, e.g. one room of a map; empty: anywhere.
   std::optional<std::array<double, 4>> start_box;
   std::string group;  ///< the scenarios' results group (Scenario::group)
+  /// How A's filter starts; with `global`, A partly converges before it first sees B.
+  scenarios::FilterInit observer_filter = scenarios::FilterInit::kTracking;
+  /// With min_modes > 0, a candidate is kept only if, run with the scenario seed, A's belief at
+  /// its first detection of B has at least this many modes (localization::belief_shape) and at
+  /// least 5 % of its weight within 1 m of A's true position.
+  int min_modes = 0;
 };
 
 /// Generates `count` scenarios; throws std::runtime_error when a scenario cannot be found in
