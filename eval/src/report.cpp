@@ -85,9 +85,19 @@ std::string format(const char* f, double v) {
 
 }  // namespace
 
+Interval wilson_interval(int successes, int runs, double z) {
+  if (runs <= 0) return {NAN, NAN};
+  const double n = runs, p = successes / n, z2 = z * z;
+  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+  const double half = z / (1.0 + z2 / n) * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
 std::string success_table_markdown(const std::vector<EvaluationResult>& results) {
   const Aggregate a = aggregate(results);
-  std::string out = "## Success rate (mean convergence time after t0, s)\n\nOurs, then the paper's Table III in brackets.\n\n| method |";
+  std::string out =
+      "## Success rate (mean convergence time after t0, s)\n\nOurs with its Wilson 95 % interval, then the paper's Table III in "
+      "brackets.\n\n| method |";
   for (const auto& e : a.environments) out += " " + e + " |";
   out += " average |\n|---|";
   for (std::size_t i = 0; i <= a.environments.size(); ++i) out += "---|";
@@ -103,7 +113,8 @@ std::string success_table_markdown(const std::vector<EvaluationResult>& results)
         continue;
       }
       const Cell& c = it->second;
-      out += " " + format("%.1f%%", 100.0 * c.success_rate());
+      const Interval ci = wilson_interval(c.successes, c.runs);
+      out += " " + format("%.1f%%", 100.0 * c.success_rate()) + format(" [%.0f-", 100.0 * ci.lo) + format("%.0f]", 100.0 * ci.hi);
       if (c.successes) out += format(" (%.1f)", c.convergence_sum / c.successes);
       out += " [" + std::to_string(c.runs) + " runs]";
       if (const auto p = kPaperTable.find(m); p != kPaperTable.end()) {

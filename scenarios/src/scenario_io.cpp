@@ -432,6 +432,9 @@ LoadedScenario read_scenario(const YamlNode& root, const std::string& file, cons
     root["world"]["wall_offset_sigma_m"].fail("needs a cmcl-world map, whose walls are shapes to move; " + s.map_path +
                                               " is an occupancy grid");
   }
+  if (!s.world.removed.empty() && !out.map.vector) {
+    root["world"]["removed"].fail("needs a cmcl-world map, whose walls are shapes to cut; " + s.map_path + " is an occupancy grid");
+  }
   FreeSpace space(out.map.grid);
   for (std::size_t i = 0; i < s.robots.size(); ++i) {
     const RobotSpec& robot = s.robots[i];

@@ -232,6 +232,7 @@ struct WorldBlock {
     v.template block<ClutterBlock>(scenario);
     v.template list<WalkerFields>("walkers", scenario.world.walkers, 0, "");
     v.number("wall_offset_sigma_m", scenario.world.wall_offset_sigma_m, kNonNegative, Presence::kOmittedAtDefault);
+    v.polygons("removed", scenario.world.removed);
   }
   template <class S>
   static bool at_default(const S& scenario) {

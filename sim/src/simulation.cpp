@@ -19,20 +19,75 @@ SimWorld::SimWorld(scenarios::Scenario scenario)
 SimWorld::SimWorld(scenarios::Scenario scenario, std::shared_ptr<const world::Map> map)
     : scenario_(std::move(scenario)), map_(std::move(map)), unmapped_(scenario_.world.objects) {
   place_clutter();
-  displace_walls();
+  build_walls();
   for (const auto& walker : scenario_.world.walkers) walker_routes_.emplace_back(walker);
 }
 
-void SimWorld::displace_walls() {
+namespace {
+
+/// The pieces of `shape` left when the parts inside `removed` are not built: a wall loses the
+/// parts of its segments inside any polygon (what is left of each segment becomes a wall of its
+/// own); a polygon or a circle is left out whole when its centre is inside one.
+std::vector<world::Shape> pieces_outside(const world::Shape& shape, const std::vector<std::vector<Eigen::Vector2d>>& removed) {
+  if (removed.empty()) return {shape};
+  if (shape.type != world::Shape::Type::kWall) {
+    Eigen::Vector2d centre = shape.center_m;
+    if (shape.type == world::Shape::Type::kPolygon) {
+      centre.setZero();
+      for (const auto& p : shape.points) centre += p / static_cast<double>(shape.points.size());
+    }
+    const bool gone =
+        std::any_of(removed.begin(), removed.end(), [&](const auto& polygon) { return world::inside_polygon(centre, polygon); });
+    return gone ? std::vector<world::Shape>{} : std::vector<world::Shape>{shape};
+  }
+  std::vector<world::Shape> out;
+  bool cut_any = false;
+  const std::size_t n = shape.points.size(), segments = shape.closed ? n : n - 1;
+  for (std::size_t k = 0; k < segments; ++k) {
+    const Eigen::Vector2d a = shape.points[k], b = shape.points[(k + 1) % n];
+    std::vector<std::pair<double, double>> cuts;
+    for (const auto& polygon : removed) {
+      if (const auto cut = world::clip_to_convex(a, b, polygon)) cuts.push_back(*cut);
+    }
+    std::sort(cuts.begin(), cuts.end());
+    cut_any = cut_any || !cuts.empty();
+    double from = 0.0;
+    const auto keep = [&](double t0, double t1) {
+      if ((t1 - t0) * (b - a).norm() < 1e-6) return;
+      world::Shape piece = shape;
+      piece.points = {a + t0 * (b - a), a + t1 * (b - a)};
+      piece.closed = false;
+      out.push_back(std::move(piece));
+    };
+    for (const auto& [t0, t1] : cuts) {
+      if (t0 > from) keep(from, t0);
+      from = std::max(from, t1);
+    }
+    if (from < 1.0) keep(from, 1.0);
+  }
+  return cut_any ? out : std::vector<world::Shape>{shape};  // a wall not cut stays as drawn
+}
+
+}  // namespace
+
+void SimWorld::build_walls() {
   const double sigma = scenario_.world.wall_offset_sigma_m;
-  if (sigma == 0.0 || !map_->vector) return;
-  displaced_ = *map_->vector;
+  if ((sigma == 0.0 && scenario_.world.removed.empty()) || !map_->vector) return;
+  built_ = *map_->vector;
+  built_->shapes.clear();
   localization::Rng rng = localization::Rng::stream(scenario_.seed, "world/walls");
-  for (world::Shape& shape : displaced_->shapes) {
-    const double dx = sigma * rng.normal();
-    const Eigen::Vector2d offset(dx, sigma * rng.normal());
-    for (Eigen::Vector2d& p : shape.points) p += offset;
-    shape.center_m += offset;
+  for (const world::Shape& shape : map_->vector->shapes) {
+    // One offset per drawn shape, shared by its pieces.
+    Eigen::Vector2d offset = Eigen::Vector2d::Zero();
+    if (sigma > 0.0) {
+      const double dx = sigma * rng.normal();
+      offset = {dx, sigma * rng.normal()};
+    }
+    for (world::Shape& piece : pieces_outside(shape, scenario_.world.removed)) {
+      for (Eigen::Vector2d& p : piece.points) p += offset;
+      piece.center_m += offset;
+      built_->shapes.push_back(std::move(piece));
+    }
   }
 }
 
@@ -94,8 +149,8 @@ const world::Traversability& SimWorld::space(double clearance_m) const {
 }
 
 Simulation::Simulation(const SimWorld& world, std::uint64_t seed) : world_(world), physics_(std::make_unique<b2World>(b2Vec2(0.0f, 0.0f))) {
-  if (world.displaced_walls()) {
-    world::add_static_geometry(*physics_, *world.displaced_walls());
+  if (world.built_walls()) {
+    world::add_static_geometry(*physics_, *world.built_walls());
   } else {
     world::add_static_geometry(*physics_, world.map());
   }

@@ -291,11 +291,33 @@ TEST(Simulation, ConstructionErrorMovesTheBuiltWallsNotTheMap) {
   EXPECT_GT(sum / static_cast<double>(clean.size()), 0.005);  // same noise stream: the walls moved
   EXPECT_LT(sum / static_cast<double>(clean.size()), 0.5);
   const SimWorld a(scenario), b(scenario);
-  ASSERT_TRUE(a.displaced_walls().has_value());
+  ASSERT_TRUE(a.built_walls().has_value());
   ASSERT_TRUE(a.map().vector.has_value());
-  EXPECT_EQ(a.displaced_walls()->shapes.front().points, b.displaced_walls()->shapes.front().points);
-  EXPECT_NE(a.displaced_walls()->shapes.front().points, a.map().vector->shapes.front().points);  // the map stays
-  EXPECT_FALSE(SimWorld(testing::two_robots_env1(18, 2.0)).displaced_walls().has_value());
+  EXPECT_EQ(a.built_walls()->shapes.front().points, b.built_walls()->shapes.front().points);
+  EXPECT_NE(a.built_walls()->shapes.front().points, a.map().vector->shapes.front().points);  // the map stays
+  EXPECT_FALSE(SimWorld(testing::two_robots_env1(18, 2.0)).built_walls().has_value());
+}
+
+/// A square of the world cut away where A's nearest return was: that beam now reaches farther,
+/// while the filters' map keeps the wall.
+TEST(Simulation, RemovedPartsOfTheMapAreNotBuilt) {
+  auto scenario = testing::two_robots_env1(24, 1.0);
+  const robots::Scan clean = run_events(scenario).scans.front().second;
+  std::size_t nearest = 0;
+  for (std::size_t i = 0; i < clean.ranges_m.size(); ++i) {
+    if (clean.hit[i] && clean.ranges_m[i] < clean.ranges_m[nearest]) nearest = i;
+  }
+  const double angle = clean.angle_min_rad + static_cast<double>(nearest) * clean.angle_increment_rad;
+  const Eigen::Vector2d hit =
+      scenario.robots[0].start.translation() + clean.ranges_m[nearest] * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+  scenario.world.removed = {{hit + Eigen::Vector2d(-0.5, -0.5), hit + Eigen::Vector2d(0.5, -0.5), hit + Eigen::Vector2d(0.5, 0.5),
+                             hit + Eigen::Vector2d(-0.5, 0.5)}};
+  const robots::Scan cut = run_events(scenario).scans.front().second;
+  EXPECT_GT(cut.ranges_m[nearest], clean.ranges_m[nearest] + 0.4);
+  const SimWorld world(scenario);
+  ASSERT_TRUE(world.built_walls().has_value());
+  EXPECT_NE(world.built_walls()->shapes.size(), world.map().vector->shapes.size());  // a wall cut in two, or a shape left out
+  EXPECT_FALSE(SimWorld(testing::two_robots_env1(24, 1.0)).built_walls().has_value());
 }
 
 /// A and B drive towards each other for a metre each, B 4 m ahead of A at the start.

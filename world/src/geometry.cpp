@@ -88,4 +88,29 @@ bool is_convex(std::span<const Eigen::Vector2d> ccw_polygon) {
   return true;
 }
 
+std::optional<std::pair<double, double>> clip_to_convex(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                                        std::span<const Eigen::Vector2d> ccw_polygon) {
+  const Eigen::Vector2d d = b - a;
+  double t_in = 0.0, t_out = 1.0;
+  const std::size_t n = ccw_polygon.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    // Inside edge p -> q of a counter-clockwise polygon: cross(q - p, x - p) >= 0, linear in t.
+    const Eigen::Vector2d p = ccw_polygon[i], e = ccw_polygon[(i + 1) % n] - p;
+    const double at_a = e.x() * (a - p).y() - e.y() * (a - p).x();
+    const double slope = e.x() * d.y() - e.y() * d.x();
+    if (slope == 0.0) {
+      if (at_a < 0.0) return std::nullopt;  // parallel, outside
+      continue;
+    }
+    const double t = -at_a / slope;
+    if (slope > 0.0) {
+      t_in = std::max(t_in, t);
+    } else {
+      t_out = std::min(t_out, t);
+    }
+    if (t_in > t_out) return std::nullopt;
+  }
+  return std::pair{t_in, t_out};
+}
+
 }  // namespace cmcl::world

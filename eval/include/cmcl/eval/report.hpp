@@ -9,7 +9,15 @@
 
 namespace cmcl::eval {
 
-/// Markdown: success rate (mean convergence time, s) and ATE (rad/m after convergence) per
+struct Interval {
+  double lo;
+  double hi;
+};
+/// The Wilson score interval of a binomial proportion, successes of runs; z = 1.96 for 95 %.
+/// NaN bounds without runs.
+Interval wilson_interval(int successes, int runs, double z = 1.959963984540054);
+
+/// Markdown: success rate with its Wilson 95 % interval (mean convergence time, s) and ATE (rad/m after convergence) per
 /// environment and method, with an average column, beside the paper's Table III.
 std::string success_table_markdown(const std::vector<EvaluationResult>& results);
 /// Markdown: bytes per message per method beside the paper's figures.

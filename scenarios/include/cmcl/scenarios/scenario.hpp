@@ -106,6 +106,7 @@ struct WorldSpec {
   ClutterSpec clutter;
   std::vector<WalkerSpec> walkers;
   double wall_offset_sigma_m = 0.0;  ///< construction error: each shape of a cmcl-world map moved by N(0, sigma^2) per axis
+  std::vector<std::vector<Eigen::Vector2d>> removed;  ///< parts of a cmcl-world map not built: convex polygons, m
   bool operator==(const WorldSpec&) const = default;
 };
 

@@ -37,20 +37,21 @@ class SimWorld {
   /// What the simulator builds beyond the map: the scenario's objects, then its clutter boxes
   /// (placed from the stream "world/clutter" of the scenario seed), counter-clockwise polygons.
   const std::vector<std::vector<Eigen::Vector2d>>& unmapped_objects() const { return unmapped_; }
-  /// The map's shapes as built, each moved by the scenario's construction error (stream
-  /// "world/walls" of the scenario seed); nothing when there is none.
-  const std::optional<world::VectorWorld>& displaced_walls() const { return displaced_; }
+  /// The map's shapes as built: without the parts inside the scenario's removed polygons, each
+  /// moved by its construction error (stream "world/walls" of the scenario seed); nothing when
+  /// the map is built as drawn.
+  const std::optional<world::VectorWorld>& built_walls() const { return built_; }
   /// The scenario's walkers' loops, in its order.
   const std::vector<WalkerRoute>& walker_routes() const { return walker_routes_; }
 
  private:
   void place_clutter();
-  void displace_walls();
+  void build_walls();
 
   scenarios::Scenario scenario_;
   std::shared_ptr<const world::Map> map_;
   std::vector<std::vector<Eigen::Vector2d>> unmapped_;
-  std::optional<world::VectorWorld> displaced_;
+  std::optional<world::VectorWorld> built_;
   std::vector<WalkerRoute> walker_routes_;
   mutable std::map<double, std::unique_ptr<world::Traversability>> spaces_;
 };

@@ -3,7 +3,9 @@
 
 #include <Eigen/Core>
 
+#include <optional>
 #include <span>
+#include <utility>
 
 namespace cmcl::world {
 
@@ -24,5 +26,10 @@ bool is_simple_polygon(std::span<const Eigen::Vector2d> polygon);
 
 /// True when the counter-clockwise polygon is convex.
 bool is_convex(std::span<const Eigen::Vector2d> ccw_polygon);
+
+/// The parameters [t_in, t_out] within [0, 1] of the part of segment a + t (b - a) inside a
+/// convex counter-clockwise polygon (Cyrus-Beck clipping); nothing when no part is inside.
+std::optional<std::pair<double, double>> clip_to_convex(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
+                                                        std::span<const Eigen::Vector2d> ccw_polygon);
 
 }  // namespace cmcl::world

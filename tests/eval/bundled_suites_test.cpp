@@ -10,7 +10,7 @@ namespace {
 
 /// The multimodal suite's promise: at the first message, run with the scenario seed, the observer's
 /// belief has two or more modes (exchanges.csv's sender_modes, results.csv's first_sender_modes).
-TEST(Suites, MultimodalObserversHoldTwoOrMoreModesAtTheFirstMessage) {
+TEST(BundledSuites, MultimodalObserversHoldTwoOrMoreModesAtTheFirstMessage) {
   const auto files = suite_files(std::string(CMCL_SOURCE_DIR) + "/scenarios/suites/multimodal", "");
   ASSERT_EQ(files.size(), 16u);
   for (const auto& file : files) {
