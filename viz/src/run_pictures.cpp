@@ -245,6 +245,14 @@ void add_panel(render::Scene& scene, const PictureLayout& layout, const RunView&
         1});
     entry("object not in the map");
   }
+  if (!run.removed.empty()) {
+    scene.add(render::Polygon{
+        {layout.at_px(sx + 8, y + 12), layout.at_px(sx + 24, y + 12), layout.at_px(sx + 24, y + 2), layout.at_px(sx + 8, y + 2)},
+        render::with_alpha(kUnmappedColor, 0.15f),
+        darker(kUnmappedColor, 0.7f),
+        2});
+    entry("part of the map not built");
+  }
   if (!run.walkers.empty()) {
     if (frame) {
       scene.add(render::Markers{{mid(16)}, render::MarkerShape::kCircle, kWalkerColor, 11, true, 1});
@@ -342,6 +350,11 @@ render::Scene build_scene(const PictureLayout& layout, const render::MapImage& m
     std::vector<Vec2> vertices;
     for (const auto& p : object) vertices.push_back(vec(p));
     scene.add(render::Polygon{std::move(vertices), kUnmappedColor, darker(kUnmappedColor, 0.7f), 1});
+  }
+  for (const auto& area : run.removed) {
+    std::vector<Vec2> vertices;
+    for (const auto& p : area) vertices.push_back(vec(p));
+    scene.add(render::Polygon{std::move(vertices), render::with_alpha(kUnmappedColor, 0.15f), darker(kUnmappedColor, 0.7f), 2});
   }
   for (const WalkerView& w : run.walkers) {
     if (frame) {
@@ -537,6 +550,7 @@ RunView RunPictures::view(PictureKind kind, std::string title) {
   v.title = std::move(title);
   v.t_s = now_s();
   v.unmapped = world_.unmapped_objects();
+  v.removed = scenario_.world.removed;
   for (std::size_t w = 0; w < scenario_.world.walkers.size(); ++w) {
     const auto& walker = scenario_.world.walkers[w];
     v.walkers.push_back({world_.walker_routes()[w].at(walker_s_m_[w]), walker.radius_m, walker.path});

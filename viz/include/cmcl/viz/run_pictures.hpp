@@ -107,6 +107,7 @@ struct RunView {
   double t_s = 0.0;
   std::vector<RobotView> robots;
   std::span<const std::vector<Eigen::Vector2d>> unmapped;  ///< objects not in the map, in their own colour
+  std::span<const std::vector<Eigen::Vector2d>> removed;   ///< parts of the map not built, outlined in that colour
   std::vector<WalkerView> walkers;
   std::span<const DetectionMark> detections;               ///< drawn as rays (frame) or markers (summary)
   std::size_t detection_count = 0;                         ///< detections so far, for the HUD
