@@ -1,6 +1,7 @@
 #include "cmcl/eval/report.hpp"
 #include "cmcl/output_file.hpp"
 #include "cmcl/eval/run_files.hpp"
+#include "cmcl/localization/random.hpp"
 
 #include "cmcl/render/plot.hpp"
 #include "cmcl/render/video.hpp"
@@ -85,14 +86,6 @@ std::string format(const char* f, double v) {
 
 }  // namespace
 
-Interval wilson_interval(int successes, int runs, double z) {
-  if (runs <= 0) return {NAN, NAN};
-  const double n = runs, p = successes / n, z2 = z * z;
-  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
-  const double half = z / (1.0 + z2 / n) * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
-}
-
 std::string success_table_markdown(const std::vector<EvaluationResult>& results) {
   const Aggregate a = aggregate(results);
   std::string out =
@@ -151,6 +144,61 @@ std::string success_table_markdown(const std::vector<EvaluationResult>& results)
   return out;
 }
 
+std::string paired_comparisons_markdown(const std::vector<EvaluationResult>& results) {
+  const Aggregate a = aggregate(results);
+  // Success per method and unit: (scenario, repeat, robot).
+  std::map<std::string, std::map<std::string, bool>> success;
+  for (const auto& r : results) {
+    success[std::string(r.task.method.name())][r.task.scenario + "/" + std::to_string(r.task.repeat) + "/" + r.summary.robot] =
+        r.summary.metrics.success;
+  }
+  struct Comparison {
+    std::string first, second;
+    std::size_t units = 0;
+    int first_only = 0, second_only = 0;
+    Interval bootstrap{NAN, NAN};
+    double p = 1.0;
+  };
+  std::vector<Comparison> comparisons;
+  for (std::size_t i = 0; i < a.methods.size(); ++i) {
+    for (std::size_t j = i + 1; j < a.methods.size(); ++j) {
+      Comparison c{a.methods[i], a.methods[j]};
+      std::vector<int> differences;
+      for (const auto& [unit, first] : success[c.first]) {
+        const auto other = success[c.second].find(unit);
+        if (other == success[c.second].end()) continue;
+        differences.push_back(static_cast<int>(first) - static_cast<int>(other->second));
+        c.first_only += differences.back() > 0;
+        c.second_only += differences.back() < 0;
+      }
+      c.units = differences.size();
+      if (c.units == 0) continue;
+      c.bootstrap = bootstrap_mean_interval(differences, localization::derive_seed(0, "bootstrap/" + c.first + "/" + c.second));
+      c.p = mcnemar_exact_p(c.first_only, c.second_only);
+      comparisons.push_back(std::move(c));
+    }
+  }
+  std::vector<double> p;
+  for (const auto& c : comparisons) p.push_back(c.p);
+  const std::vector<double> holm = holm_adjust(p);
+  std::string out =
+      "## Paired comparisons (every scenario pooled)\n\nEach pair of methods on the (scenario, repeat, robot) units both ran: the "
+      "difference in success rate (first minus second, points) with its 95 % bootstrap interval (2000 resamplings of the units, "
+      "seeded), the discordant units, the exact McNemar p and the p adjusted by Holm's method over the " +
+      std::to_string(comparisons.size()) +
+      " comparisons. A method is called better only where the adjusted p is below 0.05.\n\n| first | second | units | difference | "
+      "95 % interval | first only | second only | p | p (Holm) | verdict |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t k = 0; k < comparisons.size(); ++k) {
+    const Comparison& c = comparisons[k];
+    const double difference = 100.0 * (c.first_only - c.second_only) / static_cast<double>(c.units);
+    const std::string verdict = holm[k] >= 0.05 ? "no difference shown" : (difference > 0 ? c.first : c.second) + " better";
+    out += "| " + c.first + " | " + c.second + " | " + std::to_string(c.units) + " | " + format("%+.1f", difference) + " | " +
+           format("[%+.1f, ", 100.0 * c.bootstrap.lo) + format("%+.1f]", 100.0 * c.bootstrap.hi) + " | " + std::to_string(c.first_only) +
+           " | " + std::to_string(c.second_only) + " | " + format("%.3g", c.p) + " | " + format("%.3g", holm[k]) + " | " + verdict + " |\n";
+  }
+  return out;
+}
+
 std::string bandwidth_markdown(const std::vector<EvaluationResult>& results) {
   const Aggregate a = aggregate(results);
   std::string out = "## Bytes per message (encoded, header and checksum included)\n\n| method |";
@@ -183,7 +231,8 @@ void write_report(const std::vector<EvaluationResult>& results, const std::strin
   std::string csv = results_csv_header() + "\n";
   for (const auto& r : sorted) csv += results_csv_row(r) + "\n";
   write_file(d / "results.csv", csv);
-  write_file(d / "table.md", "# Localization of the delocalized robot\n\n" + success_table_markdown(sorted));
+  write_file(d / "table.md",
+             "# Localization of the delocalized robot\n\n" + success_table_markdown(sorted) + "\n" + paired_comparisons_markdown(sorted));
   write_file(d / "bandwidth.md", "# Bandwidth\n\n" + bandwidth_markdown(sorted));
 
   // Fig. 7: success rate per environment and method.
