@@ -72,6 +72,13 @@ int check(const std::vector<std::string>& argv) {
   });
 }
 
+/// A value that becomes file names and CSV fields: letters, digits, '_' or '-'.
+CLI::Validator name_check() {
+  return CLI::Validator(
+      [](const std::string& v) { return scenarios::is_name(v) ? std::string() : "expected letters, digits, '_' or '-', got '" + v + "'"; },
+      "");
+}
+
 int generate(const std::vector<std::string>& argv) {
   Command command("cmcl scenario generate --env E --count N --seed S -o DIR [options]",
                   "Generates scenarios by the paper's procedure (Sec. V-E): A gets a random start and goal and its\n"
@@ -87,11 +94,7 @@ int generate(const std::vector<std::string>& argv) {
   command.add_output_dir(dir);
   command->add_option("--name", config.name_prefix, "scenario names PREFIX_NN (default: the map's name, other characters as '_')")
       ->type_name("PREFIX")
-      ->check(
-          [](const std::string& v) {
-            return scenarios::is_name(v) ? std::string() : "expected letters, digits, '_' or '-', got '" + v + "'";
-          },
-          "");
+      ->check(name_check());
   command->add_option("--min-detections", config.min_detections, "keep candidates where A detects B at least K times (default 3)")
       ->type_name("K")
       ->check(CLI::PositiveNumber);
@@ -106,7 +109,10 @@ int generate(const std::vector<std::string>& argv) {
   command->add_option("--observer", observer, "how A's filter starts: tracking (default) or global")
       ->type_name("F")
       ->check(CLI::IsMember({"tracking", "global"}));
-  command->add_option("--min-modes", config.min_modes, "keep candidates where A's belief has at least K modes when it first sees B")
+  command
+      ->add_option("--min-modes", config.min_modes,
+                   "keep candidates where A's belief has at least K modes, 5 % of its weight within 1 m of A, when it first sees B (needs "
+                   "--observer global)")
       ->type_name("K")
       ->check(CLI::Range(1, 100));
   std::vector<double> start_box;
@@ -116,13 +122,12 @@ int generate(const std::vector<std::string>& argv) {
       ->expected(4);
   command->add_option("--group", config.group, "the scenarios' results group (their environment column in the tables)")
       ->type_name("NAME")
-      ->check(
-          [](const std::string& v) {
-            return scenarios::is_name(v) ? std::string() : "expected letters, digits, '_' or '-', got '" + v + "'";
-          },
-          "");
+      ->check(name_check());
   return command.run(argv, [&] {
     config.observer_filter = observer == "global" ? scenarios::FilterInit::kGlobal : scenarios::FilterInit::kTracking;
+    if (config.min_modes > 1 && observer != "global") {
+      throw cmcl::InputError(std::to_string(config.min_modes), "--min-modes", "a tracking observer holds one mode: give --observer global");
+    }
     if (!start_box.empty()) {
       if (!(start_box[0] < start_box[2] && start_box[1] < start_box[3])) {
         std::string given;

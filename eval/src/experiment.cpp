@@ -18,25 +18,43 @@ namespace fs = std::filesystem;
 
 std::string EvaluationTask::key() const { return scenario + "__" + std::string(method.name()) + "__r" + std::to_string(repeat); }
 
+namespace {
+
+/// The scenario files an index lists: "scenarios:" then "  - relative/path.yaml" lines.
+void read_index(const fs::path& index, std::vector<std::string>& files) {
+  std::ifstream in(index);
+  for (std::string line; std::getline(in, line);) {
+    const auto dash = line.find("- ");
+    if (dash == std::string::npos || line.find_first_not_of(' ') != dash) continue;
+    files.push_back((index.parent_path() / line.substr(dash + 2)).string());
+  }
+}
+
+/// A folder's scenarios: those of its index.yaml when it has one (beside them may lie maps), else
+/// its *.yaml files and, likewise, those of its subfolders.
+void collect_folder(const fs::path& folder, std::vector<std::string>& files) {
+  if (fs::is_regular_file(folder / "index.yaml")) return read_index(folder / "index.yaml", files);
+  std::vector<fs::path> entries;
+  for (const auto& entry : fs::directory_iterator(folder)) entries.push_back(entry.path());
+  std::sort(entries.begin(), entries.end());
+  for (const auto& path : entries) {
+    if (fs::is_directory(path)) {
+      collect_folder(path, files);
+    } else if (fs::is_regular_file(path) && path.extension() == ".yaml") {
+      files.push_back(path.string());
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<std::string> suite_files(const std::string& suite, const std::string& paper_suite_dir) {
-  fs::path root = suite == "paper" ? fs::path(paper_suite_dir) : fs::path(suite);
-  // A folder with an index lists its scenarios there (beside them may lie maps).
-  if (fs::is_directory(root) && fs::is_regular_file(root / "index.yaml")) root /= "index.yaml";
+  const fs::path root = suite == "paper" ? fs::path(paper_suite_dir) : fs::path(suite);
   std::vector<std::string> files;
   if (fs::is_regular_file(root)) {
-    // An index file: "scenarios:" then "  - relative/path.yaml" lines.
-    std::ifstream in(root);
-    for (std::string line; std::getline(in, line);) {
-      const auto dash = line.find("- ");
-      if (dash == std::string::npos || line.find_first_not_of(' ') != dash) continue;
-      files.push_back((root.parent_path() / line.substr(dash + 2)).string());
-    }
+    read_index(root, files);
   } else if (fs::is_directory(root)) {
-    for (const auto& entry : fs::recursive_directory_iterator(root)) {
-      if (entry.is_regular_file() && entry.path().extension() == ".yaml" && entry.path().filename() != "index.yaml") {
-        files.push_back(entry.path().string());
-      }
-    }
+    collect_folder(root, files);
   } else {
     throw cmcl::InputError(suite, "--suite", "expected 'paper', a folder of scenario files or an index.yaml");
   }

@@ -9,39 +9,36 @@
 namespace cmcl::scenarios {
 
 const std::vector<PerturbProfile>& perturb_profiles() {
-  // A lab as the paper's real runs met it (Sec. V-B, VI-A): things on the floor that no map has,
-  // walls a couple of centimetres off the plan, a LiDAR that misses and returns short, a camera
-  // that misses and now and then sees a robot that is not there, odometry a few percent off.
-  static const std::vector<PerturbProfile> profiles{{
-                                                        .name = "realistic",
-                                                        .clutter = {.count = 10, .size_min_m = 0.2, .size_max_m = 0.6, .clearance_m = 0.5},
-                                                        .wall_offset_sigma_m = 0.02,
-                                                        .lidar_noise_rel = 0.01,
-                                                        .lidar_dropout_probability = 0.02,
-                                                        .lidar_max_range_probability = 0.01,
-                                                        .lidar_short_return_probability = 0.03,
-                                                        .camera_miss_probability = 0.1,
-                                                        .camera_false_detection_rate_hz = 0.05,
-                                                        .odometry_scale_error = {0.02, -0.02, 0.03},
-                                                        .walkers = 2,
-                                                        .walker = {.radius_m = 0.25, .speed_mps = 0.8, .path = {}},
-                                                    },
-                                                    // The paper's lab reconstruction of a room (Sec. V-B, VI-A): the maze built a few
-                                                    // centimetres off its plan, a few things on the floor, nobody walking, and the robot's
-                                                    // arm in front of the LiDAR, leaving it 300 degrees.
-                                                    {
-                                                        .name = "lab",
-                                                        .clutter = {.count = 4, .size_min_m = 0.2, .size_max_m = 0.4, .clearance_m = 0.4},
-                                                        .wall_offset_sigma_m = 0.03,
-                                                        .lidar_blocked_sectors = {{330.0, 30.0}},
-                                                        .lidar_noise_rel = 0.01,
-                                                        .lidar_dropout_probability = 0.02,
-                                                        .lidar_max_range_probability = 0.01,
-                                                        .lidar_short_return_probability = 0.03,
-                                                        .camera_miss_probability = 0.1,
-                                                        .camera_false_detection_rate_hz = 0.05,
-                                                        .odometry_scale_error = {0.02, -0.02, 0.03},
-                                                    }};
+  static const std::vector<PerturbProfile> profiles = [] {
+    // A lab as the paper's real runs met it (Sec. V-B, VI-A): things on the floor that no map has,
+    // walls a couple of centimetres off the plan, people walking, a LiDAR that misses and returns
+    // short, a camera that misses and now and then sees a robot that is not there, odometry a few
+    // percent off.
+    const PerturbProfile realistic{
+        .name = "realistic",
+        .clutter = {.count = 10, .size_min_m = 0.2, .size_max_m = 0.6, .clearance_m = 0.5},
+        .wall_offset_sigma_m = 0.02,
+        .lidar_noise_rel = 0.01,
+        .lidar_dropout_probability = 0.02,
+        .lidar_max_range_probability = 0.01,
+        .lidar_short_return_probability = 0.03,
+        .camera_miss_probability = 0.1,
+        .camera_false_detection_rate_hz = 0.05,
+        .odometry_scale_error = {0.02, -0.02, 0.03},
+        .walkers = 2,
+        .walker = {.radius_m = 0.25, .speed_mps = 0.8, .path = {}},
+    };
+    // The paper's lab reconstruction of a room: the same sensors, the maze built a few
+    // centimetres off its plan, a few things on the floor, nobody walking, and the robot's arm in
+    // front of the LiDAR, leaving it 300 degrees.
+    PerturbProfile lab = realistic;
+    lab.name = "lab";
+    lab.clutter = {.count = 4, .size_min_m = 0.2, .size_max_m = 0.4, .clearance_m = 0.4};
+    lab.wall_offset_sigma_m = 0.03;
+    lab.lidar_blocked_sectors = {{330.0, 30.0}};
+    lab.walkers = 0;
+    return std::vector<PerturbProfile>{realistic, lab};
+  }();
   return profiles;
 }
 

@@ -454,7 +454,19 @@ LoadedScenario read_scenario(const YamlNode& root, const std::string& file, cons
   }
   if (!s.world.walkers.empty()) {
     const std::vector<YamlNode> walker_nodes = root["world"]["walkers"].elements();
-    for (std::size_t i = 0; i < s.world.walkers.size(); ++i) check_walker(walker_nodes[i], s.world.walkers[i], space);
+    for (std::size_t i = 0; i < s.world.walkers.size(); ++i) {
+      const WalkerSpec& walker = s.world.walkers[i];
+      check_walker(walker_nodes[i], walker, space);
+      // A walker starting on a robot would throw it aside at t = 0.
+      for (const RobotSpec& robot : s.robots) {
+        const double apart = walker.radius_m + 0.5 * std::hypot(robot.body.length_m, robot.body.width_m);
+        if ((walker.path.front() - robot.start.translation()).norm() < apart) {
+          walker_nodes[i]["path"].elements().front().fail("the walker starts less than " + number_text(std::round(100.0 * apart) / 100.0) +
+                                                          " m (its radius and " + robot.name + "'s half diagonal) from " + robot.name +
+                                                          "'s start");
+        }
+      }
+    }
   }
   return out;
 }

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 
 namespace cmcl::sim {
@@ -137,16 +138,23 @@ std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& confi
   for (int index = 0; index < config.count; ++index) {
     Rng rng = Rng::stream(config.seed, "generator", static_cast<std::uint64_t>(index));
     bool found = false;
+    // Why candidates were turned down, for the message when none is kept.
+    std::map<std::string, int> rejected;
+    const auto reject = [&](const char* why) { ++rejected[why]; };
     for (int attempt = 0; attempt < config.max_attempts && !found; ++attempt) {
       // Robot A: random start, random goal, shortest path.
       const Eigen::Vector2d a_start = rounded(world::sample_passable(space, [&] { return rng.uniform01(); }));
       if (const auto& box = config.start_box;
           box && (a_start.x() < (*box)[0] || a_start.y() < (*box)[1] || a_start.x() > (*box)[2] || a_start.y() > (*box)[3])) {
+        reject("A's start outside --start-box");
         continue;
       }
       std::vector<Eigen::Vector2d> a_goals, b_goals;
       const auto a_leg = random_tour(space, a_start, config.min_path_m, config.goals, rng, a_goals);
-      if (!a_leg) continue;
+      if (!a_leg) {
+        reject("no tour for A");
+        continue;
+      }
       const auto& a_path = a_leg->waypoints_m;
 
       // Robot B: seen from a random point of A's path, inside A's field of view and range.
@@ -155,13 +163,16 @@ std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& confi
       const double range = rng.uniform(config.b_min_range_m, config.b_max_range_m);
       const double bearing = a_heading + rng.uniform(-half_fov, half_fov);
       const Eigen::Vector2d b_start = rounded(Eigen::Vector2d(a_at + range * Eigen::Vector2d(std::cos(bearing), std::sin(bearing))));
-      if (!space.passable(b_start) || space.region(space.grid().cell_at(b_start)) != space.region(space.grid().cell_at(a_start))) {
+      if (!space.passable(b_start) || space.region(space.grid().cell_at(b_start)) != space.region(space.grid().cell_at(a_start)) ||
+          world::cast_ray_closest(statics, a_at, b_start) || distance_to_path(b_start, a_path) < config.b_path_gap_m) {
+        reject("no place for B in A's view");  // not free, another region, behind a wall or on A's path
         continue;
       }
-      if (world::cast_ray_closest(statics, a_at, b_start)) continue;  // a wall between them
-      if (distance_to_path(b_start, a_path) < config.b_path_gap_m) continue;
       const auto b_leg = random_tour(space, b_start, config.b_min_path_m, config.goals, rng, b_goals);
-      if (!b_leg) continue;
+      if (!b_leg) {
+        reject("no tour for B");
+        continue;
+      }
 
       scenarios::Scenario s;
       s.name = prefix + "_" + (index < 10 ? "0" : "") + std::to_string(index);
@@ -189,17 +200,25 @@ std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& confi
       Simulation sim(world, s.seed);
       DetectionCounter counter;
       sim.run(counter);
-      if (counter.count < config.min_detections || !sim.follower(0).done() || !sim.follower(1).done()) continue;
+      if (counter.count < config.min_detections || !sim.follower(0).done() || !sim.follower(1).done()) {
+        reject("too few detections, or a robot not arriving");
+        continue;
+      }
       if (filter_map) {
         const auto seen = observer_at_first_detection(world, *filter_map);
-        if (!seen || seen->shape.modes < config.min_modes || seen->weight_near_truth < 0.05) continue;
+        if (!seen || seen->shape.modes < config.min_modes || seen->weight_near_truth < 0.05) {
+          reject("A's belief not multimodal at its first detection");
+          continue;
+        }
       }
       out.push_back(std::move(s));
       found = true;
     }
     if (!found) {
-      throw std::runtime_error("no scenario with " + std::to_string(config.min_detections) + " detections found in " +
-                               std::to_string(config.max_attempts) + " candidates on " + map_path);
+      std::string why;
+      for (const auto& [reason, count] : rejected) why += (why.empty() ? "" : ", ") + reason + ": " + std::to_string(count);
+      throw std::runtime_error("no scenario found in " + std::to_string(config.max_attempts) + " candidates on " + map_path +
+                               " (turned down: " + why + ")");
     }
     if (progress) progress(index + 1, config.count);
   }

@@ -27,7 +27,8 @@ namespace {
 
 /// The pieces of `shape` left when the parts inside `removed` are not built: a wall loses the
 /// parts of its segments inside any polygon (what is left of each segment becomes a wall of its
-/// own); a polygon or a circle is left out whole when its centre is inside one.
+/// own, ending half its thickness before the polygon); a polygon or a circle, outline included,
+/// is left out whole when its centre is inside one.
 std::vector<world::Shape> pieces_outside(const world::Shape& shape, const std::vector<std::vector<Eigen::Vector2d>>& removed) {
   if (removed.empty()) return {shape};
   if (shape.type != world::Shape::Type::kWall) {
@@ -45,9 +46,12 @@ std::vector<world::Shape> pieces_outside(const world::Shape& shape, const std::v
   const std::size_t n = shape.points.size(), segments = shape.closed ? n : n - 1;
   for (std::size_t k = 0; k < segments; ++k) {
     const Eigen::Vector2d a = shape.points[k], b = shape.points[(k + 1) % n];
+    // Each cut widened by half the wall's thickness, so the round end of a remaining piece stops
+    // at the polygon's edge.
+    const double widen = 0.5 * shape.band_m / std::max((b - a).norm(), 1e-12);
     std::vector<std::pair<double, double>> cuts;
     for (const auto& polygon : removed) {
-      if (const auto cut = world::clip_to_convex(a, b, polygon)) cuts.push_back(*cut);
+      if (const auto cut = world::clip_to_convex(a, b, polygon)) cuts.emplace_back(cut->first - widen, cut->second + widen);
     }
     std::sort(cuts.begin(), cuts.end());
     cut_any = cut_any || !cuts.empty();

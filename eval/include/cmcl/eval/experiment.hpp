@@ -35,7 +35,8 @@ struct EvaluationResult {
 };
 
 /// Scenario files of a suite: "paper" (the bundled suite), a folder (those its index.yaml lists
-/// when it has one, else its *.yaml files and those of its subfolders), or an index.yaml file.
+/// when it has one, else its *.yaml files and those of its subfolders, each read the same way),
+/// or an index.yaml file.
 /// Sorted. Throws cmcl::InputError.
 std::vector<std::string> suite_files(const std::string& suite, const std::string& paper_suite_dir);
 
