@@ -138,6 +138,10 @@ void SimWorld::place_clutter() {
   }
 }
 
+void SimWorld::advance_walkers(std::vector<double>& s_m, std::span<const Eigen::Vector2d> robots_m) const {
+  for (std::size_t w = 0; w < walker_routes_.size(); ++w) s_m[w] = walker_routes_[w].advance(s_m[w], robots_m, dt_s());
+}
+
 std::vector<std::vector<Eigen::Vector2d>> SimWorld::planned_paths() const {
   std::vector<std::vector<Eigen::Vector2d>> paths;
   for (const auto& spec : scenario_.robots) {
@@ -212,10 +216,11 @@ bool Simulation::step(EventSink& sink) {
   for (const auto& r : robots_) positions.push_back(r.body.pose().translation());
   // Each walker heads for where its loop has it at the end of the step (it waits for a robot in
   // front of it); robots yield to walkers as to each other.
+  world_.advance_walkers(walker_s_m_, positions);
+  std::vector<Eigen::Vector2d> walkers_m;
   for (std::size_t w = 0; w < walkers_.size(); ++w) {
-    const WalkerRoute& route = world_.walker_routes()[w];
-    walker_s_m_[w] = route.advance(walker_s_m_[w], positions, dt);
-    const Eigen::Vector2d velocity = (route.at(walker_s_m_[w]) - walker_position(w)) / dt;
+    walkers_m.push_back(walker_position(w));
+    const Eigen::Vector2d velocity = (world_.walker_routes()[w].at(walker_s_m_[w]) - walkers_m.back()) / dt;
     walkers_[w]->SetLinearVelocity(b2Vec2(static_cast<float>(velocity.x()), static_cast<float>(velocity.y())));
   }
   for (std::size_t i = 0; i < robots_.size(); ++i) {
@@ -223,7 +228,7 @@ bool Simulation::step(EventSink& sink) {
     for (std::size_t j = 0; j < robots_.size(); ++j) {
       if (j != i) others.push_back(positions[j]);
     }
-    for (std::size_t w = 0; w < walkers_.size(); ++w) others.push_back(walker_position(w));
+    others.insert(others.end(), walkers_m.begin(), walkers_m.end());
     auto& r = robots_[i];
     r.body.apply(r.follower.update(r.body.pose(), others, dt), dt);
   }

@@ -30,6 +30,12 @@ constexpr double kMapMarginM = 0.5;                       ///< shown around the 
 
 Vec2 vec(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
 Vec2 vec(const localization::Pose2& p) { return {p.x, p.y}; }
+std::vector<Vec2> vecs(std::span<const Eigen::Vector2d> points) {
+  std::vector<Vec2> out;
+  out.reserve(points.size());
+  for (const auto& p : points) out.push_back(vec(p));
+  return out;
+}
 
 int even_up(long v) { return static_cast<int>(v + (v % 2)); }
 
@@ -83,6 +89,10 @@ render::Segments dashed(const std::vector<Vec2>& points, double on_m, double off
 }
 
 Color darker(Color c, float f = 0.7f) { return {c.r * f, c.g * f, c.b * f, c.a}; }
+
+// Parts of the map the simulator does not build: a faint fill, the unmapped colour's outline.
+const Color kRemovedFill = render::with_alpha(kUnmappedColor, 0.15f);
+const Color kRemovedOutline = darker(kUnmappedColor, 0.7f);
 
 // Text with a white halo, readable over the map.
 void label(render::Scene& scene, const std::string& text, int x_px, int y_px, Color color, double scale) {
@@ -237,20 +247,20 @@ void add_panel(render::Scene& scene, const PictureLayout& layout, const RunView&
   scene.add(render::Segments{{{mid(0), mid(26)}}, render::with_alpha(kDetection, frame ? 0.9f : 0.35f), frame ? 2.0f : 1.0f});
   scene.add(render::Markers{{mid(28)}, render::MarkerShape::kCross, kDetection, 9, true, 2});
   entry(frame ? "detection (observer to target)" : "detections (seen positions)");
-  if (!run.unmapped.empty()) {
+  // A small square in the legend's picture column.
+  const auto swatch = [&](Color fill, Color outline, float outline_px) {
     scene.add(render::Polygon{
         {layout.at_px(sx + 8, y + 12), layout.at_px(sx + 24, y + 12), layout.at_px(sx + 24, y + 2), layout.at_px(sx + 8, y + 2)},
-        kUnmappedColor,
-        darker(kUnmappedColor),
-        1});
+        fill,
+        outline,
+        outline_px});
+  };
+  if (!run.unmapped.empty()) {
+    swatch(kUnmappedColor, darker(kUnmappedColor), 1);
     entry("object not in the map");
   }
   if (!run.removed.empty()) {
-    scene.add(render::Polygon{
-        {layout.at_px(sx + 8, y + 12), layout.at_px(sx + 24, y + 12), layout.at_px(sx + 24, y + 2), layout.at_px(sx + 8, y + 2)},
-        render::with_alpha(kUnmappedColor, 0.15f),
-        darker(kUnmappedColor, 0.7f),
-        2});
+    swatch(kRemovedFill, kRemovedOutline, 2);
     entry("part of the map not built");
   }
   if (!run.walkers.empty()) {
@@ -346,24 +356,14 @@ render::Scene build_scene(const PictureLayout& layout, const render::MapImage& m
   const bool frame = run.kind == PictureKind::kFrame;
   render::Scene scene = layout.scene();
   scene.add(map);
-  for (const auto& object : run.unmapped) {
-    std::vector<Vec2> vertices;
-    for (const auto& p : object) vertices.push_back(vec(p));
-    scene.add(render::Polygon{std::move(vertices), kUnmappedColor, darker(kUnmappedColor, 0.7f), 1});
-  }
-  for (const auto& area : run.removed) {
-    std::vector<Vec2> vertices;
-    for (const auto& p : area) vertices.push_back(vec(p));
-    scene.add(render::Polygon{std::move(vertices), render::with_alpha(kUnmappedColor, 0.15f), darker(kUnmappedColor, 0.7f), 2});
-  }
+  for (const auto& object : run.unmapped) scene.add(render::Polygon{vecs(object), kUnmappedColor, darker(kUnmappedColor, 0.7f), 1});
+  for (const auto& area : run.removed) scene.add(render::Polygon{vecs(area), kRemovedFill, kRemovedOutline, 2});
   for (const WalkerView& w : run.walkers) {
     if (frame) {
       const double r2 = w.radius_m * w.radius_m;
       scene.add(render::Ellipse{vec(w.position_m), r2, 0.0, r2, 1.0, kWalkerColor, darker(kWalkerColor, 0.6f), 1});
     } else {
-      std::vector<Vec2> loop;
-      for (const auto& p : w.loop_m) loop.push_back(vec(p));
-      scene.add(render::Polyline{std::move(loop), render::with_alpha(kWalkerColor, 0.6f), 1, true});
+      scene.add(render::Polyline{vecs(w.loop_m), render::with_alpha(kWalkerColor, 0.6f), 1, true});
     }
   }
 
@@ -377,9 +377,7 @@ render::Scene build_scene(const PictureLayout& layout, const render::MapImage& m
                               render::with_alpha(c, 0.10f), render::with_alpha(c, 0.45f), 1});
     }
     for (std::size_t i = 0; i < run.robots.size(); ++i) {
-      std::vector<Vec2> path;
-      for (const auto& p : run.robots[i].path_m) path.push_back(vec(p));
-      scene.add(render::Polyline{std::move(path), render::with_alpha(robot_color(i), 0.55f), 1});
+      scene.add(render::Polyline{vecs(run.robots[i].path_m), render::with_alpha(robot_color(i), 0.55f), 1});
     }
     for (std::size_t i = 0; i < run.robots.size(); ++i) {
       const RobotView& r = run.robots[i];
@@ -526,9 +524,7 @@ void RunPictures::on_step_end(std::int64_t step) {
   // The walkers move as in the simulator, from the robots' true positions of this step.
   std::vector<Eigen::Vector2d> robots_m;
   for (const auto& pose : pose_) robots_m.push_back(pose.translation());
-  for (std::size_t w = 0; w < walker_s_m_.size(); ++w) {
-    walker_s_m_[w] = world_.walker_routes()[w].advance(walker_s_m_[w], robots_m, 1.0 / scenario_.steps_per_second);
-  }
+  world_.advance_walkers(walker_s_m_, robots_m);
 }
 
 void RunPictures::finish() {

@@ -15,6 +15,7 @@
 
 #include <map>
 #include <optional>
+#include <span>
 #include <memory>
 
 namespace cmcl::sim {
@@ -43,6 +44,9 @@ class SimWorld {
   const std::optional<world::VectorWorld>& built_walls() const { return built_; }
   /// The scenario's walkers' loops, in its order.
   const std::vector<WalkerRoute>& walker_routes() const { return walker_routes_; }
+  /// One step of every walker: arc lengths `s_m` (one per walker) advanced by WalkerRoute::advance
+  /// from the robots' positions at the start of the step; the simulator and the pictures both call it.
+  void advance_walkers(std::vector<double>& s_m, std::span<const Eigen::Vector2d> robots_m) const;
 
  private:
   void place_clutter();
