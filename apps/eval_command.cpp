@@ -4,6 +4,7 @@
 #include "progress.hpp"
 
 #include "cmcl/eval/report.hpp"
+#include "cmcl/eval/resource_report.hpp"
 #include "cmcl/eval/suite.hpp"
 
 #include <charconv>
@@ -58,18 +59,28 @@ const CLI::Validator& shard_check() {
 }
 
 int run_eval(const std::vector<std::string>& argv) {
-  Command command("cmcl eval --suite paper -o DIR [--methods all|LIST] [--repeats R] [--jobs J] [--threads T] [--quick] [--shard I/N]",
-                  "Runs the paper's experiment: every scenario x method x repeat, the repeats using different\n"
-                  "localization seeds on the same recorded sensor data. Resumable: finished evaluations in\n"
-                  "DIR/evaluations are kept and skipped. Writes DIR/results.csv, table.md, bandwidth.md,\n"
-                  "success_rate.png and convergence.png. --suite takes paper, a folder of scenario files or an\n"
-                  "index.yaml. `cmcl eval merge DIR... -o DIR` combines shards.");
+  Command command(
+      "cmcl eval --suite paper -o DIR [--methods all|LIST] [--repeats R] [--jobs J] [--threads T] [--quick] [--shard I/N]\n"
+      "                [--set KEY=VALUE]... [--sweep KEY=V1,V2,...]...",
+      "Runs the paper's experiment: every scenario x method x repeat, the repeats using different\n"
+      "localization seeds on the same recorded sensor data. Resumable: finished evaluations in\n"
+      "DIR/evaluations are kept and skipped. Writes DIR/results.csv, table.md, bandwidth.md,\n"
+      "cost.md, success_rate.png, convergence.png, pareto.png and cost.png. --suite takes paper, a\n"
+      "folder of scenario files or an index.yaml. `cmcl eval merge DIR... -o DIR` combines shards.\n\n"
+      "--set and --sweep change the evaluation: KEY is budget (payload elements per message for\n"
+      "every method with a size; Compress++ sends the largest power of two not above it),\n"
+      "reciprocal_alpha (0 ... 1), or a scenario key path such as particles,\n"
+      "channel.drop_probability, robots[*].lidar.beams or robots[1].camera.sigma_range_rel, read\n"
+      "as if written in every scenario file. --sweep runs every combination of its values; each\n"
+      "row of results.csv carries the values in columns named by the keys, and sweep.md has the\n"
+      "tables per point.");
   eval::SuiteSpec spec;
   spec.paper_suite_dir = CMCL_PAPER_SUITE_DIR;
   spec.revision = CMCL_REVISION;
   spec.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::filesystem::path dir;
   std::string methods = "all", shard = "1/1";
+  std::vector<std::string> sets, sweeps;
   command->add_option("--suite", spec.suite, "paper, a folder or an index.yaml")->type_name("S")->required();
   command.add_output_dir(dir);
   command->add_option("--methods", methods, "all (default) or e.g. mcl,compresspp")->type_name("LIST");
@@ -80,9 +91,16 @@ int run_eval(const std::vector<std::string>& argv) {
       ->check(CLI::Range(1, 256));
   command->add_flag("--quick", spec.quick, "one scenario per environment, one repeat");
   command->add_option("--shard", shard, "run only the I-th of N disjoint parts (1 <= I <= N)")->type_name("I/N")->check(shard_check());
+  command->add_option("--set", sets, "a setting for every evaluation (repeatable)")->type_name("KEY=VALUE");
+  command->add_option("--sweep", sweeps, "evaluate at each value (repeatable: every combination)")->type_name("KEY=V1,V2,...");
   return command.run(argv, [&] {
     spec.methods = parse_methods(methods);
     spec.output_dir = dir.string();
+    std::vector<eval::Setting> fixed;
+    for (const auto& s : sets) fixed.push_back(eval::parse_setting(s, "--set"));
+    std::vector<std::vector<eval::Setting>> swept;
+    for (const auto& s : sweeps) swept.push_back(eval::parse_sweep(s));
+    spec.points = eval::sweep_points(fixed, swept);
     const auto [index, count] = *parse_shard(shard);
     spec.shard_index = index - 1;
     spec.shard_count = count;
@@ -98,8 +116,13 @@ int run_eval(const std::vector<std::string>& argv) {
                       std::to_string(p.done) + "/" + std::to_string(todo) + " " + p.last + ",");
     });
     progress.finish();
-    std::cout << eval::success_table_markdown(results) << "\nwrote " << (dir / "table.md").string() << " in " << progress.elapsed_s()
-              << " s\n";
+    if (spec.points.size() > 1) {
+      const std::string sweep = eval::sweep_markdown(results);
+      std::cout << sweep.substr(0, sweep.find("\n## ", 1)) << "\nwrote " << (dir / "sweep.md").string();
+    } else {
+      std::cout << eval::success_table_markdown(results) << "\nwrote " << (dir / "table.md").string();
+    }
+    std::cout << " in " << progress.elapsed_s() << " s\n";
     return 0;
   });
 }

@@ -12,11 +12,15 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 namespace cmcl::eval {
 namespace fs = std::filesystem;
 
-std::string EvaluationTask::key() const { return scenario + "__" + std::string(method.name()) + "__r" + std::to_string(repeat); }
+std::string EvaluationTask::key() const {
+  const std::string label = point_label(point);
+  return (label.empty() ? "" : label + "__") + scenario + "__" + std::string(method.name()) + "__r" + std::to_string(repeat);
+}
 
 namespace {
 
@@ -64,67 +68,79 @@ std::vector<std::string> suite_files(const std::string& suite, const std::string
 }
 
 std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, const std::vector<localization::MethodId>& methods,
-                                       int repeats, bool quick, int shard_index, int shard_count) {
+                                       int repeats, bool quick, int shard_index, int shard_count, const std::vector<SweepPoint>& points) {
   std::vector<EvaluationTask> shard;
-  std::set<std::string> environments_seen;
-  std::size_t unit = 0;  // the (scenario, repeat) pairs in order; a shard keeps whole units
-  for (const auto& file : files) {
-    const scenarios::Scenario s = scenarios::load_scenario(file);
-    // A CSV field and a table cell: a map's file name keeps only the characters of names.
-    const std::string environment = !s.group.empty() ? s.group
-                                    : s.environment == "env1" || s.environment == "env2" || s.environment == "env3"
-                                        ? s.environment
-                                        : scenarios::to_name(fs::path(s.map_path).stem().string());
-    if (quick && !environments_seen.insert(environment).second) continue;
-    const int r_count = quick ? 1 : repeats;
-    for (const auto method : methods) {
-      for (int r = 0; r < r_count; ++r) {
-        if (static_cast<int>((unit + static_cast<std::size_t>(r)) % static_cast<std::size_t>(shard_count)) == shard_index) {
-          shard.push_back({file, s.name, environment, method, r});
+  std::size_t unit = 0;  // the (point, scenario, repeat) units in order; a shard keeps whole units
+  for (const auto& point : points) {
+    exchange_config(point);  // checks the point's exchange settings
+    std::set<std::string> environments_seen;
+    for (const auto& file : files) {
+      const scenarios::Scenario s = load_scenario_at(file, point);
+      // A CSV field and a table cell: a map's file name keeps only the characters of names.
+      const std::string environment = !s.group.empty() ? s.group
+                                      : s.environment == "env1" || s.environment == "env2" || s.environment == "env3"
+                                          ? s.environment
+                                          : scenarios::to_name(fs::path(s.map_path).stem().string());
+      if (quick && !environments_seen.insert(environment).second) continue;
+      const int r_count = quick ? 1 : repeats;
+      const std::uint64_t fingerprint = scenarios::scenario_fingerprint(s);
+      for (const auto method : methods) {
+        for (int r = 0; r < r_count; ++r) {
+          if (static_cast<int>((unit + static_cast<std::size_t>(r)) % static_cast<std::size_t>(shard_count)) == shard_index) {
+            shard.push_back({file, s.name, environment, method, r, point, fingerprint});
+          }
         }
       }
+      unit += static_cast<std::size_t>(r_count);
     }
-    unit += static_cast<std::size_t>(r_count);
   }
   return shard;
 }
 
 std::vector<std::vector<EvaluationTask>> evaluation_units(const std::vector<EvaluationTask>& tasks) {
   std::vector<std::vector<EvaluationTask>> units;
-  std::map<std::pair<std::string, int>, std::size_t> unit_of;
+  std::map<std::tuple<std::string, std::string, int>, std::size_t> unit_of;
   for (const auto& t : tasks) {
-    const auto [it, fresh] = unit_of.try_emplace({t.scenario_file, t.repeat}, units.size());
+    const auto [it, fresh] = unit_of.try_emplace({point_label(t.point), t.scenario_file, t.repeat}, units.size());
     if (fresh) units.emplace_back();
     units[it->second].push_back(t);
   }
   return units;
 }
 
-void record_log(const std::string& scenario_file, const std::string& log_path) {
+void record_log(const EvaluationTask& task, const std::string& log_path) {
   if (fs::exists(log_path)) return;
   RunSpec spec;
-  spec.scenario = scenarios::load_scenario(scenario_file);
+  spec.scenario = load_scenario_at(task.scenario_file, task.point);
   spec.localize = false;
   spec.record_log = log_path;  // appears when complete, so an interrupted run resumes cleanly
   Run(std::move(spec)).execute();
 }
 
+void record_log(const std::string& scenario_file, const std::string& log_path) {
+  EvaluationTask task;
+  task.scenario_file = scenario_file;
+  record_log(task, log_path);
+}
+
 std::vector<std::vector<EvaluationResult>> evaluate_unit(const std::vector<EvaluationTask>& unit, const std::string& log_path,
                                                          const std::string& revision, int threads) {
   if (unit.empty()) return {};
+  const EvaluationTask& first = unit.front();
   RunSpec spec;
-  spec.scenario = scenarios::load_scenario(unit.front().scenario_file);
+  spec.scenario = load_scenario_at(first.scenario_file, first.point);
+  spec.exchange = exchange_config(first.point);
   spec.methods.clear();
   for (const auto& task : unit) {
-    if (task.scenario_file != unit.front().scenario_file || task.repeat != unit.front().repeat) {
-      throw std::invalid_argument("evaluate_unit: tasks of different scenarios or repeats");
+    if (task.scenario_file != first.scenario_file || task.repeat != first.repeat || task.point != first.point) {
+      throw std::invalid_argument("evaluate_unit: tasks of different points, scenarios or repeats");
     }
     spec.methods.push_back(task.method);
   }
   spec.replay_log = log_path;
   spec.threads = threads;
   // Repeats differ in the localization seed only; the sensor data are the recorded ones.
-  spec.seed = localization::derive_seed(spec.scenario.seed, "repeat", static_cast<std::uint64_t>(unit.front().repeat));
+  spec.seed = localization::derive_seed(spec.scenario.seed, "repeat", static_cast<std::uint64_t>(first.repeat));
   Run run(std::move(spec));
   const std::vector<RunOutcome> outcomes = run.execute();
   std::vector<std::vector<EvaluationResult>> out(unit.size());
@@ -207,10 +223,25 @@ const SummaryField* field_named(const std::string& name) {
 
 }  // namespace
 
-std::string results_csv_header() {
+EvaluationResult without_timing(EvaluationResult result) {
+  result.wall_s = 0.0;
+  for (const auto& f : summary_fields()) {
+    if (f.timing) f.set(result.summary, "0");
+  }
+  return result;
+}
+
+std::string results_csv_header(const std::vector<std::string>& setting_keys) {
   std::string out;
   for (const auto& c : csv_columns()) out += (out.empty() ? "" : ",") + c;
+  for (const auto& key : setting_keys) out += "," + key;
   return out;
+}
+
+std::vector<std::string> setting_keys(const SweepPoint& point) {
+  std::vector<std::string> keys;
+  for (const auto& s : point) keys.push_back(s.key);
+  return keys;
 }
 
 std::string results_csv_row(const EvaluationResult& r) {
@@ -237,6 +268,7 @@ std::string results_csv_row(const EvaluationResult& r) {
       v = r.revision;
     out += (out.empty() ? "" : ",") + v;
   }
+  for (const auto& setting : r.task.point) out += "," + setting.value;
   return out;
 }
 
@@ -246,18 +278,33 @@ std::vector<EvaluationResult> parse_results_csv(const std::string& text, const s
   std::istringstream in(text);
   std::string line;
   int number_of_line = 0;
+  std::vector<std::string> keys;  // of the setting columns, from the header
+  const auto fields_of = [](const std::string& text_line) {
+    std::vector<std::string> f;
+    std::stringstream fs_(text_line);
+    for (std::string x; std::getline(fs_, x, ',');) f.push_back(x);
+    if (!text_line.empty() && text_line.back() == ',') f.push_back("");
+    return f;
+  };
   while (std::getline(in, line)) {
     ++number_of_line;
-    if (line.empty() || line.rfind("scenario,", 0) == 0) continue;
-    std::vector<std::string> f;
-    std::stringstream fs_(line);
-    for (std::string x; std::getline(fs_, x, ',');) f.push_back(x);
-    if (line.back() == ',') f.push_back("");
-    if (f.size() != columns.size()) {
+    if (line.empty()) continue;
+    std::vector<std::string> f = fields_of(line);
+    if (line.rfind("scenario,", 0) == 0) {
+      if (f.size() < columns.size() || !std::equal(columns.begin(), columns.end(), f.begin())) {
+        throw cmcl::InputError(
+            file, number_of_line, "",
+            "expected the results header of this version (" + std::to_string(columns.size()) + " columns, then any setting columns)");
+      }
+      keys.assign(f.begin() + static_cast<std::ptrdiff_t>(columns.size()), f.end());
+      continue;
+    }
+    if (f.size() != columns.size() + keys.size()) {
       throw cmcl::InputError(file, number_of_line, "",
-                             "expected " + std::to_string(columns.size()) + " columns, got " + std::to_string(f.size()));
+                             "expected " + std::to_string(columns.size() + keys.size()) + " columns, got " + std::to_string(f.size()));
     }
     EvaluationResult r;
+    for (std::size_t k = 0; k < keys.size(); ++k) r.task.point.push_back({keys[k], f[columns.size() + k]});
     for (std::size_t i = 0; i < columns.size(); ++i) {
       const std::string& c = columns[i];
       try {
@@ -298,7 +345,7 @@ std::vector<EvaluationResult> read_evaluation_file(const std::string& path, cons
   if (!in) throw cmcl::InputError(path, "", "cannot read the evaluation file");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string header = results_csv_header();
-  if (text.compare(0, header.size() + 1, header + "\n") != 0) {
+  if (text.compare(0, header.size() + 1, header + "\n") != 0 && text.compare(0, header.size() + 1, header + ",") != 0) {
     throw cmcl::InputError(path, 1, "",
                            "expected the results header of this version (" + std::to_string(csv_columns().size()) + " columns)");
   }

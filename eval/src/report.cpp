@@ -1,6 +1,8 @@
 #include "cmcl/eval/report.hpp"
+#include "cmcl/eval/resource_report.hpp"
 #include "cmcl/output_file.hpp"
 #include "cmcl/eval/run_files.hpp"
+#include "cmcl/input_error.hpp"
 #include "cmcl/localization/random.hpp"
 
 #include "cmcl/render/plot.hpp"
@@ -32,9 +34,16 @@ const std::map<std::string, std::map<std::string, PaperCell>> kPaperTable = {
     {"kmeans", {{"env1", {33.3, 51.9}}, {"env2", {70.0, 16.5}}, {"env3", {0.0, NAN}}, {"env3_real", {5.9, 39.9}}}},
     {"compresspp", {{"env1", {60.0, 34.2}}, {"env2", {100.0, 23.1}}, {"env3", {100.0, 47.9}}, {"env3_real", {88.2, 41.2}}}},
 };
-/// Paper's message sizes for 10000 particles, bytes (Sec. VI-B).
-const std::map<std::string, std::string> kPaperBytes = {{"naive", "120 kB"}, {"thinning", "-"},   {"fox", "about 1 kB"},
-                                                        {"prorok", "256 B"}, {"kmeans", "192 B"}, {"compresspp", "512 B"}};
+/// Paper's message sizes for 10000 particles (Sec. VI-B): bytes, and as the paper gives them.
+struct PaperBytes {
+  double bytes;
+  const char* text;
+};
+const std::map<std::string, PaperBytes> kPaperBytes = {{"naive", {120000, "120 kB"}},
+                                                       {"fox", {1000, "about 1 kB"}},
+                                                       {"prorok", {256, "256 B"}},
+                                                       {"kmeans", {192, "192 B"}},
+                                                       {"compresspp", {512, "512 B"}}};
 
 struct Cell {
   int runs = 0;
@@ -85,6 +94,18 @@ std::string format(const char* f, double v) {
 }
 
 }  // namespace
+
+std::optional<double> paper_success_pct(const std::string& method, const std::string& environment) {
+  const auto m = kPaperTable.find(method);
+  if (m == kPaperTable.end()) return std::nullopt;
+  const auto e = m->second.find(environment);
+  return e == m->second.end() ? std::nullopt : std::optional(e->second.success_pct);
+}
+
+std::optional<double> paper_bytes_per_message(const std::string& method) {
+  const auto p = kPaperBytes.find(method);
+  return p == kPaperBytes.end() ? std::nullopt : std::optional(p->second.bytes);
+}
 
 std::string success_table_markdown(const std::vector<EvaluationResult>& results) {
   const Aggregate a = aggregate(results);
@@ -217,7 +238,7 @@ std::string bandwidth_markdown(const std::vector<EvaluationResult>& results) {
                        format(" (%.0f msgs) |", static_cast<double>(it->second.messages));
     }
     const auto p = kPaperBytes.find(m);
-    out += " " + (p == kPaperBytes.end() ? std::string("-") : p->second) + " |\n";
+    out += " " + (p == kPaperBytes.end() ? std::string("-") : std::string(p->second.text)) + " |\n";
   }
   return out;
 }
@@ -228,9 +249,21 @@ void write_report(const std::vector<EvaluationResult>& results, const std::strin
   std::vector<EvaluationResult> sorted = results;
   std::sort(sorted.begin(), sorted.end(),
             [](const auto& x, const auto& y) { return x.task.key() + x.summary.robot < y.task.key() + y.summary.robot; });
-  std::string csv = results_csv_header() + "\n";
-  for (const auto& r : sorted) csv += results_csv_row(r) + "\n";
+  // One set of setting columns: the points of one evaluation share their keys.
+  const std::vector<std::string> keys = sorted.empty() ? std::vector<std::string>{} : setting_keys(sorted.front().task.point);
+  std::string csv = results_csv_header(keys) + "\n";
+  for (const auto& r : sorted) {
+    if (setting_keys(r.task.point) != keys) {
+      throw cmcl::InputError(dir, "",
+                             "evaluations with different settings keys (" + point_label(r.task.point) + " beside " +
+                                 point_label(sorted.front().task.point) + "): report them apart");
+    }
+    csv += results_csv_row(r) + "\n";
+  }
   write_file(d / "results.csv", csv);
+  write_resource_report(sorted, dir);
+  // A sweep's tables are per point, in sweep.md; pooled over the points they would mean nothing.
+  if (std::any_of(sorted.begin(), sorted.end(), [&](const auto& r) { return r.task.point != sorted.front().task.point; })) return;
   write_file(d / "table.md",
              "# Localization of the delocalized robot\n\n" + success_table_markdown(sorted) + "\n" + paired_comparisons_markdown(sorted));
   write_file(d / "bandwidth.md", "# Bandwidth\n\n" + bandwidth_markdown(sorted));

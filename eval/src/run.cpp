@@ -3,7 +3,9 @@
 #include "cmcl/scenarios/scenario_io.hpp"
 #include "cmcl/input_error.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <tuple>
 #include <sstream>
 
 namespace cmcl::eval {
@@ -57,11 +59,13 @@ bool parse_bool(const std::string& text) {
 }
 
 // One row per field: its name, how to read it from a summary and how to set it from CSV text.
-#define CMCL_FIELD(name, member, parse)                                          \
-  SummaryField {                                                                 \
-    name, [](const RobotSummary& s) -> SummaryField::Value { return s.member; }, \
-        [](RobotSummary& s, const std::string& t) { s.member = parse(t); }       \
+#define CMCL_FIELD_OF(name, member, parse, timing)                                 \
+  SummaryField {                                                                   \
+    name, [](const RobotSummary& s) -> SummaryField::Value { return s.member; },   \
+        [](RobotSummary& s, const std::string& t) { s.member = parse(t); }, timing \
   }
+#define CMCL_FIELD(name, member, parse) CMCL_FIELD_OF(name, member, parse, false)
+#define CMCL_TIMING(name, member, parse) CMCL_FIELD_OF(name, member, parse, true)
 const SummaryField kSummaryFields[] = {
     CMCL_FIELD("received_message", received_message, parse_bool),
     CMCL_FIELD("success", metrics.success, parse_bool),
@@ -80,8 +84,29 @@ const SummaryField kSummaryFields[] = {
     CMCL_FIELD("delocalized_at_s", delocalized_at_s, parse_optional),
     CMCL_FIELD("first_sender_modes", first_sender_modes, parse_optional),
     CMCL_FIELD("within_per_second", within_per_second, parse_curve),
+    CMCL_FIELD("elements_per_message", elements_per_message, parse_optional),
+    CMCL_TIMING("compress_ms_median", compress_ms_median, parse_optional),
+    CMCL_TIMING("compress_ms_total", compress_ms_total, parse_double),
+    CMCL_TIMING("fuse_ms_median", fuse_ms_median, parse_optional),
+    CMCL_TIMING("fuse_ms_total", fuse_ms_total, parse_double),
+    CMCL_TIMING("update_ms_median", update_ms_median, parse_optional),
+    CMCL_TIMING("update_ms_total", update_ms_total, parse_double),
 };
+#undef CMCL_TIMING
 #undef CMCL_FIELD
+#undef CMCL_FIELD_OF
+
+/// Median and total of wall times; no median of none.
+std::pair<std::optional<double>, double> median_and_total(std::vector<double> ms) {
+  double total = 0.0;
+  for (const double v : ms) total += v;
+  if (ms.empty()) return {std::nullopt, total};
+  const auto middle = ms.begin() + static_cast<std::ptrdiff_t>(ms.size() / 2);
+  std::nth_element(ms.begin(), middle, ms.end());
+  double median = *middle;
+  if (ms.size() % 2 == 0) median = (median + *std::max_element(ms.begin(), middle)) / 2.0;
+  return {median, total};
+}
 
 }  // namespace
 
@@ -95,13 +120,20 @@ RobotSummary summarize_robot(const sim::LocalizationRunner& runner, const scenar
   const std::optional<double> first = runner.first_message_s(robot, method);
   s.received_message = first.has_value();
   s.metrics = compute_metrics(samples, first.value_or(0.0));
+  std::vector<double> compress_ms, fuse_ms;
+  std::size_t elements = 0;
   for (const auto& e : runner.exchanges(method)) {
     if (e.receiver == robot && e.delivered_s) {
       if (s.exchanges == 0) s.first_sender_modes = e.sender_shape.modes;
-      ++s.exchanges, s.bytes_total += e.bytes;
+      ++s.exchanges, s.bytes_total += e.bytes, elements += e.message.size();
+      compress_ms.push_back(e.compress_ms), fuse_ms.push_back(e.fuse_ms);
     }
     if (e.sender == robot) ++s.exchanges_sent, s.bytes_sent += e.bytes;
   }
+  if (s.exchanges) s.elements_per_message = static_cast<double>(elements) / static_cast<double>(s.exchanges);
+  std::tie(s.compress_ms_median, s.compress_ms_total) = median_and_total(compress_ms);
+  std::tie(s.fuse_ms_median, s.fuse_ms_total) = median_and_total(fuse_ms);
+  std::tie(s.update_ms_median, s.update_ms_total) = median_and_total(runner.update_ms(robot, method));
   if (runner.delocalized_at_s(robot) >= 0.0) s.delocalized_at_s = runner.delocalized_at_s(robot);
   s.within_per_second = within_per_second(samples, s.metrics.t0_s);
   return s;
@@ -163,6 +195,7 @@ Run::Run(RunSpec spec) : spec_(std::move(spec)), world_(spec_.scenario) {
   config.filter.threads = spec_.threads;
   config.filter.beam.z_rand = scenario.observation.z_rand;
   config.methods = spec_.methods;
+  config.exchange = spec_.exchange;
   config.sample_rate_hz = spec_.sample_rate_hz;
   config.keep_sender_beliefs = spec_.keep_sender_beliefs;
   runner_ = std::make_unique<sim::LocalizationRunner>(scenario, *map_, config, seed_);

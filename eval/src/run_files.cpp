@@ -41,9 +41,10 @@ std::string exchanges_csv(const Run& run, const RunOutcome& outcome) {
 
 }  // namespace
 
-nlohmann::ordered_json summary_json(const RobotSummary& summary) {
+nlohmann::ordered_json summary_json(const RobotSummary& summary, bool timing) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   for (const auto& field : summary_fields()) {
+    if (field.timing != timing) continue;
     std::visit(
         [&](const auto& v) {
           using T = std::decay_t<decltype(v)>;
@@ -59,15 +60,16 @@ nlohmann::ordered_json summary_json(const RobotSummary& summary) {
 }
 
 nlohmann::ordered_json metrics_json(const Run& run, const RunOutcome& outcome, const std::string& revision) {
-  nlohmann::ordered_json robots = nlohmann::ordered_json::object();
-  for (const auto& r : outcome.robots) robots[r.robot] = summary_json(r);
+  nlohmann::ordered_json robots = nlohmann::ordered_json::object(), timing = nlohmann::ordered_json::object();
+  for (const auto& r : outcome.robots) robots[r.robot] = summary_json(r, false), timing[r.robot] = summary_json(r, true);
   return {{"scenario", run.scenario().name},
           {"method", std::string(outcome.method.name())},
           {"seed", outcome.seed},
           {"particles", outcome.particles},
           {"revision", revision},
           {"wall_time_s", outcome.wall_s},
-          {"robots", robots}};
+          {"robots", robots},
+          {"timing_ms", timing}};
 }
 
 nlohmann::ordered_json sim_json(const Run& run, const RunOutcome& outcome, const std::string& revision) {

@@ -1,5 +1,4 @@
 #include "cmcl/eval/suite.hpp"
-#include "cmcl/output_file.hpp"
 
 #include "cmcl/eval/report.hpp"
 #include "cmcl/eval/run_files.hpp"
@@ -12,6 +11,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <atomic>
 #include <exception>
@@ -82,6 +82,9 @@ void parallel_for(std::size_t n, int jobs, const std::function<void(std::size_t)
 }
 
 std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::function<void(const SuiteProgress&)>& progress) {
+  // Every scenario is read at every point before anything is written.
+  const auto files = suite_files(spec.suite, spec.paper_suite_dir);
+  const auto tasks = make_tasks(files, spec.methods, spec.repeats, spec.quick, spec.shard_index, spec.shard_count, spec.points);
   const fs::path dir = spec.output_dir;
   fs::create_directories(dir);
   const SuiteLock lock(dir);
@@ -89,8 +92,6 @@ std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::functi
   fs::create_directories(dir / "logs");
   remove_partial_files(dir / "evaluations");
   remove_partial_files(dir / "logs");
-  const auto files = suite_files(spec.suite, spec.paper_suite_dir);
-  const auto tasks = make_tasks(files, spec.methods, spec.repeats, spec.quick, spec.shard_index, spec.shard_count);
   const auto result_file = [&](const EvaluationTask& t) { return dir / "evaluations" / (t.key() + ".csv"); };
   // A file that does not check (cut, edited, of another version or task) is done again.
   std::vector<EvaluationTask> todo;
@@ -110,12 +111,17 @@ std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::functi
   SuiteProgress state{tasks.size(), tasks.size() - todo.size(), 0, "", redone};
   if (progress) progress(state);
 
-  // The sensor data of each scenario, recorded once.
-  std::vector<std::string> needed;
+  // The sensor data of each scenario as simulated, recorded once.
+  const auto log_of = [&](const EvaluationTask& t) {
+    char fingerprint[17];
+    std::snprintf(fingerprint, sizeof fingerprint, "%016llx", static_cast<unsigned long long>(t.fingerprint));
+    return (dir / "logs" / (fs::path(t.scenario_file).stem().string() + "-" + fingerprint + ".log")).string();
+  };
+  std::vector<EvaluationTask> needed;
+  std::set<std::string> logs;
   for (const auto& t : todo) {
-    if (std::find(needed.begin(), needed.end(), t.scenario_file) == needed.end()) needed.push_back(t.scenario_file);
+    if (logs.insert(log_of(t)).second) needed.push_back(t);
   }
-  const auto log_of = [&](const std::string& file) { return (dir / "logs" / (fs::path(file).stem().string() + ".log")).string(); };
   parallel_for(needed.size(), spec.jobs, [&](std::size_t i) { record_log(needed[i], log_of(needed[i])); });
 
   // One replay per (scenario, repeat) for all its methods still to do.
@@ -123,9 +129,9 @@ std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::functi
   std::mutex progress_mutex;
   parallel_for(units.size(), spec.jobs, [&](std::size_t i) {
     const auto& unit = units[i];
-    const auto results = evaluate_unit(unit, log_of(unit.front().scenario_file), spec.revision, spec.threads);
+    const auto results = evaluate_unit(unit, log_of(unit.front()), spec.revision, spec.threads);
     for (std::size_t m = 0; m < unit.size(); ++m) {
-      std::string text = results_csv_header() + "\n";
+      std::string text = results_csv_header(setting_keys(unit[m].point)) + "\n";
       for (const auto& r : results[m]) text += results_csv_row(r) + "\n";
       write_file(result_file(unit[m]), text);  // atomic and synced: a resume finds complete results or none
     }
@@ -181,7 +187,7 @@ std::vector<EvaluationResult> merge_suites(const std::vector<std::string>& input
         throw cmcl::InputError(in, "", "evaluation " + key + " is also in " + it->second + ": merge disjoint outputs (e.g. --shard parts)");
       }
       auto& text = by_task[key];
-      if (text.empty()) text = results_csv_header() + "\n";
+      if (text.empty()) text = results_csv_header(setting_keys(r.task.point)) + "\n";
       text += results_csv_row(r) + "\n";
       all.push_back(std::move(r));
     }

@@ -266,6 +266,7 @@ void validate(const CompressPPConfig& config) {
   if (config.num_bins < 1 || !is_power_of_four(static_cast<std::size_t>(config.num_bins))) {
     throw std::invalid_argument("compresspp: num_bins must be a power of 4, got " + std::to_string(config.num_bins));
   }
+  if (config.max_points < 0) throw std::invalid_argument("compresspp: max_points must be >= 0, got " + std::to_string(config.max_points));
 }
 
 }  // namespace
@@ -582,10 +583,17 @@ IndexList compresspp_kt(const PointsRef& points, const CompressPPConfig& config,
   const int bins_log4 = log4(static_cast<std::size_t>(config.num_bins));
   const int m = config.g + bins_log4;
   const int l2 = log4(reduced);
+  // The final thin's halvings: log2 of its input over sqrt(n'), or over the budget's power of two.
+  const auto final_halvings = [&](std::size_t input) {
+    const int to_sqrt = std::countr_zero(input) - l2;
+    if (config.max_points == 0) return to_sqrt;
+    const int budget_log2 = std::bit_width(static_cast<unsigned>(config.max_points)) - 1;
+    return std::clamp(std::countr_zero(input) - budget_log2, 0, std::countr_zero(input));
+  };
   // Step 2: small inputs, plain KT to sqrt(n').
   if (l2 <= m) {
     workspace.final_kernel.assign_gaussian(points, kept, config.lambda2);
-    return map_through(kept, kt_thin(workspace.final_kernel, l2, config.delta, thin_uniform01));
+    return map_through(kept, kt_thin(workspace.final_kernel, final_halvings(reduced), config.delta, thin_uniform01));
   }
   // Step 3: delta split between the final thin and the compress stage.
   const double m_d = static_cast<double>(m);
@@ -605,7 +613,7 @@ IndexList compresspp_kt(const PointsRef& points, const CompressPPConfig& config,
   }
   // Step 6: KT with m = g + log4(num_bins) halving rounds on the 2^m sqrt(n') merged points.
   workspace.final_kernel.assign_gaussian(points, merged, config.lambda2);
-  return map_through(merged, kt_thin(workspace.final_kernel, m, delta_thin, thin_uniform01));
+  return map_through(merged, kt_thin(workspace.final_kernel, final_halvings(merged.size()), delta_thin, thin_uniform01));
 }
 
 IndexList compresspp_kt(const PointsRef& points, const CompressPPConfig& config, std::uint64_t seed, CompressPPWorkspace& workspace) {

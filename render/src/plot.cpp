@@ -208,44 +208,91 @@ cv::Mat bar_chart(const BarChart& chart, cv::Size size) {
   return img;
 }
 
+namespace {
+
+/// Ticks of a log axis over [lo, hi] (lo > 0): 1, 2 and 5 times the powers of ten inside it,
+/// labelled "20", "500", "2k", "10k".
+std::vector<std::pair<double, std::string>> log_ticks(double lo, double hi) {
+  std::vector<std::pair<double, std::string>> ticks;
+  for (int e = static_cast<int>(std::floor(std::log10(lo))); e <= static_cast<int>(std::ceil(std::log10(hi))); ++e) {
+    for (const double f : {1.0, 2.0, 5.0}) {
+      const double v = f * std::pow(10.0, e);
+      if (v < lo * (1 - 1e-9) || v > hi * (1 + 1e-9)) continue;
+      char text[32];
+      if (v >= 1000)
+        std::snprintf(text, sizeof text, "%gk", v / 1000);
+      else
+        std::snprintf(text, sizeof text, "%g", v);
+      ticks.emplace_back(v, text);
+    }
+  }
+  return ticks;
+}
+
+}  // namespace
+
 cv::Mat line_chart(const LineChart& chart, cv::Size size) {
   check_size(size, "line_chart");
+  // Positions along x: the value, or its logarithm on a log axis.
+  const auto along = [&](double x) { return chart.x_log ? (x > 0 ? std::log10(x) : NAN) : x; };
   double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
   std::vector<std::string> names;
+  const auto include = [&](double x, double y) {
+    if (!std::isfinite(along(x)) || !std::isfinite(y)) return;
+    x_lo = std::min(x_lo, x);
+    x_hi = std::max(x_hi, x);
+    y_lo = std::min(y_lo, y);
+    y_hi = std::max(y_hi, y);
+  };
   for (const LineSeries& s : chart.series) {
-    if (s.x.size() != s.y.size()) {
-      throw std::invalid_argument("line_chart: series '" + s.name + "' has " + std::to_string(s.x.size()) + " x and " +
-                                  std::to_string(s.y.size()) + " y values");
+    if (s.x.size() != s.y.size() || s.y_lo.size() != s.y_hi.size() || (!s.y_lo.empty() && s.y_lo.size() != s.y.size())) {
+      throw std::invalid_argument("line_chart: series '" + s.name + "' has " + std::to_string(s.x.size()) + " x, " +
+                                  std::to_string(s.y.size()) + " y and " + std::to_string(s.y_lo.size()) + " / " +
+                                  std::to_string(s.y_hi.size()) + " error bar values");
     }
     for (std::size_t i = 0; i < s.x.size(); ++i) {
-      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-      x_lo = std::min(x_lo, s.x[i]);
-      x_hi = std::max(x_hi, s.x[i]);
-      y_lo = std::min(y_lo, s.y[i]);
-      y_hi = std::max(y_hi, s.y[i]);
+      include(s.x[i], s.y[i]);
+      if (!s.y_lo.empty()) include(s.x[i], s.y_lo[i]), include(s.x[i], s.y_hi[i]);
     }
     names.push_back(s.name);
   }
-  const auto [xl, xh] = chart.x_range.value_or(auto_range(x_lo, x_hi));
+  for (const MarkedPoint& m : chart.marks) include(m.x, m.y);
+  std::pair<double, double> x_range;
+  if (chart.x_range) {
+    x_range = *chart.x_range;
+  } else if (chart.x_log) {
+    x_range = x_lo <= x_hi ? std::pair{std::pow(10.0, std::floor(std::log10(x_lo))), std::pow(10.0, std::ceil(std::log10(x_hi) + 1e-9))}
+                           : std::pair{1.0, 10.0};
+  } else {
+    x_range = auto_range(x_lo, x_hi);
+  }
+  const auto [xl, xh] = x_range;
   const auto [yl, yh] = chart.y_range.value_or(auto_range(y_lo, y_hi));
-  if (!(xl < xh) || !(yl < yh)) throw std::invalid_argument("line_chart: an axis range is empty or reversed");
+  if (!(xl < xh) || !(yl < yh) || (chart.x_log && !(xl > 0))) throw std::invalid_argument("line_chart: an axis range is empty or reversed");
 
   cv::Mat img(size, CV_8UC3, kWhite);
   const cv::Rect plot = draw_frame(img, chart.title, chart.x_label, chart.y_label, names, nice_ticks(yl, yh), yl, yh);
-  const std::vector<double> x_ticks = nice_ticks(xl, xh);
-  const double x_step = x_ticks.size() > 1 ? x_ticks[1] - x_ticks[0] : xh - xl;
-  for (double t : x_ticks) {
-    const int px = static_cast<int>(std::lround(col_of(t, xl, xh, plot)));
+  const double al = along(xl), ah = along(xh);
+  std::vector<std::pair<double, std::string>> x_ticks;
+  if (chart.x_log) {
+    x_ticks = log_ticks(xl, xh);
+  } else {
+    const std::vector<double> ticks = nice_ticks(xl, xh);
+    const double x_step = ticks.size() > 1 ? ticks[1] - ticks[0] : xh - xl;
+    for (const double t : ticks) x_ticks.emplace_back(t, tick_label(t, x_step));
+  }
+  for (const auto& [t, label] : x_ticks) {
+    const int px = static_cast<int>(std::lround(col_of(along(t), al, ah, plot)));
     cv::line(img, {px, plot.y}, {px, plot.y + plot.height - 1}, kGrid, 1);
     cv::line(img, {px, plot.y + plot.height - 1}, {px, plot.y + plot.height + 3}, kBlack, 1);
-    put(img, tick_label(t, x_step), {px, plot.y + plot.height + 6}, kTickScale, HAlign::kCenter, VAlign::kTop);
+    put(img, label, {px, plot.y + plot.height + 6}, kTickScale, HAlign::kCenter, VAlign::kTop);
   }
 
   // Lines drawn inside the plot area only (a view into the image clips them), 4 bits of subpixel.
   cv::Mat area = img(plot);
   constexpr int kShift = 4;
-  const auto to_area = [&, xl = xl, xh = xh, yl = yl, yh = yh](double x, double y) {
-    return cv::Point(static_cast<int>(std::lround((col_of(x, xl, xh, plot) - plot.x) * (1 << kShift))),
+  const auto to_area = [&, yl = yl, yh = yh](double x, double y) {
+    return cv::Point(static_cast<int>(std::lround((col_of(along(x), al, ah, plot) - plot.x) * (1 << kShift))),
                      static_cast<int>(std::lround((row_of(y, yl, yh, plot) - plot.y) * (1 << kShift))));
   };
   for (std::size_t s = 0; s < chart.series.size(); ++s) {
@@ -254,16 +301,32 @@ cv::Mat line_chart(const LineChart& chart, cv::Size size) {
     bool have_previous = false;
     cv::Point previous;
     for (std::size_t i = 0; i < line.x.size(); ++i) {
-      if (!std::isfinite(line.x[i]) || !std::isfinite(line.y[i])) {
+      if (!std::isfinite(along(line.x[i])) || !std::isfinite(line.y[i])) {
         have_previous = false;
         continue;
       }
       const cv::Point p = to_area(line.x[i], line.y[i]);
       if (have_previous) cv::line(area, previous, p, color, 2, cv::LINE_AA, kShift);
       if (chart.markers) cv::circle(area, p, 3 << kShift, color, cv::FILLED, cv::LINE_AA, kShift);
+      if (!line.y_lo.empty() && std::isfinite(line.y_lo[i]) && std::isfinite(line.y_hi[i])) {
+        const cv::Point lo = to_area(line.x[i], line.y_lo[i]), hi = to_area(line.x[i], line.y_hi[i]);
+        const cv::Point cap(4 << kShift, 0);
+        cv::line(area, lo, hi, color, 1, cv::LINE_AA, kShift);
+        cv::line(area, lo - cap, lo + cap, color, 1, cv::LINE_AA, kShift);
+        cv::line(area, hi - cap, hi + cap, color, 1, cv::LINE_AA, kShift);
+      }
       previous = p;
       have_previous = true;
     }
+  }
+  for (const MarkedPoint& m : chart.marks) {
+    if (!std::isfinite(along(m.x)) || !std::isfinite(m.y)) continue;
+    cv::circle(area, to_area(m.x, m.y), 7 << kShift, series_color(m.series), 2, cv::LINE_AA, kShift);
+  }
+  if (!chart.marks.empty() && !chart.marks_label.empty()) {
+    const cv::Point corner(plot.x + 14, plot.y + 14);
+    cv::circle(img, corner, 7, kBlack, 2, cv::LINE_AA);
+    put(img, chart.marks_label, {corner.x + 12, corner.y}, kLabelScale, HAlign::kLeft, VAlign::kMiddle);
   }
   cv::rectangle(img, plot, kBlack, 1);
   return img;

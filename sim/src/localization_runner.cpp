@@ -46,10 +46,12 @@ LocalizationRunner::LocalizationRunner(const scenarios::Scenario& scenario, cons
   }
   // Every method starts from the same filters and identical copies of the exchange streams.
   for (const auto method : config.methods) {
-    Branch b{method, filters, {}, Channel(scenario.channel, localization::Rng::stream(seed, "channel")), {}, {}, {}};
+    Branch b{method, filters, {}, Channel(scenario.channel, localization::Rng::stream(seed, "channel")), {}, {}, {}, {}, {}};
     for (const auto& spec : scenario.robots) b.exchange_rngs.push_back(localization::Rng::stream(seed, spec.name + "/exchange"));
     b.first_message_s.resize(scenario.robots.size());
     b.estimates.resize(scenario.robots.size());
+    b.update_ms.resize(scenario.robots.size());
+    b.predict_ms.resize(scenario.robots.size(), 0.0);
     branches_.push_back(std::move(b));
   }
 }
@@ -57,6 +59,26 @@ LocalizationRunner::LocalizationRunner(const scenarios::Scenario& scenario, cons
 template <class F>
 void LocalizationRunner::for_each_filter(int robot, F&& f) {
   for (localization::ParticleFilter* filter : distinct_[index(robot)]) f(*filter);
+}
+
+template <class F>
+void LocalizationRunner::timed_for_each_filter(int robot, F&& f) {
+  using Clock = std::chrono::steady_clock;
+  for (localization::ParticleFilter* filter : distinct_[index(robot)]) {
+    const auto start = Clock::now();
+    const bool corrected = f(*filter);
+    const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    for (Branch& b : branches_) {
+      if (b.filters[index(robot)].get() != filter) continue;
+      double& pending = b.predict_ms[index(robot)];
+      if (!corrected) {
+        pending += ms;
+        continue;
+      }
+      b.update_ms[index(robot)].push_back(pending + ms);
+      pending = 0.0;
+    }
+  }
 }
 
 std::size_t LocalizationRunner::distinct_filters() const {
@@ -86,12 +108,15 @@ void LocalizationRunner::on_ground_truth(std::int64_t step, int robot, const loc
 
 void LocalizationRunner::on_odometry(std::int64_t, int robot, const localization::Pose2& p) {
   odometry_[index(robot)] = p;
-  for_each_filter(robot, [&](localization::ParticleFilter& f) { f.on_odometry(p); });
+  timed_for_each_filter(robot, [&](localization::ParticleFilter& f) {
+    f.on_odometry(p);
+    return false;
+  });
 }
 
 void LocalizationRunner::on_scan(std::int64_t, int robot, const robots::Scan& scan) {
   const localization::RangeScan range_scan{scan.angle_min_rad, scan.angle_increment_rad, scan.range_max_m, scan.ranges_m, scan.hit};
-  for_each_filter(robot, [&](localization::ParticleFilter& f) { f.on_scan(range_scan); });
+  timed_for_each_filter(robot, [&](localization::ParticleFilter& f) { return f.on_scan(range_scan); });
 }
 
 void LocalizationRunner::on_detection(std::int64_t step, const Detection& d) {

@@ -61,7 +61,11 @@ TEST(CompressCommand, SizeOptionFollowsTheRegistry) {
   const auto gmm = run_cmcl("compress " + points + " --method gmm --k 3 -o " + dir.file("g.csv"));
   ASSERT_EQ(gmm.exit_code, 0) << gmm.err;
   EXPECT_EQ(nlohmann::json::parse(gmm.out)["n_out"], 3);
-  const auto fixed = run_cmcl("compress " + points + " --method compresspp --k 3 -o " + dir.file("c.csv"));
+  // Compress++ sends the largest power of two not above --k.
+  const auto halvings = run_cmcl("compress " + points + " --method compresspp --k 3 -o " + dir.file("c.csv"));
+  ASSERT_EQ(halvings.exit_code, 0) << halvings.err;
+  EXPECT_EQ(nlohmann::json::parse(halvings.out)["n_out"], 2);
+  const auto fixed = run_cmcl("compress " + points + " --method naive --k 3 -o " + dir.file("n.csv"));
   EXPECT_EQ(fixed.exit_code, 2);
   EXPECT_NE(fixed.err.find("decides its own output size"), std::string::npos) << fixed.err;
   const auto unknown = run_cmcl("compress " + points + " --method mcl -o " + dir.file("m.csv"));

@@ -41,10 +41,13 @@ TEST(Determinism, RunOutputsDoNotDependOnThreadsOrReplay) {
     EXPECT_EQ(x, testing::file_bytes(two.file(f))) << f;
     EXPECT_EQ(x, testing::file_bytes(replay.file(f))) << f;
   }
-  // metrics.json, parsed, is the same but for its wall time; its seed is the log's.
+  // metrics.json, parsed, is the same but for its wall times; its seed is the log's.
   const auto metrics = [](const testing::TempDir& dir) {
     auto j = nlohmann::json::parse(testing::file_bytes(dir.file("metrics.json")));
+    EXPECT_GT(j["timing_ms"]["B"]["update_ms_total"].get<double>(), 0.0);
+    EXPECT_GT(j["timing_ms"]["B"]["fuse_ms_total"].get<double>(), 0.0);
     j.erase("wall_time_s");
+    j.erase("timing_ms");
     return j;
   };
   const auto m = metrics(one);

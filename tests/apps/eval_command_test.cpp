@@ -5,25 +5,35 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace cmcl::apps {
 namespace {
 
 using testing::run_cmcl;
 
-/// results.csv without the wall-time column (the only one that may differ between runs).
+/// Whether a results column is a wall time (wall_s and the in-loop timings), the only columns
+/// that may differ between runs.
+bool is_timing_column(const std::string& name) { return name == "wall_s" || name.ends_with("_ms_median") || name.ends_with("_ms_total"); }
+
+/// results.csv without its wall-time columns.
 std::string results_without_wall_time(const std::filesystem::path& file) {
   std::istringstream in(testing::file_bytes(file));
   std::string out;
+  std::vector<bool> timing;
   for (std::string line; std::getline(in, line);) {
     std::vector<std::string> fields;
     std::stringstream s(line);
     for (std::string f; std::getline(s, f, ',');) fields.push_back(f);
+    if (timing.empty()) {
+      for (const auto& name : fields) timing.push_back(is_timing_column(name));
+    }
     for (std::size_t i = 0; i < fields.size(); ++i) {
-      if (i != 16) out += fields[i] + ",";
+      if (i >= timing.size() || !timing[i]) out += fields[i] + ",";
     }
     out += "\n";
   }
@@ -98,7 +108,10 @@ TEST(EvalCommand, BrokenFilesAreRedoneOrRefusedAndNothingIsDoubled) {
   EXPECT_EQ(results_without_wall_time(whole.path() / "results.csv"), expected);
 
   // A flipped byte in the recorded log is found before anything is replayed.
-  const auto log = whole.path() / "logs" / "env3_01.log";
+  // The one log, named by the scenario and its fingerprint.
+  std::filesystem::path log;
+  for (const auto& e : std::filesystem::directory_iterator(whole.path() / "logs")) log = e.path();
+  ASSERT_TRUE(log.filename().string().starts_with("env3_01-")) << log;
   std::string bytes = testing::file_bytes(log);
   bytes[bytes.size() / 2] = static_cast<char>(bytes[bytes.size() / 2] ^ 0x10);
   std::ofstream(log, std::ios::binary | std::ios::trunc) << bytes;
@@ -137,6 +150,82 @@ TEST(EvalCommand, BadOptionsExitTwo) {
   EXPECT_EQ(run_cmcl("eval merge" + o).exit_code, 2);
   testing::TempDir empty;
   EXPECT_EQ(run_cmcl("eval merge " + empty.path().string() + o).exit_code, 2);  // not an eval output
+}
+
+/// The rows of results.csv whose columns `key` hold `value`, without their wall-time columns.
+std::string rows_where(const std::filesystem::path& file, const std::vector<std::pair<std::string, std::string>>& where) {
+  std::istringstream in(results_without_wall_time(file));
+  std::string header, out;
+  std::getline(in, header);
+  std::vector<std::string> names;
+  std::stringstream h(header);
+  for (std::string f; std::getline(h, f, ',');) names.push_back(f);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> fields;
+    std::stringstream s(line);
+    for (std::string f; std::getline(s, f, ',');) fields.push_back(f);
+    bool keep = true;
+    for (const auto& [key, value] : where) {
+      const auto at = std::find(names.begin(), names.end(), key) - names.begin();
+      keep = keep && static_cast<std::size_t>(at) < fields.size() && fields[static_cast<std::size_t>(at)] == value;
+    }
+    if (keep) out += line + "\n";
+  }
+  return out;
+}
+
+TEST(EvalCommand, SweepPointsAreTheRunsOfTheirSettingsAndCarryTheirValues) {
+  testing::TempDir suite, sweep, single, one, two, merged, bad;
+  std::filesystem::copy_file(std::string(CMCL_SOURCE_DIR) + "/scenarios/suites/paper/env3/env3_01.yaml", suite.path() / "env3_01.yaml");
+  const std::string common =
+      "eval --suite " + suite.path().string() + " --methods mcl,thinning,compresspp --repeats 1 --jobs 2 --set particles=600 ";
+  const std::string sweep_args = common + "--sweep budget=8,32 --sweep channel.drop_probability=0,0.5 ";
+  const auto swept = run_cmcl(sweep_args + "-o " + sweep.path().string());
+  ASSERT_EQ(swept.exit_code, 0) << swept.err;
+  const auto results = sweep.path() / "results.csv";
+  EXPECT_TRUE(testing::file_bytes(results).starts_with("scenario,"));
+  EXPECT_NE(testing::file_bytes(results).find(",particles,budget,channel.drop_probability\n"), std::string::npos);
+  for (const char* f : {"sweep.md", "pareto.png", "cost.png", "cost.md"}) EXPECT_TRUE(std::filesystem::exists(sweep.path() / f)) << f;
+  EXPECT_FALSE(std::filesystem::exists(sweep.path() / "table.md"));  // pooled over points it would mislead
+  // Points that change neither the world nor the sensors share one event log.
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(sweep.path() / "logs"), std::filesystem::directory_iterator()), 1);
+  // Every point's rows are those of a run with its values set.
+  for (const char* budget : {"8", "32"}) {
+    for (const char* drop : {"0", "0.5"}) {
+      testing::TempDir alone;
+      const auto r =
+          run_cmcl(common + "--set budget=" + budget + " --set channel.drop_probability=" + drop + " -o " + alone.path().string());
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      const std::string rows = rows_where(results, {{"budget", budget}, {"channel.drop_probability", drop}});
+      EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 3) << budget << " " << drop;
+      EXPECT_EQ(rows_where(alone.path() / "results.csv", {}), rows) << budget << " " << drop;
+    }
+  }
+  // The size sent is the budget's: thinning and Compress++ send 8 points at budget 8.
+  EXPECT_NE(rows_where(results, {{"method", "compresspp"}, {"budget", "8"}, {"elements_per_message", "8"}}), "");
+  EXPECT_NE(rows_where(results, {{"method", "thinning"}, {"budget", "32"}, {"elements_per_message", "32"}}), "");
+  // A sweep shards and merges like any evaluation.
+  ASSERT_EQ(run_cmcl(sweep_args + "--shard 1/2 -o " + one.path().string()).exit_code, 0);
+  ASSERT_EQ(run_cmcl(sweep_args + "--shard 2/2 -o " + two.path().string()).exit_code, 0);
+  ASSERT_EQ(run_cmcl("eval merge " + one.path().string() + " " + two.path().string() + " -o " + merged.path().string()).exit_code, 0);
+  EXPECT_EQ(results_without_wall_time(merged.path() / "results.csv"), results_without_wall_time(results));
+
+  // Bad keys and values exit 2 naming them, before anything is written.
+  const std::string out = " -o " + (bad.path() / "out").string();
+  for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
+           {"--sweep robots[*].lidar.beamz=90,180", "robots[0].lidar.beamz: unknown key"},
+           {"--set robots[*].lidar.beams=many", "robots[0].lidar.beams: expected an integer, got 'many'"},
+           {"--set robots[2].lidar.beams=90", "expected an index below 2 or *, got '2'"},
+           {"--set budget=0", "budget: expected an integer in [1, "},
+           {"--sweep reciprocal_alpha=0,2", "reciprocal_alpha: expected a number in [0, 1], got '2'"},
+           {"--set budget=8 --sweep budget=16,32", "budget: given twice"},
+           {"--sweep seed=1,2", "seed: is also a results column"},
+           {"--set channel", "expected KEY=VALUE"}}) {
+    const auto r = run_cmcl(common + args + out);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_NE(r.err.find(says), std::string::npos) << args << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(bad.path() / "out" / "evaluations")) << args;  // nothing ran
+  }
 }
 
 }  // namespace

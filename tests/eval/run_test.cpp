@@ -83,11 +83,11 @@ TEST(Run, OneSummaryFeedsMetricsJsonAndResultsRowsByTheSameNames) {
   const auto metrics = metrics_json(run, out, "test");
   const std::string header = results_csv_header();
   for (const auto& field : summary_fields()) {
-    EXPECT_TRUE(metrics["robots"]["B"].contains(std::string(field.name))) << field.name;
+    EXPECT_TRUE(metrics[field.timing ? "timing_ms" : "robots"]["B"].contains(std::string(field.name))) << field.name;
     EXPECT_NE(("," + header + ",").find("," + std::string(field.name) + ","), std::string::npos) << field.name;
   }
   // A row written and parsed back is the same row.
-  const EvaluationResult r{{"file", "s", "env1", run.spec().methods.front(), 0}, out.seed, out.robots[1], 1.5, "rev"};
+  const EvaluationResult r{{"file", "s", "env1", run.spec().methods.front(), 0, {}, 0}, out.seed, out.robots[1], 1.5, "rev"};
   const auto back = parse_results_csv(header + "\n" + results_csv_row(r) + "\n", "results.csv");
   ASSERT_EQ(back.size(), 1u);
   EXPECT_EQ(results_csv_row(back[0]), results_csv_row(r));
@@ -102,7 +102,7 @@ TEST(Run, EvaluationScoresEveryDelocalizedOrInformedRobot) {
   three.particles = 800;
   scenarios::save_scenario(three, file);
   record_log(file, log);
-  const EvaluationTask task{file, "three", "env1", localization::MethodId::of<localization::Thinning>(), 0};
+  const EvaluationTask task{file, "three", "env1", localization::MethodId::of<localization::Thinning>(), 0, {}, 0};
   const auto rows = evaluate(task, log, "rev");
   // B is delocalized; A and C track but receive messages from the others.
   ASSERT_EQ(rows.size(), 3u);
@@ -111,9 +111,7 @@ TEST(Run, EvaluationScoresEveryDelocalizedOrInformedRobot) {
   const auto threaded = evaluate(task, log, "rev", 2);
   ASSERT_EQ(threaded.size(), rows.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    auto a = rows[i], b = threaded[i];
-    a.wall_s = b.wall_s = 0.0;
-    EXPECT_EQ(results_csv_row(a), results_csv_row(b));
+    EXPECT_EQ(results_csv_row(without_timing(rows[i])), results_csv_row(without_timing(threaded[i])));
   }
 }
 
@@ -128,12 +126,9 @@ TEST(Run, AUnitOfMethodsGivesTheRowsOfEachMethodAlone) {
   three.channel.bandwidth_bps = 20000.0;
   scenarios::save_scenario(three, file);
   record_log(file, log);
-  const auto row_text = [](EvaluationResult r) {
-    r.wall_s = 0.0;
-    return results_csv_row(r);
-  };
+  const auto row_text = [](const EvaluationResult& r) { return results_csv_row(without_timing(r)); };
   std::vector<EvaluationTask> unit;
-  for (const auto method : localization::MethodId::all()) unit.push_back({file, "three", "env1", method, 1});
+  for (const auto method : localization::MethodId::all()) unit.push_back({file, "three", "env1", method, 1, {}, 0});
   const auto together = evaluate_unit(unit, log, "rev");
   ASSERT_EQ(together.size(), unit.size());
   for (std::size_t m = 0; m < unit.size(); ++m) {

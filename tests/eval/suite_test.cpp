@@ -41,7 +41,7 @@ TEST(EvaluationFile, OnlyCompleteFilesOfTheirOwnTaskAreRead) {
     }
   };
   EvaluationResult r;
-  r.task = {"s.yaml", "s", "env1", localization::MethodId(), 0};
+  r.task = {"s.yaml", "s", "env1", localization::MethodId(), 0, {}, 0};
   r.summary.robot = "B";
   const std::string row = results_csv_row(r) + "\n";
   EXPECT_EQ(problem(header + row, "s__mcl__r0"), "");
@@ -53,6 +53,40 @@ TEST(EvaluationFile, OnlyCompleteFilesOfTheirOwnTaskAreRead) {
   std::string bad_seed = row;
   bad_seed.replace(bad_seed.find(",B,") + 3, 0, "x");
   EXPECT_NE(problem(header + bad_seed, "s__mcl__r0"), "");
+}
+
+TEST(Sweep, PointsAreEveryCombinationAfterTheFixedSettings) {
+  const auto points = sweep_points({{"particles", "500"}}, {parse_sweep("budget=8,64"), parse_sweep("channel.latency_s=0,0.1,0.2")});
+  ASSERT_EQ(points.size(), 6u);
+  EXPECT_EQ(point_label(points[0]), "particles=500+budget=8+channel.latency_s=0");
+  EXPECT_EQ(point_label(points[1]), "particles=500+budget=8+channel.latency_s=0.1");
+  EXPECT_EQ(point_label(points[5]), "particles=500+budget=64+channel.latency_s=0.2");
+  EXPECT_EQ(sweep_points({}, {}), std::vector<SweepPoint>{SweepPoint{}});
+  EXPECT_EQ(point_label({}), "");
+  EXPECT_EQ(parse_setting("robots[*].lidar.beams=90", "--set"), (Setting{"robots[*].lidar.beams", "90"}));
+  EXPECT_THROW(parse_setting("=90", "--set"), cmcl::InputError);
+  EXPECT_THROW(parse_sweep("budget=8,"), cmcl::InputError);
+  // The exchange keys reach the methods' configuration; the others are the scenario's.
+  const SweepPoint point{{"budget", "16"}, {"reciprocal_alpha", "0"}, {"particles", "500"}};
+  const auto config = exchange_config(point);
+  EXPECT_EQ(config.reciprocal_alpha, 0.0);
+  EXPECT_EQ(config.of<localization::Thinning>().k, 16);
+  EXPECT_EQ(config.of<localization::CompressPP>().max_points, 16);
+  EXPECT_EQ(config.of<localization::Fox>().max_leaves, 16);
+  EXPECT_EQ(scenario_settings(point), (std::vector<Setting>{{"particles", "500"}}));
+}
+
+TEST(Sweep, TasksOfAPointReplayTheLogOfWhatItSimulates) {
+  const std::string file = std::string(CMCL_SOURCE_DIR) + "/scenarios/suites/paper/env3/env3_01.yaml";
+  const std::vector<SweepPoint> points = {{{"budget", "8"}}, {{"budget", "64"}}, {{"robots[*].lidar.beams", "90"}}};
+  const auto tasks = make_tasks({file}, {localization::MethodId()}, 2, false, 0, 1, points);
+  ASSERT_EQ(tasks.size(), 6u);
+  EXPECT_EQ(tasks[0].key(), "budget=8__env3_01__mcl__r0");
+  EXPECT_EQ(tasks[0].fingerprint, tasks[2].fingerprint);  // the budget changes the exchange only
+  EXPECT_NE(tasks[0].fingerprint, tasks[4].fingerprint);  // the beams change the sensor data
+  EXPECT_EQ(evaluation_units(tasks).size(), 6u);          // (point, scenario, repeat)
+  // A shard keeps whole units across the points.
+  EXPECT_EQ(make_tasks({file}, {localization::MethodId()}, 2, false, 1, 4, points).size(), 2u);
 }
 
 }  // namespace

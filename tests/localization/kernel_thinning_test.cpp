@@ -14,6 +14,7 @@
 #include <set>
 #include <span>
 #include <stdexcept>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -127,6 +128,23 @@ TEST(KernelThinning, OutputLengthIsTwoToTheFloorLog4N) {
     }
   }
   EXPECT_TRUE(compresspp_kt(PointSet2(0, 2), CompressPPConfig{}, 7).empty());
+}
+
+TEST(KernelThinning, ABudgetGivesItsLargestPowerOfTwoThatTheFinalThinReaches) {
+  // g = 3, 4 bins: the final thin halves m = 4 times from 2^4 sqrt(n'), so it reaches 1 ... 16 sqrt(n').
+  const std::vector<std::tuple<std::size_t, int, std::size_t>> cases = {
+      {10000, 64, 64}, {10000, 100, 64},  {10000, 128, 128}, {10000, 8, 8},   {10000, 1, 1}, {10000, 5000, 1024},
+      {2000, 64, 64},  {2000, 4096, 512}, {2000, 3, 2},      {100, 1000, 64}, {100, 16, 16}, {3, 2, 1}};
+  CompressPPWorkspace workspace;
+  for (const auto& [n, budget, expected] : cases) {
+    const IndexList out = compresspp_kt(gaussian_points(n, n), CompressPPConfig{.max_points = budget}, 7, workspace);
+    EXPECT_EQ(out.size(), expected) << "n = " << n << ", budget = " << budget;
+  }
+  EXPECT_THROW(compresspp_kt(gaussian_points(16, 1), CompressPPConfig{.max_points = -1}, 1), std::invalid_argument);
+  // A budget of sqrt(n') is Compress++ as published, draw for draw.
+  const PointSet2 points = gaussian_points(4096, 5);
+  EXPECT_EQ(compresspp_kt(points, CompressPPConfig{.max_points = 64}, 9, workspace),
+            compresspp_kt(points, CompressPPConfig{}, 9, workspace));
 }
 
 TEST(KernelThinning, PowerOfFourPreThinning) {

@@ -75,7 +75,7 @@ TEST(LineChart, DrawsEachSeriesInItsColour) {
   c.x_label = "t [s]";
   c.y_label = "error [m]";
   for (int s = 0; s < 3; ++s) {
-    LineSeries line{"method " + std::to_string(s), {}, {}};
+    LineSeries line{"method " + std::to_string(s), {}, {}, {}, {}};
     for (int i = 0; i <= 50; ++i) {
       line.x.push_back(0.5 * i);
       line.y.push_back((s + 1) * std::exp(-0.1 * i));
@@ -88,6 +88,34 @@ TEST(LineChart, DrawsEachSeriesInItsColour) {
   EXPECT_EQ(cv::norm(img, line_chart(c, {640, 400}), cv::NORM_INF), 0);
   c.series[0].y.pop_back();
   EXPECT_THROW(line_chart(c, {640, 400}), std::invalid_argument);
+}
+
+TEST(LineChart, LogAxisErrorBarsAndMarks) {
+  LineChart log;
+  log.x_log = true;
+  log.x_range = std::pair{100.0, 10000.0};
+  log.y_range = std::pair{0.0, 1.0};
+  log.series.push_back({"a", {100, 1000, 10000}, {0.2, 0.5, 0.8}, {0.1, 0.4, 0.7}, {0.3, 0.6, 0.9}});
+  log.marks.push_back({500, 0.9, 1});
+  log.marks_label = "published";
+  const cv::Mat img = line_chart(log, {640, 400});
+  EXPECT_GT(pixels_of(img, series_color(0)), 300);
+  EXPECT_GT(pixels_of(img, series_color(1)), 20);  // the hollow circle of the mark
+  // A log axis draws x where a linear one draws log10(x): the line and its bars cover the same pixels.
+  LineChart linear = log;
+  linear.x_log = false;
+  linear.x_range = std::pair{2.0, 4.0};
+  linear.series[0].x = {2, 3, 4};
+  linear.marks.clear();
+  cv::Mat a, b;
+  cv::inRange(img, series_color(0), series_color(0), a);
+  cv::inRange(line_chart(linear, {640, 400}), series_color(0), series_color(0), b);
+  EXPECT_EQ(cv::countNonZero(a != b), 0);
+  log.series[0].y_lo.pop_back();
+  EXPECT_THROW(line_chart(log, {640, 400}), std::invalid_argument);
+  log.series[0].y_lo.push_back(0.7);
+  log.x_range = std::pair{0.0, 10.0};  // a log axis cannot reach 0
+  EXPECT_THROW(line_chart(log, {640, 400}), std::invalid_argument);
 }
 
 TEST(LineChart, EmptyChartStillDrawsAxes) {

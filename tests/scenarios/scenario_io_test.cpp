@@ -391,6 +391,46 @@ TEST(ScenarioIo, StringsThatNeedQuotingRoundTrip) {
   }
 }
 
+TEST(ScenarioIo, SettingsAreReadAsIfWrittenInTheFile) {
+  const std::string file = (std::filesystem::path(CMCL_SOURCE_DIR) / "scenarios/suites/paper/env1/env1_00.yaml").string();
+  const Scenario plain = load_scenario(file);
+  ASSERT_EQ(plain.robots.size(), 2u);
+  const Scenario set = load_scenario(file, {{"robots[*].lidar.beams", "90"},
+                                            {"robots[1].camera.sigma_range_rel", "0.25"},
+                                            {"channel.drop_probability", "0.3"},
+                                            {"particles", "700"}});
+  for (const auto& r : set.robots) EXPECT_EQ(r.lidar.beams, 90) << r.name;
+  EXPECT_EQ(set.robots[0].camera.noise.sigma_range_rel, plain.robots[0].camera.noise.sigma_range_rel);
+  EXPECT_EQ(set.robots[1].camera.noise.sigma_range_rel, 0.25);
+  EXPECT_EQ(set.channel.drop_probability, 0.3);  // the channel block did not exist in the file
+  EXPECT_EQ(set.particles, 700);
+  // The event log's fingerprint follows what the simulator sees: the beams, not the channel or the filters.
+  EXPECT_EQ(scenario_fingerprint(load_scenario(file, {{"channel.drop_probability", "0.3"}, {"particles", "700"}})),
+            scenario_fingerprint(plain));
+  EXPECT_NE(scenario_fingerprint(load_scenario(file, {{"robots[*].lidar.beams", "90"}})), scenario_fingerprint(plain));
+  // Each bad setting is an InputError naming its key.
+  for (const auto& [setting, says] : std::vector<std::pair<Setting, std::string>>{
+           {{"robots[*].lidar.beamz", "90"}, "robots[0].lidar.beamz: unknown key"},
+           {{"robots[*].lidar.beams", "ninety"}, "robots[0].lidar.beams: expected an integer, got 'ninety'"},
+           {{"robots[7].lidar.beams", "90"}, "robots[7].lidar.beams: expected an index below 2 or *, got '7'"},
+           {{"robots[x].lidar.beams", "90"}, "expected an index below 2 or *, got 'x'"},
+           {{"seed.value", "1"}, "seed.value: 'seed.value' is inside something that is not a map"},
+           {{"duration_s[0]", "1"}, "'duration_s' is not a list in the file"},
+           {{"robots[*]..beams", "1"}, "expected a key path"},
+           {{"channel.latency_s", ""}, "expected a value after '='"},
+           {{"channel.latency_s", "[1, 2"}, "is not YAML"},
+           {{"channel.latency_s", "-1"}, "channel.latency_s: expected"}}) {
+    try {
+      load_scenario(file, {setting});
+      ADD_FAILURE() << setting.key << "=" << setting.value << " was accepted";
+    } catch (const cmcl::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(".yaml: "), std::string::npos)
+          << "a line of the file for a value it does not hold: " << e.what();
+    }
+  }
+}
+
 TEST(ScenarioIo, ParticleCountFollowsThePaper) {
   Scenario s;
   const std::pair<const char*, int> cases[] = {{"env1", 10000}, {"env2", 10000}, {"env3", 2000}, {"maps/office.yaml", 10000}};

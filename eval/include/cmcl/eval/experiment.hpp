@@ -3,6 +3,7 @@
 /// different localization seeds on the same recorded sensor data.
 
 #include "cmcl/eval/run.hpp"
+#include "cmcl/eval/sweep.hpp"
 #include "cmcl/localization/exchange_message.hpp"
 #include "cmcl/sim/localization_runner.hpp"
 
@@ -20,7 +21,10 @@ struct EvaluationTask {
   std::string environment;        ///< env1, env2, env3 or the map file's stem
   localization::MethodId method;  ///< single-robot MCL unless set
   int repeat = 0;
-  /// Unique name, also the file name of its result: scenario__method__rK.
+  SweepPoint point;               ///< its --set and --sweep settings
+  std::uint64_t fingerprint = 0;  ///< of its scenario at the point: the event log it replays
+  /// Unique name, also the file name of its result: scenario__method__rK, after the point's
+  /// label and "__" when it has one.
   std::string key() const;
 };
 
@@ -40,19 +44,25 @@ struct EvaluationResult {
 /// Sorted. Throws cmcl::InputError.
 std::vector<std::string> suite_files(const std::string& suite, const std::string& paper_suite_dir);
 
-/// Tasks for the files: every method and repeat; `quick` keeps one scenario per environment and
-/// one repeat; a shard (index in [0, count)) keeps every count-th (scenario, repeat) pair with all
-/// its methods, so that its evaluation units stay whole.
+/// Tasks for the files at every point: every method and repeat; `quick` keeps one scenario per
+/// environment and one repeat; a shard (index in [0, count)) keeps every count-th (point,
+/// scenario, repeat) unit with all its methods, so that units stay whole. Every scenario is read
+/// at every point, so a bad setting is a cmcl::InputError before anything runs.
 std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, const std::vector<localization::MethodId>& methods,
-                                       int repeats, bool quick, int shard_index, int shard_count);
+                                       int repeats, bool quick, int shard_index, int shard_count,
+                                       const std::vector<SweepPoint>& points = {SweepPoint{}});
 
-/// The tasks grouped into evaluation units, one per (scenario, repeat), in order of first appearance.
+/// The tasks grouped into evaluation units, one per (point, scenario, repeat), in order of first
+/// appearance.
 std::vector<std::vector<EvaluationTask>> evaluation_units(const std::vector<EvaluationTask>& tasks);
 
-/// Records the scenario's event log (simulating once) into `log_path` unless it exists.
+/// Records the event log of the task's scenario at its point (simulating once) into `log_path`
+/// unless it exists.
+void record_log(const EvaluationTask& task, const std::string& log_path);
+/// The scenario file's event log, without settings.
 void record_log(const std::string& scenario_file, const std::string& log_path);
 
-/// Replays the scenario's log once for all tasks of `unit` (one scenario and repeat, any methods):
+/// Replays the scenario's log once for all tasks of `unit` (one point, scenario and repeat, any methods):
 /// the methods share each filter until their first difference (docs/determinism.md). One list of
 /// results per task; each equals what evaluating the task alone gives, but wall_s, which is the
 /// unit's. Results are byte-identical whatever runs beside it and whatever the thread count.
@@ -62,14 +72,21 @@ std::vector<std::vector<EvaluationResult>> evaluate_unit(const std::vector<Evalu
 std::vector<EvaluationResult> evaluate(const EvaluationTask& task, const std::string& log_path, const std::string& revision,
                                        int threads = 1);
 
-/// CSV of results: a header and one line per result (the per-second curve in the last column).
-std::string results_csv_header();
+/// The result with its wall times (wall_s and the summary's timing fields) set to 0: what two
+/// evaluations of one task with one seed give identically.
+EvaluationResult without_timing(EvaluationResult result);
+
+/// CSV of results: a header and one line per result; the columns of the point's settings, named by
+/// their keys, come last (`setting_keys`, "" without settings).
+std::string results_csv_header(const std::vector<std::string>& setting_keys = {});
 std::string results_csv_row(const EvaluationResult& r);
-/// Parses rows written by results_csv_row; throws cmcl::InputError "file:line: column: problem"
-/// on a bad row.
+/// The keys of a point's settings, its columns in results.
+std::vector<std::string> setting_keys(const SweepPoint& point);
+/// Parses rows written by results_csv_row under their header (which names any setting columns);
+/// throws cmcl::InputError "file:line: column: problem" on a bad row.
 std::vector<EvaluationResult> parse_results_csv(const std::string& text, const std::string& file);
 
-/// The rows of one evaluation file, checked: this version's header, at least one row, every row
+/// The rows of one evaluation file, checked: this version's header (and setting columns), at least one row, every row
 /// of the task `key` (when given), no robot twice. Throws cmcl::InputError naming the file.
 std::vector<EvaluationResult> read_evaluation_file(const std::string& path, const std::string& key = "");
 

@@ -5,10 +5,17 @@
 #include "cmcl/eval/experiment.hpp"
 #include "cmcl/eval/statistics.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace cmcl::eval {
+
+/// The paper's Table III success rate, %, of a method in an environment (env1, env2, env3, or
+/// env3_real, its Env3 (real) column); nothing where it has none.
+std::optional<double> paper_success_pct(const std::string& method, const std::string& environment);
+/// The paper's bytes per message for 10000 particles (Sec. VI-B); nothing where it gives none.
+std::optional<double> paper_bytes_per_message(const std::string& method);
 
 /// Markdown: success rate with its Wilson 95 % interval (mean convergence time, s) and ATE (rad/m after convergence) per
 /// environment and method, with an average column, beside the paper's Table III.
@@ -18,7 +25,10 @@ std::string success_table_markdown(const std::vector<EvaluationResult>& results)
 std::string paired_comparisons_markdown(const std::vector<EvaluationResult>& results);
 /// Markdown: bytes per message per method beside the paper's figures.
 std::string bandwidth_markdown(const std::vector<EvaluationResult>& results);
-/// Writes results.csv, table.md, bandwidth.md, success_rate.png and convergence.png into `dir`.
+/// Writes results.csv (with the settings' columns; throws cmcl::InputError when the results have
+/// different settings keys) and the resource report (write_resource_report) into `dir`; then,
+/// unless the results are of several sweep points, table.md, bandwidth.md, success_rate.png and
+/// convergence.png.
 void write_report(const std::vector<EvaluationResult>& results, const std::string& dir);
 
 }  // namespace cmcl::eval

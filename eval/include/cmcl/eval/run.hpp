@@ -31,6 +31,7 @@ struct RunSpec {
   bool localize = true;                           ///< false: simulation only (no filters, no exchange)
   std::optional<std::uint64_t> seed;              ///< default: the scenario's (or, replaying, the log's)
   std::optional<int> particles;                   ///< per filter; default: the scenario's
+  localization::ExchangeConfig exchange;          ///< the methods' parameters (default: the paper's)
   int threads = 1;                                ///< weighting threads per filter; results do not depend on it
   std::optional<std::string> replay_log;          ///< the sensor data from this event log instead of the simulator
   std::optional<std::string> record_log;          ///< write the simulated event stream here (live runs)
@@ -50,7 +51,13 @@ struct RobotSummary {
   std::optional<double> delocalized_at_s;
   /// Modes of the sender's belief behind the first message it received (docs/metrics.md).
   std::optional<double> first_sender_modes;
-  std::string within_per_second;  ///< '1' / '0' within the thresholds at t0 + 0, 1, 2 ... s, to the run's end
+  std::string within_per_second;               ///< '1' / '0' within the thresholds at t0 + 0, 1, 2 ... s, to the run's end
+  std::optional<double> elements_per_message;  ///< mean payload elements of the messages received
+  /// Wall time inside the loop, ms, median and total (not deterministic: `timing` fields): per
+  /// message the robot received, its compression and encoding on the sender and its decoding and
+  /// fusion here; per update of its filter (a correction and the predictions before it).
+  std::optional<double> compress_ms_median, fuse_ms_median, update_ms_median;
+  double compress_ms_total = 0.0, fuse_ms_total = 0.0, update_ms_total = 0.0;
 };
 
 /// One field of a summary, by the name `metrics.json` and the results rows both use.
@@ -60,6 +67,7 @@ struct SummaryField {
   Value (*get)(const RobotSummary&);
   /// Sets the field from its CSV text; throws std::invalid_argument or std::out_of_range.
   void (*set)(RobotSummary&, const std::string&);
+  bool timing = false;  ///< a wall time, left out when results are compared
 };
 
 /// Every field of RobotSummary but the robot's name, in the order of `metrics.json`.

@@ -11,10 +11,12 @@
 
 namespace cmcl::eval {
 
-/// A summary's fields as a JSON object (the names of `summary_fields`).
-nlohmann::ordered_json summary_json(const RobotSummary& summary);
+/// A summary's fields as a JSON object (the names of `summary_fields`): the deterministic ones, or
+/// with `timing` the wall times.
+nlohmann::ordered_json summary_json(const RobotSummary& summary, bool timing = false);
 
-/// metrics.json: scenario, method, seed, particles, revision, wall_time_s, and robots by name.
+/// metrics.json: scenario, method, seed, particles, revision, wall_time_s, robots by name, and
+/// timing_ms, their wall times by name.
 nlohmann::ordered_json metrics_json(const Run& run, const RunOutcome& outcome, const std::string& revision);
 
 /// sim.json: scenario, seed, sim and wall time, real-time factor, detections, revision.

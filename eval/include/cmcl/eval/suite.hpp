@@ -17,12 +17,13 @@ struct SuiteSpec {
   std::string output_dir;       ///< evaluations/, logs/, results and report
   std::vector<localization::MethodId> methods = localization::MethodId::all();
   int repeats = 5;
-  bool quick = false;    ///< one scenario per environment, one repeat
-  int jobs = 1;          ///< parallel evaluations
-  int threads = 1;       ///< weighting threads per filter
-  int shard_index = 0;   ///< this part of ...
-  int shard_count = 1;   ///< ... so many disjoint parts
-  std::string revision;  ///< recorded in every row
+  std::vector<SweepPoint> points{SweepPoint{}};  ///< every task at each (--set, --sweep)
+  bool quick = false;                            ///< one scenario per environment, one repeat
+  int jobs = 1;                                  ///< parallel evaluations
+  int threads = 1;                               ///< weighting threads per filter
+  int shard_index = 0;                           ///< this part of ...
+  int shard_count = 1;                           ///< ... so many disjoint parts
+  std::string revision;                          ///< recorded in every row
 };
 
 struct SuiteProgress {
@@ -49,7 +50,8 @@ class SuiteLock {
 };
 
 /// Runs the suite's tasks that are not done yet (each scenario's sensor data recorded once into
-/// logs/), one results file per task in evaluations/, then writes the report of all its tasks
+/// logs/, per distinct scenario fingerprint, so points that change only the filters or the
+/// exchange share a log), one results file per task in evaluations/, then writes the report of all its tasks
 /// (write_report). `progress` is called once before the first task and after each one.
 /// Returns the results of all the tasks.
 std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::function<void(const SuiteProgress&)>& progress = {});

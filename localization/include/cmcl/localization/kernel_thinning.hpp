@@ -145,6 +145,10 @@ struct CompressPPConfig {
   double delta = 0.5;    ///< Total failure probability in (0, 1], split between Halves and Thin.
   double lambda2 = 1.0;  ///< Gaussian kernel exp(-|x - y|^2 / lambda2) bandwidth lambda^2 [m^2].
   int num_bins = 4;      ///< Number of consecutive bins compressed separately, a power of 4.
+  /// 0: sqrt(n') points (Compress++ as published). Else a budget: the largest power of two not
+  /// above it that the final thin can give, at most 2^(g + log4 num_bins) sqrt(n') (n' when
+  /// n' <= 4^(g + log4 num_bins)); the final thin halves more or fewer times for it.
+  int max_points = 0;
 };
 
 /// Reused buffers of `compresspp_kt`; keep one per caller to avoid allocating every call.
@@ -155,7 +159,7 @@ struct CompressPPWorkspace {
 
 /// §4c KT-Compress++ (goodpoints compresspp_kt): pre-thin to n' = 4^floor(log4 n) points, COMPRESS
 /// each bin, KT with m = g + log4(num_bins) on the concatenation: exactly sqrt(n') row indices
-/// into `points` (n = 0 gives none), a multiset, in coreset order. Bins draw from
+/// into `points` (n = 0 gives none; `max_points` changes the count), a multiset, in coreset order. Bins draw from
 /// `compress_uniform01` in bin order; the final thin (or the whole KT when n' <= 4^m) draws from
 /// `thin_uniform01`. Throws std::invalid_argument on an invalid config or a non-finite point.
 IndexList compresspp_kt(const PointsRef& points, const CompressPPConfig& config, const UniformSource& compress_uniform01,

@@ -30,6 +30,13 @@ struct LineSeries {
   std::string name;
   std::vector<double> x;
   std::vector<double> y;
+  std::vector<double> y_lo, y_hi;  ///< an error bar per point from y_lo[i] to y_hi[i]; empty: none
+};
+
+/// A point drawn as a hollow circle in the colour of series `series`, e.g. a published figure.
+struct MarkedPoint {
+  double x = 0.0, y = 0.0;
+  std::size_t series = 0;
 };
 
 /// Several lines on shared axes, e.g. the localization error over time per method.
@@ -41,13 +48,17 @@ struct LineChart {
   std::optional<std::pair<double, double>> x_range;  ///< [min, max]; from the data, rounded to ticks, when empty
   std::optional<std::pair<double, double>> y_range;  ///< [min, max]; from the data, rounded to ticks, when empty
   bool markers = true;                               ///< a dot at each point
+  bool x_log = false;                                ///< logarithmic x axis (x > 0; others are left out)
+  std::vector<MarkedPoint> marks;
+  std::string marks_label;  ///< what the hollow circles are, printed in the plot's corner
 };
 
 /// Draws `chart` on a `size` image, CV_8UC3 BGR. Throws std::invalid_argument when `values` does
 /// not hold series x groups numbers, when y_min >= y_max, or when `size` is below 200 x 150.
 cv::Mat bar_chart(const BarChart& chart, cv::Size size);
 /// Draws `chart` on a `size` image, CV_8UC3 BGR. Throws std::invalid_argument when a series has
-/// x and y of different lengths, on an empty or reversed range, or when `size` is below 200 x 150.
+/// x and y (or error bars) of different lengths, on an empty or reversed range (or one not above
+/// 0 on a log axis), or when `size` is below 200 x 150.
 cv::Mat line_chart(const LineChart& chart, cv::Size size);
 
 /// BGR colour of series `i` in both charts: a fixed palette of 10 colours, repeating.

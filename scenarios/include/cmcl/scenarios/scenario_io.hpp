@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace cmcl::scenarios {
 
@@ -20,6 +21,20 @@ struct LoadedScenario {
 /// `file` is `path` as given; `map_path` is the bundled environment or `environment` taken
 /// relative to the folder of `path`.
 Scenario load_scenario(const std::string& path);
+
+/// A value set on a scenario by its key path: `particles`, `channel.drop_probability`,
+/// `robots[*].lidar.beams` (every robot) or `robots[1].camera.sigma_range_rel` (one robot). The
+/// value is YAML, usually a number. Missing maps on the way are created.
+struct Setting {
+  std::string key;
+  std::string value;
+  bool operator==(const Setting&) const = default;
+};
+
+/// `load_scenario` of the file with the settings applied to its YAML before it is read, so every
+/// setting is checked as a value written in the file would be. Throws cmcl::InputError naming the
+/// setting when its path does not fit the file (a list where a map is, an index beyond the list).
+Scenario load_scenario(const std::string& path, const std::vector<Setting>& settings);
 
 /// As `load_scenario`, keeping the loaded map.
 LoadedScenario load_scenario_and_map(const std::string& path);
@@ -39,7 +54,7 @@ std::string write_scenario(const Scenario& scenario);
 void save_scenario(const Scenario& scenario, const std::string& path);
 
 /// A 64-bit FNV-1a hash of what the simulator's output depends on: `write_scenario` of the
-/// scenario without its name, particle count and observation model. Event logs carry it (docs/event-log.md), so a
+/// scenario without its name, group, particle count, channel and observation model. Event logs carry it (docs/event-log.md), so a
 /// log is never replayed against another scenario.
 std::uint64_t scenario_fingerprint(const Scenario& scenario);
 

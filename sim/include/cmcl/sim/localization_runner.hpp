@@ -75,6 +75,9 @@ class LocalizationRunner : public EventSink {
   /// it would have arrived); nothing when the robot never got or would have got one.
   std::optional<double> first_message_s(int robot, std::size_t method = 0) const { return branches_[method].first_message_s[index(robot)]; }
   const std::vector<ExchangeRecord>& exchanges(std::size_t method = 0) const { return branches_[method].exchanges; }
+  /// Wall time of each update of the robot's filter, ms (not deterministic): a correction and the
+  /// predictions since the one before; a filter shared by several methods counts for each of them.
+  const std::vector<double>& update_ms(int robot, std::size_t method = 0) const { return branches_[method].update_ms[index(robot)]; }
   /// Filters updated per event: one per robot, plus one per method that has delivered it a message.
   std::size_t distinct_filters() const;
 
@@ -90,6 +93,8 @@ class LocalizationRunner : public EventSink {
     std::vector<ExchangeRecord> exchanges;
     std::vector<std::optional<double>> first_message_s;
     std::vector<std::vector<TimedPose>> estimates;
+    std::vector<std::vector<double>> update_ms;
+    std::vector<double> predict_ms;  ///< of the predictions since the robot's last correction
   };
 
   static std::size_t index(int robot) { return static_cast<std::size_t>(robot); }
@@ -100,6 +105,10 @@ class LocalizationRunner : public EventSink {
   /// Calls `f` once for every distinct filter of `robot`.
   template <class F>
   void for_each_filter(int robot, F&& f);
+  /// As for_each_filter, timing each call for the methods that see the filter; `f` returns
+  /// whether it corrected the filter, which ends an update.
+  template <class F>
+  void timed_for_each_filter(int robot, F&& f);
   /// The exchange configuration with the detection noise of `observer`'s camera.
   const localization::ExchangeConfig& exchange_config(int observer) const { return exchange_configs_[index(observer)]; }
 

@@ -1,0 +1,27 @@
+#pragma once
+/// What localization costs (the "resource-aware" of the paper): success against bytes and compute
+/// per message across the points of a sweep (pareto.png, cost.png, sweep.md) and the paper's
+/// Table IV built from the loop's timings (cost.md).
+
+#include "cmcl/eval/experiment.hpp"
+
+#include <string>
+#include <vector>
+
+namespace cmcl::eval {
+
+/// Markdown: per method and environment, compression and decoding-plus-fusion time per message
+/// and filter time per update, measured inside the loop, beside the micro-benchmarks and the
+/// paper's Table IV.
+std::string cost_markdown(const std::vector<EvaluationResult>& results);
+
+/// Markdown: per sweep point and method, the success rate with its Wilson 95 % interval, bytes,
+/// elements and compute per message; then every point's success table.
+std::string sweep_markdown(const std::vector<EvaluationResult>& results);
+
+/// Writes cost.md, pareto.png (success against bytes per message, log axis, one line per method
+/// across the points, 95 % intervals, the paper's points marked) and cost.png (the same against
+/// compression plus fusion time per message) into `dir`, and sweep.md when there are several points.
+void write_resource_report(const std::vector<EvaluationResult>& results, const std::string& dir);
+
+}  // namespace cmcl::eval

@@ -1,0 +1,224 @@
+#include "cmcl/eval/resource_report.hpp"
+
+#include "cmcl/eval/report.hpp"
+#include "cmcl/eval/statistics.hpp"
+#include "cmcl/output_file.hpp"
+#include "cmcl/render/plot.hpp"
+#include "cmcl/render/video.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+
+namespace cmcl::eval {
+namespace {
+
+/// Paper Table IV, laptop (i9), ms for 10000 particles: compression on A, fusion on B.
+struct PaperRuntime {
+  double compress_ms, fuse_ms;
+};
+const std::map<std::string, PaperRuntime> kPaperRuntime = {{"thinning", {0.1, 2.6}}, {"naive", {0.1, 286.1}}, {"fox", {5.4, 0.4}},
+                                                           {"prorok", {20.8, 1.0}},  {"kmeans", {1.6, 1.5}},  {"compresspp", {32.2, 2.5}}};
+/// bench/exchange_bench at the methods' defaults, 10000 particles (docs/benchmarks.md), ms.
+const std::map<std::string, PaperRuntime> kMicroBenchmark = {
+    {"thinning", {0.21, 0.78}}, {"naive", {2.5, 100.0}},     {"fox", {3.1, 0.23}}, {"prorok", {0.95, 0.74}},
+    {"kmeans", {1.9, 0.21}},    {"compresspp", {4.5, 0.72}}, {"gmm", {2.6, 0.25}}};
+
+/// Sums over the rows of one method at one point or in one environment.
+struct Costs {
+  int runs = 0, successes = 0;
+  std::size_t messages = 0, bytes = 0;
+  double elements = 0.0, compress_ms = 0.0, fuse_ms = 0.0;
+  std::vector<double> update_ms_medians;
+  void add(const EvaluationResult& r) {
+    const RobotSummary& s = r.summary;
+    ++runs;
+    successes += s.metrics.success;
+    messages += s.exchanges;
+    bytes += s.bytes_total;
+    elements += s.elements_per_message.value_or(0.0) * static_cast<double>(s.exchanges);
+    compress_ms += s.compress_ms_total;
+    fuse_ms += s.fuse_ms_total;
+    if (s.update_ms_median) update_ms_medians.push_back(*s.update_ms_median);
+  }
+  double per_message(double total) const { return messages ? total / static_cast<double>(messages) : NAN; }
+  double update_ms_median() const {
+    if (update_ms_medians.empty()) return NAN;
+    std::vector<double> v = update_ms_medians;
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  }
+};
+
+std::string format(const char* f, double v) {
+  if (!std::isfinite(v)) return "-";
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+/// Methods present, in table order (MCL first).
+std::vector<std::string> methods_of(const std::vector<EvaluationResult>& results) {
+  std::set<std::string> present;
+  for (const auto& r : results) present.insert(std::string(r.task.method.name()));
+  std::vector<std::string> out;
+  for (const auto id : localization::MethodId::all()) {
+    if (present.count(std::string(id.name()))) out.push_back(std::string(id.name()));
+  }
+  return out;
+}
+
+/// Point labels in order of first appearance in the sorted results.
+std::vector<std::string> points_of(const std::vector<EvaluationResult>& results) {
+  std::vector<std::string> out;
+  for (const auto& r : results) {
+    const std::string label = point_label(r.task.point);
+    if (std::find(out.begin(), out.end(), label) == out.end()) out.push_back(label);
+  }
+  return out;
+}
+
+std::map<std::pair<std::string, std::string>, Costs> by_point(const std::vector<EvaluationResult>& results) {
+  std::map<std::pair<std::string, std::string>, Costs> out;
+  for (const auto& r : results) out[{point_label(r.task.point), std::string(r.task.method.name())}].add(r);
+  return out;
+}
+
+/// Success against a cost per message: one line per method through the points (in order of the
+/// cost), Wilson 95 % bars, the paper's points where `paper_x` gives one.
+cv::Mat tradeoff_figure(const std::vector<EvaluationResult>& results, const std::string& title, const std::string& x_label,
+                        double (*x_of)(const Costs&), std::optional<double> (*paper_x)(const std::string&)) {
+  const auto costs = by_point(results);
+  render::LineChart chart;
+  chart.title = title;
+  chart.x_label = x_label;
+  chart.y_label = "success rate of the scored robots";
+  chart.y_range = std::pair{0.0, 1.0};
+  chart.x_log = true;
+  const auto methods = methods_of(results);
+  for (const auto& m : methods) {
+    if (m == "mcl") continue;  // sends nothing
+    std::vector<std::pair<double, const Costs*>> line;
+    for (const auto& [key, c] : costs) {
+      if (key.second == m && std::isfinite(x_of(c)) && x_of(c) > 0) line.emplace_back(x_of(c), &c);
+    }
+    std::sort(line.begin(), line.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    render::LineSeries s;
+    s.name = m;
+    for (const auto& [x, c] : line) {
+      const Interval ci = wilson_interval(c->successes, c->runs);
+      s.x.push_back(x);
+      s.y.push_back(static_cast<double>(c->successes) / c->runs);
+      s.y_lo.push_back(ci.lo);
+      s.y_hi.push_back(ci.hi);
+    }
+    const std::size_t series = chart.series.size();
+    chart.series.push_back(std::move(s));
+    // The paper's point: its mean success over Env1-3 (Table III) at its cost for 10000 particles.
+    const auto px = paper_x ? paper_x(m) : std::nullopt;
+    double sum = 0;
+    int count = 0;
+    for (const char* e : {"env1", "env2", "env3"}) {
+      if (const auto p = paper_success_pct(m, e)) sum += *p / 100.0, ++count;
+    }
+    if (px && count) chart.marks.push_back({*px, sum / count, series});
+  }
+  chart.marks_label = "the paper (mean success over Env1-3, Table III)";
+  return render::line_chart(chart, {1000, 620});
+}
+
+double bytes_per_message(const Costs& c) { return c.per_message(static_cast<double>(c.bytes)); }
+double compute_per_message(const Costs& c) { return c.per_message(c.compress_ms + c.fuse_ms); }
+std::optional<double> paper_compute(const std::string& method) {
+  const auto p = kPaperRuntime.find(method);
+  return p == kPaperRuntime.end() ? std::nullopt : std::optional(p->second.compress_ms + p->second.fuse_ms);
+}
+
+}  // namespace
+
+std::string cost_markdown(const std::vector<EvaluationResult>& results) {
+  std::map<std::pair<std::string, std::string>, Costs> cells;
+  std::set<std::string> environments;
+  for (const auto& r : results) {
+    cells[{std::string(r.task.method.name()), r.task.environment}].add(r);
+    environments.insert(r.task.environment);
+  }
+  std::string out =
+      "## Compute per message and per filter update, ms (wall time inside the loop)\n\n"
+      "Per environment: compression and encoding on the sender / decoding and fusion on the receiver, the mean over the "
+      "messages the scored robots received; then the median of the runs' median filter update (a correction and the "
+      "predictions before it). The micro-benchmarks (bench/exchange_bench, docs/benchmarks.md) and the paper's Table IV "
+      "(laptop) are for 10000 particles; env3 runs 2000. Timings vary with the machine and what else runs on it.\n\n| method |";
+  for (const auto& e : environments) out += " " + e + " messages | " + e + " compress / fuse | " + e + " update |";
+  out += " micro-benchmark compress / fuse | paper compress / fuse |\n|---|";
+  for (std::size_t i = 0; i < 3 * environments.size() + 2; ++i) out += "---|";
+  out += "\n";
+  for (const auto& m : methods_of(results)) {
+    out += "| " + m + " |";
+    for (const auto& e : environments) {
+      const auto it = cells.find({m, e});
+      if (it == cells.end()) {
+        out += " - | - | - |";
+        continue;
+      }
+      const Costs& c = it->second;
+      out += " " + std::to_string(c.messages) + " | " + format("%.2f", c.per_message(c.compress_ms)) + " / " +
+             format("%.2f", c.per_message(c.fuse_ms)) + " | " + format("%.2f", c.update_ms_median()) + " |";
+    }
+    const auto micro = kMicroBenchmark.find(m);
+    const auto paper = kPaperRuntime.find(m);
+    out += micro == kMicroBenchmark.end()
+               ? " - |"
+               : " " + format("%.2f", micro->second.compress_ms) + " / " + format("%.2f", micro->second.fuse_ms) + " |";
+    out += paper == kPaperRuntime.end()
+               ? " - |\n"
+               : " " + format("%.1f", paper->second.compress_ms) + " / " + format("%.1f", paper->second.fuse_ms) + " |\n";
+  }
+  return out;
+}
+
+std::string sweep_markdown(const std::vector<EvaluationResult>& results) {
+  const auto costs = by_point(results);
+  std::string out =
+      "## Every point\n\nSuccess of the scored robots with its Wilson 95 % interval, then per message received: bytes "
+      "(header and checksum included), payload elements and compute (compression plus fusion, ms, the mean).\n\n| point | method | "
+      "runs | success | 95 % interval | bytes | elements | compute ms |\n|---|---|---|---|---|---|---|---|\n";
+  const auto points = points_of(results);
+  for (const auto& p : points) {
+    for (const auto& m : methods_of(results)) {
+      const auto it = costs.find({p, m});
+      if (it == costs.end()) continue;
+      const Costs& c = it->second;
+      const Interval ci = wilson_interval(c.successes, c.runs);
+      out += "| " + p + " | " + m + " | " + std::to_string(c.runs) + " | " + format("%.1f%%", 100.0 * c.successes / c.runs) + " | " +
+             format("[%.0f-", 100.0 * ci.lo) + format("%.0f]", 100.0 * ci.hi) + " | " + format("%.0f", bytes_per_message(c)) + " | " +
+             format("%.1f", c.per_message(c.elements)) + " | " + format("%.2f", compute_per_message(c)) + " |\n";
+    }
+  }
+  for (const auto& p : points) {
+    std::vector<EvaluationResult> at;
+    std::copy_if(results.begin(), results.end(), std::back_inserter(at), [&](const auto& r) { return point_label(r.task.point) == p; });
+    std::string table = success_table_markdown(at);
+    // One level down: each point's tables are subsections.
+    for (std::size_t k = 0; (k = table.find("## ", k)) != std::string::npos; k += 4) table.insert(k, "#");
+    out += "\n## " + p + "\n\n" + table;
+  }
+  return out;
+}
+
+void write_resource_report(const std::vector<EvaluationResult>& results, const std::string& dir) {
+  namespace fs = std::filesystem;
+  const fs::path d(dir);
+  write_file(d / "cost.md", "# Cost inside the loop\n\n" + cost_markdown(results));
+  if (points_of(results).size() > 1) write_file(d / "sweep.md", "# Sweep\n\n" + sweep_markdown(results));
+  render::save_png((d / "pareto.png").string(),
+                   tradeoff_figure(results, "Success against bandwidth", "bytes per message received (log scale)", bytes_per_message,
+                                   paper_bytes_per_message));
+  render::save_png((d / "cost.png").string(),
+                   tradeoff_figure(results, "Success against compute", "compression + fusion per message, ms (log scale)",
+                                   compute_per_message, paper_compute));
+}
+
+}  // namespace cmcl::eval
