@@ -167,17 +167,17 @@ std::string success_table_markdown(const std::vector<EvaluationResult>& results)
 
 std::string paired_comparisons_markdown(const std::vector<EvaluationResult>& results) {
   const Aggregate a = aggregate(results);
-  // Success per method and unit: (scenario, repeat, robot).
-  std::map<std::string, std::map<std::string, bool>> success;
+  // Success per method and unit: (scenario, repeat, robot), the scenario first.
+  std::map<std::string, std::map<std::pair<std::string, std::string>, bool>> success;
   for (const auto& r : results) {
-    success[std::string(r.task.method.name())][r.task.scenario + "/" + std::to_string(r.task.repeat) + "/" + r.summary.robot] =
+    success[std::string(r.task.method.name())][{r.task.scenario, std::to_string(r.task.repeat) + "/" + r.summary.robot}] =
         r.summary.metrics.success;
   }
   struct Comparison {
     std::string first, second;
     std::size_t units = 0;
     int first_only = 0, second_only = 0;
-    Interval bootstrap{NAN, NAN};
+    Interval bootstrap{NAN, NAN}, by_scenario{NAN, NAN};
     double p = 1.0;
   };
   std::vector<Comparison> comparisons;
@@ -185,16 +185,22 @@ std::string paired_comparisons_markdown(const std::vector<EvaluationResult>& res
     for (std::size_t j = i + 1; j < a.methods.size(); ++j) {
       Comparison c{a.methods[i], a.methods[j]};
       std::vector<int> differences;
+      std::map<std::string, std::vector<int>> of_scenario;
       for (const auto& [unit, first] : success[c.first]) {
         const auto other = success[c.second].find(unit);
         if (other == success[c.second].end()) continue;
         differences.push_back(static_cast<int>(first) - static_cast<int>(other->second));
+        of_scenario[unit.first].push_back(differences.back());
         c.first_only += differences.back() > 0;
         c.second_only += differences.back() < 0;
       }
       c.units = differences.size();
       if (c.units == 0) continue;
-      c.bootstrap = bootstrap_mean_interval(differences, localization::derive_seed(0, "bootstrap/" + c.first + "/" + c.second));
+      const std::uint64_t seed = localization::derive_seed(0, "bootstrap/" + c.first + "/" + c.second);
+      c.bootstrap = bootstrap_mean_interval(differences, seed);
+      std::vector<std::vector<int>> clusters;
+      for (auto& [scenario, d] : of_scenario) clusters.push_back(std::move(d));
+      c.by_scenario = cluster_bootstrap_mean_interval(clusters, seed);
       c.p = mcnemar_exact_p(c.first_only, c.second_only);
       comparisons.push_back(std::move(c));
     }
@@ -205,17 +211,21 @@ std::string paired_comparisons_markdown(const std::vector<EvaluationResult>& res
   std::string out =
       "## Paired comparisons (every scenario pooled)\n\nEach pair of methods on the (scenario, repeat, robot) units both ran: the "
       "difference in success rate (first minus second, points) with its 95 % bootstrap interval (2000 resamplings of the units, "
-      "seeded), the discordant units, the exact McNemar p and the p adjusted by Holm's method over the " +
+      "seeded), the same interval resampling whole scenarios (their repeats share the sensor data, so they are not independent), "
+      "the discordant units, the exact McNemar p and the p adjusted by Holm's method over the " +
       std::to_string(comparisons.size()) +
-      " comparisons. A method is called better only where the adjusted p is below 0.05.\n\n| first | second | units | difference | "
-      "95 % interval | first only | second only | p | p (Holm) | verdict |\n|---|---|---|---|---|---|---|---|---|---|\n";
+      " comparisons. A method is called better only where the adjusted p is below 0.05; where the scenario interval contains 0 "
+      "the difference may belong to a few scenarios.\n\n| first | second | units | difference | 95 % interval | scenarios resampled | "
+      "first only | second only | p | p (Holm) | verdict |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < comparisons.size(); ++k) {
     const Comparison& c = comparisons[k];
     const double difference = 100.0 * (c.first_only - c.second_only) / static_cast<double>(c.units);
     const std::string verdict = holm[k] >= 0.05 ? "no difference shown" : (difference > 0 ? c.first : c.second) + " better";
     out += "| " + c.first + " | " + c.second + " | " + std::to_string(c.units) + " | " + format("%+.1f", difference) + " | " +
-           format("[%+.1f, ", 100.0 * c.bootstrap.lo) + format("%+.1f]", 100.0 * c.bootstrap.hi) + " | " + std::to_string(c.first_only) +
-           " | " + std::to_string(c.second_only) + " | " + format("%.3g", c.p) + " | " + format("%.3g", holm[k]) + " | " + verdict + " |\n";
+           format("[%+.1f, ", 100.0 * c.bootstrap.lo) + format("%+.1f]", 100.0 * c.bootstrap.hi) + " | " +
+           format("[%+.1f, ", 100.0 * c.by_scenario.lo) + format("%+.1f]", 100.0 * c.by_scenario.hi) + " | " +
+           std::to_string(c.first_only) + " | " + std::to_string(c.second_only) + " | " + format("%.3g", c.p) + " | " +
+           format("%.3g", holm[k]) + " | " + verdict + " |\n";
   }
   return out;
 }

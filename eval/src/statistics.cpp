@@ -42,16 +42,28 @@ std::vector<double> holm_adjust(std::span<const double> p) {
 }
 
 Interval bootstrap_mean_interval(std::span<const int> differences, std::uint64_t seed, int resamples) {
-  const std::size_t n = differences.size();
+  std::vector<std::vector<int>> singletons;
+  for (const int d : differences) singletons.push_back({d});
+  return cluster_bootstrap_mean_interval(singletons, seed, resamples);
+}
+
+Interval cluster_bootstrap_mean_interval(std::span<const std::vector<int>> clusters, std::uint64_t seed, int resamples) {
+  const std::size_t n = clusters.size();
   if (n == 0 || resamples <= 0) return {NAN, NAN};
+  std::vector<long> sums;
+  for (const auto& c : clusters) sums.push_back(std::accumulate(c.begin(), c.end(), 0L));
   localization::Rng rng(seed);
-  std::vector<double> means(static_cast<std::size_t>(resamples));
-  for (double& mean : means) {
+  std::vector<double> means;
+  for (int k = 0; k < resamples; ++k) {
     long sum = 0;
-    for (std::size_t i = 0; i < n; ++i)
-      sum += differences[std::min(n - 1, static_cast<std::size_t>(rng.uniform01() * static_cast<double>(n)))];
-    mean = static_cast<double>(sum) / static_cast<double>(n);
+    std::size_t units = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t pick = std::min(n - 1, static_cast<std::size_t>(rng.uniform01() * static_cast<double>(n)));
+      sum += sums[pick], units += clusters[pick].size();
+    }
+    if (units) means.push_back(static_cast<double>(sum) / static_cast<double>(units));
   }
+  if (means.empty()) return {NAN, NAN};
   std::sort(means.begin(), means.end());
   const auto at = [&](double q) {
     return means[std::min(means.size() - 1, static_cast<std::size_t>(q * static_cast<double>(means.size())))];

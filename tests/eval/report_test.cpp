@@ -1,8 +1,15 @@
 #include "cmcl/eval/report.hpp"
 
+#include "cmcl/eval/resource_report.hpp"
+#include "cmcl/input_error.hpp"
+#include "temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 namespace cmcl::eval {
 namespace {
@@ -56,6 +63,89 @@ TEST(Bootstrap, SeededIntervalAroundTheMean) {
   EXPECT_GT(a.hi, 0.2);
   // Close to the normal interval 0.2 +- 1.96 sd / sqrt(n), sd^2 = 0.4 - 0.04.
   EXPECT_NEAR(a.hi - a.lo, 2.0 * 1.96 * std::sqrt(0.36 / 100.0), 0.03);
+}
+
+TEST(Bootstrap, ResamplingClustersWidensTheIntervalOfCorrelatedUnits) {
+  std::vector<int> d(100, 0);
+  for (int i = 0; i < 30; ++i) d[static_cast<std::size_t>(i)] = 1;
+  std::vector<std::vector<int>> singletons, blocks(10);
+  for (const int v : d) singletons.push_back({v});
+  // Singletons are the units' own bootstrap, draw for draw.
+  const Interval units = bootstrap_mean_interval(d, 3), one_each = cluster_bootstrap_mean_interval(singletons, 3);
+  EXPECT_EQ(units.lo, one_each.lo);
+  EXPECT_EQ(units.hi, one_each.hi);
+  // Ten identical units per cluster: ten clusters' worth of information, an interval about sqrt(10) wider.
+  for (std::size_t i = 0; i < d.size(); ++i) blocks[i / 10].push_back(d[i]);
+  const Interval clustered = cluster_bootstrap_mean_interval(blocks, 3);
+  EXPECT_LT(clustered.lo, 0.3);
+  EXPECT_GT(clustered.hi, 0.3);
+  EXPECT_NEAR((clustered.hi - clustered.lo) / (units.hi - units.lo), std::sqrt(10.0), 1.0);
+  EXPECT_TRUE(std::isnan(cluster_bootstrap_mean_interval({}, 3).lo));
+}
+
+/// A scored robot's row at a budget: `messages` of `bytes` each with `elements` elements, each
+/// compressed in 2 ms and fused in 1 ms.
+EvaluationResult row(const char* method, const char* budget, int repeat, bool success, std::size_t messages, std::size_t bytes,
+                     double elements) {
+  EvaluationResult r;
+  r.task.scenario = "s";
+  r.task.environment = "env1";
+  r.task.method = *localization::MethodId::parse(method);
+  r.task.repeat = repeat;
+  r.task.point = {{"budget", budget}};
+  r.summary.robot = "B";
+  r.summary.metrics.success = success;
+  r.summary.exchanges = messages;
+  r.summary.bytes_total = messages * bytes;
+  r.summary.elements_per_message = elements;
+  r.summary.compress_ms_total = 2.0 * static_cast<double>(messages);
+  r.summary.fuse_ms_total = 1.0 * static_cast<double>(messages);
+  r.summary.update_ms_median = 5.0;
+  return r;
+}
+
+std::string read(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(ResourceReport, SweepTablesCostAndFiguresPerPoint) {
+  const std::vector<EvaluationResult> results = {
+      row("thinning", "8", 0, true, 2, 96, 8),      row("thinning", "8", 1, false, 2, 96, 8),    row("thinning", "64", 0, true, 4, 544, 64),
+      row("thinning", "64", 1, true, 4, 544, 64),   row("compresspp", "8", 0, false, 1, 96, 8),  row("compresspp", "8", 1, false, 1, 96, 8),
+      row("compresspp", "64", 0, true, 3, 544, 64), row("compresspp", "64", 1, true, 1, 544, 64)};
+  const std::string sweep = sweep_markdown(results);
+  // Success 1 of 2 with Wilson's [9-91]; bytes and compute per message received: 96 B, 2 + 1 ms.
+  EXPECT_NE(sweep.find("| budget=8 | thinning | 2 | 50.0% | [9-91] | 96 | 8.0 | 3.00 |"), std::string::npos) << sweep;
+  EXPECT_NE(sweep.find("| budget=64 | compresspp | 2 | 100.0% | [34-100] | 544 | 64.0 | 3.00 |"), std::string::npos) << sweep;
+  EXPECT_NE(sweep.find("\n## budget=64\n"), std::string::npos);
+  EXPECT_NE(sweep.find("\n### Success rate"), std::string::npos);  // each point's table one level down
+  const std::string cost = cost_markdown(results);
+  EXPECT_NE(cost.find("| compresspp | 6 | 2.00 / 1.00 | 5.00 |"), std::string::npos) << cost;
+  EXPECT_NE(cost.find("32.2 / 2.5"), std::string::npos) << cost;  // the paper's Table IV beside it
+
+  testing::TempDir dir;
+  write_report(results, dir.path().string());
+  for (const char* f : {"results.csv", "sweep.md", "cost.md", "pareto.png", "cost.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / f)) << f;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "table.md"));
+  const std::string csv = read(dir.path() / "results.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), results_csv_header({"budget"}));
+  EXPECT_EQ(parse_results_csv(csv, "results.csv").size(), results.size());
+  EXPECT_EQ(parse_results_csv(csv, "results.csv")[2].task.point, (SweepPoint{{"budget", "64"}}));
+
+  // One point: the usual tables. Rows with different settings keys are not one report.
+  testing::TempDir single;
+  const std::vector<EvaluationResult> one(results.begin() + 2, results.begin() + 4);
+  write_report(one, single.path().string());
+  EXPECT_TRUE(std::filesystem::exists(single.path() / "table.md"));
+  EXPECT_FALSE(std::filesystem::exists(single.path() / "sweep.md"));
+  auto mixed = results;
+  mixed[0].task.point = {{"reciprocal_alpha", "0"}};
+  EXPECT_THROW(write_report(mixed, single.path().string()), cmcl::InputError);
 }
 
 }  // namespace

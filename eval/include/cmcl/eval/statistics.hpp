@@ -29,5 +29,9 @@ std::vector<double> holm_adjust(std::span<const double> p);
 /// paired success difference of one unit), from `resamples` resamplings with replacement drawn
 /// from a generator seeded with `seed`.
 Interval bootstrap_mean_interval(std::span<const int> differences, std::uint64_t seed, int resamples = 2000);
+/// The same resampling whole clusters (e.g. every unit of one scenario, which share its sensor
+/// data) with replacement: the mean of a resample is its units' sum over its units' count. With
+/// one unit per cluster it gives bootstrap_mean_interval's interval, draw for draw.
+Interval cluster_bootstrap_mean_interval(std::span<const std::vector<int>> clusters, std::uint64_t seed, int resamples = 2000);
 
 }  // namespace cmcl::eval
