@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -70,13 +71,28 @@ std::vector<std::string> methods_of(const std::vector<EvaluationResult>& results
   return out;
 }
 
-/// Point labels in order of first appearance in the sorted results.
-std::vector<std::string> points_of(const std::vector<EvaluationResult>& results) {
-  std::vector<std::string> out;
-  for (const auto& r : results) {
-    const std::string label = point_label(r.task.point);
-    if (std::find(out.begin(), out.end(), label) == out.end()) out.push_back(label);
+/// Whether point a comes before b: setting by setting, numbers by value, other text as text.
+bool point_before(const SweepPoint& a, const SweepPoint& b) {
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    if (a[i].value == b[i].value) continue;
+    char* end_a = nullptr;
+    char* end_b = nullptr;
+    const double x = std::strtod(a[i].value.c_str(), &end_a), y = std::strtod(b[i].value.c_str(), &end_b);
+    if (*end_a == '\0' && *end_b == '\0' && x != y) return x < y;
+    return a[i].value < b[i].value;
   }
+  return a.size() < b.size();
+}
+
+/// The labels of the results' points, in the order of their values.
+std::vector<std::string> points_of(const std::vector<EvaluationResult>& results) {
+  std::vector<SweepPoint> points;
+  for (const auto& r : results) {
+    if (std::find(points.begin(), points.end(), r.task.point) == points.end()) points.push_back(r.task.point);
+  }
+  std::sort(points.begin(), points.end(), point_before);
+  std::vector<std::string> out;
+  for (const auto& p : points) out.push_back(point_label(p));
   return out;
 }
 

@@ -324,7 +324,9 @@ cv::Mat line_chart(const LineChart& chart, cv::Size size) {
     cv::circle(area, to_area(m.x, m.y), 7 << kShift, series_color(m.series), 2, cv::LINE_AA, kShift);
   }
   if (!chart.marks.empty() && !chart.marks_label.empty()) {
-    const cv::Point corner(plot.x + 14, plot.y + 14);
+    // In the bottom right corner, where a success-against-cost chart has the fewest points.
+    const int label_w = text_size(chart.marks_label, kLabelScale).width;
+    const cv::Point corner(plot.x + plot.width - label_w - 26, plot.y + plot.height - 14);
     cv::circle(img, corner, 7, kBlack, 2, cv::LINE_AA);
     put(img, chart.marks_label, {corner.x + 12, corner.y}, kLabelScale, HAlign::kLeft, VAlign::kMiddle);
   }

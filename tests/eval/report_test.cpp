@@ -120,7 +120,8 @@ TEST(ResourceReport, SweepTablesCostAndFiguresPerPoint) {
   // Success 1 of 2 with Wilson's [9-91]; bytes and compute per message received: 96 B, 2 + 1 ms.
   EXPECT_NE(sweep.find("| budget=8 | thinning | 2 | 50.0% | [9-91] | 96 | 8.0 | 3.00 |"), std::string::npos) << sweep;
   EXPECT_NE(sweep.find("| budget=64 | compresspp | 2 | 100.0% | [34-100] | 544 | 64.0 | 3.00 |"), std::string::npos) << sweep;
-  EXPECT_NE(sweep.find("\n## budget=64\n"), std::string::npos);
+  EXPECT_LT(sweep.find("| budget=8 |"), sweep.find("| budget=64 |"));  // points in the order of their values
+  EXPECT_LT(sweep.find("\n## budget=8\n"), sweep.find("\n## budget=64\n"));
   EXPECT_NE(sweep.find("\n### Success rate"), std::string::npos);  // each point's table one level down
   const std::string cost = cost_markdown(results);
   EXPECT_NE(cost.find("| compresspp | 6 | 2.00 / 1.00 | 5.00 |"), std::string::npos) << cost;

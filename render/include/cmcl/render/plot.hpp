@@ -50,7 +50,7 @@ struct LineChart {
   bool markers = true;                               ///< a dot at each point
   bool x_log = false;                                ///< logarithmic x axis (x > 0; others are left out)
   std::vector<MarkedPoint> marks;
-  std::string marks_label;  ///< what the hollow circles are, printed in the plot's corner
+  std::string marks_label;  ///< what the hollow circles are, printed in the plot's bottom right corner
 };
 
 /// Draws `chart` on a `size` image, CV_8UC3 BGR. Throws std::invalid_argument when `values` does
