@@ -229,6 +229,20 @@ std::vector<std::pair<double, std::string>> log_ticks(double lo, double hi) {
   return ticks;
 }
 
+/// The nearest of 1, 2 and 5 times a power of ten below (or with `up`, above) v > 0.
+double log_round(double v, bool up) {
+  const double decade = std::pow(10.0, std::floor(std::log10(v)));
+  if (up) {
+    for (const double f : {1.0, 2.0, 5.0, 10.0}) {
+      if (f * decade >= v * (1 - 1e-9)) return f * decade;
+    }
+  }
+  for (const double f : {5.0, 2.0, 1.0}) {
+    if (f * decade <= v * (1 + 1e-9)) return f * decade;
+  }
+  return decade;
+}
+
 }  // namespace
 
 cv::Mat line_chart(const LineChart& chart, cv::Size size) {
@@ -261,8 +275,7 @@ cv::Mat line_chart(const LineChart& chart, cv::Size size) {
   if (chart.x_range) {
     x_range = *chart.x_range;
   } else if (chart.x_log) {
-    x_range = x_lo <= x_hi ? std::pair{std::pow(10.0, std::floor(std::log10(x_lo))), std::pow(10.0, std::ceil(std::log10(x_hi) + 1e-9))}
-                           : std::pair{1.0, 10.0};
+    x_range = x_lo <= x_hi ? std::pair{log_round(x_lo, false), log_round(x_hi, true)} : std::pair{1.0, 10.0};
   } else {
     x_range = auto_range(x_lo, x_hi);
   }
