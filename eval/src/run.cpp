@@ -96,6 +96,13 @@ const SummaryField kSummaryFields[] = {
 #undef CMCL_FIELD
 #undef CMCL_FIELD_OF
 
+/// The last step a stream of events ended: a replay's simulated duration.
+class LastStep final : public sim::EventSink {
+ public:
+  void on_step_end(std::int64_t step) override { last = step; }
+  std::int64_t last = 0;
+};
+
 /// Median and total of wall times; no median of none.
 std::pair<std::optional<double>, double> median_and_total(std::vector<double> ms) {
   double total = 0.0;
@@ -222,9 +229,12 @@ std::vector<RunOutcome> Run::execute(const std::vector<sim::EventSink*>& sinks, 
   all.insert(all.end(), sinks.begin(), sinks.end());
   sim::FanOut fan_out(all);
 
-  double sim_time_s = scenario.duration_s;
+  double sim_time_s = 0.0;
   if (log_) {
-    log_->replay(fan_out);
+    LastStep last_step;
+    sim::FanOut with_clock({&fan_out, &last_step});
+    log_->replay(with_clock);
+    sim_time_s = sim::step_time_s(last_step.last, scenario.steps_per_second);
   } else {
     sim::Simulation simulation(world_, seed_);
     simulation.start(fan_out);

@@ -1,8 +1,11 @@
 #include "cmcl/eval/run_files.hpp"
 #include "cmcl/output_file.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 
 namespace cmcl::eval {
 
@@ -26,20 +29,62 @@ std::string belief_csv(const sim::ExchangeRecord& e, const std::vector<scenarios
 
 std::string exchanges_csv(const Run& run, const RunOutcome& outcome) {
   const auto& robots = run.scenario().robots;
-  std::string out = "time_s,sender,receiver,method,bytes,delivered_s,compress_ms,fuse_ms,sender_n_eff,sender_modes,sender_spread_m\n";
-  char line[320];
+  std::string out =
+      "time_s,sender,receiver,method,bytes,delivered_s,compress_ms,fuse_ms,sender_n_eff,sender_modes,sender_spread_m,transmit_start_s,"
+      "fate\n";
+  char line[360];
   for (const auto& e : outcome.exchanges) {
-    const std::string delivered = e.delivered_s ? std::to_string(*e.delivered_s) : std::string("lost");
-    std::snprintf(line, sizeof line, "%.3f,%s,%s,%s,%zu,%s,%.3f,%.3f,%.1f,%d,%.3f\n", e.sent_s,
+    const std::string delivered = e.delivered_s ? std::to_string(*e.delivered_s) : std::string(sim::fate_name(e.fate));
+    std::snprintf(line, sizeof line, "%.3f,%s,%s,%s,%zu,%s,%.3f,%.3f,%.1f,%d,%.3f,%.3f,%s\n", e.sent_s,
                   robots[static_cast<std::size_t>(e.sender)].name.c_str(), robots[static_cast<std::size_t>(e.receiver)].name.c_str(),
                   std::string(outcome.method.name()).c_str(), e.bytes, delivered.c_str(), e.compress_ms, e.fuse_ms, e.sender_shape.n_eff,
-                  e.sender_shape.modes, e.sender_shape.spread_m);
+                  e.sender_shape.modes, e.sender_shape.spread_m, e.transmit_start_s, sim::fate_name(e.fate));
     out += line;
   }
   return out;
 }
 
 }  // namespace
+
+nlohmann::ordered_json network_json(const std::vector<sim::ExchangeRecord>& exchanges, double duration_s, double bandwidth_bps) {
+  std::size_t delivered = 0, lost = 0, stale = 0, bytes = 0;
+  std::vector<double> waits;
+  std::map<long, double> bits_per_second;  // bits on the link within each whole second
+  for (const auto& e : exchanges) {
+    delivered += e.fate == sim::Fate::kDelivered, lost += e.fate == sim::Fate::kLost, stale += e.fate == sim::Fate::kStale;
+    if (e.fate == sim::Fate::kStale) continue;
+    bytes += e.bytes;
+    waits.push_back(e.transmit_start_s - e.sent_s);
+    const double bits = 8.0 * static_cast<double>(e.bytes);
+    if (bandwidth_bps <= 0.0) {
+      bits_per_second[static_cast<long>(std::floor(e.transmit_start_s))] += bits;
+      continue;
+    }
+    // Spread over its time on the link, second by second.
+    const double start = e.transmit_start_s, end = start + bits / bandwidth_bps;
+    for (auto k = static_cast<long>(std::floor(start)); static_cast<double>(k) < end; ++k) {
+      const double overlap = std::min(end, static_cast<double>(k + 1)) - std::max(start, static_cast<double>(k));
+      bits_per_second[k] += overlap * bandwidth_bps;
+    }
+  }
+  double peak = 0.0;
+  for (const auto& [second, bits] : bits_per_second) peak = std::max(peak, bits);
+  std::sort(waits.begin(), waits.end());
+  const auto wait_at = [&](double q) {
+    return waits.empty()
+               ? nlohmann::ordered_json(nullptr)
+               : nlohmann::ordered_json(waits[std::min(waits.size() - 1, static_cast<std::size_t>(q * static_cast<double>(waits.size())))]);
+  };
+  return {{"messages", exchanges.size()},
+          {"delivered", delivered},
+          {"lost", lost},
+          {"stale", stale},
+          {"bytes_sent", bytes},
+          {"mean_load_bps", duration_s > 0 ? 8.0 * static_cast<double>(bytes) / duration_s : 0.0},
+          {"peak_load_bps", peak},
+          {"queue_delay_s_median", wait_at(0.5)},
+          {"queue_delay_s_max", waits.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(waits.back())}};
+}
 
 nlohmann::ordered_json summary_json(const RobotSummary& summary, bool timing) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
@@ -69,6 +114,7 @@ nlohmann::ordered_json metrics_json(const Run& run, const RunOutcome& outcome, c
           {"revision", revision},
           {"wall_time_s", outcome.wall_s},
           {"robots", robots},
+          {"network", network_json(outcome.exchanges, outcome.sim_time_s, run.scenario().channel.bandwidth_bps)},
           {"timing_ms", timing}};
 }
 

@@ -18,6 +18,7 @@ const std::vector<PerturbProfile>& perturb_profiles() {
         .name = "realistic",
         .clutter = {.count = 10, .size_min_m = 0.2, .size_max_m = 0.6, .clearance_m = 0.5},
         .wall_offset_sigma_m = 0.02,
+        .lidar_blocked_sectors = {},
         .lidar_noise_rel = 0.01,
         .lidar_dropout_probability = 0.02,
         .lidar_max_range_probability = 0.01,

@@ -178,6 +178,7 @@ struct ChannelBlock {
     v.number("latency_s", c.latency_s, kNonNegative, Presence::kOptional);
     v.number("drop_probability", c.drop_probability, kProbability, Presence::kOptional);
     v.number("bandwidth_bps", c.bandwidth_bps, kNonNegative, Presence::kOptional);
+    v.number("max_wait_s", c.max_wait_s, kNonNegative, Presence::kOmittedAtDefault);
   }
   template <class S>
   static bool at_default(const S& scenario) {

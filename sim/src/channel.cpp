@@ -10,13 +10,33 @@ double Channel::delivery_time(double now_s, std::size_t bytes) const {
   return start + transmit + spec_.latency_s;
 }
 
-std::optional<double> Channel::send(double now_s, int sender, int receiver, std::size_t id, std::vector<std::uint8_t> bytes) {
+const char* fate_name(Fate fate) {
+  switch (fate) {
+    case Fate::kDelivered: return "delivered";
+    case Fate::kLost: return "lost";
+    case Fate::kStale: return "stale";
+  }
+  return "?";
+}
+
+Transmission Channel::send(double now_s, int sender, int receiver, std::size_t id, std::vector<std::uint8_t> bytes) {
+  Transmission t;
+  t.queued_s = now_s;
+  t.start_s = spec_.bandwidth_bps > 0.0 ? std::max(now_s, link_free_s_) : now_s;
+  if (spec_.max_wait_s > 0.0 && t.start_s - now_s > spec_.max_wait_s) {
+    t.fate = Fate::kStale;
+    return t;
+  }
   const double deliver_s = delivery_time(now_s, bytes.size());
   if (spec_.bandwidth_bps > 0.0) link_free_s_ = deliver_s - spec_.latency_s;
-  if (spec_.drop_probability > 0.0 && rng_.uniform01() < spec_.drop_probability) return std::nullopt;
+  if (spec_.drop_probability > 0.0 && rng_.uniform01() < spec_.drop_probability) {
+    t.fate = Fate::kLost;
+    return t;
+  }
   // FIFO link: later sends never arrive earlier, so the queue stays sorted by delivery time.
   in_flight_.push_back({now_s, deliver_s, sender, receiver, id, std::move(bytes)});
-  return deliver_s;
+  t.delivered_s = deliver_s;
+  return t;
 }
 
 std::vector<Packet> Channel::deliver(double now_s) {

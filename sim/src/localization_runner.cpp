@@ -155,12 +155,19 @@ void LocalizationRunner::exchange(Branch& branch, double t, const Detection& d) 
                                                exchange_config(d.observer), branch.exchange_rngs[index(d.observer)]);
   auto bytes = localization::encode_message(message);
   const double compress_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-  ExchangeRecord record{t,           std::nullopt,       d.observer,
-                        d.target,    bytes.size(),       compress_ms,
-                        0.0,         std::move(message), localization::belief_shape(sender.particles()),
-                        std::nullopt};
+  ExchangeRecord record;
+  record.sent_s = t;
+  record.sender = d.observer;
+  record.receiver = d.target;
+  record.bytes = bytes.size();
+  record.compress_ms = compress_ms;
+  record.message = std::move(message);
+  record.sender_shape = localization::belief_shape(sender.particles());
   if (config_.keep_sender_beliefs) record.sender_belief = sender.particles();
-  record.delivered_s = branch.channel.send(t, d.observer, d.target, branch.exchanges.size(), std::move(bytes));
+  const Transmission sent = branch.channel.send(t, d.observer, d.target, branch.exchanges.size(), std::move(bytes));
+  record.delivered_s = sent.delivered_s;
+  record.transmit_start_s = sent.start_s;
+  record.fate = sent.fate;
   branch.exchanges.push_back(std::move(record));
 }
 

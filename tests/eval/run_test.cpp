@@ -95,6 +95,26 @@ TEST(Run, OneSummaryFeedsMetricsJsonAndResultsRowsByTheSameNames) {
   EXPECT_EQ(metrics["robots"]["B"]["bytes_total"].get<std::size_t>(), out.robots[1].bytes_total);
 }
 
+TEST(Run, NetworkSummaryCountsFatesLoadAndQueueDelay) {
+  std::vector<sim::ExchangeRecord> exchanges(3);
+  exchanges[0].bytes = 1000, exchanges[0].sent_s = 0.0, exchanges[0].transmit_start_s = 0.0, exchanges[0].delivered_s = 1.0;
+  exchanges[1].bytes = 500, exchanges[1].sent_s = 0.2, exchanges[1].transmit_start_s = 1.0, exchanges[1].fate = sim::Fate::kLost;
+  exchanges[2].bytes = 700, exchanges[2].sent_s = 0.4, exchanges[2].fate = sim::Fate::kStale;
+  const auto j = network_json(exchanges, 10.0, 0.0);
+  EXPECT_EQ(j["messages"], 3);
+  EXPECT_EQ(j["delivered"], 1);
+  EXPECT_EQ(j["lost"], 1);
+  EXPECT_EQ(j["stale"], 1);
+  EXPECT_EQ(j["bytes_sent"], 1500);  // a lost message took the link, a stale one did not
+  EXPECT_DOUBLE_EQ(j["mean_load_bps"].get<double>(), 1200.0);
+  EXPECT_DOUBLE_EQ(j["peak_load_bps"].get<double>(), 8000.0);  // the second starting at 0
+  EXPECT_DOUBLE_EQ(j["queue_delay_s_max"].get<double>(), 0.8);
+  EXPECT_TRUE(network_json({}, 10.0, 0.0)["queue_delay_s_median"].is_null());
+  // On a 4000 bit/s link the first message's 8000 bits take 2 s: the peak second carries 4000.
+  exchanges[1].transmit_start_s = 2.0;
+  EXPECT_DOUBLE_EQ(network_json(exchanges, 10.0, 4000.0)["peak_load_bps"].get<double>(), 4000.0);
+}
+
 TEST(Run, EvaluationScoresEveryDelocalizedOrInformedRobot) {
   testing::TempDir dir;
   const std::string file = dir.file("three.yaml"), log = dir.file("three.log");

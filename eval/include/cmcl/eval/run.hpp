@@ -81,7 +81,7 @@ struct RunOutcome {
   localization::MethodId method;
   std::uint64_t seed = 0;
   int particles = 0;
-  double sim_time_s = 0.0;
+  double sim_time_s = 0.0;                                ///< simulated seconds, live or replayed (to the last step of the log)
   double wall_s = 0.0;                                    ///< not deterministic
   std::vector<std::vector<sim::TimedPose>> ground_truth;  ///< per robot, at the sample rate
   std::vector<std::vector<sim::TimedPose>> estimates;     ///< per robot (empty without localization)

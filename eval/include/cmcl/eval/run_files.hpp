@@ -15,8 +15,15 @@ namespace cmcl::eval {
 /// with `timing` the wall times.
 nlohmann::ordered_json summary_json(const RobotSummary& summary, bool timing = false);
 
-/// metrics.json: scenario, method, seed, particles, revision, wall_time_s, robots by name, and
-/// timing_ms, their wall times by name.
+/// The shared channel over a run (docs/metrics.md, "Network"): messages handed to it and their
+/// fates, bytes sent on the link, mean and peak load (bits per second; the peak over whole
+/// seconds, each message's bits spread over its time on a link of `bandwidth_bps`, or all in the
+/// second it starts when the link is unlimited) and the queue delay (from being queued to the
+/// first bit on the link) of the messages sent, median and maximum.
+nlohmann::ordered_json network_json(const std::vector<sim::ExchangeRecord>& exchanges, double duration_s, double bandwidth_bps);
+
+/// metrics.json: scenario, method, seed, particles, revision, wall_time_s, robots by name, the
+/// network (network_json), and timing_ms, the robots' wall times by name.
 nlohmann::ordered_json metrics_json(const Run& run, const RunOutcome& outcome, const std::string& revision);
 
 /// sim.json: scenario, seed, sim and wall time, real-time factor, detections, revision.

@@ -71,6 +71,9 @@ struct ChannelSpec {
   double latency_s = 0.0;         ///< added to every message's delivery
   double drop_probability = 0.0;  ///< each message is lost with this probability
   double bandwidth_bps = 0.0;     ///< bits per second shared by all messages; 0: unlimited
+  /// Queue policy: a message that would wait longer than this for the shared link is dropped as
+  /// stale when it is queued (tail drop; queued messages are never displaced); 0: every message waits.
+  double max_wait_s = 0.0;
   bool operator==(const ChannelSpec&) const = default;
 };
 

@@ -1,5 +1,6 @@
 #pragma once
-/// The radio between robots: latency, random loss and a shared bandwidth cap (FIFO).
+/// The radio between robots (docs/models.md, "Channel"): one medium for every robot, with latency,
+/// random loss, a shared bandwidth cap (one FIFO queue) and a stale-message policy.
 
 #include "cmcl/localization/random.hpp"
 #include "cmcl/scenarios/scenario.hpp"
@@ -21,13 +22,33 @@ struct Packet {
   std::vector<std::uint8_t> bytes;
 };
 
+/// What became of a message handed to the channel.
+enum class Fate {
+  kDelivered,  ///< (to be) delivered at `delivered_s`
+  kLost,       ///< sent on the link, lost on the way (drop_probability)
+  kStale,      ///< not sent: it would have waited longer than max_wait_s for the link
+};
+
+/// The times of one message on the channel.
+struct Transmission {
+  double queued_s = 0.0;              ///< handed to the channel
+  double start_s = 0.0;               ///< its first bit on the link (after the messages before it)
+  std::optional<double> delivered_s;  ///< its arrival; nothing when lost or stale
+  Fate fate = Fate::kDelivered;
+};
+
+/// "delivered", "lost" or "stale".
+const char* fate_name(Fate fate);
+
 class Channel {
  public:
   Channel(const scenarios::ChannelSpec& spec, localization::Rng rng) : spec_(spec), rng_(rng) {}
 
-  /// Queues `bytes`; returns the delivery time, or nothing when the message is lost. With a
-  /// bandwidth cap a message waits for the ones before it and takes 8 * bytes / bandwidth s.
-  std::optional<double> send(double now_s, int sender, int receiver, std::size_t id, std::vector<std::uint8_t> bytes);
+  /// Queues `bytes`. With a bandwidth cap a message waits for the ones before it and takes
+  /// 8 * bytes / bandwidth s on the link, then the latency; without one it starts at once. A
+  /// message that would wait more than max_wait_s is stale and does not take the link; one that
+  /// takes it is lost with drop_probability (one draw of the channel stream per message sent).
+  Transmission send(double now_s, int sender, int receiver, std::size_t id, std::vector<std::uint8_t> bytes);
   /// Removes and returns the packets due by `now_s`, in delivery order (ties: sending order).
   std::vector<Packet> deliver(double now_s);
   /// When a message sent now would arrive (no loss), for single-robot MCL's t0.

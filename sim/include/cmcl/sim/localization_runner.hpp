@@ -37,7 +37,9 @@ struct RunnerConfig {
 /// One message of a run, as exchanges.csv reports it.
 struct ExchangeRecord {
   double sent_s = 0.0;
-  std::optional<double> delivered_s;  ///< nothing when the channel lost it
+  std::optional<double> delivered_s;  ///< nothing when the channel lost it or it was stale
+  double transmit_start_s = 0.0;      ///< its first bit on the shared link (after the queue)
+  Fate fate = Fate::kDelivered;
   int sender = 0;
   int receiver = 0;
   std::size_t bytes = 0;
