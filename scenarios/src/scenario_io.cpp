@@ -710,6 +710,7 @@ std::uint64_t scenario_fingerprint(const Scenario& scenario) {
   simulated.particles = 0;
   simulated.channel = {};
   simulated.observation = {};
+  simulated.exchange = {};
   std::uint64_t hash = 14695981039346656037ull;
   for (const char c : write_scenario(simulated)) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
   return hash;

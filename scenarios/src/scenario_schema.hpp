@@ -199,6 +199,19 @@ struct ObservationBlock {
   }
 };
 
+/// When observers send; left out at the paper's (always).
+struct ExchangeBlock {
+  static constexpr const char* kKey = "exchange";
+  template <class V, class S>
+  static void fields(V& v, S& scenario) {
+    v.number("max_sender_spread_m", scenario.exchange.max_sender_spread_m, kNonNegative, Presence::kOptional);
+  }
+  template <class S>
+  static bool at_default(const S& scenario) {
+    return scenario.exchange == ExchangePolicySpec{};
+  }
+};
+
 struct ClutterBlock {
   static constexpr const char* kKey = "clutter";
   template <class V, class S>
@@ -255,6 +268,7 @@ struct ScenarioFields {
     v.integer("particles", s.particles, 1, kMaxParticles, Presence::kOmittedAtDefault);
     v.template block<ChannelBlock>(s);
     v.template block<ObservationBlock>(s);
+    v.template block<ExchangeBlock>(s);
     v.template block<WorldBlock>(s);
     v.template list<RobotFields>("robots", s.robots, 1, "one robot");
   }

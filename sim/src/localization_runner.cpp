@@ -142,6 +142,9 @@ void LocalizationRunner::on_detection(std::int64_t step, const Detection& d) {
 
 void LocalizationRunner::exchange(Branch& branch, double t, const Detection& d) {
   auto& first = branch.first_message_s[index(d.target)];
+  // The exchange policy: an observer too unsure of itself does not send (nor would MCL's).
+  const double max_spread = scenario_.exchange.max_sender_spread_m;
+  if (max_spread > 0.0 && localization::belief_shape(branch.filters[index(d.observer)]->particles()).spread_m > max_spread) return;
   if (branch.method.is_mcl()) {
     // Single-robot MCL sends nothing; t0 is when the first message would have arrived.
     if (!first) first = branch.channel.delivery_time(t, 0);

@@ -115,6 +115,24 @@ TEST(Run, NetworkSummaryCountsFatesLoadAndQueueDelay) {
   EXPECT_DOUBLE_EQ(network_json(exchanges, 10.0, 4000.0)["peak_load_bps"].get<double>(), 4000.0);
 }
 
+TEST(Run, AnObserverTooUnsureOfItselfDoesNotSend) {
+  const auto method = localization::MethodId::of<localization::Thinning>();
+  auto scenario = testing::two_robots_env1(3, 20.0);
+  const RunOutcome always = eval::Run(spec_of(scenario, method)).execute().front();
+  ASSERT_FALSE(always.exchanges.empty());
+  // A tracking A's belief spreads about 0.1 m: a limit far above it changes nothing ...
+  scenario.exchange.max_sender_spread_m = 50.0;
+  const RunOutcome loose = eval::Run(spec_of(scenario, method)).execute().front();
+  EXPECT_EQ(summary_json(loose.robots[1]).dump(), summary_json(always.robots[1]).dump());
+  // ... and one far below it keeps every message back, MCL's would-be t0 included.
+  scenario.exchange.max_sender_spread_m = 0.001;
+  const RunOutcome strict = eval::Run(spec_of(scenario, method)).execute().front();
+  EXPECT_TRUE(strict.exchanges.empty());
+  EXPECT_FALSE(strict.robots[1].received_message);
+  const RunOutcome mcl = eval::Run(spec_of(scenario, localization::MethodId())).execute().front();
+  EXPECT_FALSE(mcl.robots[1].received_message);
+}
+
 TEST(Run, EvaluationScoresEveryDelocalizedOrInformedRobot) {
   testing::TempDir dir;
   const std::string file = dir.file("three.yaml"), log = dir.file("three.log");

@@ -40,6 +40,8 @@ void expect_identical(const Scenario& expected, const Scenario& actual) {
   EXPECT_EQ(actual.steps_per_second, expected.steps_per_second);
   EXPECT_EQ(actual.particles, expected.particles);
   EXPECT_TRUE(actual.observation == expected.observation);
+  EXPECT_TRUE(actual.exchange == expected.exchange);
+  EXPECT_TRUE(actual.channel == expected.channel);
   EXPECT_TRUE(actual.world == expected.world);
   ASSERT_EQ(actual.robots.size(), expected.robots.size());
   for (std::size_t i = 0; i < expected.robots.size(); ++i) {
@@ -272,6 +274,8 @@ Scenario unusual_scenario() {
   s.steps_per_second = 120;
   s.particles = 1234;
   s.observation.z_rand = 0.05;
+  s.exchange.max_sender_spread_m = 0.75;
+  s.channel = {.latency_s = 0.02, .drop_probability = 0.1, .bandwidth_bps = 25000, .max_wait_s = 0.5};
   s.world.objects = {{{-1.0, 0.0}, {0.5, 0.0}, {0.5, 0.25}}, {{3.0, 3.0}, {3.5, 3.0}, {3.5, 3.5}, {3.0, 3.5}}};
   s.world.clutter = {7, 0.25, 0.5, 0.75};
   s.world.wall_offset_sigma_m = 0.03;

@@ -84,6 +84,16 @@ struct ObservationSpec {
   bool operator==(const ObservationSpec&) const = default;
 };
 
+/// When an observer sends (paper Sec. III-B: at every detection, gated by its motion). It changes
+/// what the filters exchange, never what the simulator senses.
+struct ExchangePolicySpec {
+  /// 0: always (the paper). Else an observer sends only while its belief's spread (the square
+  /// root of the trace of its particles' xy covariance) is at most this, m: a belief too spread
+  /// to help is kept to itself.
+  double max_sender_spread_m = 0.0;
+  bool operator==(const ExchangePolicySpec&) const = default;
+};
+
 /// Boxes the simulator places at random in free space, away from the robots' ways; the filters'
 /// map does not have them (docs/scenario-format.md, "The world is not the map").
 struct ClutterSpec {
@@ -125,6 +135,7 @@ struct Scenario {
   int particles = 0;          ///< 0: the paper's count for the environment
   ChannelSpec channel;
   ObservationSpec observation;
+  ExchangePolicySpec exchange;
   WorldSpec world;
   std::vector<RobotSpec> robots;
 };
