@@ -142,9 +142,14 @@ void LocalizationRunner::on_detection(std::int64_t step, const Detection& d) {
 
 void LocalizationRunner::exchange(Branch& branch, double t, const Detection& d) {
   auto& first = branch.first_message_s[index(d.target)];
+  const localization::ParticleFilter& sender = *branch.filters[index(d.observer)];
   // The exchange policy: an observer too unsure of itself does not send (nor would MCL's).
   const double max_spread = scenario_.exchange.max_sender_spread_m;
-  if (max_spread > 0.0 && localization::belief_shape(branch.filters[index(d.observer)]->particles()).spread_m > max_spread) return;
+  std::optional<localization::BeliefShape> shape;
+  if (max_spread > 0.0) {
+    shape = localization::belief_shape(sender.particles());
+    if (shape->spread_m > max_spread) return;
+  }
   if (branch.method.is_mcl()) {
     // Single-robot MCL sends nothing; t0 is when the first message would have arrived.
     if (!first) first = branch.channel.delivery_time(t, 0);
@@ -152,7 +157,6 @@ void LocalizationRunner::exchange(Branch& branch, double t, const Detection& d) 
   }
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
-  const localization::ParticleFilter& sender = *branch.filters[index(d.observer)];
   auto message = localization::compress_belief(branch.method, sender.particles(), d.measurement.range_m, d.measurement.bearing_rad,
                                                static_cast<std::uint16_t>(d.observer), static_cast<std::uint16_t>(d.target), t,
                                                exchange_config(d.observer), branch.exchange_rngs[index(d.observer)]);
@@ -165,7 +169,8 @@ void LocalizationRunner::exchange(Branch& branch, double t, const Detection& d) 
   record.bytes = bytes.size();
   record.compress_ms = compress_ms;
   record.message = std::move(message);
-  record.sender_shape = localization::belief_shape(sender.particles());
+  // Compression works on a copy: the sender's particles are those the policy looked at.
+  record.sender_shape = shape ? *shape : localization::belief_shape(sender.particles());
   if (config_.keep_sender_beliefs) record.sender_belief = sender.particles();
   const Transmission sent = branch.channel.send(t, d.observer, d.target, branch.exchanges.size(), std::move(bytes));
   record.delivered_s = sent.delivered_s;
