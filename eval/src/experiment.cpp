@@ -69,25 +69,36 @@ std::vector<std::string> suite_files(const std::string& suite, const std::string
 
 std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, const std::vector<localization::MethodId>& methods,
                                        int repeats, bool quick, int shard_index, int shard_count, const std::vector<SweepPoint>& points) {
+  // What a task needs of its scenario, read once per file and scenario settings: points that
+  // differ in the exchange only share it.
+  struct Read {
+    std::string name, environment;
+    std::uint64_t fingerprint = 0;
+  };
+  std::map<std::pair<std::string, std::string>, Read> read;
   std::vector<EvaluationTask> shard;
   std::size_t unit = 0;  // the (point, scenario, repeat) units in order; a shard keeps whole units
   for (const auto& point : points) {
     exchange_config(point);  // checks the point's exchange settings
     std::set<std::string> environments_seen;
     for (const auto& file : files) {
-      const scenarios::Scenario s = load_scenario_at(file, point);
-      // A CSV field and a table cell: a map's file name keeps only the characters of names.
-      const std::string environment = !s.group.empty() ? s.group
-                                      : s.environment == "env1" || s.environment == "env2" || s.environment == "env3"
-                                          ? s.environment
-                                          : scenarios::to_name(fs::path(s.map_path).stem().string());
-      if (quick && !environments_seen.insert(environment).second) continue;
+      const auto [it, fresh] = read.try_emplace({file, point_label(scenario_settings(point))});
+      if (fresh) {
+        const scenarios::Scenario s = load_scenario_at(file, point);
+        // A CSV field and a table cell: a map's file name keeps only the characters of names.
+        const std::string environment = !s.group.empty() ? s.group
+                                        : s.environment == "env1" || s.environment == "env2" || s.environment == "env3"
+                                            ? s.environment
+                                            : scenarios::to_name(fs::path(s.map_path).stem().string());
+        it->second = {s.name, environment, scenarios::scenario_fingerprint(s)};
+      }
+      const Read& s = it->second;
+      if (quick && !environments_seen.insert(s.environment).second) continue;
       const int r_count = quick ? 1 : repeats;
-      const std::uint64_t fingerprint = scenarios::scenario_fingerprint(s);
       for (const auto method : methods) {
         for (int r = 0; r < r_count; ++r) {
           if (static_cast<int>((unit + static_cast<std::size_t>(r)) % static_cast<std::size_t>(shard_count)) == shard_index) {
-            shard.push_back({file, s.name, environment, method, r, point, fingerprint});
+            shard.push_back({file, s.name, s.environment, method, r, point, s.fingerprint});
           }
         }
       }
