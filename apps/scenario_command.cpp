@@ -17,6 +17,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 
 #ifndef CMCL_PAPER_SUITE_DIR
 #error "CMCL_PAPER_SUITE_DIR must name the bundled paper suite"
@@ -83,8 +84,11 @@ int generate(const std::vector<std::string>& argv) {
   Command command("cmcl scenario generate --env E --count N --seed S -o DIR [options]",
                   "Generates scenarios by the paper's procedure (Sec. V-E): A gets a random start and goal and its\n"
                   "shortest path; B a start from which A sees B along that path, and a random goal. Each\n"
-                  "candidate is simulated and kept only if A detects B often enough. E is env1, env2, env3 or a\n"
-                  "map file. Writes DIR/<name>.yaml for each and DIR/index.yaml listing them.");
+                  "candidate is simulated and kept only if A detects B often enough. With --robots N, a team:\n"
+                  "each further robot starts in the view of one placed before it, every camera is on, the last\n"
+                  "--delocalized K robots are delocalized, and a candidate is kept when every robot arrives and\n"
+                  "enough pairs see each other (docs/scenario-format.md, \"Generated teams\"). E is env1, env2,\n"
+                  "env3 or a map file. Writes DIR/<name>.yaml for each and DIR/index.yaml listing them.");
   sim::GeneratorConfig config;
   std::string env;
   std::filesystem::path dir;
@@ -120,11 +124,42 @@ int generate(const std::vector<std::string>& argv) {
       ->type_name("XMIN,YMIN,XMAX,YMAX")
       ->delimiter(',')
       ->expected(4);
+  command
+      ->add_option("--robots", config.robots,
+                   "a team of N robots: each starts in the view of one placed before it, every camera on, every robot keeps right")
+      ->type_name("N")
+      ->check(CLI::Range(2, sim::kMaxTeamRobots));
+  std::optional<int> delocalized, min_pairs;
+  command->add_option("--delocalized", delocalized, "team: the last K robots are delocalized at their first detection (default N/2)")
+      ->type_name("K")
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--min-pairs", min_pairs,
+                   "team: keep candidates where at least P (observer, target) pairs see each other --min-detections times (default N/2)")
+      ->type_name("P")
+      ->check(CLI::PositiveNumber);
   command->add_option("--group", config.group, "the scenarios' results group (their environment column in the tables)")
       ->type_name("NAME")
       ->check(name_check());
   return command.run(argv, [&] {
     config.observer_filter = observer == "global" ? scenarios::FilterInit::kGlobal : scenarios::FilterInit::kTracking;
+    if (config.robots == 0 && (delocalized || min_pairs)) {
+      throw cmcl::InputError(delocalized ? std::to_string(*delocalized) : std::to_string(*min_pairs),
+                             delocalized ? "--delocalized" : "--min-pairs", "a team option: give --robots N");
+    }
+    if (config.robots > 0) {
+      if (config.min_modes > 0) throw cmcl::InputError(std::to_string(config.min_modes), "--min-modes", "not available for teams");
+      config.delocalized = delocalized.value_or(config.robots / 2);
+      config.min_pairs = min_pairs.value_or(config.robots / 2);
+      if (config.delocalized >= config.robots) {
+        throw cmcl::InputError(std::to_string(config.delocalized), "--delocalized",
+                               "at most N - 1 = " + std::to_string(config.robots - 1) + ": robot A tracks");
+      }
+      if (config.min_pairs > config.robots * (config.robots - 1)) {
+        throw cmcl::InputError(std::to_string(config.min_pairs), "--min-pairs",
+                               "at most N (N - 1) = " + std::to_string(config.robots * (config.robots - 1)));
+      }
+    }
     if (config.min_modes > 1 && observer != "global") {
       throw cmcl::InputError(std::to_string(config.min_modes), "--min-modes", "a tracking observer holds one mode: give --observer global");
     }

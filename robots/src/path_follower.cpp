@@ -8,7 +8,7 @@ namespace cmcl::robots {
 
 PathFollower::PathFollower(const DriveConfig& config, const world::Traversability& space, const Eigen::Vector2d& start_m,
                            std::vector<Eigen::Vector2d> goals_m)
-    : config_(config) {
+    : config_(config), space_(&space) {
   path_.push_back(start_m);
   Eigen::Vector2d from = start_m;
   for (const auto& goal : goals_m) {
@@ -63,8 +63,24 @@ VelocityCommand PathFollower::update(const localization::Pose2& map_T_robot, std
     return {};
   }
 
-  // Pure pursuit: head for the point one look-ahead distance further along the path.
-  const Eigen::Vector2d target = point_at(progress_m_ + config_.lookahead_m);
+  // Pure pursuit: head for the point one look-ahead distance further along the path ...
+  Eigen::Vector2d target = point_at(progress_m_ + config_.lookahead_m);
+  // ... or beside it, to the right, when something is in the way (docs/models.md, "Traffic").
+  if (config_.pass_offset_m > 0.0 && (target - p).norm() > 1e-9) {
+    const Eigen::Vector2d ahead = (target - p).normalized();
+    const Eigen::Vector2d right(ahead.y(), -ahead.x());
+    const bool in_the_way = std::any_of(others_m.begin(), others_m.end(), [&](const Eigen::Vector2d& other) {
+      const Eigen::Vector2d d = other - p;
+      return d.dot(ahead) > 0.0 && d.dot(ahead) < config_.pass_distance_m && std::abs(d.dot(right)) < config_.pass_width_m;
+    });
+    for (int quarter = 4; in_the_way && quarter > 0; --quarter) {
+      const Eigen::Vector2d aside = target + 0.25 * quarter * config_.pass_offset_m * right;
+      if (space_->passable(aside) && space_->passable(0.5 * (p + aside))) {
+        target = aside;
+        break;
+      }
+    }
+  }
   Eigen::Vector2d direction = target - p;
   if (direction.norm() < 1e-9) direction = path_.back() - p;
   direction.normalize();

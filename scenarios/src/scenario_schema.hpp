@@ -105,6 +105,7 @@ struct DriveBlock {
     v.number("yield_distance_m", d.yield_distance_m, kNonNegative, Presence::kOptional);
     v.number("yield_half_angle_rad", d.yield_half_angle_rad, kHalfTurn, Presence::kOptional);
     v.number("max_wait_s", d.max_wait_s, kNonNegative, Presence::kOptional);
+    v.number("pass_offset_m", d.pass_offset_m, kNonNegative, Presence::kOmittedAtDefault);
     v.number("clearance_m", d.clearance_m, kPositive, Presence::kOptional);
   }
 };

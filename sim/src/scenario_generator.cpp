@@ -18,11 +18,15 @@ namespace {
 using localization::Pose2;
 using localization::Rng;
 
-/// Counts A's detections of B; the scenario's only observer is robot 0.
+/// Counts the detections of every (observer, target) pair.
 class DetectionCounter final : public EventSink {
  public:
-  void on_detection(std::int64_t, const Detection& d) override { count += d.observer == 0 && d.target == 1; }
-  int count = 0;
+  void on_detection(std::int64_t, const Detection& d) override { ++counts[{d.observer, d.target}]; }
+  int count(int observer, int target) const {
+    const auto it = counts.find({observer, target});
+    return it == counts.end() ? 0 : it->second;
+  }
+  std::map<std::pair<int, int>, int> counts;
 };
 
 /// A's belief when it first detects B, in a run with the scenario seed: single-robot MCL, which is
@@ -41,9 +45,9 @@ std::optional<FirstSighting> observer_at_first_detection(const SimWorld& world, 
   DetectionCounter counter;
   FanOut both({&runner, &counter});
   sim.start(both);
-  while (counter.count == 0 && sim.step(both)) {
+  while (counter.count(0, 1) == 0 && sim.step(both)) {
   }
-  if (counter.count == 0) return std::nullopt;
+  if (counter.count(0, 1) == 0) return std::nullopt;
   const localization::ParticleSet& particles = runner.filter(0).particles();
   FirstSighting out{localization::belief_shape(particles), 0.0};
   const Eigen::Vector2d truth = sim.true_pose(0).translation();
@@ -119,107 +123,243 @@ std::optional<world::Path> random_tour(const world::Traversability& space, const
   return tour;
 }
 
+/// Where a robot may be placed: the free space at the robots' clearance and the walls.
+struct Placement {
+  const world::Traversability& space;
+  const b2World& statics;
+};
+
+/// A start seen from a random point of `path` (the first 80 % of it): inside the observer's camera
+/// view (80 % of its field of view), at a range in [b_min_range_m, b_max_range_m] and at least
+/// b_path_gap_m from the path, so that it does not block it; in the region of `region_of`. Nothing
+/// when the point drawn is not free, in another region or behind a wall.
+std::optional<Eigen::Vector2d> start_in_view(const Placement& place, const world::Path& path, const Eigen::Vector2d& region_of,
+                                             const GeneratorConfig& config, Rng& rng) {
+  const scenarios::RobotSpec defaults;
+  const auto [at, heading] = along(path.waypoints_m, rng.uniform(0.0, 0.8 * path.length_m));
+  const double half_fov = 0.5 * defaults.camera.fov_rad * 0.8;
+  const double range = rng.uniform(config.b_min_range_m, config.b_max_range_m);
+  const double bearing = heading + rng.uniform(-half_fov, half_fov);
+  const Eigen::Vector2d start = rounded(Eigen::Vector2d(at + range * Eigen::Vector2d(std::cos(bearing), std::sin(bearing))));
+  const auto region = [&](const Eigen::Vector2d& p) { return place.space.region(place.space.grid().cell_at(p)); };
+  if (!place.space.passable(start) || region(start) != region(region_of) || world::cast_ray_closest(place.statics, at, start) ||
+      distance_to_path(start, path.waypoints_m) < config.b_path_gap_m) {
+    return std::nullopt;
+  }
+  return start;
+}
+
+/// What every candidate of one generation works on.
+struct Generation {
+  const GeneratorConfig& config;
+  std::string map_path;
+  std::shared_ptr<const world::Map> map;
+  const world::Traversability& space;
+  const b2World& statics;
+  const localization::LocalizationMap* filter_map;  ///< for GeneratorConfig::min_modes
+};
+using Reject = std::function<void(const char* why)>;
+
+/// A's start, drawn in the free space (inside GeneratorConfig::start_box when it has one).
+std::optional<Eigen::Vector2d> first_start(const Generation& g, Rng& rng, const Reject& reject) {
+  const Eigen::Vector2d start = rounded(world::sample_passable(g.space, [&] { return rng.uniform01(); }));
+  if (const auto& box = g.config.start_box;
+      box && (start.x() < (*box)[0] || start.y() < (*box)[1] || start.x() > (*box)[2] || start.y() > (*box)[3])) {
+    reject("A's start outside --start-box");
+    return std::nullopt;
+  }
+  return start;
+}
+
+/// Heading along the first segment of a path.
+double heading_along(const world::Path& path) {
+  const auto& p = path.waypoints_m;
+  return rounded(std::atan2(p[1].y() - p[0].y(), p[1].x() - p[0].x()), 1e-4);
+}
+
+/// The candidate's name, map, seed and a duration for its longest tour.
+scenarios::Scenario scenario_frame(const Generation& g, const std::string& name, int index, double longest_tour_m) {
+  scenarios::Scenario s;
+  s.name = name;
+  s.group = g.config.group;
+  s.environment = g.config.environment;
+  s.map_path = g.map_path;
+  s.seed = Rng::stream(g.config.seed, "scenario seed", static_cast<std::uint64_t>(index))() >> 32;
+  s.duration_s = std::ceil(1.5 * longest_tour_m / scenarios::RobotSpec{}.drive.cruise_speed_mps + 20.0);
+  return s;
+}
+
+/// The paper's pair: A observes, B (camera off) is delocalized at A's first detection of it.
+std::optional<scenarios::Scenario> pair_candidate(const Generation& g, const std::string& name, int index, Rng& rng, const Reject& reject) {
+  const GeneratorConfig& config = g.config;
+  const auto a_start = first_start(g, rng, reject);
+  if (!a_start) return std::nullopt;
+  std::vector<Eigen::Vector2d> a_goals, b_goals;
+  const auto a_leg = random_tour(g.space, *a_start, config.min_path_m, config.goals, rng, a_goals);
+  if (!a_leg) {
+    reject("no tour for A");
+    return std::nullopt;
+  }
+  // Robot B: seen from a random point of A's path, inside A's field of view and range.
+  const auto b_start = start_in_view({g.space, g.statics}, *a_leg, *a_start, config, rng);
+  if (!b_start) {
+    reject("no place for B in A's view");  // not free, another region, behind a wall or on A's path
+    return std::nullopt;
+  }
+  const auto b_leg = random_tour(g.space, *b_start, config.b_min_path_m, config.goals, rng, b_goals);
+  if (!b_leg) {
+    reject("no tour for B");
+    return std::nullopt;
+  }
+
+  scenarios::Scenario s = scenario_frame(g, name, index, std::max(a_leg->length_m, b_leg->length_m));
+  scenarios::RobotSpec a, b;
+  a.name = "A";
+  a.start = {a_start->x(), a_start->y(), heading_along(*a_leg)};
+  a.goals = a_goals;
+  a.filter_init = config.observer_filter;
+  b.name = "B";
+  b.start = {b_start->x(), b_start->y(), rounded(rng.uniform(-M_PI, M_PI), 1e-4)};
+  b.goals = b_goals;
+  b.filter_init = scenarios::FilterInit::kDelocalized;
+  b.camera_enabled = false;  // as in the paper, only A observes
+  s.robots = {a, b};
+
+  // Keep it only if the simulated run has A detect B often enough and both arrive.
+  const SimWorld world(s, g.map);
+  Simulation sim(world, s.seed);
+  DetectionCounter counter;
+  sim.run(counter);
+  if (counter.count(0, 1) < config.min_detections || !sim.follower(0).done() || !sim.follower(1).done()) {
+    reject("too few detections, or a robot not arriving");
+    return std::nullopt;
+  }
+  if (g.filter_map) {
+    const auto seen = observer_at_first_detection(world, *g.filter_map);
+    if (!seen || seen->shape.modes < config.min_modes || seen->weight_near_truth < 0.05) {
+      reject("A's belief not multimodal at its first detection");
+      return std::nullopt;
+    }
+  }
+  return s;
+}
+
+constexpr int kPlacementDraws = 50;
+
+/// A team (GeneratorConfig::robots): A as in the pair; every further robot starts in the view of a
+/// robot placed before it, drawn at random, and drives its own tour. Every camera is on, every
+/// robot keeps right, the last `delocalized` robots are delocalized at their first detection.
+std::optional<scenarios::Scenario> team_candidate(const Generation& g, const std::string& name, int index, Rng& rng, const Reject& reject) {
+  const GeneratorConfig& config = g.config;
+  const auto n = static_cast<std::size_t>(config.robots);
+  const auto first = first_start(g, rng, reject);
+  if (!first) return std::nullopt;
+  std::vector<Eigen::Vector2d> starts{*first};
+  std::vector<world::Path> tours;
+  std::vector<std::vector<Eigen::Vector2d>> goals(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    // A start in the view of a robot placed before it, away from every start so far; the draws
+    // are repeated a few times before the candidate is given up.
+    for (int draw = 0; k > 0 && starts.size() == k; ++draw) {
+      if (draw == kPlacementDraws) {
+        reject("no place for a robot in another's view, away from the others");
+        return std::nullopt;
+      }
+      const auto seen_by = std::min(static_cast<std::size_t>(rng.uniform01() * static_cast<double>(k)), k - 1);
+      const auto start = start_in_view({g.space, g.statics}, tours[seen_by], starts[0], config, rng);
+      const auto too_close = [&](const Eigen::Vector2d& p) { return (p - *start).norm() < kStartSpacingM; };
+      if (start && std::none_of(starts.begin(), starts.end(), too_close)) starts.push_back(*start);
+    }
+    auto tour = random_tour(g.space, starts[k], k == 0 ? config.min_path_m : config.b_min_path_m, config.goals, rng, goals[k]);
+    if (!tour) {
+      reject("no tour for a robot");
+      return std::nullopt;
+    }
+    tours.push_back(std::move(*tour));
+  }
+
+  double longest = 0.0;
+  for (const auto& tour : tours) longest = std::max(longest, tour.length_m);
+  scenarios::Scenario s = scenario_frame(g, name, index, longest);
+  const std::size_t tracking = n - static_cast<std::size_t>(config.delocalized);
+  for (std::size_t k = 0; k < n; ++k) {
+    scenarios::RobotSpec r;
+    r.name = std::string(1, static_cast<char>('A' + k));
+    r.start = {starts[k].x(), starts[k].y(), heading_along(tours[k])};
+    r.goals = goals[k];
+    r.filter_init = k < tracking ? config.observer_filter : scenarios::FilterInit::kDelocalized;
+    r.drive.pass_offset_m = kTeamPassOffsetM;
+    s.robots.push_back(std::move(r));
+  }
+
+  // Keep it only if every robot arrives, every delocalized robot is seen often enough, and enough
+  // pairs see each other.
+  const SimWorld world(s, g.map);
+  Simulation sim(world, s.seed);
+  DetectionCounter counter;
+  sim.run(counter);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!sim.follower(static_cast<int>(k)).done()) {
+      reject("a robot not arriving");
+      return std::nullopt;
+    }
+  }
+  for (std::size_t k = tracking; k < n; ++k) {
+    int seen = 0;
+    for (std::size_t j = 0; j < n; ++j) seen += counter.count(static_cast<int>(j), static_cast<int>(k));
+    if (seen < config.min_detections) {
+      reject("a delocalized robot seen too rarely");
+      return std::nullopt;
+    }
+  }
+  const auto pairs =
+      std::count_if(counter.counts.begin(), counter.counts.end(), [&](const auto& pair) { return pair.second >= config.min_detections; });
+  if (pairs < config.min_pairs) {
+    reject("too few pairs seeing each other");
+    return std::nullopt;
+  }
+  return s;
+}
+
 }  // namespace
 
 std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& config, const std::function<void(int, int)>& progress) {
+  if (config.robots != 0 && (config.robots < 2 || config.robots > kMaxTeamRobots)) {
+    throw std::invalid_argument("generate_scenarios: robots must be 0 or in [2, 16]");
+  }
+  if (config.robots != 0 && (config.delocalized < 1 || config.delocalized >= config.robots)) {
+    throw std::invalid_argument("generate_scenarios: delocalized must be in [1, robots - 1]");
+  }
   const std::string map_path = world::resolve_map_path(config.environment);
   auto map = std::make_shared<const world::Map>(world::load_map(map_path));
-  const scenarios::RobotSpec defaults;
-  const world::Traversability space(map->grid, defaults.drive.clearance_m);
+  const world::Traversability space(map->grid, scenarios::RobotSpec{}.drive.clearance_m);
   if (space.passable_cells().empty()) throw std::runtime_error(map_path + ": no free space with the robots' clearance");
   std::optional<localization::LocalizationMap> filter_map;
   if (config.min_modes > 0) filter_map.emplace(make_localization_map(map->grid));
   b2World statics(b2Vec2(0, 0));
   world::add_static_geometry(statics, *map);
+  const Generation g{config, map_path, map, space, statics, filter_map ? &*filter_map : nullptr};
   const std::string prefix =
       scenarios::to_name(config.name_prefix.empty() ? std::filesystem::path(map_path).stem().string() : config.name_prefix);
 
   std::vector<scenarios::Scenario> out;
   for (int index = 0; index < config.count; ++index) {
     Rng rng = Rng::stream(config.seed, "generator", static_cast<std::uint64_t>(index));
-    bool found = false;
+    const std::string name = prefix + "_" + (index < 10 ? "0" : "") + std::to_string(index);
     // Why candidates were turned down, for the message when none is kept.
     std::map<std::string, int> rejected;
-    const auto reject = [&](const char* why) { ++rejected[why]; };
-    for (int attempt = 0; attempt < config.max_attempts && !found; ++attempt) {
-      // Robot A: random start, random goal, shortest path.
-      const Eigen::Vector2d a_start = rounded(world::sample_passable(space, [&] { return rng.uniform01(); }));
-      if (const auto& box = config.start_box;
-          box && (a_start.x() < (*box)[0] || a_start.y() < (*box)[1] || a_start.x() > (*box)[2] || a_start.y() > (*box)[3])) {
-        reject("A's start outside --start-box");
-        continue;
-      }
-      std::vector<Eigen::Vector2d> a_goals, b_goals;
-      const auto a_leg = random_tour(space, a_start, config.min_path_m, config.goals, rng, a_goals);
-      if (!a_leg) {
-        reject("no tour for A");
-        continue;
-      }
-      const auto& a_path = a_leg->waypoints_m;
-
-      // Robot B: seen from a random point of A's path, inside A's field of view and range.
-      const auto [a_at, a_heading] = along(a_path, rng.uniform(0.0, 0.8 * a_leg->length_m));
-      const double half_fov = 0.5 * defaults.camera.fov_rad * 0.8;
-      const double range = rng.uniform(config.b_min_range_m, config.b_max_range_m);
-      const double bearing = a_heading + rng.uniform(-half_fov, half_fov);
-      const Eigen::Vector2d b_start = rounded(Eigen::Vector2d(a_at + range * Eigen::Vector2d(std::cos(bearing), std::sin(bearing))));
-      if (!space.passable(b_start) || space.region(space.grid().cell_at(b_start)) != space.region(space.grid().cell_at(a_start)) ||
-          world::cast_ray_closest(statics, a_at, b_start) || distance_to_path(b_start, a_path) < config.b_path_gap_m) {
-        reject("no place for B in A's view");  // not free, another region, behind a wall or on A's path
-        continue;
-      }
-      const auto b_leg = random_tour(space, b_start, config.b_min_path_m, config.goals, rng, b_goals);
-      if (!b_leg) {
-        reject("no tour for B");
-        continue;
-      }
-
-      scenarios::Scenario s;
-      s.name = prefix + "_" + (index < 10 ? "0" : "") + std::to_string(index);
-      s.group = config.group;
-      s.environment = config.environment;
-      s.map_path = map_path;
-      s.seed = Rng::stream(config.seed, "scenario seed", static_cast<std::uint64_t>(index))() >> 32;
-      const double longest = std::max(a_leg->length_m, b_leg->length_m);
-      s.duration_s = std::ceil(1.5 * longest / defaults.drive.cruise_speed_mps + 20.0);
-      scenarios::RobotSpec a = defaults, b = defaults;
-      a.name = "A";
-      const double a_theta = std::atan2(a_path[1].y() - a_path[0].y(), a_path[1].x() - a_path[0].x());
-      a.start = {a_start.x(), a_start.y(), rounded(a_theta, 1e-4)};
-      a.goals = a_goals;
-      a.filter_init = config.observer_filter;
-      b.name = "B";
-      b.start = {b_start.x(), b_start.y(), rounded(rng.uniform(-M_PI, M_PI), 1e-4)};
-      b.goals = b_goals;
-      b.filter_init = scenarios::FilterInit::kDelocalized;
-      b.camera_enabled = false;  // as in the paper, only A observes
-      s.robots = {a, b};
-
-      // Keep it only if the simulated run has A detect B often enough and both arrive.
-      const SimWorld world(s, map);
-      Simulation sim(world, s.seed);
-      DetectionCounter counter;
-      sim.run(counter);
-      if (counter.count < config.min_detections || !sim.follower(0).done() || !sim.follower(1).done()) {
-        reject("too few detections, or a robot not arriving");
-        continue;
-      }
-      if (filter_map) {
-        const auto seen = observer_at_first_detection(world, *filter_map);
-        if (!seen || seen->shape.modes < config.min_modes || seen->weight_near_truth < 0.05) {
-          reject("A's belief not multimodal at its first detection");
-          continue;
-        }
-      }
-      out.push_back(std::move(s));
-      found = true;
+    const Reject reject = [&](const char* why) { ++rejected[why]; };
+    std::optional<scenarios::Scenario> kept;
+    for (int attempt = 0; attempt < config.max_attempts && !kept; ++attempt) {
+      kept = config.robots == 0 ? pair_candidate(g, name, index, rng, reject) : team_candidate(g, name, index, rng, reject);
     }
-    if (!found) {
+    if (!kept) {
       std::string why;
       for (const auto& [reason, count] : rejected) why += (why.empty() ? "" : ", ") + reason + ": " + std::to_string(count);
       throw std::runtime_error("no scenario found in " + std::to_string(config.max_attempts) + " candidates on " + map_path +
                                " (turned down: " + why + ")");
     }
+    out.push_back(std::move(*kept));
     if (progress) progress(index + 1, config.count);
   }
   return out;

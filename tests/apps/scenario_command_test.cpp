@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 namespace cmcl::apps {
 namespace {
@@ -84,6 +85,28 @@ TEST(ScenarioCommand, InvalidCorpusExitsTwoWithTheMessageOnOneLine) {
 
 /// The realistic copy of a folder (one scenario by path to its own map, two on bundled maps): same
 /// starts, goals and seeds, clutter and faults added, every copy valid, the map path still found.
+TEST(ScenarioCommand, GenerateWritesTeamsAndRejectsTeamOptionsItCannotMeet) {
+  testing::TempDir out;
+  const std::string dir = " -o " + out.path().string();
+  const auto r = run_cmcl("scenario generate --env env1 --robots 4 --count 1 --seed 3 --name team" + dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto team = scenarios::load_scenario(out.file("team_00.yaml"));
+  ASSERT_EQ(team.robots.size(), 4u);
+  EXPECT_EQ(team.robots[1].filter_init, scenarios::FilterInit::kTracking);  // the default: the last half delocalized
+  EXPECT_EQ(team.robots[2].filter_init, scenarios::FilterInit::kDelocalized);
+  for (const auto& [args, key] :
+       std::vector<std::pair<std::string, std::string>>{{"--delocalized 1", "--delocalized"},
+                                                        {"--robots 4 --delocalized 4", "--delocalized"},
+                                                        {"--robots 4 --min-pairs 13", "--min-pairs"},
+                                                        {"--robots 4 --min-modes 2 --observer global", "--min-modes"},
+                                                        {"--robots 17", "--robots"},
+                                                        {"--robots 1", "--robots"}}) {
+    const auto bad = run_cmcl("scenario generate --env env1 --count 1 --seed 3 " + args + dir);
+    EXPECT_EQ(bad.exit_code, 2) << args;
+    EXPECT_NE(bad.err.find(key), std::string::npos) << args << ": " << bad.err;
+  }
+}
+
 TEST(ScenarioCommand, PerturbWritesHarderCopiesThatLoad) {
   testing::TempDir src, out;
   std::filesystem::copy(kScenarios / "valid", src.path(), std::filesystem::copy_options::recursive);

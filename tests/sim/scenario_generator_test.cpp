@@ -49,5 +49,36 @@ TEST(ScenarioGenerator, StartBoxKeepsTheRunsInOneRoomAndTheSeedDecides) {
   EXPECT_NE(scenarios::write_scenario(generate_scenarios(west_room(6))[0]), scenarios::write_scenario(scenarios[0]));
 }
 
+TEST(ScenarioGenerator, TeamsHaveEveryCameraOnTheirLastRobotsDelocalizedAndStartsApart) {
+  GeneratorConfig config;
+  config.environment = "env2";
+  config.count = 1;
+  config.seed = 11;
+  config.robots = 8;
+  config.delocalized = 3;
+  config.min_pairs = 4;
+  const auto scenarios = generate_scenarios(config);
+  ASSERT_EQ(scenarios.size(), 1u);
+  for (const auto& s : scenarios) {
+    ASSERT_EQ(s.robots.size(), 8u);
+    for (std::size_t k = 0; k < s.robots.size(); ++k) {
+      const auto& robot = s.robots[k];
+      EXPECT_EQ(robot.name, std::string(1, static_cast<char>('A' + k)));
+      EXPECT_TRUE(robot.camera_enabled);
+      EXPECT_EQ(robot.drive.pass_offset_m, kTeamPassOffsetM);
+      EXPECT_EQ(robot.filter_init, k < 5 ? scenarios::FilterInit::kTracking : scenarios::FilterInit::kDelocalized) << s.name;
+      for (std::size_t j = 0; j < k; ++j) EXPECT_GE((robot.start.translation() - s.robots[j].start.translation()).norm(), kStartSpacingM);
+    }
+    EXPECT_EQ(scenarios::write_scenario(scenarios::load_scenario_string(scenarios::write_scenario(s), "s.yaml", "")),
+              scenarios::write_scenario(s));
+  }
+  EXPECT_EQ(scenarios::write_scenario(generate_scenarios(config)[0]), scenarios::write_scenario(scenarios[0]));
+  config.robots = 17;
+  EXPECT_THROW(generate_scenarios(config), std::invalid_argument);
+  config.robots = 4;
+  config.delocalized = 4;
+  EXPECT_THROW(generate_scenarios(config), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace cmcl::sim

@@ -369,6 +369,24 @@ TEST(Simulation, WalkersAreSeenHideRobotsAndAreYieldedTo) {
   EXPECT_LT(final_x(drive), -4.0 - 0.5);
 }
 
+/// How many robots of the scenario reach their goals before it ends.
+int arrivals(const scenarios::Scenario& s) {
+  const SimWorld world(s);
+  Simulation sim(world, s.seed);
+  Events events;
+  sim.run(events);
+  int arrived = 0;
+  for (std::size_t i = 0; i < s.robots.size(); ++i) arrived += sim.follower(static_cast<int>(i)).done();
+  return arrived;
+}
+
+TEST(Simulation, EightRobotsInOneCorridorPassEachOtherByKeepingRight) {
+  // Head on, two files of four meet in a corridor where two robots fit only side by side.
+  EXPECT_EQ(arrivals(testing::corridor_traffic(0.3)), 8);
+  // Without keeping right the files push against each other until the run ends.
+  EXPECT_LT(arrivals(testing::corridor_traffic(0.0)), 8);
+}
+
 TEST(Simulation, WalkersFollowTheirLoopsAndRunsReplayIdentically) {
   auto scenario = testing::two_robots_env1(23, 4.0);
   scenarios::WalkerSpec walker;

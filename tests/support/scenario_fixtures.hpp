@@ -45,4 +45,27 @@ inline scenarios::Scenario three_robots_env1(std::uint64_t seed = 8, double dura
   return scenario;
 }
 
+/// Eight robots in a corridor 1.2 m wide (tests/data/worlds/corridor.yaml), four driving east and
+/// four west, each group in a file 1 m apart; every robot keeps right (drive.pass_offset_m).
+inline scenarios::Scenario corridor_traffic(double pass_offset_m, std::uint64_t seed = 5) {
+  scenarios::Scenario s;
+  s.name = "corridor_traffic";
+  s.map_path = std::string(CMCL_TEST_DATA_DIR) + "/worlds/corridor.yaml";
+  s.environment = s.map_path;
+  s.seed = seed;
+  s.duration_s = 90.0;
+  for (int k = 0; k < 8; ++k) {
+    const bool east = k < 4;
+    const double first = 4.0 + (k % 4);  // the first of a file drives farthest
+    scenarios::RobotSpec r;
+    r.name = std::string(1, static_cast<char>('A' + k));
+    r.start = {east ? -first : first, 0.0, east ? 0.0 : 3.141592653589793};
+    r.goals = {{east ? 11.0 - first : first - 11.0, 0.0}};
+    r.filter_init = scenarios::FilterInit::kTracking;
+    r.drive.pass_offset_m = pass_offset_m;
+    s.robots.push_back(r);
+  }
+  return s;
+}
+
 }  // namespace cmcl::testing

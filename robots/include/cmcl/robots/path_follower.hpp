@@ -12,7 +12,7 @@
 
 namespace cmcl::robots {
 
-/// Plans the path start -> goal 1 -> goal 2 ... once, then follows it.
+/// Plans the path start -> goal 1 -> goal 2 ... once, then follows it. `space` must outlive it.
 class PathFollower {
  public:
   /// Throws std::runtime_error when a leg has no path (scenarios are validated before).
@@ -35,6 +35,7 @@ class PathFollower {
   double project(const Eigen::Vector2d& p) const;
 
   DriveConfig config_;
+  const world::Traversability* space_;  ///< where a robot may step aside to let another pass
   std::vector<Eigen::Vector2d> path_;
   std::vector<double> cumulative_;
   double progress_m_ = 0.0;

@@ -2,7 +2,8 @@
 /// The paper's scenario procedure (Sec. V-E): A gets a random start and goal with clearance and
 /// its shortest path; B a start from which A sees B somewhere along that path, and a random goal.
 /// Each candidate is simulated and kept only if A detects B often enough (and, on request, A's
-/// belief is multimodal when it first sees B).
+/// belief is multimodal when it first sees B). Teams of 2 to 16 robots extend it: each further
+/// robot starts in the view of one placed before it (docs/scenario-format.md, "Generated teams").
 
 #include "cmcl/scenarios/scenario.hpp"
 
@@ -13,6 +14,12 @@
 #include <vector>
 
 namespace cmcl::sim {
+
+/// Team scenarios: at most this many robots, starts at least this far apart, and every robot
+/// keeps right by this much (robots::DriveConfig::pass_offset_m).
+constexpr int kMaxTeamRobots = 16;
+constexpr double kStartSpacingM = 1.0;
+constexpr double kTeamPassOffsetM = 0.3;
 
 struct GeneratorConfig {
   std::string environment = "env1";  ///< env1, env2, env3 or a map path
@@ -36,6 +43,12 @@ struct GeneratorConfig {
   /// its first detection of B has at least this many modes (localization::belief_shape) and at
   /// least 5 % of its weight within 1 m of A's true position.
   int min_modes = 0;
+  /// 0: the paper's pair (A observes, B's camera off). 2 to 16: a team, every camera on; kept
+  /// only if every robot arrives, every delocalized robot is detected at least min_detections
+  /// times, and at least min_pairs (observer, target) pairs detect each other that often.
+  int robots = 0;
+  int delocalized = 1;  ///< team: the last robots, delocalized at their first detection; the rest track
+  int min_pairs = 1;
 };
 
 /// Generates `count` scenarios; throws std::runtime_error when a scenario cannot be found in
