@@ -1,4 +1,5 @@
 #include "cmcl/eval/report.hpp"
+#include "cmcl/eval/team_report.hpp"
 #include "cmcl/eval/resource_report.hpp"
 #include "cmcl/output_file.hpp"
 #include "cmcl/eval/run_files.hpp"
@@ -87,13 +88,50 @@ Aggregate aggregate(const std::vector<EvaluationResult>& results) {
   return a;
 }
 
-std::string format(const char* f, double v) {
+std::string format(const char* f, double v) { return format_number(f, v); }
+
+/// Whether point a comes before b: setting by setting, numbers by value, other text as text.
+bool point_before(const SweepPoint& a, const SweepPoint& b) {
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    if (a[i].value == b[i].value) continue;
+    char* end_a = nullptr;
+    char* end_b = nullptr;
+    const double x = std::strtod(a[i].value.c_str(), &end_a), y = std::strtod(b[i].value.c_str(), &end_b);
+    if (*end_a == '\0' && *end_b == '\0' && x != y) return x < y;
+    return a[i].value < b[i].value;
+  }
+  return a.size() < b.size();
+}
+
+}  // namespace
+
+std::string format_number(const char* f, double v) {
+  if (!std::isfinite(v)) return "-";
   char b[64];
   std::snprintf(b, sizeof b, f, v);
   return b;
 }
 
-}  // namespace
+std::vector<std::string> methods_of(const std::vector<EvaluationResult>& results) {
+  std::set<std::string> present;
+  for (const auto& r : results) present.insert(std::string(r.task.method.name()));
+  std::vector<std::string> out;
+  for (const auto id : localization::MethodId::all()) {
+    if (present.count(std::string(id.name()))) out.push_back(std::string(id.name()));
+  }
+  return out;
+}
+
+std::vector<std::string> points_of(const std::vector<EvaluationResult>& results) {
+  std::vector<SweepPoint> points;
+  for (const auto& r : results) {
+    if (std::find(points.begin(), points.end(), r.task.point) == points.end()) points.push_back(r.task.point);
+  }
+  std::sort(points.begin(), points.end(), point_before);
+  std::vector<std::string> out;
+  for (const auto& p : points) out.push_back(point_label(p));
+  return out;
+}
 
 std::optional<double> paper_success_pct(const std::string& method, const std::string& environment) {
   const auto m = kPaperTable.find(method);
@@ -272,6 +310,7 @@ void write_report(const std::vector<EvaluationResult>& results, const std::strin
   }
   write_file(d / "results.csv", csv);
   write_resource_report(sorted, dir);
+  if (has_teams(sorted)) write_team_report(sorted, dir);
   // A sweep's tables are per point, in sweep.md; pooled over the points they would mean nothing.
   if (std::any_of(sorted.begin(), sorted.end(), [&](const auto& r) { return r.task.point != sorted.front().task.point; })) return;
   write_file(d / "table.md",

@@ -53,48 +53,7 @@ struct Costs {
   }
 };
 
-std::string format(const char* f, double v) {
-  if (!std::isfinite(v)) return "-";
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
-
-/// Methods present, in table order (MCL first).
-std::vector<std::string> methods_of(const std::vector<EvaluationResult>& results) {
-  std::set<std::string> present;
-  for (const auto& r : results) present.insert(std::string(r.task.method.name()));
-  std::vector<std::string> out;
-  for (const auto id : localization::MethodId::all()) {
-    if (present.count(std::string(id.name()))) out.push_back(std::string(id.name()));
-  }
-  return out;
-}
-
-/// Whether point a comes before b: setting by setting, numbers by value, other text as text.
-bool point_before(const SweepPoint& a, const SweepPoint& b) {
-  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
-    if (a[i].value == b[i].value) continue;
-    char* end_a = nullptr;
-    char* end_b = nullptr;
-    const double x = std::strtod(a[i].value.c_str(), &end_a), y = std::strtod(b[i].value.c_str(), &end_b);
-    if (*end_a == '\0' && *end_b == '\0' && x != y) return x < y;
-    return a[i].value < b[i].value;
-  }
-  return a.size() < b.size();
-}
-
-/// The labels of the results' points, in the order of their values.
-std::vector<std::string> points_of(const std::vector<EvaluationResult>& results) {
-  std::vector<SweepPoint> points;
-  for (const auto& r : results) {
-    if (std::find(points.begin(), points.end(), r.task.point) == points.end()) points.push_back(r.task.point);
-  }
-  std::sort(points.begin(), points.end(), point_before);
-  std::vector<std::string> out;
-  for (const auto& p : points) out.push_back(point_label(p));
-  return out;
-}
+std::string format(const char* f, double v) { return format_number(f, v); }
 
 std::map<std::pair<std::string, std::string>, Costs> by_point(const std::vector<EvaluationResult>& results) {
   std::map<std::pair<std::string, std::string>, Costs> out;

@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <map>
 #include <tuple>
 #include <sstream>
 
@@ -85,6 +87,11 @@ const SummaryField kSummaryFields[] = {
     CMCL_FIELD("first_sender_modes", first_sender_modes, parse_optional),
     CMCL_FIELD("within_per_second", within_per_second, parse_curve),
     CMCL_FIELD("elements_per_message", elements_per_message, parse_optional),
+    CMCL_FIELD("team_robots", team_robots, parse_count),
+    CMCL_FIELD("network_bytes", network_bytes, parse_count),
+    CMCL_FIELD("network_dropped", network_dropped, parse_count),
+    CMCL_FIELD("network_load_bps", network_load_bps, parse_double),
+    CMCL_FIELD("queue_delay_max_s", queue_delay_max_s, parse_optional),
     CMCL_TIMING("compress_ms_median", compress_ms_median, parse_optional),
     CMCL_TIMING("compress_ms_total", compress_ms_total, parse_double),
     CMCL_TIMING("fuse_ms_median", fuse_ms_median, parse_optional),
@@ -119,8 +126,46 @@ std::pair<std::optional<double>, double> median_and_total(std::vector<double> ms
 
 std::span<const SummaryField> summary_fields() { return kSummaryFields; }
 
-RobotSummary summarize_robot(const sim::LocalizationRunner& runner, const scenarios::Scenario& scenario, int robot, std::size_t method) {
+NetworkSummary summarize_network(const std::vector<sim::ExchangeRecord>& exchanges, double duration_s, double bandwidth_bps) {
+  NetworkSummary n;
+  n.messages = exchanges.size();
+  std::vector<double> waits;
+  std::map<long, double> bits_per_second;  // bits on the link within each whole second
+  for (const auto& e : exchanges) {
+    n.delivered += e.fate == sim::Fate::kDelivered, n.lost += e.fate == sim::Fate::kLost, n.stale += e.fate == sim::Fate::kStale;
+    if (e.fate == sim::Fate::kStale) continue;
+    n.bytes_sent += e.bytes;
+    waits.push_back(e.transmit_start_s - e.sent_s);
+    const double bits = 8.0 * static_cast<double>(e.bytes);
+    if (bandwidth_bps <= 0.0) {
+      bits_per_second[static_cast<long>(std::floor(e.transmit_start_s))] += bits;
+      continue;
+    }
+    // Spread over its time on the link, second by second.
+    const double start = e.transmit_start_s, end = start + bits / bandwidth_bps;
+    for (auto k = static_cast<long>(std::floor(start)); static_cast<double>(k) < end; ++k) {
+      const double overlap = std::min(end, static_cast<double>(k + 1)) - std::max(start, static_cast<double>(k));
+      bits_per_second[k] += overlap * bandwidth_bps;
+    }
+  }
+  for (const auto& [second, bits] : bits_per_second) n.peak_load_bps = std::max(n.peak_load_bps, bits);
+  n.mean_load_bps = duration_s > 0 ? 8.0 * static_cast<double>(n.bytes_sent) / duration_s : 0.0;
+  if (!waits.empty()) {
+    std::sort(waits.begin(), waits.end());
+    n.queue_delay_s_median = waits[waits.size() / 2];
+    n.queue_delay_s_max = waits.back();
+  }
+  return n;
+}
+
+RobotSummary summarize_robot(const sim::LocalizationRunner& runner, const scenarios::Scenario& scenario, int robot, std::size_t method,
+                             const NetworkSummary& network) {
   RobotSummary s;
+  s.team_robots = scenario.robots.size();
+  s.network_bytes = network.bytes_sent;
+  s.network_dropped = network.lost + network.stale;
+  s.network_load_bps = network.mean_load_bps;
+  s.queue_delay_max_s = network.queue_delay_s_max;
   s.robot = scenario.robots[static_cast<std::size_t>(robot)].name;
   const std::vector<Sample> samples = run_samples(runner, robot, method);
   // t0: arrival of the robot's first message (paper Sec. VI-A); from the start for a robot that never gets one.
@@ -260,11 +305,12 @@ std::vector<RunOutcome> Run::execute(const std::vector<sim::EventSink*>& sinks, 
   for (std::size_t m = 0; m < runner_->method_count(); ++m) {
     RunOutcome& out = outcomes.emplace_back(common);
     out.method = spec_.methods[m];
+    out.exchanges = runner_->exchanges(m);
+    out.network = summarize_network(out.exchanges, sim_time_s, scenario.channel.bandwidth_bps);
     for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
       out.estimates.push_back(runner_->estimates(static_cast<int>(i), m));
-      out.robots.push_back(summarize_robot(*runner_, scenario, static_cast<int>(i), m));
+      out.robots.push_back(summarize_robot(*runner_, scenario, static_cast<int>(i), m, out.network));
     }
-    out.exchanges = runner_->exchanges(m);
   }
   return outcomes;
 }

@@ -46,44 +46,17 @@ std::string exchanges_csv(const Run& run, const RunOutcome& outcome) {
 
 }  // namespace
 
-nlohmann::ordered_json network_json(const std::vector<sim::ExchangeRecord>& exchanges, double duration_s, double bandwidth_bps) {
-  std::size_t delivered = 0, lost = 0, stale = 0, bytes = 0;
-  std::vector<double> waits;
-  std::map<long, double> bits_per_second;  // bits on the link within each whole second
-  for (const auto& e : exchanges) {
-    delivered += e.fate == sim::Fate::kDelivered, lost += e.fate == sim::Fate::kLost, stale += e.fate == sim::Fate::kStale;
-    if (e.fate == sim::Fate::kStale) continue;
-    bytes += e.bytes;
-    waits.push_back(e.transmit_start_s - e.sent_s);
-    const double bits = 8.0 * static_cast<double>(e.bytes);
-    if (bandwidth_bps <= 0.0) {
-      bits_per_second[static_cast<long>(std::floor(e.transmit_start_s))] += bits;
-      continue;
-    }
-    // Spread over its time on the link, second by second.
-    const double start = e.transmit_start_s, end = start + bits / bandwidth_bps;
-    for (auto k = static_cast<long>(std::floor(start)); static_cast<double>(k) < end; ++k) {
-      const double overlap = std::min(end, static_cast<double>(k + 1)) - std::max(start, static_cast<double>(k));
-      bits_per_second[k] += overlap * bandwidth_bps;
-    }
-  }
-  double peak = 0.0;
-  for (const auto& [second, bits] : bits_per_second) peak = std::max(peak, bits);
-  std::sort(waits.begin(), waits.end());
-  const auto wait_at = [&](double q) {
-    return waits.empty()
-               ? nlohmann::ordered_json(nullptr)
-               : nlohmann::ordered_json(waits[std::min(waits.size() - 1, static_cast<std::size_t>(q * static_cast<double>(waits.size())))]);
-  };
-  return {{"messages", exchanges.size()},
-          {"delivered", delivered},
-          {"lost", lost},
-          {"stale", stale},
-          {"bytes_sent", bytes},
-          {"mean_load_bps", duration_s > 0 ? 8.0 * static_cast<double>(bytes) / duration_s : 0.0},
-          {"peak_load_bps", peak},
-          {"queue_delay_s_median", wait_at(0.5)},
-          {"queue_delay_s_max", waits.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(waits.back())}};
+nlohmann::ordered_json network_json(const NetworkSummary& n) {
+  const auto optional = [](const std::optional<double>& v) { return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr); };
+  return {{"messages", n.messages},
+          {"delivered", n.delivered},
+          {"lost", n.lost},
+          {"stale", n.stale},
+          {"bytes_sent", n.bytes_sent},
+          {"mean_load_bps", n.mean_load_bps},
+          {"peak_load_bps", n.peak_load_bps},
+          {"queue_delay_s_median", optional(n.queue_delay_s_median)},
+          {"queue_delay_s_max", optional(n.queue_delay_s_max)}};
 }
 
 nlohmann::ordered_json summary_json(const RobotSummary& summary, bool timing) {
@@ -114,7 +87,7 @@ nlohmann::ordered_json metrics_json(const Run& run, const RunOutcome& outcome, c
           {"revision", revision},
           {"wall_time_s", outcome.wall_s},
           {"robots", robots},
-          {"network", network_json(outcome.exchanges, outcome.sim_time_s, run.scenario().channel.bandwidth_bps)},
+          {"network", network_json(outcome.network)},
           {"timing_ms", timing}};
 }
 

@@ -276,6 +276,8 @@ cv::Mat line_chart(const LineChart& chart, cv::Size size) {
     x_range = *chart.x_range;
   } else if (chart.x_log) {
     x_range = x_lo <= x_hi ? std::pair{log_round(x_lo, false), log_round(x_hi, true)} : std::pair{1.0, 10.0};
+    // One value on a 1-2-5 step: the steps either side of it.
+    if (x_range.first == x_range.second) x_range = {log_round(x_lo * (1 - 1e-6), false), log_round(x_hi * (1 + 1e-6), true)};
   } else {
     x_range = auto_range(x_lo, x_hi);
   }

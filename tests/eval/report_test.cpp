@@ -1,4 +1,5 @@
 #include "cmcl/eval/report.hpp"
+#include "cmcl/eval/team_report.hpp"
 
 #include "cmcl/eval/resource_report.hpp"
 #include "cmcl/input_error.hpp"
@@ -147,6 +148,47 @@ TEST(ResourceReport, SweepTablesCostAndFiguresPerPoint) {
   auto mixed = results;
   mixed[0].task.point = {{"reciprocal_alpha", "0"}};
   EXPECT_THROW(write_report(mixed, single.path().string()), cmcl::InputError);
+}
+
+/// A delocalized robot's row of a team run of `robots` robots over a network of `bandwidth` bit/s.
+EvaluationResult team_row(const char* method, const char* bandwidth, int repeat, const char* robot, std::size_t robots, bool success,
+                          double load_bps) {
+  EvaluationResult r = row(method, "8", repeat, success, 1, 100, 8);
+  r.task.scenario = "team" + std::to_string(robots);
+  r.task.point = {{"channel.bandwidth_bps", bandwidth}};
+  r.summary.robot = robot;
+  r.summary.delocalized_at_s = 0.5;
+  r.summary.team_robots = robots;
+  r.summary.network_bytes = 2000;
+  r.summary.network_dropped = 3;
+  r.summary.network_load_bps = load_bps;
+  r.summary.queue_delay_max_s = 1.25 * repeat;
+  return r;
+}
+
+TEST(TeamReport, ATeamSucceedsWhenEveryDelocalizedRobotIsLocalized) {
+  std::vector<EvaluationResult> results = {
+      // Two runs of four robots: C and D are delocalized; both localized in repeat 0 only.
+      team_row("thinning", "20000", 0, "C", 4, true, 800), team_row("thinning", "20000", 0, "D", 4, true, 800),
+      team_row("thinning", "20000", 1, "C", 4, true, 1200), team_row("thinning", "20000", 1, "D", 4, false, 1200),
+      // A tracking robot that received a message is a row too, but not one of the team.
+      team_row("thinning", "20000", 1, "A", 4, false, 1200), team_row("thinning", "1000", 0, "C", 4, false, 300),
+      team_row("thinning", "1000", 0, "D", 4, false, 300)};
+  results[4].summary.delocalized_at_s.reset();
+  EXPECT_TRUE(has_teams(results));
+  const std::string md = team_markdown(results);
+  // 3 of 4 robots, 1 of 2 teams; mean load 1 kbit/s, 2 kB and 3 dropped per run, longest delay 1.25 s.
+  EXPECT_NE(md.find("| 4 | channel.bandwidth_bps=20000 | thinning | 2 | 4 | 75.0% [30-95] | 50.0% [9-91] | 1.00 | 2.0 | 3.00 | 1.250 |"),
+            std::string::npos)
+      << md;
+  EXPECT_LT(md.find("bandwidth_bps=1000 |"), md.find("bandwidth_bps=20000 |"));  // points by value
+  testing::TempDir dir;
+  write_report(results, dir.path().string());
+  for (const char* f : {"team.md", "team_size.png", "team_channel_bandwidth_bps.png"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / f)) << f;
+  }
+  // The paper's pairs are no team: one delocalized robot of two.
+  EXPECT_FALSE(has_teams({row("thinning", "8", 0, true, 2, 96, 8)}));
 }
 
 }  // namespace

@@ -100,7 +100,7 @@ TEST(Run, NetworkSummaryCountsFatesLoadAndQueueDelay) {
   exchanges[0].bytes = 1000, exchanges[0].sent_s = 0.0, exchanges[0].transmit_start_s = 0.0, exchanges[0].delivered_s = 1.0;
   exchanges[1].bytes = 500, exchanges[1].sent_s = 0.2, exchanges[1].transmit_start_s = 1.0, exchanges[1].fate = sim::Fate::kLost;
   exchanges[2].bytes = 700, exchanges[2].sent_s = 0.4, exchanges[2].fate = sim::Fate::kStale;
-  const auto j = network_json(exchanges, 10.0, 0.0);
+  const auto j = network_json(summarize_network(exchanges, 10.0, 0.0));
   EXPECT_EQ(j["messages"], 3);
   EXPECT_EQ(j["delivered"], 1);
   EXPECT_EQ(j["lost"], 1);
@@ -109,10 +109,10 @@ TEST(Run, NetworkSummaryCountsFatesLoadAndQueueDelay) {
   EXPECT_DOUBLE_EQ(j["mean_load_bps"].get<double>(), 1200.0);
   EXPECT_DOUBLE_EQ(j["peak_load_bps"].get<double>(), 8000.0);  // the second starting at 0
   EXPECT_DOUBLE_EQ(j["queue_delay_s_max"].get<double>(), 0.8);
-  EXPECT_TRUE(network_json({}, 10.0, 0.0)["queue_delay_s_median"].is_null());
+  EXPECT_TRUE(network_json(summarize_network({}, 10.0, 0.0))["queue_delay_s_median"].is_null());
   // On a 4000 bit/s link the first message's 8000 bits take 2 s: the peak second carries 4000.
   exchanges[1].transmit_start_s = 2.0;
-  EXPECT_DOUBLE_EQ(network_json(exchanges, 10.0, 4000.0)["peak_load_bps"].get<double>(), 4000.0);
+  EXPECT_DOUBLE_EQ(network_json(summarize_network(exchanges, 10.0, 4000.0))["peak_load_bps"].get<double>(), 4000.0);
 }
 
 TEST(Run, AnObserverTooUnsureOfItselfDoesNotSend) {

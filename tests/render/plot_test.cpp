@@ -118,6 +118,13 @@ TEST(LineChart, LogAxisErrorBarsAndMarks) {
   EXPECT_THROW(line_chart(log, {640, 400}), std::invalid_argument);
 }
 
+TEST(LineChart, OneValueOnALogAxisGetsTheStepsEitherSide) {
+  LineChart one;
+  one.x_log = true;
+  one.series.push_back({"a", {100, 100}, {0.2, 0.6}, {}, {}});  // 100 is a 1-2-5 step itself
+  EXPECT_GT(pixels_of(line_chart(one, {640, 400}), series_color(0)), 50);
+}
+
 TEST(LineChart, EmptyChartStillDrawsAxes) {
   const cv::Mat img = line_chart(LineChart{}, {300, 200});
   ASSERT_EQ(img.size(), cv::Size(300, 200));

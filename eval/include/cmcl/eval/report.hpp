@@ -17,6 +17,13 @@ std::optional<double> paper_success_pct(const std::string& method, const std::st
 /// The paper's bytes per message for 10000 particles (Sec. VI-B); nothing where it gives none.
 std::optional<double> paper_bytes_per_message(const std::string& method);
 
+/// `v` printed with the printf format `f` (one double); "-" when it is not finite.
+std::string format_number(const char* f, double v);
+/// The methods of the results, in table order (MCL first).
+std::vector<std::string> methods_of(const std::vector<EvaluationResult>& results);
+/// The labels of the results' sweep points, in the order of their values (numbers by value).
+std::vector<std::string> points_of(const std::vector<EvaluationResult>& results);
+
 /// Markdown: success rate with its Wilson 95 % interval (mean convergence time, s) and ATE (rad/m after convergence) per
 /// environment and method, with an average column, beside the paper's Table III.
 std::string success_table_markdown(const std::vector<EvaluationResult>& results);

@@ -39,6 +39,19 @@ struct RunSpec {
   bool keep_sender_beliefs = false;               ///< each exchange keeps the sender's particles (beliefs/ of the run folder)
 };
 
+/// The shared channel over one run of one method (docs/metrics.md, "Network"): messages handed to
+/// it and their fates, bytes sent on the link, mean and peak load (bits per second; the peak over
+/// whole seconds, each message's bits spread over its time on a link of `bandwidth_bps`, or all in
+/// the second it starts when the link is unlimited) and the queue delay (from being queued to the
+/// first bit on the link) of the messages sent, median (the upper one of an even count) and maximum.
+struct NetworkSummary {
+  std::size_t messages = 0, delivered = 0, lost = 0, stale = 0;
+  std::size_t bytes_sent = 0;
+  double mean_load_bps = 0.0, peak_load_bps = 0.0;
+  std::optional<double> queue_delay_s_median, queue_delay_s_max;
+};
+NetworkSummary summarize_network(const std::vector<sim::ExchangeRecord>& exchanges, double duration_s, double bandwidth_bps);
+
 /// How one robot did: the fields of `metrics.json` and of a results row, with the same names.
 struct RobotSummary {
   std::string robot;
@@ -53,6 +66,14 @@ struct RobotSummary {
   std::optional<double> first_sender_modes;
   std::string within_per_second;               ///< '1' / '0' within the thresholds at t0 + 0, 1, 2 ... s, to the run's end
   std::optional<double> elements_per_message;  ///< mean payload elements of the messages received
+  /// Of the whole run, the same for every robot of it, so that team tables need no other file:
+  /// robots in the scenario, and the shared network's bytes sent, messages lost or stale, mean
+  /// load and longest queue delay (NetworkSummary).
+  std::size_t team_robots = 0;
+  std::size_t network_bytes = 0;
+  std::size_t network_dropped = 0;
+  double network_load_bps = 0.0;
+  std::optional<double> queue_delay_max_s;
   /// Wall time inside the loop, ms, median and total (not deterministic: `timing` fields): per
   /// message the robot received, its compression and encoding on the sender and its decoding and
   /// fusion here; per update of its filter (a correction and the predictions before it).
@@ -87,6 +108,7 @@ struct RunOutcome {
   std::vector<std::vector<sim::TimedPose>> estimates;     ///< per robot (empty without localization)
   std::vector<sim::TimedDetection> detections;
   std::vector<sim::ExchangeRecord> exchanges;
+  NetworkSummary network;            ///< of `exchanges`
   std::vector<RobotSummary> robots;  ///< per robot (empty without localization)
 };
 
@@ -123,8 +145,9 @@ class Run {
   std::unique_ptr<sim::LocalizationRunner> runner_;
 };
 
-/// The summary of `robot` under the runner's `method`-th method after a run.
-RobotSummary summarize_robot(const sim::LocalizationRunner& runner, const scenarios::Scenario& scenario, int robot, std::size_t method);
+/// The summary of `robot` under the runner's `method`-th method after a run, whose network was `network`.
+RobotSummary summarize_robot(const sim::LocalizationRunner& runner, const scenarios::Scenario& scenario, int robot, std::size_t method,
+                             const NetworkSummary& network);
 
 /// The header of an event log recorded from `scenario` with run seed `seed`.
 sim::LogHeader log_header(const scenarios::Scenario& scenario, std::uint64_t seed);

@@ -15,12 +15,8 @@ namespace cmcl::eval {
 /// with `timing` the wall times.
 nlohmann::ordered_json summary_json(const RobotSummary& summary, bool timing = false);
 
-/// The shared channel over a run (docs/metrics.md, "Network"): messages handed to it and their
-/// fates, bytes sent on the link, mean and peak load (bits per second; the peak over whole
-/// seconds, each message's bits spread over its time on a link of `bandwidth_bps`, or all in the
-/// second it starts when the link is unlimited) and the queue delay (from being queued to the
-/// first bit on the link) of the messages sent, median and maximum.
-nlohmann::ordered_json network_json(const std::vector<sim::ExchangeRecord>& exchanges, double duration_s, double bandwidth_bps);
+/// The shared channel over a run (NetworkSummary) as a JSON object of the same names.
+nlohmann::ordered_json network_json(const NetworkSummary& network);
 
 /// metrics.json: scenario, method, seed, particles, revision, wall_time_s, robots by name, the
 /// network (network_json), and timing_ms, the robots' wall times by name.

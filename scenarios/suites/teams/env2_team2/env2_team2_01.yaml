@@ -1,0 +1,28 @@
+format: cmcl-scenario
+version: 1
+name: env2_team2_01
+environment: env2
+seed: 4031641806
+duration_s: 160
+steps_per_second: 60
+robots:
+  - name: A
+    start: [11.064, -2.856, -2.9313000000000002]
+    goals: [[-14.291, 6.494]]
+    filter: tracking
+    tracking_sigma: [0.1, 0.1, 0.05]
+    body: {length_m: 0.32, width_m: 0.24, mass_kg: 3.3, max_speed_mps: 0.8, max_accel_mps2: 1, max_omega_radps: 2, max_alpha_radps2: 4}
+    drive: {cruise_speed_mps: 0.4, lookahead_m: 0.5, goal_tolerance_m: 0.15, heading_gain: 2, yield_distance_m: 0.9, yield_half_angle_rad: 0.8, max_wait_s: 4, pass_offset_m: 0.3, clearance_m: 0.25}
+    lidar: {beams: 667, fov_deg: 360, range_max_m: 12, rate_hz: 6, noise_m: 0.01}
+    camera: {enabled: true, fov_deg: 102, range_max_m: 10, rate_hz: 5, sigma_range_rel: 0.05, sigma_bearing_rad: 0.03}
+    odometry: {alpha: [0.02, 0.02, 0.03]}
+  - name: B
+    start: [-0.595, 1.796, -0.7925000000000001]
+    goals: [[2.237, -5.683]]
+    filter: delocalized
+    tracking_sigma: [0.1, 0.1, 0.05]
+    body: {length_m: 0.32, width_m: 0.24, mass_kg: 3.3, max_speed_mps: 0.8, max_accel_mps2: 1, max_omega_radps: 2, max_alpha_radps2: 4}
+    drive: {cruise_speed_mps: 0.4, lookahead_m: 0.5, goal_tolerance_m: 0.15, heading_gain: 2, yield_distance_m: 0.9, yield_half_angle_rad: 0.8, max_wait_s: 4, pass_offset_m: 0.3, clearance_m: 0.25}
+    lidar: {beams: 667, fov_deg: 360, range_max_m: 12, rate_hz: 6, noise_m: 0.01}
+    camera: {enabled: true, fov_deg: 102, range_max_m: 10, rate_hz: 5, sigma_range_rel: 0.05, sigma_bearing_rad: 0.03}
+    odometry: {alpha: [0.02, 0.02, 0.03]}
