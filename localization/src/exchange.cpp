@@ -1,5 +1,7 @@
 #include "cmcl/localization/exchange.hpp"
 
+#include <stdexcept>
+
 #include <cmath>
 #include <numbers>
 
@@ -33,8 +35,13 @@ std::vector<Eigen::Vector2d> detection_hypotheses(const ParticleSet& observer, d
   return out;
 }
 
-ExchangeMessage compress_belief(MethodId method, const ParticleSet& observer, double range_m, double bearing_rad, std::uint16_t sender,
-                                std::uint16_t receiver, double time_s, const ExchangeConfig& config, Rng& rng) {
+namespace {
+
+/// Resamples a copy of `particles` (low variance), maps it to position hypotheses at (range,
+/// bearing) from each particle, and compresses those with `method`.
+ExchangeMessage compress_positions(MethodId method, const ParticleSet& particles, double hypothesis_range_m, double hypothesis_bearing_rad,
+                                   double range_m, double bearing_rad, std::uint16_t sender, std::uint16_t receiver, double time_s,
+                                   const ExchangeConfig& config, Rng& rng) {
   ExchangeMessage msg;
   msg.sender = sender;
   msg.receiver = receiver;
@@ -42,17 +49,33 @@ ExchangeMessage compress_belief(MethodId method, const ParticleSet& observer, do
   msg.range_m = static_cast<float>(range_m);
   msg.bearing_rad = static_cast<float>(bearing_rad);
 
-  // Every method works on equal weights: resample a copy of the observer's set (low variance).
+  // Every method works on equal weights: resample a copy of the set (low variance).
   // The copies are kept per thread: fresh ones cost more in page faults than the work in them.
   thread_local ParticleSet resampled, scratch;
   thread_local std::vector<Eigen::Vector2d> hypotheses;
-  resampled = observer;
+  resampled = particles;
   resampled.normalize();
   low_variance_resample(resampled, rng, scratch);
-  detection_hypotheses(resampled, range_m, bearing_rad, hypotheses);
+  detection_hypotheses(resampled, hypothesis_range_m, hypothesis_bearing_rad, hypotheses);
   const CompressInput input{resampled, hypotheses, range_m, bearing_rad, config.noise};
   msg.payload = method.visit(
       [&]<class M>(std::type_identity<M>) -> MessagePayload { return MethodPayload<M>{M::compress(input, config.of<M>(), rng)}; });
+  return msg;
+}
+
+}  // namespace
+
+ExchangeMessage compress_belief(MethodId method, const ParticleSet& observer, double range_m, double bearing_rad, std::uint16_t sender,
+                                std::uint16_t receiver, double time_s, const ExchangeConfig& config, Rng& rng) {
+  return compress_positions(method, observer, range_m, bearing_rad, range_m, bearing_rad, sender, receiver, time_s, config, rng);
+}
+
+ExchangeMessage compress_reply(MethodId method, const ParticleSet& own, double range_m, double bearing_rad, std::uint16_t sender,
+                               std::uint16_t receiver, double time_s, const ExchangeConfig& config, Rng& rng) {
+  if (!method.info() || !method.info()->replies) throw std::invalid_argument("compress_reply: the method cannot reply");
+  // The hypotheses are the particles' own positions.
+  ExchangeMessage msg = compress_positions(method, own, 0.0, 0.0, range_m, bearing_rad, sender, receiver, time_s, config, rng);
+  msg.reply = true;
   return msg;
 }
 
@@ -77,19 +100,36 @@ MessageGeometry message_geometry(const ExchangeMessage& message) {
 
 void fuse_belief(const ExchangeMessage& message, ParticleFilter& receiver, const ExchangeConfig& config) {
   ParticleSet& particles = receiver.particles_mut();
-  const auto factor = message_likelihood(message, particles, config);
+  const double r = message.range_m, phi = message.bearing_rad;
+  std::vector<double> factor;
+  if (message.reply) {
+    // The sender's position density where each particle's detection puts the sender.
+    ParticleSet sender_at = particles;
+    std::vector<Eigen::Vector2d> at;
+    detection_hypotheses(particles, r, phi, at);
+    for (std::size_t i = 0; i < at.size(); ++i) sender_at.x[i] = at[i].x(), sender_at.y[i] = at[i].y();
+    factor = message_likelihood(message, sender_at, config);
+  } else {
+    factor = message_likelihood(message, particles, config);
+  }
   for (std::size_t i = 0; i < particles.size(); ++i) particles.weight[i] *= factor[i] + config.epsilon;
   receiver.resample_now();
   const bool proposes = std::visit([&]<class M>(const MethodPayload<M>&) { return M::proposes(config.of<M>()); }, message.payload);
   if (!proposes) return;
   // Reciprocal sampling (Prorok et al.): with probability alpha a particle is replaced by a sample
-  // of the sender's proposal with a uniform heading.
+  // of the sender's proposal with a uniform heading (for a reply, placed so that it sees the
+  // sample where it detected the sender).
   Rng& rng = receiver.rng();
   for (std::size_t i = 0; i < particles.size(); ++i) {
     if (rng.uniform01() >= config.reciprocal_alpha) continue;
     const auto p = sample_proposal(message, config, rng);
     if (!p) break;
-    particles.set(i, {p->x(), p->y(), rng.uniform(-std::numbers::pi, std::numbers::pi)});
+    const double theta = rng.uniform(-std::numbers::pi, std::numbers::pi);
+    if (!message.reply) {
+      particles.set(i, {p->x(), p->y(), theta});
+      continue;
+    }
+    particles.set(i, {p->x() - r * std::cos(theta + phi), p->y() - r * std::sin(theta + phi), theta});
   }
 }
 

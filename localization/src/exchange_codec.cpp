@@ -11,6 +11,8 @@ namespace {
 constexpr std::uint8_t kMagic[2] = {'C', 'X'};
 constexpr std::size_t kHeaderBytes = 28;
 constexpr std::uint32_t kMaxElements = 1u << 22;
+/// The high bit of the method byte marks a reply; codec tags stay below it.
+constexpr std::uint8_t kReplyBit = 0x80;
 
 /// The registry row whose wire tag is `tag`; nothing when no method has it.
 std::optional<std::size_t> row_of_tag(std::uint8_t tag) {
@@ -46,7 +48,7 @@ std::vector<std::uint8_t> encode_message(const ExchangeMessage& m) {
         w.u8(kMagic[0]);
         w.u8(kMagic[1]);
         w.u8(kMessageVersion);
-        w.u8(M::kInfo.codec_tag);
+        w.u8(static_cast<std::uint8_t>(M::kInfo.codec_tag | (m.reply ? kReplyBit : 0u)));
         w.u16(m.sender);
         w.u16(m.receiver);
         w.f64(m.time_s);
@@ -72,7 +74,9 @@ ExchangeMessage decode_message(std::span<const std::uint8_t> bytes) {
   ByteReader r(bytes.first(bytes.size() - 4));
   ExchangeMessage m;
   r.u8(), r.u8(), r.u8();
-  const auto row = row_of_tag(r.u8());
+  const std::uint8_t tag = r.u8();
+  m.reply = (tag & kReplyBit) != 0;
+  const auto row = row_of_tag(static_cast<std::uint8_t>(tag & ~kReplyBit));
   require_valid(row.has_value(), "unknown method");
   m.sender = r.u16();
   m.receiver = r.u16();

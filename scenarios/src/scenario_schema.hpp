@@ -69,6 +69,11 @@ inline constexpr int kMaxBeams = 100000;
 inline constexpr int kMaxParticles = 10000000;
 inline constexpr int kMaxClutter = 1000;
 
+inline constexpr std::array<std::pair<const char*, ExchangeDirection>, 2> kExchangeDirections{{
+    {"observer", ExchangeDirection::kObserver},
+    {"mutual", ExchangeDirection::kMutual},
+}};
+
 inline constexpr std::array<std::pair<const char*, FilterInit>, 4> kFilterNames{{
     {"global", FilterInit::kGlobal},
     {"tracking", FilterInit::kTracking},
@@ -205,6 +210,7 @@ struct ExchangeBlock {
   static constexpr const char* kKey = "exchange";
   template <class V, class S>
   static void fields(V& v, S& scenario) {
+    v.choice("direction", scenario.exchange.direction, kExchangeDirections);
     v.number("max_sender_spread_m", scenario.exchange.max_sender_spread_m, kNonNegative, Presence::kOptional);
   }
   template <class S>

@@ -142,37 +142,51 @@ void LocalizationRunner::on_detection(std::int64_t step, const Detection& d) {
 
 void LocalizationRunner::exchange(Branch& branch, double t, const Detection& d) {
   auto& first = branch.first_message_s[index(d.target)];
-  const localization::ParticleFilter& sender = *branch.filters[index(d.observer)];
-  // The exchange policy: an observer too unsure of itself does not send (nor would MCL's).
-  const double max_spread = scenario_.exchange.max_sender_spread_m;
-  std::optional<localization::BeliefShape> shape;
-  if (max_spread > 0.0) {
-    shape = localization::belief_shape(sender.particles());
-    if (shape->spread_m > max_spread) return;
-  }
   if (branch.method.is_mcl()) {
-    // Single-robot MCL sends nothing; t0 is when the first message would have arrived.
-    if (!first) first = branch.channel.delivery_time(t, 0);
+    // Single-robot MCL sends nothing; t0 is when the first message would have arrived (an
+    // observer too unsure of itself would not have sent).
+    if (!first && willing(*branch.filters[index(d.observer)])) first = branch.channel.delivery_time(t, 0);
     return;
   }
+  send(branch, t, d, false);
+  // Mutual: the detected robot answers with its own position, for the observer's detection.
+  if (scenario_.exchange.direction == scenarios::ExchangeDirection::kMutual && branch.method.info()->replies) send(branch, t, d, true);
+}
+
+bool LocalizationRunner::willing(const localization::ParticleFilter& sender, std::optional<localization::BeliefShape>* shape) const {
+  const double max_spread = scenario_.exchange.max_sender_spread_m;
+  if (max_spread <= 0.0) return true;
+  const auto s = localization::belief_shape(sender.particles());
+  if (shape) *shape = s;
+  return s.spread_m <= max_spread;
+}
+
+void LocalizationRunner::send(Branch& branch, double t, const Detection& d, bool reply) {
+  const int from = reply ? d.target : d.observer, to = reply ? d.observer : d.target;
+  const localization::ParticleFilter& sender = *branch.filters[index(from)];
+  // The exchange policy: a robot too unsure of itself does not send.
+  std::optional<localization::BeliefShape> shape;
+  if (!willing(sender, &shape)) return;
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
-  auto message = localization::compress_belief(branch.method, sender.particles(), d.measurement.range_m, d.measurement.bearing_rad,
-                                               static_cast<std::uint16_t>(d.observer), static_cast<std::uint16_t>(d.target), t,
-                                               exchange_config(d.observer), branch.exchange_rngs[index(d.observer)]);
+  const auto compress = reply ? localization::compress_reply : localization::compress_belief;
+  // The detection noise is that of the observer's camera, whichever way the message goes.
+  auto message =
+      compress(branch.method, sender.particles(), d.measurement.range_m, d.measurement.bearing_rad, static_cast<std::uint16_t>(from),
+               static_cast<std::uint16_t>(to), t, exchange_config(d.observer), branch.exchange_rngs[index(from)]);
   auto bytes = localization::encode_message(message);
   const double compress_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   ExchangeRecord record;
   record.sent_s = t;
-  record.sender = d.observer;
-  record.receiver = d.target;
+  record.sender = from;
+  record.receiver = to;
   record.bytes = bytes.size();
   record.compress_ms = compress_ms;
   record.message = std::move(message);
   // Compression works on a copy: the sender's particles are those the policy looked at.
   record.sender_shape = shape ? *shape : localization::belief_shape(sender.particles());
   if (config_.keep_sender_beliefs) record.sender_belief = sender.particles();
-  const Transmission sent = branch.channel.send(t, d.observer, d.target, branch.exchanges.size(), std::move(bytes));
+  const Transmission sent = branch.channel.send(t, from, to, branch.exchanges.size(), std::move(bytes));
   record.delivered_s = sent.delivered_s;
   record.transmit_start_s = sent.start_s;
   record.fate = sent.fate;
@@ -184,7 +198,9 @@ void LocalizationRunner::deliver(Branch& branch, double now_s) {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     const auto message = localization::decode_message(packet.bytes);
-    localization::fuse_belief(message, own_filter(branch, packet.receiver), exchange_config(message.sender));
+    // The detection noise of the observer's camera: the sender's, or for a reply the receiver's.
+    const int observer = message.reply ? message.receiver : message.sender;
+    localization::fuse_belief(message, own_filter(branch, packet.receiver), exchange_config(observer));
     const double fuse_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     auto& first = branch.first_message_s[index(packet.receiver)];
     if (!first) first = packet.deliver_s;

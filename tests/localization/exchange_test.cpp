@@ -169,6 +169,41 @@ TEST(Exchange, ReciprocalFractionIsAlpha) {
   EXPECT_NEAR(replaced / 50000.0, 0.06, 4 * std::sqrt(0.06 * 0.94 / 50000));
 }
 
+TEST(Exchange, AReplyPlacesTheObserverWhereItSeesTheSender) {
+  // B is sure it stands at (2, 1). A, unsure, detected B 3 m ahead and 0.5 rad to its left.
+  ParticleSet b(2000);
+  Rng draw(31);
+  for (std::size_t i = 0; i < b.size(); ++i) b.set(i, {2.0 + 0.05 * draw.normal(), 1.0 + 0.05 * draw.normal(), draw.uniform(-3.0, 3.0)});
+  b.normalize();
+  const double r = 3.0, phi = 0.5;
+  ExchangeConfig config;
+  Rng rng(32);
+  const auto reply = compress_reply(MethodId::of<Thinning>(), b, r, phi, 1, 0, 0.0, config, rng);
+  EXPECT_TRUE(reply.reply);
+  EXPECT_TRUE(decode_message(encode_message(reply)).reply);
+  EXPECT_FALSE(decode_message(encode_message(compress_belief(MethodId::of<Thinning>(), b, r, phi, 1, 0, 0.0, config, rng))).reply);
+  EXPECT_THROW(compress_reply(MethodId::of<Prorok>(), b, r, phi, 1, 0, 0.0, config, rng), std::invalid_argument);
+
+  GridGeometry g{200, 200, 0.05, {-5, -5}};
+  LocalizationMap map(g, std::vector<float>(40000, 1.0f), std::vector<std::uint8_t>(40000, 1));
+  FilterConfig fc;
+  fc.particles = 20000;
+  const auto sees_b_at = [&](const ParticleSet& p, std::size_t i) {
+    return Eigen::Vector2d(p.x[i] + r * std::cos(p.theta[i] + phi), p.y[i] + r * std::sin(p.theta[i] + phi));
+  };
+  for (const double alpha : {0.0, 1.0}) {
+    // Without reciprocal sampling the weights pick A's poses that see B at (2, 1); with every
+    // particle replaced, the proposals are such poses by construction.
+    config.reciprocal_alpha = alpha;
+    ParticleFilter a(map, fc, Rng(33));
+    a.init_global();
+    fuse_belief(reply, a, config);
+    int close = 0;
+    for (std::size_t i = 0; i < a.particles().size(); ++i) close += (sees_b_at(a.particles(), i) - Eigen::Vector2d(2, 1)).norm() < 0.6;
+    EXPECT_GT(close, 19000) << alpha;
+  }
+}
+
 TEST(ExchangeCodec, MalformedBytesAreRejected) {
   const ParticleSet a = observer_set(1000, 19);
   Rng rng(20);

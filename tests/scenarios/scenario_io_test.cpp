@@ -68,6 +68,7 @@ void expect_identical(const Scenario& expected, const Scenario& actual) {
     EXPECT_EQ(a.drive.yield_half_angle_rad, e.drive.yield_half_angle_rad);
     EXPECT_EQ(a.drive.max_wait_s, e.drive.max_wait_s);
     EXPECT_EQ(a.drive.clearance_m, e.drive.clearance_m);
+    EXPECT_EQ(a.drive.pass_offset_m, e.drive.pass_offset_m);
     EXPECT_EQ(a.lidar.beams, e.lidar.beams);
     EXPECT_EQ(a.lidar.fov_rad, e.lidar.fov_rad);
     EXPECT_EQ(a.lidar.range_max_m, e.lidar.range_max_m);
@@ -275,6 +276,7 @@ Scenario unusual_scenario() {
   s.particles = 1234;
   s.observation.z_rand = 0.05;
   s.exchange.max_sender_spread_m = 0.75;
+  s.exchange.direction = ExchangeDirection::kMutual;
   s.channel = {.latency_s = 0.02, .drop_probability = 0.1, .bandwidth_bps = 25000, .max_wait_s = 0.5};
   s.world.objects = {{{-1.0, 0.0}, {0.5, 0.0}, {0.5, 0.25}}, {{3.0, 3.0}, {3.5, 3.0}, {3.5, 3.5}, {3.0, 3.5}}};
   s.world.clutter = {7, 0.25, 0.5, 0.75};
@@ -285,7 +287,7 @@ Scenario unusual_scenario() {
   a.start = {-12.0, 3.5, -2.9000000000000004};
   a.goals = {{10.0, 3.5}, {-13.0, -7.0}, {0.1 + 0.2, -3.0}};
   a.body = {0.35, 0.25, 3.7, 1.1, 1.3, 2.5, 5.5};
-  a.drive = {0.45, 0.55, 0.2, 2.5, 1.0, 0.7, 3.0, 0.3};
+  a.drive = {0.45, 0.55, 0.2, 2.5, 1.0, 0.7, 3.0, 0.3, 0.2};
   a.lidar.beams = 720;
   a.lidar.fov_rad = degrees_to_radians(270);
   a.lidar.range_max_m = 15.0;

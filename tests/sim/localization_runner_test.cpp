@@ -118,6 +118,41 @@ TEST(LocalizationRunner, ExchangesFlowBothWaysBetweenThreeRobots) {
   }
 }
 
+TEST(LocalizationRunner, MutualExchangesHaveTheDetectedRobotReply) {
+  // Only A's camera is on: with the observer policy only A sends; mutual, B answers every message
+  // at the same time, with its own belief, except with Prorok's method, which cannot.
+  auto scenario = testing::two_robots_env1(4, 20.0);
+  const SimWorld world(scenario);
+  const auto map = make_localization_map(world.map().grid);
+  RunnerConfig config;
+  config.filter.particles = 1000;
+  config.methods = {localization::MethodId::of<localization::Thinning>(), localization::MethodId::of<localization::Prorok>()};
+  const auto exchanges_with = [&](scenarios::ExchangeDirection direction) {
+    scenario.exchange.direction = direction;
+    LocalizationRunner runner(scenario, map, config, 4);
+    Simulation simulation(world, 4);
+    simulation.run(runner);
+    return std::pair{runner.exchanges(0), runner.exchanges(1)};
+  };
+  const auto [observer, observer_prorok] = exchanges_with(scenarios::ExchangeDirection::kObserver);
+  const auto [mutual, mutual_prorok] = exchanges_with(scenarios::ExchangeDirection::kMutual);
+  ASSERT_GE(observer.size(), 2u);
+  ASSERT_EQ(mutual.size(), 2 * observer.size());
+  for (std::size_t k = 0; k < observer.size(); ++k) {
+    const auto& sent = mutual[2 * k];
+    const auto& reply = mutual[2 * k + 1];
+    EXPECT_EQ(sent.sender, 0);
+    EXPECT_FALSE(sent.message.reply);
+    EXPECT_EQ(sent.sent_s, observer[k].sent_s);
+    EXPECT_EQ(reply.sender, 1);
+    EXPECT_EQ(reply.receiver, 0);
+    EXPECT_TRUE(reply.message.reply);
+    EXPECT_EQ(reply.sent_s, sent.sent_s);
+    EXPECT_EQ(reply.message.range_m, sent.message.range_m);  // the observer's detection
+  }
+  EXPECT_EQ(mutual_prorok.size(), observer_prorok.size());
+}
+
 TEST(LocalizationRunner, MethodsSideBySideShareFiltersUntilTheirFirstMessage) {
   // A tracks and never receives; B is delocalized by A's detection and receives from A.
   const auto scenario = testing::two_robots_env1(5, 30.0);

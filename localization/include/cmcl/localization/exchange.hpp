@@ -38,6 +38,11 @@ void detection_hypotheses(const ParticleSet& observer, double range_m, double be
 /// with `method` (not MCL).
 ExchangeMessage compress_belief(MethodId method, const ParticleSet& observer, double range_m, double bearing_rad, std::uint16_t sender,
                                 std::uint16_t receiver, double time_s, const ExchangeConfig& config, Rng& rng);
+/// Detected robot's side of a mutual exchange: its own resampled positions compressed with
+/// `method` (one whose MethodInfo::replies), for the observer, with the observer's detection
+/// (range, bearing: of the sender in the receiver's frame) in the header.
+ExchangeMessage compress_reply(MethodId method, const ParticleSet& own, double range_m, double bearing_rad, std::uint16_t sender,
+                               std::uint16_t receiver, double time_s, const ExchangeConfig& config, Rng& rng);
 
 /// Receiver side: p(x_B | M) for every receiver particle position (without epsilon).
 std::vector<double> message_likelihood(const ExchangeMessage& message, const ParticleSet& receiver, const ExchangeConfig& config);
@@ -50,7 +55,9 @@ MessageGeometry message_geometry(const ExchangeMessage& message);
 
 /// Receiver side, the whole step: w *= p(x | M) + epsilon, normalise, resample, then reciprocal
 /// sampling (each particle replaced with probability alpha by a proposal sample, uniform heading,
-/// weight 1/N) where the method proposes. Uses the filter's own random stream.
+/// weight 1/N) where the method proposes. Uses the filter's own random stream. For a reply, p is
+/// taken at each particle's T(d; x), where it puts the sender, and a proposal sample s becomes the
+/// particle s - r (cos(theta + phi), sin(theta + phi)) with a uniform heading theta.
 void fuse_belief(const ExchangeMessage& message, ParticleFilter& receiver, const ExchangeConfig& config);
 
 }  // namespace cmcl::localization

@@ -16,6 +16,10 @@ struct ExchangeMessage {
   double time_s = 0.0;   ///< detection time
   float range_m = 0.0f;  ///< the detection, observer frame
   float bearing_rad = 0.0f;
+  /// A reply (docs/messages.md, "Replies"): the payload is the sender's belief of its own
+  /// position, and the detection is the receiver's of the sender. Otherwise the payload is the
+  /// observer's (the sender's) belief of the receiver's position.
+  bool reply = false;
   MessagePayload payload;
 
   /// The method that made the payload.

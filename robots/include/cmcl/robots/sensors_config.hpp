@@ -29,6 +29,7 @@ struct DriveConfig {
   double yield_distance_m = 0.9;      ///< slow down and wait for a robot closer than this in front
   double yield_half_angle_rad = 0.8;  ///< "in front": within this angle of the travel direction
   double max_wait_s = 4.0;            ///< then go on anyway (Box2D resolves the contact)
+  double clearance_m = 0.25;          ///< inflation radius of the planner
   /// Keep right: with a robot or walker in the way (less than pass_width_m beside the path) closer
   /// than pass_distance_m ahead, pursue a point up to pass_offset_m to the right of the path, as
   /// far as the free space allows. Off (0) by default, so two-robot runs stay as the paper drove
@@ -36,7 +37,6 @@ struct DriveConfig {
   double pass_offset_m = 0.0;
   double pass_distance_m = 2.0;  ///< not a scenario key
   double pass_width_m = 0.45;    ///< not a scenario key
-  double clearance_m = 0.25;     ///< inflation radius of the planner
 };
 
 /// Directions from `from_deg` counter-clockwise to `to_deg`, in the robot frame (0 deg: its x

@@ -86,7 +86,12 @@ struct ObservationSpec {
 
 /// When an observer sends (paper Sec. III-B: at every detection, gated by its motion). It changes
 /// what the filters exchange, never what the simulator senses.
+/// Who sends at a detection: the observer to the robot it detected (the paper), or both ways, the
+/// detected robot replying with its belief of its own position (docs/messages.md, "Replies").
+enum class ExchangeDirection { kObserver, kMutual };
+
 struct ExchangePolicySpec {
+  ExchangeDirection direction = ExchangeDirection::kObserver;
   /// 0: always (the paper). Else an observer sends only while its belief's spread (the square
   /// root of the trace of its particles' xy covariance) is at most this, m: a belief too spread
   /// to help is kept to itself.

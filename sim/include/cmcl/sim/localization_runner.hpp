@@ -101,6 +101,12 @@ class LocalizationRunner : public EventSink {
 
   static std::size_t index(int robot) { return static_cast<std::size_t>(robot); }
   void exchange(Branch& branch, double t, const Detection& d);
+  /// Compresses the belief of the detection's observer for its target, or with `reply` the
+  /// target's own for the observer, and hands it to the channel, unless the policy holds it back.
+  void send(Branch& branch, double t, const Detection& d, bool reply);
+  /// Whether the exchange policy lets `sender` send (its spread at most max_sender_spread_m);
+  /// the shape it looked at into `shape`.
+  bool willing(const localization::ParticleFilter& sender, std::optional<localization::BeliefShape>* shape = nullptr) const;
   void deliver(Branch& branch, double now_s);
   /// The filter of `robot` that `branch` alone will change: a copy when other methods share it.
   localization::ParticleFilter& own_filter(Branch& branch, int robot);

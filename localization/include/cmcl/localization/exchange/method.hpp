@@ -33,6 +33,9 @@ struct MethodInfo {
   std::string_view element;        ///< what an element is, for pictures: "points", "DET leaves", ...
   std::string_view size_meaning;   ///< what `--k` sets (empty: the method chooses its own size)
   bool compresses = true;          ///< false for the method that sends every hypothesis
+  /// Whether its payload can describe the sender's own position (a reply, docs/messages.md): not
+  /// for a payload made of the observer's poses and its measurement in polar form.
+  bool replies = true;
 };
 
 /// What the observer hands a method at a detection (range r, bearing phi): its particle set after

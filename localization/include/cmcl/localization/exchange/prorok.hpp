@@ -28,7 +28,8 @@ Eigen::Vector2d polar_from(const Eigen::Vector3f& centroid, const Eigen::Vector2
 
 struct Prorok {
   static constexpr MethodInfo kInfo{
-      "prorok", "clusters of the observer's particles in polar form (Prorok et al.)", 4, 8, "clusters", "clusters (default 8)"};
+      "prorok", "clusters of the observer's particles in polar form (Prorok et al.)", 4, 8, "clusters", "clusters (default 8)", true,
+      false};
   using Payload = ProrokPayload;
   struct Config {
     int k = 8;  ///< clusters (paper K = 8)
