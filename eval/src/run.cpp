@@ -136,16 +136,10 @@ NetworkSummary summarize_network(const std::vector<sim::ExchangeRecord>& exchang
     if (e.fate == sim::Fate::kStale) continue;
     n.bytes_sent += e.bytes;
     waits.push_back(e.transmit_start_s - e.sent_s);
-    const double bits = 8.0 * static_cast<double>(e.bytes);
-    if (bandwidth_bps <= 0.0) {
-      bits_per_second[static_cast<long>(std::floor(e.transmit_start_s))] += bits;
-      continue;
-    }
-    // Spread over its time on the link, second by second.
-    const double start = e.transmit_start_s, end = start + bits / bandwidth_bps;
-    for (auto k = static_cast<long>(std::floor(start)); static_cast<double>(k) < end; ++k) {
-      const double overlap = std::min(end, static_cast<double>(k + 1)) - std::max(start, static_cast<double>(k));
-      bits_per_second[k] += overlap * bandwidth_bps;
+    // Second by second over its time on the link.
+    const double end = e.transmit_start_s + (bandwidth_bps > 0.0 ? 8.0 * static_cast<double>(e.bytes) / bandwidth_bps : 0.0);
+    for (auto k = static_cast<long>(std::floor(e.transmit_start_s)); static_cast<double>(k) <= end; ++k) {
+      bits_per_second[k] += sim::bits_on_link(e, bandwidth_bps, static_cast<double>(k), static_cast<double>(k + 1));
     }
   }
   for (const auto& [second, bits] : bits_per_second) n.peak_load_bps = std::max(n.peak_load_bps, bits);

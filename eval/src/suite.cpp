@@ -90,8 +90,7 @@ std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::functi
   const SuiteLock lock(dir);
   fs::create_directories(dir / "evaluations");
   fs::create_directories(dir / "logs");
-  remove_partial_files(dir / "evaluations");
-  remove_partial_files(dir / "logs");
+  for (const auto& d : {dir, dir / "evaluations", dir / "logs"}) remove_partial_files(d);  // the report's too
   const auto result_file = [&](const EvaluationTask& t) { return dir / "evaluations" / (t.key() + ".csv"); };
   // A file that does not check (cut, edited, of another version or task) is done again.
   std::vector<EvaluationTask> todo;

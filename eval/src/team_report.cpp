@@ -180,7 +180,8 @@ void write_team_report(const std::vector<EvaluationResult>& results, const std::
                                                        [](const CellKey& k) { return static_cast<double>(std::get<0>(k)); }, false));
   const auto swept = swept_setting(results);
   if (!swept) return;
-  const auto& [key, values] = *swept;
+  const std::string& key = swept->first;
+  const std::map<std::string, double>& values = swept->second;
   const auto value = [&values](const CellKey& k) { return values.at(std::get<1>(k)); };
   std::string file = key;
   std::replace_if(

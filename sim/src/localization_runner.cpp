@@ -17,6 +17,14 @@ localization::LocalizationMap make_localization_map(const world::OccupancyGrid& 
   return localization::LocalizationMap(grid, field.distance_m, std::move(free));
 }
 
+double bits_on_link(const ExchangeRecord& e, double bandwidth_bps, double from_s, double to_s) {
+  if (e.fate == Fate::kStale) return 0.0;
+  const double bits = 8.0 * static_cast<double>(e.bytes), start = e.transmit_start_s;
+  if (bandwidth_bps <= 0.0) return start >= from_s && start < to_s ? bits : 0.0;
+  const double overlap = std::min(start + bits / bandwidth_bps, to_s) - std::max(start, from_s);
+  return overlap > 0.0 ? overlap * bandwidth_bps : 0.0;
+}
+
 LocalizationRunner::LocalizationRunner(const scenarios::Scenario& scenario, const localization::LocalizationMap& map,
                                        const RunnerConfig& config, std::uint64_t seed)
     : scenario_(scenario),

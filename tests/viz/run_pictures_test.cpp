@@ -8,6 +8,9 @@
 #include <gtest/gtest.h>
 #include <opencv2/imgcodecs.hpp>
 
+#include <set>
+#include <tuple>
+
 #include "scenario_fixtures.hpp"
 #include "temp_dir.hpp"
 
@@ -70,6 +73,35 @@ TEST(BuildScene, EveryMethodsMessageIsDrawnFromItsGeometry) {
     for (const auto& t : with.hud) named = named || t.text.find(std::string(method.info()->element)) != std::string::npos;
     EXPECT_TRUE(named) << method.name();
   }
+}
+
+TEST(BuildScene, MessagesOnTheirWayAreDrawnAndTheNetworkIsInThePanel) {
+  const world::OccupancyGrid grid(100, 100, 0.1, {-5.0, -5.0}, world::Cell::kFree);
+  const auto layout = PictureLayout::of(grid);
+  RunView view;
+  view.method = "thinning";
+  static const robots::BodyConfig body;
+  for (const char* name : {"A", "B"}) {
+    RobotView robot;
+    robot.name = name;
+    robot.body = &body;
+    view.robots.push_back(robot);
+  }
+  view.flights = {{{-2.0, 0.0}, {2.0, 0.0}, 0.5, false}, {{0.0, -2.0}, {0.0, 2.0}, 1.0, true}};
+  view.network_load_bps = 12345.0;
+  view.queued = 2;
+  view.dropped = 1;
+  const render::Scene with = build_scene(layout, map_image(grid, layout.map_m), view);
+  view.flights.clear();
+  const render::Scene none = build_scene(layout, map_image(grid, layout.map_m), view);
+  EXPECT_EQ(count_layers<render::Polyline>(with) - count_layers<render::Polyline>(none), 2u);  // one line per message
+  bool found = false;
+  for (const auto& t : with.hud) found = found || t.text == "network: 12.3 kbit/s last second";
+  EXPECT_TRUE(found);
+  // Sixteen robots, sixteen colours.
+  std::set<std::tuple<float, float, float>> colours;
+  for (std::size_t i = 0; i < 16; ++i) colours.insert({robot_color(i).r, robot_color(i).g, robot_color(i).b});
+  EXPECT_EQ(colours.size(), 16u);
 }
 
 TEST(RunPictures, StillsOfAShortRunShowEveryRobotsColour) {

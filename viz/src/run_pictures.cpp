@@ -23,6 +23,7 @@ constexpr Color kGreyText = render::rgba8(110, 110, 110);
 constexpr Color kMessage = render::rgba8(0, 158, 60);     ///< what was sent: green
 constexpr Color kDetection = render::rgba8(214, 39, 40);  ///< camera detections: red
 constexpr int kBeamStride = 8;                            ///< every 8th LiDAR beam is drawn
+constexpr double kFlightS = 1.0;                          ///< a message is drawn on its way at least this long
 constexpr double kMessageHoldS = 2.0;                     ///< a frame shows the last message this long after it was sent
 constexpr double kEstimateBreakM = 1.0;                   ///< the estimate line breaks at jumps longer than this between samples
 constexpr int kLine = 20;                                 ///< panel line height, px
@@ -200,6 +201,10 @@ void add_panel(render::Scene& scene, const PictureLayout& layout, const RunView&
   if (filters) {
     line("sent: " + std::to_string(run.messages) + (run.messages == 1 ? " message, " : " messages, ") + std::to_string(run.bytes) +
          " bytes");
+    if (frame) {
+      line("network: " + printed("%.1f kbit/s", run.network_load_bps / 1000.0) + " last second");
+      line("  " + std::to_string(run.queued) + " queued, " + std::to_string(run.dropped) + " dropped so far");
+    }
     if (run.message) {
       const auto& m = *run.message;
       line("last: " + std::string(run.robots[m.sender].name) + " -> " + std::string(run.robots[m.receiver].name) +
@@ -275,15 +280,20 @@ void add_panel(render::Scene& scene, const PictureLayout& layout, const RunView&
     scene.add(render::Markers{{mid(16)}, render::MarkerShape::kCircle, kMessage, 8, true, 1});
     scene.add(render::Markers{{mid(16)}, render::MarkerShape::kCircle, darker(kMessage, 0.5f), 9, false, 1});
     entry("last message sent (shown " + std::to_string(static_cast<int>(kMessageHoldS)) + " s)");
+    scene.add(render::Polyline{{mid(0), mid(32)}, render::with_alpha(kMessage, 0.8f), 2});
+    scene.add(render::Markers{{mid(20)}, render::MarkerShape::kCircle, render::with_alpha(kMessage, 0.8f), 9, true, 2});
+    entry("message on its way");
   }
 }
 
 }  // namespace
 
 render::Color robot_color(std::size_t i) {
-  static constexpr std::array<Color, 8> kPalette{render::rgba8(31, 119, 180), render::rgba8(255, 127, 14),  render::rgba8(148, 103, 189),
-                                                 render::rgba8(140, 86, 75),  render::rgba8(227, 119, 194), render::rgba8(23, 190, 207),
-                                                 render::rgba8(188, 189, 34), render::rgba8(127, 127, 127)};
+  static constexpr std::array<Color, 16> kPalette{
+      render::rgba8(31, 119, 180),  render::rgba8(255, 127, 14),  render::rgba8(148, 103, 189), render::rgba8(140, 86, 75),
+      render::rgba8(227, 119, 194), render::rgba8(23, 190, 207),  render::rgba8(188, 189, 34),  render::rgba8(127, 127, 127),
+      render::rgba8(120, 170, 225), render::rgba8(255, 175, 100), render::rgba8(190, 165, 215), render::rgba8(190, 145, 135),
+      render::rgba8(245, 170, 205), render::rgba8(140, 215, 228), render::rgba8(215, 215, 125), render::rgba8(185, 185, 185)};
   return kPalette[i % kPalette.size()];
 }
 
@@ -426,6 +436,13 @@ render::Scene build_scene(const PictureLayout& layout, const render::MapImage& m
   }
 
   if (frame && run.message) add_message(scene, *run.message);
+  // Messages on their way: a line from sender to receiver, a dot where the message is.
+  for (const MessageFlight& f : run.flights) {
+    const Color c = render::with_alpha(kMessage, f.lost ? 0.35f : 0.8f);
+    const Eigen::Vector2d at = f.from_m + f.progress * (f.to_m - f.from_m);
+    scene.add(render::Polyline{{vec(f.from_m), vec(f.to_m)}, c, 2});
+    scene.add(render::Markers{{vec(at)}, f.lost ? render::MarkerShape::kCross : render::MarkerShape::kCircle, c, 11, true, 2});
+  }
 
   // Detections: the ray from the observer to the seen position (frame), or every seen position (summary).
   if (!run.detections.empty()) {
@@ -467,7 +484,9 @@ RunPictures::RunPictures(const sim::SimWorld& world, const sim::LocalizationRunn
       dir_(std::move(dir)),
       film_(film),
       first_detection_pending_(first_detection),
-      layout_(PictureLayout::of(world.map().grid)),
+      // Room in the panel for a line per robot beyond two and, with filters, two of network.
+      layout_(PictureLayout::of(world.map().grid, 800, 320,
+                                480 + kLine * (std::max<int>(0, static_cast<int>(world.scenario().robots.size()) - 2) + (runner ? 2 : 0)))),
       map_(map_image(world.map().grid, layout_.map_m)),
       truth_(scenario_.robots.size(), scenario_.steps_per_second),
       pose_(scenario_.robots.size()),
@@ -592,7 +611,23 @@ RunView RunPictures::view(PictureKind kind, std::string title) {
     v.detections = recent_;
   }
   if (runner_ != nullptr) {
-    for (const auto& e : runner_->exchanges()) v.bytes += e.bytes;
+    const double bandwidth_bps = scenario_.channel.bandwidth_bps;
+    for (const auto& e : runner_->exchanges()) {
+      v.bytes += e.bytes;
+      v.dropped += e.fate != sim::Fate::kDelivered;
+      if (kind != PictureKind::kFrame) continue;
+      v.queued += e.fate != sim::Fate::kStale && e.transmit_start_s > v.t_s;
+      v.network_load_bps += sim::bits_on_link(e, bandwidth_bps, v.t_s - 1.0, v.t_s);
+      // On its way from sending to delivery (or, when lost, to when it would have arrived),
+      // shown at least kFlightS so that a fast link's messages are seen.
+      if (e.fate == sim::Fate::kStale) continue;
+      const double arrival = e.delivered_s.value_or(e.transmit_start_s);
+      const double shown = std::max(arrival - e.sent_s, kFlightS);
+      if (v.t_s < e.sent_s || v.t_s > e.sent_s + shown) continue;
+      v.flights.push_back({pose_[static_cast<std::size_t>(e.sender)].translation(),
+                           pose_[static_cast<std::size_t>(e.receiver)].translation(), std::clamp((v.t_s - e.sent_s) / shown, 0.0, 1.0),
+                           e.fate == sim::Fate::kLost});
+    }
     v.messages = runner_->exchanges().size();
     if (!runner_->exchanges().empty() && kind == PictureKind::kFrame) {
       const auto& last = runner_->exchanges().back();

@@ -51,6 +51,10 @@ struct ExchangeRecord {
   std::optional<localization::ParticleSet> sender_belief;
 };
 
+/// Bits of message `e` on a link of `bandwidth_bps` (0: unlimited, every bit at the start) within
+/// [from_s, to_s): its bits spread evenly over its time on the link; none for a stale message.
+double bits_on_link(const ExchangeRecord& e, double bandwidth_bps, double from_s, double to_s);
+
 /// One filter per robot, started as the scenario says (global, tracking, or delocalized at the
 /// robot's first detection by another robot). Filter streams are "<robot>/filter" of `seed`.
 /// Accessors take the index of a method in RunnerConfig::methods.

@@ -28,7 +28,8 @@
 namespace cmcl::viz {
 
 /// Colour of robot `i` in every picture: A blue, B orange, then purple, brown, pink, cyan, olive,
-/// grey, repeating (green is kept for messages, red for detections).
+/// grey, then the same eight lighter, repeating after 16 (green is kept for messages, red for
+/// detections).
 render::Color robot_color(std::size_t i);
 
 /// Fill of the objects the simulator has and the map lacks (amber, apart from every robot colour).
@@ -85,6 +86,15 @@ struct DetectionMark {
   Eigen::Vector2d seen_m = Eigen::Vector2d::Zero();  ///< observer pose composed with the measured range and bearing
 };
 
+/// A message on its way, drawn from the sender's true position towards the receiver's, with a dot
+/// `progress` of the way along.
+struct MessageFlight {
+  Eigen::Vector2d from_m = Eigen::Vector2d::Zero();
+  Eigen::Vector2d to_m = Eigen::Vector2d::Zero();
+  double progress = 0.0;  ///< in [0, 1]
+  bool lost = false;      ///< the channel lost it: drawn faded, ending in a cross
+};
+
 /// What a picture shows.
 enum class PictureKind {
   kFrame,    ///< one moment: paths, beams, FoV, current detections, particles, last message
@@ -114,8 +124,12 @@ struct RunView {
   const localization::ExchangeMessage* message = nullptr;  ///< drawn with its sending time `message_sent_s`
   double message_sent_s = 0.0;
   std::size_t message_bytes = 0;
-  std::size_t messages = 0;  ///< sent so far
-  std::size_t bytes = 0;     ///< sent so far
+  std::size_t messages = 0;            ///< sent so far
+  std::size_t bytes = 0;               ///< sent so far
+  std::vector<MessageFlight> flights;  ///< messages on their way (frames)
+  double network_load_bps = 0.0;       ///< bits on the shared link over the last second
+  std::size_t queued = 0;              ///< messages waiting for the link
+  std::size_t dropped = 0;             ///< lost or stale so far
 };
 
 /// The scene of `run` on `layout`; `map` is shared, not copied (cv::Mat semantics).
