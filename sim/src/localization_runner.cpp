@@ -149,16 +149,21 @@ void LocalizationRunner::on_detection(std::int64_t step, const Detection& d) {
 }
 
 void LocalizationRunner::exchange(Branch& branch, double t, const Detection& d) {
-  auto& first = branch.first_message_s[index(d.target)];
+  const bool mutual = scenario_.exchange.direction == scenarios::ExchangeDirection::kMutual;
   if (branch.method.is_mcl()) {
-    // Single-robot MCL sends nothing; t0 is when the first message would have arrived (an
-    // observer too unsure of itself would not have sent).
-    if (!first && willing(*branch.filters[index(d.observer)])) first = branch.channel.delivery_time(t, 0);
+    // Single-robot MCL sends nothing; t0 is when the first message would have arrived (a robot
+    // too unsure of itself would not have sent), a reply's too.
+    const auto would_arrive = [&](int from, int to) {
+      auto& first = branch.first_message_s[index(to)];
+      if (!first && willing(*branch.filters[index(from)])) first = branch.channel.delivery_time(t, 0);
+    };
+    would_arrive(d.observer, d.target);
+    if (mutual) would_arrive(d.target, d.observer);
     return;
   }
   send(branch, t, d, false);
   // Mutual: the detected robot answers with its own position, for the observer's detection.
-  if (scenario_.exchange.direction == scenarios::ExchangeDirection::kMutual && branch.method.info()->replies) send(branch, t, d, true);
+  if (mutual && branch.method.info()->replies) send(branch, t, d, true);
 }
 
 bool LocalizationRunner::willing(const localization::ParticleFilter& sender, std::optional<localization::BeliefShape>* shape) const {
