@@ -108,6 +108,11 @@ int generate(const std::vector<std::string>& argv) {
   command->add_option("--b-min-path", config.b_min_path_m, "each of B's legs at least M metres (default 3)")
       ->type_name("M")
       ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--path-gap", config.b_path_gap_m,
+                   "B's start (a team's further starts) at least M metres from the path it is seen from (default 0.7)")
+      ->type_name("M")
+      ->check(CLI::NonNegativeNumber);
   command->add_option("--goals", config.goals, "goals per robot (default 1)")->type_name("K")->check(CLI::Range(1, 20));
   std::string observer = "tracking";
   command->add_option("--observer", observer, "how A's filter starts: tracking (default) or global")

@@ -90,8 +90,9 @@ cv::Mat team_figure(const std::map<CellKey, TeamCell>& cells, const std::string&
   render::LineChart chart;
   chart.title = title;
   chart.x_label = x_label;
-  chart.y_label = load ? "mean network load, kbit/s" : "team success (every delocalized robot localized)";
+  chart.y_label = load ? "mean network load, kbit/s (log scale; MCL sends nothing)" : "team success (every delocalized robot localized)";
   if (!load) chart.y_range = std::pair{0.0, 1.0};
+  chart.y_log = load;  // naive's load is a hundred times the others
   chart.x_log = x_log;
   std::map<std::string, std::vector<std::pair<double, const TeamCell*>>> lines;
   for (const auto& [key, cell] : cells) lines[std::get<2>(key)].emplace_back(x_of(key), &cell);

@@ -81,7 +81,8 @@ void check_size(cv::Size size, const char* what) {
 
 // Title, legend, y axis with ticks and grid, the plot frame. Returns the plot area.
 cv::Rect draw_frame(cv::Mat& img, const std::string& title, const std::string& x_label, const std::string& y_label,
-                    const std::vector<std::string>& legend, const std::vector<double>& y_ticks, double y_lo, double y_hi) {
+                    const std::vector<std::string>& legend, const std::vector<std::pair<double, std::string>>& y_ticks, double y_lo,
+                    double y_hi) {
   const int w = img.cols, h = img.rows;
   int top = kPad;
   if (!title.empty()) {
@@ -105,9 +106,8 @@ cv::Rect draw_frame(cv::Mat& img, const std::string& title, const std::string& x
   }
   if (row_used) top += row_h + 4;
 
-  const double step = y_ticks.size() > 1 ? y_ticks[1] - y_ticks[0] : (y_hi - y_lo);
   int tick_w = 0;
-  for (double t : y_ticks) tick_w = std::max(tick_w, text_size(tick_label(t, step), kTickScale).width);
+  for (const auto& [t, label] : y_ticks) tick_w = std::max(tick_w, text_size(label, kTickScale).width);
   const int label_h = text_size("Ay", kLabelScale).height;
   const int tick_h = text_size("0", kTickScale).height;
   const int left = kPad + (y_label.empty() ? 0 : label_h + 10) + tick_w + 8;
@@ -116,16 +116,25 @@ cv::Rect draw_frame(cv::Mat& img, const std::string& title, const std::string& x
   const cv::Rect plot(left, top + 4, std::max(20, w - left - right), std::max(20, h - bottom - top - 4));
 
   // Horizontal grid and tick labels of the value axis.
-  for (double t : y_ticks) {
+  for (const auto& [t, label] : y_ticks) {
     const int py = plot.y + plot.height - 1 - static_cast<int>(std::lround((t - y_lo) / (y_hi - y_lo) * (plot.height - 1)));
     cv::line(img, {plot.x, py}, {plot.x + plot.width - 1, py}, kGrid, 1);
     cv::line(img, {plot.x - 4, py}, {plot.x, py}, kBlack, 1);
-    put(img, tick_label(t, step), {plot.x - 7, py}, kTickScale, HAlign::kRight, VAlign::kMiddle);
+    put(img, label, {plot.x - 7, py}, kTickScale, HAlign::kRight, VAlign::kMiddle);
   }
   cv::rectangle(img, plot, kBlack, 1);
   put_vertical(img, y_label, {kPad + label_h / 2 + 2, plot.y + plot.height / 2}, kLabelScale);
   put(img, x_label, {plot.x + plot.width / 2, h - kPad}, kLabelScale, HAlign::kCenter, VAlign::kBottom);
   return plot;
+}
+
+/// Ticks of a linear axis over [lo, hi] with their labels.
+std::vector<std::pair<double, std::string>> linear_ticks(double lo, double hi) {
+  const std::vector<double> ticks = nice_ticks(lo, hi);
+  const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : hi - lo;
+  std::vector<std::pair<double, std::string>> out;
+  for (const double t : ticks) out.emplace_back(t, tick_label(t, step));
+  return out;
 }
 
 // Pixel row of value v in the plot (the top row is hi).
@@ -177,7 +186,7 @@ cv::Mat bar_chart(const BarChart& chart, cv::Size size) {
   }
   cv::Mat img(size, CV_8UC3, kWhite);
   const double lo = chart.y_min, hi = chart.y_max;
-  const cv::Rect plot = draw_frame(img, chart.title, chart.x_label, chart.y_label, chart.series, nice_ticks(lo, hi), lo, hi);
+  const cv::Rect plot = draw_frame(img, chart.title, chart.x_label, chart.y_label, chart.series, linear_ticks(lo, hi), lo, hi);
   if (chart.groups.empty()) return img;
 
   // Each group takes an equal slot; its bars fill the middle 80 % side by side.
@@ -249,10 +258,11 @@ cv::Mat line_chart(const LineChart& chart, cv::Size size) {
   check_size(size, "line_chart");
   // Positions along x: the value, or its logarithm on a log axis.
   const auto along = [&](double x) { return chart.x_log ? (x > 0 ? std::log10(x) : NAN) : x; };
+  const auto up = [&](double y) { return chart.y_log ? (y > 0 ? std::log10(y) : NAN) : y; };
   double x_lo = std::numeric_limits<double>::infinity(), x_hi = -x_lo, y_lo = x_lo, y_hi = -x_lo;
   std::vector<std::string> names;
   const auto include = [&](double x, double y) {
-    if (!std::isfinite(along(x)) || !std::isfinite(y)) return;
+    if (!std::isfinite(along(x)) || !std::isfinite(up(y))) return;
     x_lo = std::min(x_lo, x);
     x_hi = std::max(x_hi, x);
     y_lo = std::min(y_lo, y);
@@ -271,31 +281,29 @@ cv::Mat line_chart(const LineChart& chart, cv::Size size) {
     names.push_back(s.name);
   }
   for (const MarkedPoint& m : chart.marks) include(m.x, m.y);
-  std::pair<double, double> x_range;
-  if (chart.x_range) {
-    x_range = *chart.x_range;
-  } else if (chart.x_log) {
-    x_range = x_lo <= x_hi ? std::pair{log_round(x_lo, false), log_round(x_hi, true)} : std::pair{1.0, 10.0};
-    // One value on a 1-2-5 step: the steps either side of it.
-    if (x_range.first == x_range.second) x_range = {log_round(x_lo * (1 - 1e-6), false), log_round(x_hi * (1 + 1e-6), true)};
-  } else {
-    x_range = auto_range(x_lo, x_hi);
+  // A range given, or from the data: rounded to ticks, or on a log axis to 1-2-5 steps (with one
+  // value on such a step, the steps either side of it).
+  const auto range_of = [](const std::optional<std::pair<double, double>>& given, double lo, double hi, bool log) {
+    if (given) return *given;
+    if (!log) return auto_range(lo, hi);
+    if (!(lo <= hi)) return std::pair{1.0, 10.0};
+    std::pair r{log_round(lo, false), log_round(hi, true)};
+    if (r.first == r.second) r = {log_round(lo * (1 - 1e-6), false), log_round(hi * (1 + 1e-6), true)};
+    return r;
+  };
+  const auto [xl, xh] = range_of(chart.x_range, x_lo, x_hi, chart.x_log);
+  const auto [yl, yh] = range_of(chart.y_range, y_lo, y_hi, chart.y_log);
+  if (!(xl < xh) || !(yl < yh) || (chart.x_log && !(xl > 0)) || (chart.y_log && !(yl > 0))) {
+    throw std::invalid_argument("line_chart: an axis range is empty or reversed");
   }
-  const auto [xl, xh] = x_range;
-  const auto [yl, yh] = chart.y_range.value_or(auto_range(y_lo, y_hi));
-  if (!(xl < xh) || !(yl < yh) || (chart.x_log && !(xl > 0))) throw std::invalid_argument("line_chart: an axis range is empty or reversed");
 
   cv::Mat img(size, CV_8UC3, kWhite);
-  const cv::Rect plot = draw_frame(img, chart.title, chart.x_label, chart.y_label, names, nice_ticks(yl, yh), yl, yh);
+  std::vector<std::pair<double, std::string>> y_ticks = chart.y_log ? log_ticks(yl, yh) : linear_ticks(yl, yh);
+  for (auto& tick : y_ticks) tick.first = up(tick.first);
+  const double bl = up(yl), bh = up(yh);
+  const cv::Rect plot = draw_frame(img, chart.title, chart.x_label, chart.y_label, names, y_ticks, bl, bh);
   const double al = along(xl), ah = along(xh);
-  std::vector<std::pair<double, std::string>> x_ticks;
-  if (chart.x_log) {
-    x_ticks = log_ticks(xl, xh);
-  } else {
-    const std::vector<double> ticks = nice_ticks(xl, xh);
-    const double x_step = ticks.size() > 1 ? ticks[1] - ticks[0] : xh - xl;
-    for (const double t : ticks) x_ticks.emplace_back(t, tick_label(t, x_step));
-  }
+  const auto x_ticks = chart.x_log ? log_ticks(xl, xh) : linear_ticks(xl, xh);
   for (const auto& [t, label] : x_ticks) {
     const int px = static_cast<int>(std::lround(col_of(along(t), al, ah, plot)));
     cv::line(img, {px, plot.y}, {px, plot.y + plot.height - 1}, kGrid, 1);
@@ -306,9 +314,9 @@ cv::Mat line_chart(const LineChart& chart, cv::Size size) {
   // Lines drawn inside the plot area only (a view into the image clips them), 4 bits of subpixel.
   cv::Mat area = img(plot);
   constexpr int kShift = 4;
-  const auto to_area = [&, yl = yl, yh = yh](double x, double y) {
+  const auto to_area = [&](double x, double y) {
     return cv::Point(static_cast<int>(std::lround((col_of(along(x), al, ah, plot) - plot.x) * (1 << kShift))),
-                     static_cast<int>(std::lround((row_of(y, yl, yh, plot) - plot.y) * (1 << kShift))));
+                     static_cast<int>(std::lround((row_of(up(y), bl, bh, plot) - plot.y) * (1 << kShift))));
   };
   for (std::size_t s = 0; s < chart.series.size(); ++s) {
     const LineSeries& line = chart.series[s];
@@ -316,14 +324,14 @@ cv::Mat line_chart(const LineChart& chart, cv::Size size) {
     bool have_previous = false;
     cv::Point previous;
     for (std::size_t i = 0; i < line.x.size(); ++i) {
-      if (!std::isfinite(along(line.x[i])) || !std::isfinite(line.y[i])) {
+      if (!std::isfinite(along(line.x[i])) || !std::isfinite(up(line.y[i]))) {
         have_previous = false;
         continue;
       }
       const cv::Point p = to_area(line.x[i], line.y[i]);
       if (have_previous) cv::line(area, previous, p, color, 2, cv::LINE_AA, kShift);
       if (chart.markers) cv::circle(area, p, 3 << kShift, color, cv::FILLED, cv::LINE_AA, kShift);
-      if (!line.y_lo.empty() && std::isfinite(line.y_lo[i]) && std::isfinite(line.y_hi[i])) {
+      if (!line.y_lo.empty() && std::isfinite(up(line.y_lo[i])) && std::isfinite(up(line.y_hi[i]))) {
         const cv::Point lo = to_area(line.x[i], line.y_lo[i]), hi = to_area(line.x[i], line.y_hi[i]);
         const cv::Point cap(4 << kShift, 0);
         cv::line(area, lo, hi, color, 1, cv::LINE_AA, kShift);
@@ -335,7 +343,7 @@ cv::Mat line_chart(const LineChart& chart, cv::Size size) {
     }
   }
   for (const MarkedPoint& m : chart.marks) {
-    if (!std::isfinite(along(m.x)) || !std::isfinite(m.y)) continue;
+    if (!std::isfinite(along(m.x)) || !std::isfinite(up(m.y))) continue;
     cv::circle(area, to_area(m.x, m.y), 7 << kShift, series_color(m.series), 2, cv::LINE_AA, kShift);
   }
   if (!chart.marks.empty() && !chart.marks_label.empty()) {

@@ -125,6 +125,25 @@ TEST(LineChart, OneValueOnALogAxisGetsTheStepsEitherSide) {
   EXPECT_GT(pixels_of(line_chart(one, {640, 400}), series_color(0)), 50);
 }
 
+TEST(LineChart, LogValueAxisSpansDecadesAndLeavesOutWhatIsNotPositive) {
+  LineChart log;
+  log.y_log = true;
+  log.series.push_back({"load", {2, 4, 8}, {0.9, 2.0, 9.5}, {}, {}});
+  log.series.push_back({"naive", {2, 4, 8}, {135, 294, 1391}, {}, {}});
+  log.series.push_back({"mcl", {2, 4, 8}, {0, 0, 0}, {}, {}});  // nothing on a log axis
+  const cv::Mat img = line_chart(log, {640, 400});
+  EXPECT_GT(pixels_of(img, series_color(0)), 300);
+  EXPECT_GT(pixels_of(img, series_color(1)), 300);
+  EXPECT_LT(pixels_of(img, series_color(2)), 200);  // its legend swatch only
+  // The lower line sits in the lower part of the plot, though its values are below 1 % of the top.
+  cv::Mat low;
+  cv::inRange(img, series_color(0), series_color(0), low);
+  const cv::Rect bottom_half(0, img.rows / 2, img.cols, img.rows / 2);
+  EXPECT_GT(cv::countNonZero(low(bottom_half)), 200);
+  log.y_range = std::pair{0.0, 10.0};  // a log axis cannot reach 0
+  EXPECT_THROW(line_chart(log, {640, 400}), std::invalid_argument);
+}
+
 TEST(LineChart, EmptyChartStillDrawsAxes) {
   const cv::Mat img = line_chart(LineChart{}, {300, 200});
   ASSERT_EQ(img.size(), cv::Size(300, 200));

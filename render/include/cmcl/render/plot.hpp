@@ -49,6 +49,7 @@ struct LineChart {
   std::optional<std::pair<double, double>> y_range;  ///< [min, max]; from the data, rounded to ticks, when empty
   bool markers = true;                               ///< a dot at each point
   bool x_log = false;                                ///< logarithmic x axis (x > 0; others are left out)
+  bool y_log = false;                                ///< logarithmic y axis (y > 0; others are left out)
   std::vector<MarkedPoint> marks;
   std::string marks_label;  ///< what the hollow circles are, printed in the plot's bottom right corner
 };
