@@ -88,8 +88,6 @@ Aggregate aggregate(const std::vector<EvaluationResult>& results) {
   return a;
 }
 
-std::string format(const char* f, double v) { return format_number(f, v); }
-
 /// Whether point a comes before b: setting by setting, numbers by value, other text as text.
 bool point_before(const SweepPoint& a, const SweepPoint& b) {
   for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
@@ -110,6 +108,12 @@ std::string format_number(const char* f, double v) {
   char b[64];
   std::snprintf(b, sizeof b, f, v);
   return b;
+}
+
+std::string rate_text(int successes, int runs) {
+  const Interval ci = wilson_interval(successes, runs);
+  return format_number("%.1f%%", 100.0 * successes / runs) + format_number(" [%.0f-", 100.0 * ci.lo) +
+         format_number("%.0f]", 100.0 * ci.hi);
 }
 
 std::vector<std::string> methods_of(const std::vector<EvaluationResult>& results) {
@@ -165,14 +169,13 @@ std::string success_table_markdown(const std::vector<EvaluationResult>& results)
         continue;
       }
       const Cell& c = it->second;
-      const Interval ci = wilson_interval(c.successes, c.runs);
-      out += " " + format("%.1f%%", 100.0 * c.success_rate()) + format(" [%.0f-", 100.0 * ci.lo) + format("%.0f]", 100.0 * ci.hi);
-      if (c.successes) out += format(" (%.1f)", c.convergence_sum / c.successes);
+      out += " " + rate_text(c.successes, c.runs);
+      if (c.successes) out += format_number(" (%.1f)", c.convergence_sum / c.successes);
       out += " [" + std::to_string(c.runs) + " runs]";
       if (const auto p = kPaperTable.find(m); p != kPaperTable.end()) {
         if (const auto pe = p->second.find(e); pe != p->second.end()) {
-          out += format(" [paper %.1f%%", pe->second.success_pct);
-          if (!std::isnan(pe->second.convergence_s)) out += format(" (%.1f)", pe->second.convergence_s);
+          out += format_number(" [paper %.1f%%", pe->second.success_pct);
+          if (!std::isnan(pe->second.convergence_s)) out += format_number(" (%.1f)", pe->second.convergence_s);
           out += "]";
         }
       }
@@ -180,7 +183,7 @@ std::string success_table_markdown(const std::vector<EvaluationResult>& results)
       sum += c.success_rate();
       ++count;
     }
-    out += count ? format(" %.1f%% |\n", 100.0 * sum / count) : " - |\n";
+    out += count ? format_number(" %.1f%% |\n", 100.0 * sum / count) : " - |\n";
   }
   out += "\n## ATE after convergence (rad/m), successful runs\n\n| method |";
   for (const auto& e : a.environments) out += " " + e + " |";
@@ -195,7 +198,7 @@ std::string success_table_markdown(const std::vector<EvaluationResult>& results)
         out += " - |";
       } else {
         const Cell& c = it->second;
-        out += format(" %.3f", c.ate_head_sum / c.successes) + format("/%.3f |", c.ate_pos_sum / c.successes);
+        out += format_number(" %.3f", c.ate_head_sum / c.successes) + format_number("/%.3f |", c.ate_pos_sum / c.successes);
       }
     }
     out += "\n";
@@ -259,11 +262,11 @@ std::string paired_comparisons_markdown(const std::vector<EvaluationResult>& res
     const Comparison& c = comparisons[k];
     const double difference = 100.0 * (c.first_only - c.second_only) / static_cast<double>(c.units);
     const std::string verdict = holm[k] >= 0.05 ? "no difference shown" : (difference > 0 ? c.first : c.second) + " better";
-    out += "| " + c.first + " | " + c.second + " | " + std::to_string(c.units) + " | " + format("%+.1f", difference) + " | " +
-           format("[%+.1f, ", 100.0 * c.bootstrap.lo) + format("%+.1f]", 100.0 * c.bootstrap.hi) + " | " +
-           format("[%+.1f, ", 100.0 * c.by_scenario.lo) + format("%+.1f]", 100.0 * c.by_scenario.hi) + " | " +
-           std::to_string(c.first_only) + " | " + std::to_string(c.second_only) + " | " + format("%.3g", c.p) + " | " +
-           format("%.3g", holm[k]) + " | " + verdict + " |\n";
+    out += "| " + c.first + " | " + c.second + " | " + std::to_string(c.units) + " | " + format_number("%+.1f", difference) + " | " +
+           format_number("[%+.1f, ", 100.0 * c.bootstrap.lo) + format_number("%+.1f]", 100.0 * c.bootstrap.hi) + " | " +
+           format_number("[%+.1f, ", 100.0 * c.by_scenario.lo) + format_number("%+.1f]", 100.0 * c.by_scenario.hi) + " | " +
+           std::to_string(c.first_only) + " | " + std::to_string(c.second_only) + " | " + format_number("%.3g", c.p) + " | " +
+           format_number("%.3g", holm[k]) + " | " + verdict + " |\n";
   }
   return out;
 }
@@ -282,8 +285,8 @@ std::string bandwidth_markdown(const std::vector<EvaluationResult>& results) {
       const auto it = a.cells.find({m, e});
       out += it == a.cells.end() || it->second.messages == 0
                  ? std::string(" - |")
-                 : format(" %.0f B", static_cast<double>(it->second.bytes) / static_cast<double>(it->second.messages)) +
-                       format(" (%.0f msgs) |", static_cast<double>(it->second.messages));
+                 : format_number(" %.0f B", static_cast<double>(it->second.bytes) / static_cast<double>(it->second.messages)) +
+                       format_number(" (%.0f msgs) |", static_cast<double>(it->second.messages));
     }
     const auto p = kPaperBytes.find(m);
     out += " " + (p == kPaperBytes.end() ? std::string("-") : std::string(p->second.text)) + " |\n";

@@ -53,8 +53,6 @@ struct Costs {
   }
 };
 
-std::string format(const char* f, double v) { return format_number(f, v); }
-
 std::map<std::pair<std::string, std::string>, Costs> by_point(const std::vector<EvaluationResult>& results) {
   std::map<std::pair<std::string, std::string>, Costs> out;
   for (const auto& r : results) out[{point_label(r.task.point), std::string(r.task.method.name())}].add(r);
@@ -139,17 +137,17 @@ std::string cost_markdown(const std::vector<EvaluationResult>& results) {
         continue;
       }
       const Costs& c = it->second;
-      out += " " + std::to_string(c.messages) + " | " + format("%.2f", c.per_message(c.compress_ms)) + " / " +
-             format("%.2f", c.per_message(c.fuse_ms)) + " | " + format("%.2f", c.update_ms_median()) + " |";
+      out += " " + std::to_string(c.messages) + " | " + format_number("%.2f", c.per_message(c.compress_ms)) + " / " +
+             format_number("%.2f", c.per_message(c.fuse_ms)) + " | " + format_number("%.2f", c.update_ms_median()) + " |";
     }
     const auto micro = kMicroBenchmark.find(m);
     const auto paper = kPaperRuntime.find(m);
     out += micro == kMicroBenchmark.end()
                ? " - |"
-               : " " + format("%.2f", micro->second.compress_ms) + " / " + format("%.2f", micro->second.fuse_ms) + " |";
+               : " " + format_number("%.2f", micro->second.compress_ms) + " / " + format_number("%.2f", micro->second.fuse_ms) + " |";
     out += paper == kPaperRuntime.end()
                ? " - |\n"
-               : " " + format("%.1f", paper->second.compress_ms) + " / " + format("%.1f", paper->second.fuse_ms) + " |\n";
+               : " " + format_number("%.1f", paper->second.compress_ms) + " / " + format_number("%.1f", paper->second.fuse_ms) + " |\n";
   }
   return out;
 }
@@ -167,9 +165,10 @@ std::string sweep_markdown(const std::vector<EvaluationResult>& results) {
       if (it == costs.end()) continue;
       const Costs& c = it->second;
       const Interval ci = wilson_interval(c.successes, c.runs);
-      out += "| " + p + " | " + m + " | " + std::to_string(c.runs) + " | " + format("%.1f%%", 100.0 * c.successes / c.runs) + " | " +
-             format("[%.0f-", 100.0 * ci.lo) + format("%.0f]", 100.0 * ci.hi) + " | " + format("%.0f", bytes_per_message(c)) + " | " +
-             format("%.1f", c.per_message(c.elements)) + " | " + format("%.2f", compute_per_message(c)) + " |\n";
+      out += "| " + p + " | " + m + " | " + std::to_string(c.runs) + " | " + format_number("%.1f%%", 100.0 * c.successes / c.runs) + " | " +
+             format_number("[%.0f-", 100.0 * ci.lo) + format_number("%.0f]", 100.0 * ci.hi) + " | " +
+             format_number("%.0f", bytes_per_message(c)) + " | " + format_number("%.1f", c.per_message(c.elements)) + " | " +
+             format_number("%.2f", compute_per_message(c)) + " |\n";
     }
   }
   for (const auto& p : points) {

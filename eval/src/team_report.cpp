@@ -147,10 +147,6 @@ std::string team_markdown(const std::vector<EvaluationResult>& results) {
       "run, and the longest queue delay of any run.\n\n"
       "| robots | point | method | runs | delocalized robots | robot success | team success | load kbit/s | kB per run | dropped per "
       "run | longest queue delay s |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
-  const auto rate = [](int k, int n) {
-    const Interval ci = wilson_interval(k, n);
-    return format_number("%.1f%%", 100.0 * k / n) + format_number(" [%.0f-", 100.0 * ci.lo) + format_number("%.0f]", 100.0 * ci.hi);
-  };
   const auto cells = team_cells(results);
   const auto points = points_of(results);
   std::map<std::size_t, int> sizes;
@@ -162,9 +158,9 @@ std::string team_markdown(const std::vector<EvaluationResult>& results) {
         if (it == cells.end()) continue;
         const TeamCell& c = it->second;
         out += "| " + std::to_string(size) + " | " + (p.empty() ? "-" : p) + " | " + m + " | " + std::to_string(c.runs) + " | " +
-               std::to_string(c.robots) + " | " + rate(c.robot_successes, c.robots) + " | " + rate(c.team_successes, c.runs) + " | " +
-               format_number("%.2f", c.mean_load_bps() / 1000.0) + " | " + format_number("%.1f", c.bytes / c.runs / 1000.0) + " | " +
-               format_number("%.2f", c.dropped / c.runs) + " | " + format_number("%.3f", c.queue_delay_max_s) + " |\n";
+               std::to_string(c.robots) + " | " + rate_text(c.robot_successes, c.robots) + " | " + rate_text(c.team_successes, c.runs) +
+               " | " + format_number("%.2f", c.mean_load_bps() / 1000.0) + " | " + format_number("%.1f", c.bytes / c.runs / 1000.0) +
+               " | " + format_number("%.2f", c.dropped / c.runs) + " | " + format_number("%.3f", c.queue_delay_max_s) + " |\n";
       }
     }
   }

@@ -20,12 +20,7 @@ double heading_error(const TimedPose& truth, const TimedPose& estimate) {
 
 /// One robot driving across the asymmetric room with a globally initialised filter.
 scenarios::Scenario asymmetric_scenario(std::uint64_t seed) {
-  scenarios::Scenario s;
-  s.name = "asymmetric";
-  s.map_path = std::string(CMCL_TEST_DATA_DIR) + "/worlds/asymmetric_room.yaml";
-  s.environment = s.map_path;
-  s.seed = seed;
-  s.duration_s = 40.0;
+  scenarios::Scenario s = testing::on_test_world("asymmetric", "asymmetric_room.yaml", seed, 40.0);
   scenarios::RobotSpec r;
   r.name = "R";
   r.start = {-2.4, -1.7, 0.3};

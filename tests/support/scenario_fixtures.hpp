@@ -6,6 +6,17 @@
 
 namespace cmcl::testing {
 
+/// A scenario without robots on a world of tests/data/worlds (the file name, e.g. "corridor.yaml").
+inline scenarios::Scenario on_test_world(const std::string& name, const std::string& world_file, std::uint64_t seed, double duration_s) {
+  scenarios::Scenario s;
+  s.name = name;
+  s.map_path = std::string(CMCL_TEST_DATA_DIR) + "/worlds/" + world_file;
+  s.environment = s.map_path;
+  s.seed = seed;
+  s.duration_s = duration_s;
+  return s;
+}
+
 /// Two robots in Env1's open hall: A drives east along y = 2 and sees B, which drives north.
 inline scenarios::Scenario two_robots_env1(std::uint64_t seed = 1, double duration_s = 30.0) {
   scenarios::Scenario s;
@@ -48,12 +59,7 @@ inline scenarios::Scenario three_robots_env1(std::uint64_t seed = 8, double dura
 /// Eight robots in a corridor 1.2 m wide (tests/data/worlds/corridor.yaml), four driving east and
 /// four west, each group in a file 1 m apart; every robot keeps right (drive.pass_offset_m).
 inline scenarios::Scenario corridor_traffic(double pass_offset_m, std::uint64_t seed = 5) {
-  scenarios::Scenario s;
-  s.name = "corridor_traffic";
-  s.map_path = std::string(CMCL_TEST_DATA_DIR) + "/worlds/corridor.yaml";
-  s.environment = s.map_path;
-  s.seed = seed;
-  s.duration_s = 90.0;
+  scenarios::Scenario s = on_test_world("corridor_traffic", "corridor.yaml", seed, 90.0);
   for (int k = 0; k < 8; ++k) {
     const bool east = k < 4;
     const double first = 4.0 + (k % 4);  // the first of a file drives farthest

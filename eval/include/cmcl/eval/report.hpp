@@ -19,6 +19,8 @@ std::optional<double> paper_bytes_per_message(const std::string& method);
 
 /// `v` printed with the printf format `f` (one double); "-" when it is not finite.
 std::string format_number(const char* f, double v);
+/// A success rate with its Wilson 95 % interval: "75.0% [30-95]".
+std::string rate_text(int successes, int runs);
 /// The methods of the results, in table order (MCL first).
 std::vector<std::string> methods_of(const std::vector<EvaluationResult>& results);
 /// The labels of the results' sweep points, in the order of their values (numbers by value).
