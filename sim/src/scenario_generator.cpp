@@ -123,32 +123,6 @@ std::optional<world::Path> random_tour(const world::Traversability& space, const
   return tour;
 }
 
-/// Where a robot may be placed: the free space at the robots' clearance and the walls.
-struct Placement {
-  const world::Traversability& space;
-  const b2World& statics;
-};
-
-/// A start seen from a random point of `path` (the first 80 % of it): inside the observer's camera
-/// view (80 % of its field of view), at a range in [b_min_range_m, b_max_range_m] and at least
-/// b_path_gap_m from the path, so that it does not block it; in the region of `region_of`. Nothing
-/// when the point drawn is not free, in another region or behind a wall.
-std::optional<Eigen::Vector2d> start_in_view(const Placement& place, const world::Path& path, const Eigen::Vector2d& region_of,
-                                             const GeneratorConfig& config, Rng& rng) {
-  const scenarios::RobotSpec defaults;
-  const auto [at, heading] = along(path.waypoints_m, rng.uniform(0.0, 0.8 * path.length_m));
-  const double half_fov = 0.5 * defaults.camera.fov_rad * 0.8;
-  const double range = rng.uniform(config.b_min_range_m, config.b_max_range_m);
-  const double bearing = heading + rng.uniform(-half_fov, half_fov);
-  const Eigen::Vector2d start = rounded(Eigen::Vector2d(at + range * Eigen::Vector2d(std::cos(bearing), std::sin(bearing))));
-  const auto region = [&](const Eigen::Vector2d& p) { return place.space.region(place.space.grid().cell_at(p)); };
-  if (!place.space.passable(start) || region(start) != region(region_of) || world::cast_ray_closest(place.statics, at, start) ||
-      distance_to_path(start, path.waypoints_m) < config.b_path_gap_m) {
-    return std::nullopt;
-  }
-  return start;
-}
-
 /// What every candidate of one generation works on.
 struct Generation {
   const GeneratorConfig& config;
@@ -158,6 +132,27 @@ struct Generation {
   const b2World& statics;
   const localization::LocalizationMap* filter_map;  ///< for GeneratorConfig::min_modes
 };
+
+/// A start seen from a random point of `path` (the first 80 % of it): inside the observer's camera
+/// view (80 % of its field of view), at a range in [b_min_range_m, b_max_range_m] and at least
+/// b_path_gap_m from the path, so that it does not block it; in the region of `region_of`. Nothing
+/// when the point drawn is not free, in another region or behind a wall.
+std::optional<Eigen::Vector2d> start_in_view(const Generation& g, const world::Path& path, const Eigen::Vector2d& region_of, Rng& rng) {
+  const GeneratorConfig& config = g.config;
+  const scenarios::RobotSpec defaults;
+  const auto [at, heading] = along(path.waypoints_m, rng.uniform(0.0, 0.8 * path.length_m));
+  const double half_fov = 0.5 * defaults.camera.fov_rad * 0.8;
+  const double range = rng.uniform(config.b_min_range_m, config.b_max_range_m);
+  const double bearing = heading + rng.uniform(-half_fov, half_fov);
+  const Eigen::Vector2d start = rounded(Eigen::Vector2d(at + range * Eigen::Vector2d(std::cos(bearing), std::sin(bearing))));
+  const auto region = [&](const Eigen::Vector2d& p) { return g.space.region(g.space.grid().cell_at(p)); };
+  if (!g.space.passable(start) || region(start) != region(region_of) || world::cast_ray_closest(g.statics, at, start) ||
+      distance_to_path(start, path.waypoints_m) < config.b_path_gap_m) {
+    return std::nullopt;
+  }
+  return start;
+}
+
 using Reject = std::function<void(const char* why)>;
 
 /// A's start, drawn in the free space (inside GeneratorConfig::start_box when it has one).
@@ -201,7 +196,7 @@ std::optional<scenarios::Scenario> pair_candidate(const Generation& g, const std
     return std::nullopt;
   }
   // Robot B: seen from a random point of A's path, inside A's field of view and range.
-  const auto b_start = start_in_view({g.space, g.statics}, *a_leg, *a_start, config, rng);
+  const auto b_start = start_in_view(g, *a_leg, *a_start, rng);
   if (!b_start) {
     reject("no place for B in A's view");  // not free, another region, behind a wall or on A's path
     return std::nullopt;
@@ -266,7 +261,7 @@ std::optional<scenarios::Scenario> team_candidate(const Generation& g, const std
         return std::nullopt;
       }
       const auto seen_by = std::min(static_cast<std::size_t>(rng.uniform01() * static_cast<double>(k)), k - 1);
-      const auto start = start_in_view({g.space, g.statics}, tours[seen_by], starts[0], config, rng);
+      const auto start = start_in_view(g, tours[seen_by], starts[0], rng);
       const auto too_close = [&](const Eigen::Vector2d& p) { return (p - *start).norm() < kStartSpacingM; };
       if (start && std::none_of(starts.begin(), starts.end(), too_close)) starts.push_back(*start);
     }
