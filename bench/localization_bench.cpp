@@ -69,12 +69,13 @@ BENCHMARK(BM_Correction_10000x667)->Arg(1)->Unit(benchmark::kMillisecond);
 void BM_CorrectionRealScan_10000x667(benchmark::State& state) {
   b2World world(b2Vec2(0.0f, 0.0f));
   world::add_static_geometry(world, env2_world());
+  const world::RayCaster rays(world);
   localization::Rng rng(11);
   const world::Traversability space(env2_world().grid, 0.2);
   const Eigen::Vector2d at = world::sample_passable(space, [&] { return rng.uniform01(); });
   const localization::Pose2 truth{at.x(), at.y(), 0.7};
   const robots::LidarConfig lidar;
-  const robots::Scan scan = robots::simulate_scan(world, nullptr, truth, lidar, rng, rng);
+  const robots::Scan scan = robots::simulate_scan(rays, nullptr, truth, lidar, rng, rng);
   auto filter = make_filter(1);
   if (state.range(0) == 1) filter.init_tracking(truth, {0.2, 0.2, 0.1});
   const localization::BeamEndModel model(env2(), filter.config().beam);

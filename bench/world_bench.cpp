@@ -60,11 +60,15 @@ void BM_Env2AStarAcross(benchmark::State& state) {
 }
 BENCHMARK(BM_Env2AStarAcross)->Unit(benchmark::kMillisecond);
 
-/// A full LiDAR scan, 667 beams of 12 m, from random free poses in Env2 (vector world geometry).
+/// A full LiDAR scan, 667 beams of 12 m, from random free poses in Env2 (vector world geometry):
+/// arg 0 through b2World::RayCast (Box2D's broad-phase tree), arg 1 through world::RayCaster
+/// (the walls in a static tree of their own, rebuilt bottom-up), as the simulator casts.
 void BM_Env2Box2DScan667(benchmark::State& state) {
   const auto map = cmcl::world::load_map(kEnv2);
   b2World world(b2Vec2(0.0f, 0.0f));
   cmcl::world::add_static_geometry(world, map);
+  const cmcl::world::RayCaster rays(world);
+  const bool static_tree = state.range(0) == 1;
   const cmcl::world::Traversability space(map.grid, 0.2);
   cmcl::localization::Rng rng(7);
   std::vector<Eigen::Vector2d> origins;
@@ -77,14 +81,14 @@ void BM_Env2Box2DScan667(benchmark::State& state) {
     for (int b = 0; b < kBeams; ++b) {
       const double angle = b * (2.0 * M_PI / kBeams);
       const Eigen::Vector2d end = o + 12.0 * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-      const auto hit = cmcl::world::cast_ray_closest(world, o, end);
+      const auto hit = static_tree ? rays.closest(o, end) : cmcl::world::cast_ray_closest(world, o, end);
       sum += hit ? hit->distance_m : 12.0;
     }
     benchmark::DoNotOptimize(sum);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations()) * kBeams);
 }
-BENCHMARK(BM_Env2Box2DScan667)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Env2Box2DScan667)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

@@ -12,18 +12,18 @@ RangeBearing relative_range_bearing(const localization::Pose2& map_T_observer, c
   return {p.norm(), std::atan2(p.y(), p.x())};
 }
 
-bool can_see(const b2World& world, const b2Body* observer, const b2Body* target, const localization::Pose2& map_T_observer,
+bool can_see(const world::RayCaster& rays, const b2Body* observer, const b2Body* target, const localization::Pose2& map_T_observer,
              const localization::Pose2& map_T_target, const CameraConfig& config) {
   const RangeBearing rb = relative_range_bearing(map_T_observer, map_T_target);
   if (rb.range_m > config.range_max_m || std::abs(rb.bearing_rad) > 0.5 * config.fov_rad) return false;
-  const auto hit = world::cast_ray_closest(world, map_T_observer.translation(), map_T_target.translation(), observer);
+  const auto hit = rays.closest(map_T_observer.translation(), map_T_target.translation(), observer);
   return hit && hit->fixture->GetBody() == target;
 }
 
-std::optional<RangeBearing> detect(const b2World& world, const b2Body* observer, const b2Body* target,
+std::optional<RangeBearing> detect(const world::RayCaster& rays, const b2Body* observer, const b2Body* target,
                                    const localization::Pose2& map_T_observer, const localization::Pose2& map_T_target,
                                    const CameraConfig& config, localization::Rng& rng) {
-  if (!can_see(world, observer, target, map_T_observer, map_T_target, config)) return std::nullopt;
+  if (!can_see(rays, observer, target, map_T_observer, map_T_target, config)) return std::nullopt;
   const RangeBearing truth = relative_range_bearing(map_T_observer, map_T_target);
   const double range = truth.range_m + config.noise.sigma_range_rel * truth.range_m * rng.normal();
   const double bearing = localization::wrap_angle(truth.bearing_rad + config.noise.sigma_bearing_rad * rng.normal());

@@ -29,7 +29,7 @@ bool in_sector(const AngleSector& sector, double angle_rad) {
   return ccw_from(sector.from_deg) < (width == 0.0 ? turn : width);
 }
 
-Scan simulate_scan(const b2World& world, const b2Body* own_body, const localization::Pose2& map_T_robot, const LidarConfig& config,
+Scan simulate_scan(const world::RayCaster& rays, const b2Body* own_body, const localization::Pose2& map_T_robot, const LidarConfig& config,
                    localization::Rng& rng, localization::Rng& faults) {
   Scan scan = empty_scan(config);
   const Eigen::Vector2d origin = map_T_robot.translation();
@@ -40,7 +40,7 @@ Scan simulate_scan(const b2World& world, const b2Body* own_body, const localizat
     if (std::any_of(config.blocked_sectors.begin(), config.blocked_sectors.end(), blocks)) continue;
     const double angle = map_T_robot.theta + scan.angle_min_rad + i * scan.angle_increment_rad;
     const Eigen::Vector2d end = origin + config.range_max_m * Eigen::Vector2d(std::cos(angle), std::sin(angle));
-    const auto hit = world::cast_ray_closest(world, origin, end, own_body);
+    const auto hit = rays.closest(origin, end, own_body);
     double range = config.range_max_m;
     if (hit)
       range = std::clamp(hit->distance_m + (config.noise_m + config.noise_rel * hit->distance_m) * rng.normal(), 0.0, config.range_max_m);

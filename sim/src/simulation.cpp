@@ -163,6 +163,7 @@ Simulation::Simulation(const SimWorld& world, std::uint64_t seed) : world_(world
     world::add_static_geometry(*physics_, world.map());
   }
   if (!world.unmapped_objects().empty()) world::add_solid_polygons(*physics_, world.unmapped_objects());
+  rays_ = std::make_unique<world::RayCaster>(*physics_);  // the walls and objects, indexed once
   const auto& scenario = world.scenario();
   for (const auto& walker : scenario.world.walkers) {
     b2BodyDef def;
@@ -254,7 +255,7 @@ void Simulation::emit(EventSink& sink) {
     if (step_ > 0) r.odometry.update(pose);
     sink.on_odometry(step_, index, r.odometry.pose());
     if (step_ % (rate / r.spec->lidar.rate_hz) == 0) {
-      sink.on_scan(step_, index, robots::simulate_scan(*physics_, r.body.body(), pose, r.spec->lidar, r.lidar_rng, r.lidar_faults_rng));
+      sink.on_scan(step_, index, robots::simulate_scan(*rays_, r.body.body(), pose, r.spec->lidar, r.lidar_rng, r.lidar_faults_rng));
     }
   }
   for (std::size_t i = 0; i < robots_.size(); ++i) {
@@ -264,8 +265,8 @@ void Simulation::emit(EventSink& sink) {
     for (std::size_t j = 0; j < robots_.size(); ++j) {
       if (j == i) continue;
       const auto& target = robots_[j];
-      const auto seen = robots::detect(*physics_, observer.body.body(), target.body.body(), observer.body.pose(), target.body.pose(),
-                                       camera, observer.camera_rng);
+      const auto seen = robots::detect(*rays_, observer.body.body(), target.body.body(), observer.body.pose(), target.body.pose(), camera,
+                                       observer.camera_rng);
       if (seen && robots::detection_kept(camera, observer.camera_faults_rng)) {
         sink.on_detection(step_, Detection{static_cast<int>(i), static_cast<int>(j), *seen});
       }

@@ -28,7 +28,9 @@ struct SegmentWorld {
       edge.SetTwoSided(b2Vec2(float(s.a.x()), float(s.a.y())), b2Vec2(float(s.b.x()), float(s.b.y())));
       body->CreateFixture(&edge, 0.0f);
     }
+    rays = std::make_unique<world::RayCaster>(physics);
   }
+  std::unique_ptr<world::RayCaster> rays;  ///< over the segments; robots added later are tested apart
   /// Exact ray/segment oracle: distance to the first crossing, or infinity.
   double oracle(const Eigen::Vector2d& o, double angle) const {
     const Eigen::Vector2d d(std::cos(angle), std::sin(angle));
@@ -53,7 +55,7 @@ TEST(Lidar, MatchesAnExactRaySegmentOracle) {
   config.range_max_m = 5.0;
   localization::Rng rng(1);
   for (const Pose2 pose : {Pose2{1.0, 1.0, 0.3}, Pose2{5.0, 3.0, -2.0}, Pose2{2.0, 3.5, 3.1}}) {
-    const Scan scan = simulate_scan(w.physics, nullptr, pose, config, rng, rng);
+    const Scan scan = simulate_scan(*w.rays, nullptr, pose, config, rng, rng);
     ASSERT_EQ(scan.ranges_m.size(), 667u);
     int hits = 0;
     for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
@@ -91,7 +93,7 @@ TEST(Lidar, SeesOtherRobotsButNotItself) {
   LidarConfig config;
   config.noise_m = 0.0;
   localization::Rng rng(2);
-  const Scan scan = simulate_scan(w.physics, self.body(), self.pose(), config, rng, rng);
+  const Scan scan = simulate_scan(*w.rays, self.body(), self.pose(), config, rng, rng);
   const std::size_t forward = 333;  // angle_min = -pi, so beam 333.5 points along +x
   EXPECT_NEAR(scan.angle_min_rad + forward * scan.angle_increment_rad, -0.5 * scan.angle_increment_rad, 1e-12);
   EXPECT_NEAR(scan.ranges_m[forward], 1.0 - 0.16, 1e-3);  // the other robot's back face
@@ -107,7 +109,7 @@ TEST(Lidar, RangeNoiseHasTheConfiguredSpread) {
   double sum = 0, sum2 = 0;
   const int n = 4000;
   for (int i = 0; i < n; ++i) {
-    const double e = simulate_scan(w.physics, nullptr, {1.0, 2.0, 0.0}, config, rng, rng).ranges_m[0] - 1.0;
+    const double e = simulate_scan(*w.rays, nullptr, {1.0, 2.0, 0.0}, config, rng, rng).ranges_m[0] - 1.0;
     sum += e;
     sum2 += e * e;
   }
@@ -128,7 +130,7 @@ TEST(Lidar, RangeProportionalNoiseAddsToTheFixedPart) {
   localization::Rng rng(6);
   double sum2 = 0;
   const int n = 4000;
-  for (int i = 0; i < n; ++i) sum2 += std::pow(simulate_scan(w.physics, nullptr, {3.0, 2.0, 0.0}, config, rng, rng).ranges_m[0] - 3.0, 2);
+  for (int i = 0; i < n; ++i) sum2 += std::pow(simulate_scan(*w.rays, nullptr, {3.0, 2.0, 0.0}, config, rng, rng).ranges_m[0] - 3.0, 2);
   const double sigma = 0.01 + 0.02 * 3.0;
   EXPECT_NEAR(std::sqrt(sum2 / n), sigma, sigma * 4 / std::sqrt(2.0 * n));
 }
@@ -140,7 +142,7 @@ TEST(Lidar, NoReturnsInsideABlockedSector) {
   // Behind the robot (the paper's arm: 300 deg left), and one sector wrapping through 0 deg.
   config.blocked_sectors = {{150.0, 210.0}, {350.0, 5.0}};
   localization::Rng rng(7), faults(8);
-  const Scan scan = simulate_scan(w.physics, nullptr, {3.0, 0.5, 0.4}, config, rng, faults);
+  const Scan scan = simulate_scan(*w.rays, nullptr, {3.0, 0.5, 0.4}, config, rng, faults);
   int blocked = 0;
   for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
     double deg =
@@ -172,8 +174,8 @@ TEST(Lidar, FaultsAtTheirRatesAndTheOtherBeamsAsWithoutThem) {
   int beams = 0, dropped = 0, max_range = 0, short_returns = 0;
   for (int k = 0; k < 30; ++k) {
     const Pose2 pose{1.0 + 0.1 * k, 0.5 + 0.1 * k, 0.2 * k};
-    const Scan a = simulate_scan(w.physics, nullptr, pose, clean, rng_clean, faults);
-    const Scan b = simulate_scan(w.physics, nullptr, pose, faulty, rng_faulty, faults);
+    const Scan a = simulate_scan(*w.rays, nullptr, pose, clean, rng_clean, faults);
+    const Scan b = simulate_scan(*w.rays, nullptr, pose, faulty, rng_faulty, faults);
     for (std::size_t i = 0; i < a.ranges_m.size(); ++i) {
       ASSERT_EQ(a.hit[i], 1);  // every beam of the room hits a wall
       ++beams;
@@ -203,7 +205,7 @@ TEST(Camera, FieldOfViewRangeAndOcclusion) {
   const CameraConfig config;
   const auto visible = [&](Pose2 target_pose, const CameraConfig& c) {
     const RobotBody target(s.w.physics, BodyConfig{}, target_pose);
-    const bool seen = can_see(s.w.physics, s.observer.body(), target.body(), s.observer.pose(), target.pose(), c);
+    const bool seen = can_see(*s.w.rays, s.observer.body(), target.body(), s.observer.pose(), target.pose(), c);
     s.w.physics.DestroyBody(const_cast<b2Body*>(target.body()));
     return seen;
   };
@@ -227,7 +229,7 @@ TEST(Camera, NoiseIsZeroMeanWithRangeDependentSpread) {
   const int n = 4000;
   double sr = 0, sr2 = 0, sb = 0, sb2 = 0;
   for (int i = 0; i < n; ++i) {
-    const auto m = detect(s.w.physics, s.observer.body(), target.body(), s.observer.pose(), target.pose(), config, rng);
+    const auto m = detect(*s.w.rays, s.observer.body(), target.body(), s.observer.pose(), target.pose(), config, rng);
     ASSERT_TRUE(m);
     sr += m->range_m - truth.range_m, sr2 += std::pow(m->range_m - truth.range_m, 2);
     sb += m->bearing_rad - truth.bearing_rad, sb2 += std::pow(m->bearing_rad - truth.bearing_rad, 2);

@@ -111,5 +111,75 @@ TEST(Box2DGeometry, IgnoredBodyIsSkipped) {
   EXPECT_NEAR(through->point_m.x(), 1.5, 1e-5);
 }
 
+TEST(Box2DGeometry, TheStaticTreeCastsExactlyAsTheWorld) {
+  // Env2's walls (boxes and discs) and three robots: every ray gets the same distance to the bit
+  // and the same fixture from both casts. Half the rays go from free points in all directions;
+  // the other half are aimed within 3 mm of where a wall's face meets the disc at its joint,
+  // where the two shapes are hit within ULPs of each other and b2World's order decides.
+  b2World world(b2Vec2(0, 0));
+  const Map map = load_map(resolve_map_path("env2"));
+  ASSERT_TRUE(map.vector);
+  add_static_geometry(world, map);
+  std::vector<Eigen::Vector2d> seams;
+  for (const Shape& s : map.vector->shapes) {
+    if (s.type != Shape::Type::kWall) continue;
+    for (std::size_t i = 0; i + 1 < s.points.size(); ++i) {
+      const Eigen::Vector2d d = (s.points[i + 1] - s.points[i]).normalized(), n(-d.y(), d.x());
+      for (const Eigen::Vector2d& end : {s.points[i], s.points[i + 1]}) {
+        seams.push_back(end + 0.5 * s.band_m * n);
+        seams.push_back(end - 0.5 * s.band_m * n);
+      }
+    }
+  }
+  ASSERT_GT(seams.size(), 100u);
+  std::vector<b2Body*> robots;
+  localization::Rng rng(11);
+  const auto& g = map.grid;
+  const auto free_point = [&] {
+    while (true) {
+      const Eigen::Vector2d p =
+          g.origin_m + Eigen::Vector2d(rng.uniform(0, g.width * g.resolution_m), rng.uniform(0, g.height * g.resolution_m));
+      if (g.is_free(p)) return p;
+    }
+  };
+  const RayCaster rays(world);
+  for (int i = 0; i < 3; ++i) {
+    b2BodyDef def;
+    def.type = b2_dynamicBody;
+    const Eigen::Vector2d p = free_point();
+    def.position.Set(static_cast<float>(p.x()), static_cast<float>(p.y()));
+    b2PolygonShape box;
+    box.SetAsBox(0.16f, 0.12f);
+    robots.push_back(world.CreateBody(&def));
+    robots.back()->CreateFixture(&box, 1.0f);
+  }
+  int hits = 0, robot_hits = 0, disc_hits = 0;
+  for (int k = 0; k < 40000; ++k) {
+    const Eigen::Vector2d o = free_point();
+    Eigen::Vector2d end;
+    if (k % 2 == 0) {
+      const double a = rng.uniform(-3.2, 3.2), range = rng.uniform(0.5, 12.0);
+      end = o + range * Eigen::Vector2d(std::cos(a), std::sin(a));
+    } else {
+      const Eigen::Vector2d seam = seams[static_cast<std::size_t>(rng.uniform(0, static_cast<double>(seams.size()))) % seams.size()];
+      const Eigen::Vector2d aim = seam + Eigen::Vector2d(rng.uniform(-0.003, 0.003), rng.uniform(-0.003, 0.003));
+      end = o + 12.0 * (aim - o).normalized();
+    }
+    const b2Body* ignore = k % 4 == 0 ? robots[static_cast<std::size_t>(k / 4) % 3] : nullptr;
+    const auto expected = cast_ray_closest(world, o, end, ignore);
+    const auto got = rays.closest(o, end, ignore);
+    ASSERT_EQ(expected.has_value(), got.has_value()) << k;
+    if (!expected) continue;
+    ++hits;
+    robot_hits += expected->fixture->GetBody()->GetType() != b2_staticBody;
+    disc_hits += k % 2 == 1 && expected->fixture->GetType() == b2Shape::e_circle;
+    ASSERT_EQ(expected->distance_m, got->distance_m) << k;
+    ASSERT_EQ(expected->fixture, got->fixture) << k;
+  }
+  EXPECT_GT(hits, 20000);
+  EXPECT_GT(robot_hits, 10);
+  EXPECT_GT(disc_hits, 1000);  // the aimed rays do meet the joints
+}
+
 }  // namespace
 }  // namespace cmcl::world

@@ -2,7 +2,9 @@
 
 #include "cmcl/world/geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace cmcl::world {
 namespace {
@@ -157,6 +159,87 @@ std::optional<RayHit> cast_ray_closest(const b2World& world, const Eigen::Vector
   if (!callback.fixture_) return std::nullopt;
   const double fraction = callback.fraction_;
   return RayHit{from_m + fraction * (to_m - from_m), fraction * (to_m - from_m).norm(), callback.fixture_};
+}
+
+RayCaster::RayCaster(b2World& world) : world_(&world) {
+  for (b2Body* body = world.GetBodyList(); body != nullptr; body = body->GetNext()) {
+    if (body->GetType() != b2_staticBody) continue;
+    for (b2Fixture* f = body->GetFixtureList(); f != nullptr; f = f->GetNext()) {
+      if (f->IsSensor()) continue;
+      for (int child = 0; child < f->GetShape()->GetChildCount(); ++child) proxies_.push_back({f, child});
+    }
+  }
+  for (Proxy& p : proxies_) {
+    b2AABB box;
+    p.fixture->GetShape()->ComputeAABB(&box, p.fixture->GetBody()->GetTransform(), p.child);
+    statics_.CreateProxy(box, &p);
+  }
+  statics_.RebuildBottomUp();
+}
+
+namespace {
+
+/// Hit fractions closer than this to the least one make a ray ambiguous (fractions of a 12 m
+/// ray; a float ULP of 1 is 6e-8): relative and absolute parts.
+constexpr float kTieRelative = 1e-5f, kTieAbsolute = 1e-6f;
+
+float tie_bound(float fraction) { return fraction + kTieRelative * fraction + kTieAbsolute; }
+
+/// Every shape one ray hits, each tried over the whole ray, and the two least fractions.
+struct RayCandidates {
+  b2RayCastInput input;
+  b2Fixture* closest = nullptr;
+  float first = std::numeric_limits<float>::infinity();
+  float second = std::numeric_limits<float>::infinity();
+
+  void test(b2Fixture* fixture, int child) {
+    b2RayCastOutput out;
+    if (!fixture->RayCast(&out, input, child)) return;
+    if (out.fraction < first) {
+      second = first;
+      first = out.fraction;
+      closest = fixture;
+    } else if (out.fraction < second) {
+      second = out.fraction;
+    }
+  }
+  /// Where the tree walk may stop: shapes beyond it can be neither the closest nor a tie.
+  float clip() const { return closest ? std::min(input.maxFraction, tie_bound(first)) : input.maxFraction; }
+  bool tied() const { return closest && second <= tie_bound(first); }
+};
+
+/// The tree walk's callback over the static proxies.
+struct StaticVisitor {
+  const b2DynamicTree& tree;
+  const b2Body* ignore;
+  RayCandidates& ray;
+
+  float RayCastCallback(const b2RayCastInput&, int32 id) const {
+    const auto* p = static_cast<const RayCaster::Proxy*>(tree.GetUserData(id));
+    if (p->fixture->GetBody() != ignore) ray.test(p->fixture, p->child);
+    return ray.clip();  // positive: the walk skips boxes beyond it
+  }
+};
+
+}  // namespace
+
+std::optional<RayHit> RayCaster::closest(const Eigen::Vector2d& from_m, const Eigen::Vector2d& to_m, const b2Body* ignore) const {
+  RayCandidates ray{{to_b2(from_m), to_b2(to_m), 1.0f}};
+  const StaticVisitor visitor{statics_, ignore, ray};
+  statics_.RayCast(&visitor, ray.input);
+  for (b2Body* body = world_->GetBodyList(); body != nullptr; body = body->GetNext()) {
+    if (body->GetType() == b2_staticBody || body == ignore) continue;
+    for (b2Fixture* f = body->GetFixtureList(); f != nullptr; f = f->GetNext()) {
+      if (f->IsSensor()) continue;
+      for (int child = 0; child < f->GetShape()->GetChildCount(); ++child) ray.test(f, child);
+    }
+  }
+  // Two shapes hit within a few ULPs of each other: which one b2World::RayCast reports depends
+  // on the order its tree tries them in (each hit clips the ray), so ask it.
+  if (ray.tied()) return cast_ray_closest(*world_, from_m, to_m, ignore);
+  if (ray.closest == nullptr) return std::nullopt;
+  const double fraction = ray.first;
+  return RayHit{from_m + fraction * (to_m - from_m), fraction * (to_m - from_m).norm(), ray.closest};
 }
 
 }  // namespace cmcl::world

@@ -5,6 +5,7 @@
 #include "cmcl/localization/pose.hpp"
 #include "cmcl/localization/random.hpp"
 #include "cmcl/robots/sensors_config.hpp"
+#include "cmcl/world/box2d_geometry.hpp"
 
 #include <box2d/box2d.h>
 
@@ -23,11 +24,11 @@ RangeBearing relative_range_bearing(const localization::Pose2& map_T_observer, c
 
 /// Is the target's centre inside the field of view, within range, and in line of sight (the ray
 /// between the two centres reaches the target's body before anything else)?
-bool can_see(const b2World& world, const b2Body* observer, const b2Body* target, const localization::Pose2& map_T_observer,
+bool can_see(const world::RayCaster& rays, const b2Body* observer, const b2Body* target, const localization::Pose2& map_T_observer,
              const localization::Pose2& map_T_target, const CameraConfig& config);
 
 /// A noisy detection when the target can be seen, else nothing (no random numbers drawn then).
-std::optional<RangeBearing> detect(const b2World& world, const b2Body* observer, const b2Body* target,
+std::optional<RangeBearing> detect(const world::RayCaster& rays, const b2Body* observer, const b2Body* target,
                                    const localization::Pose2& map_T_observer, const localization::Pose2& map_T_target,
                                    const CameraConfig& config, localization::Rng& rng);
 

@@ -4,6 +4,7 @@
 #include "cmcl/localization/pose.hpp"
 #include "cmcl/localization/random.hpp"
 #include "cmcl/robots/sensors_config.hpp"
+#include "cmcl/world/box2d_geometry.hpp"
 
 #include <box2d/box2d.h>
 
@@ -33,7 +34,7 @@ bool in_sector(const AngleSector& sector, double angle_rad);
 /// other robots are seen. Hits get Gaussian range noise (sigma noise_m + noise_rel * range,
 /// clamped to [0, range_max]) from `rng`; the faults draw from `faults` only when one has a
 /// probability above 0, so the noise of the other beams stays as without them.
-Scan simulate_scan(const b2World& world, const b2Body* own_body, const localization::Pose2& map_T_robot, const LidarConfig& config,
+Scan simulate_scan(const world::RayCaster& rays, const b2Body* own_body, const localization::Pose2& map_T_robot, const LidarConfig& config,
                    localization::Rng& rng, localization::Rng& faults);
 
 }  // namespace cmcl::robots

@@ -8,6 +8,7 @@
 #include "cmcl/scenarios/scenario.hpp"
 #include "cmcl/sim/events.hpp"
 #include "cmcl/sim/walker_route.hpp"
+#include "cmcl/world/box2d_geometry.hpp"
 #include "cmcl/world/map.hpp"
 #include "cmcl/world/planner.hpp"
 
@@ -100,6 +101,7 @@ class Simulation {
 
   const SimWorld& world_;
   std::unique_ptr<b2World> physics_;
+  std::unique_ptr<world::RayCaster> rays_;  ///< the LiDARs and cameras cast through it
   std::vector<RobotState> robots_;
   std::vector<b2Body*> walkers_;    ///< kinematic discs, driven along SimWorld::walker_routes
   std::vector<double> walker_s_m_;  ///< each walker's arc length along its loop

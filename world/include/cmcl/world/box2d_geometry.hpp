@@ -6,6 +6,7 @@
 #include <box2d/box2d.h>
 
 #include <optional>
+#include <vector>
 
 namespace cmcl::world {
 
@@ -39,5 +40,34 @@ struct RayHit {
 /// Closest hit of the ray from `from_m` to `to_m`, skipping fixtures of `ignore` (may be null).
 std::optional<RayHit> cast_ray_closest(const b2World& world, const Eigen::Vector2d& from_m, const Eigen::Vector2d& to_m,
                                        const b2Body* ignore = nullptr);
+
+/// The same closest-hit ray casts, faster, for a world whose static fixtures never change: the
+/// statics in a tree of their own, built once and rebuilt bottom-up (tighter than the tree Box2D
+/// grows while fixtures are added, and without the moving proxies), the moving bodies tested one
+/// by one (a handful of robots and walkers). Every shape the ray meets is tried over the whole
+/// ray, so its fraction does not depend on the order of the walk. Where two shapes are hit within
+/// a few ULPs of each other (a wall's box and the disc at its joint), b2World::RayCast's answer
+/// depends on its tree's order, so the cast is handed to cast_ray_closest: the result is always
+/// cast_ray_closest's, to the bit and the fixture (docs/models.md, "LiDAR").
+class RayCaster {
+ public:
+  /// Indexes the fixtures of the world's static bodies as they are now; the world must outlive it.
+  explicit RayCaster(b2World& world);
+  RayCaster(const RayCaster&) = delete;
+  RayCaster& operator=(const RayCaster&) = delete;
+
+  std::optional<RayHit> closest(const Eigen::Vector2d& from_m, const Eigen::Vector2d& to_m, const b2Body* ignore = nullptr) const;
+
+  /// A static fixture's child shape, the user data of a tree proxy.
+  struct Proxy {
+    b2Fixture* fixture;
+    int child;
+  };
+
+ private:
+  b2World* world_;
+  b2DynamicTree statics_;
+  std::vector<Proxy> proxies_;  ///< the tree's user data points here
+};
 
 }  // namespace cmcl::world
