@@ -1,6 +1,7 @@
 // Particle filter benchmarks (docs/benchmarks.md): correction with 10000 particles and 667 beams,
 // prediction and resampling of 10000 particles, on Env2's distance field.
 
+#include "cmcl/localization/float_sincos.hpp"
 #include "cmcl/localization/particle_filter.hpp"
 #include "cmcl/robots/lidar.hpp"
 #include "cmcl/sim/localization_runner.hpp"
@@ -88,6 +89,27 @@ void BM_CorrectionRealScan_10000x667(benchmark::State& state) {
   state.counters["beams"] = static_cast<double>(ends.size());
 }
 BENCHMARK(BM_CorrectionRealScan_10000x667)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+/// The headings' float cosines and sines of 10000 particles, as a correction needs them: arg 0,
+/// std::cos and std::sin one particle at a time; arg 1, float_cos_sin (the same bits).
+void BM_HeadingCosSin_10000(benchmark::State& state) {
+  auto filter = make_filter(1);
+  const auto& theta = filter.particles().theta;
+  std::vector<float> c(theta.size()), s(theta.size());
+  for (auto _ : state) {
+    if (state.range(0) == 0) {
+      for (std::size_t i = 0; i < theta.size(); ++i) {
+        c[i] = static_cast<float>(std::cos(theta[i]));
+        s[i] = static_cast<float>(std::sin(theta[i]));
+      }
+    } else {
+      localization::float_cos_sin(theta.data(), theta.size(), c.data(), s.data());
+    }
+    benchmark::DoNotOptimize(c.data());
+    benchmark::DoNotOptimize(s.data());
+  }
+}
+BENCHMARK(BM_HeadingCosSin_10000)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_CorrectStep_10000x667(benchmark::State& state) {
   auto filter = make_filter(static_cast<int>(state.range(0)));

@@ -1,6 +1,9 @@
 #include "cmcl/localization/beam_end_model.hpp"
 
+#include "cmcl/localization/float_sincos.hpp"
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -61,11 +64,17 @@ void BeamEndModel::weigh(ParticleSet& particles, const Endpoints& endpoints, std
   const auto beams = static_cast<double>(endpoints.size());
   const double scale =
       config_.z_rand == 0.0 ? -kSquaredDistanceUnit_m2 / (2.0 * config_.sigma_m * config_.sigma_m * beams) : -kLogUnit / beams;
-  for (std::size_t i = begin; i < end; ++i) {
-    const float c = static_cast<float>(std::cos(particles.theta[i])), s = static_cast<float>(std::sin(particles.theta[i]));
-    const auto px = static_cast<float>((particles.x[i] - g.origin_m.x()) / g.resolution_m);
-    const auto py = static_cast<float>((particles.y[i] - g.origin_m.y()) / g.resolution_m);
-    particles.weight[i] *= std::exp(scale * static_cast<double>(sum_(in, px, py, c * inv_res, s * inv_res)));
+  constexpr std::size_t kBlock = 256;
+  std::array<float, kBlock> cos_theta, sin_theta;
+  for (std::size_t block = begin; block < end; block += kBlock) {
+    const std::size_t n = std::min(kBlock, end - block);
+    float_cos_sin(particles.theta.data() + block, n, cos_theta.data(), sin_theta.data());
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::size_t i = block + j;
+      const auto px = static_cast<float>((particles.x[i] - g.origin_m.x()) / g.resolution_m);
+      const auto py = static_cast<float>((particles.y[i] - g.origin_m.y()) / g.resolution_m);
+      particles.weight[i] *= std::exp(scale * static_cast<double>(sum_(in, px, py, cos_theta[j] * inv_res, sin_theta[j] * inv_res)));
+    }
   }
 }
 

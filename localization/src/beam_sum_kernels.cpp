@@ -39,13 +39,14 @@ std::uint32_t sum_portable(const BeamSumInput& in, float px, float py, float cr,
 #ifdef CMCL_X86_KERNELS
 // The vector versions gather 32-bit words at byte offset 2 * index (scale 2) and keep the low
 // 16 bits (x86 is little-endian): the field's padding cell makes the last word readable. Lanes
-// off the map are not loaded and count `off_map`. max_ps(v, lo) returns lo for a NaN v, as
-// clamp_cells does.
+// off the map are not loaded and count `off_map`. They need no clamp: cvttps of a NaN or of a
+// value beyond the int range gives 0x80000000, so every coordinate below -kShift or from the
+// field's size up lands outside the bounds, as its clamped value does; coordinates within
+// [-kShift, size] are not changed by the clamp.
 
 __attribute__((target("avx2"))) std::uint32_t sum_avx2(const BeamSumInput& in, float px, float py, float cr, float sr) {
   const __m256 vpx = _mm256_set1_ps(px), vpy = _mm256_set1_ps(py), vcr = _mm256_set1_ps(cr), vsr = _mm256_set1_ps(sr);
-  const __m256 lo = _mm256_set1_ps(-kShift), shift = _mm256_set1_ps(kShift);
-  const __m256 max_col = _mm256_set1_ps(static_cast<float>(in.width)), max_row = _mm256_set1_ps(static_cast<float>(in.height));
+  const __m256 shift = _mm256_set1_ps(kShift);
   const __m256i vw = _mm256_set1_epi32(in.width), vh = _mm256_set1_epi32(in.height), ishift = _mm256_set1_epi32(static_cast<int>(kShift));
   const __m256i minus_one = _mm256_set1_epi32(-1), low16 = _mm256_set1_epi32(0xFFFF), off = _mm256_set1_epi32(static_cast<int>(in.off_map));
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
@@ -54,10 +55,8 @@ __attribute__((target("avx2"))) std::uint32_t sum_avx2(const BeamSumInput& in, f
   for (std::size_t b = 0; b < in.beams; b += 8) {
     const __m256i used = _mm256_cmpgt_epi32(_mm256_set1_epi32(static_cast<int>(std::min<std::size_t>(8, in.beams - b))), lane);
     const __m256 x = _mm256_maskload_ps(in.ex + b, used), y = _mm256_maskload_ps(in.ey + b, used);
-    const __m256 gx =
-        _mm256_min_ps(_mm256_max_ps(_mm256_sub_ps(_mm256_add_ps(vpx, _mm256_mul_ps(vcr, x)), _mm256_mul_ps(vsr, y)), lo), max_col);
-    const __m256 gy =
-        _mm256_min_ps(_mm256_max_ps(_mm256_add_ps(_mm256_add_ps(vpy, _mm256_mul_ps(vsr, x)), _mm256_mul_ps(vcr, y)), lo), max_row);
+    const __m256 gx = _mm256_sub_ps(_mm256_add_ps(vpx, _mm256_mul_ps(vcr, x)), _mm256_mul_ps(vsr, y));
+    const __m256 gy = _mm256_add_ps(_mm256_add_ps(vpy, _mm256_mul_ps(vsr, x)), _mm256_mul_ps(vcr, y));
     const __m256i col = _mm256_sub_epi32(_mm256_cvttps_epi32(_mm256_add_ps(gx, shift)), ishift);
     const __m256i row = _mm256_sub_epi32(_mm256_cvttps_epi32(_mm256_add_ps(gy, shift)), ishift);
     // 0 <= col < width and 0 <= row < height, as signed comparisons (AVX2 has no unsigned ones).
@@ -75,27 +74,39 @@ __attribute__((target("avx2"))) std::uint32_t sum_avx2(const BeamSumInput& in, f
   return sum;
 }
 
+/// The constants of one particle's AVX-512 sum.
+struct Avx512Particle {
+  __m512 px, py, cr, sr, shift;
+  __m512i width, height, ishift, low16, off;
+};
+
+/// The field's values at 16 end points: `off_map` for those off the map (it is the gather's
+/// source), 0 for lanes not used.
+__attribute__((target("avx512f"))) inline __m512i end_values(const Avx512Particle& p, const std::uint16_t* field, __m512 x, __m512 y,
+                                                             __mmask16 used) {
+  const __m512 gx = _mm512_sub_ps(_mm512_add_ps(p.px, _mm512_mul_ps(p.cr, x)), _mm512_mul_ps(p.sr, y));
+  const __m512 gy = _mm512_add_ps(_mm512_add_ps(p.py, _mm512_mul_ps(p.sr, x)), _mm512_mul_ps(p.cr, y));
+  const __m512i col = _mm512_sub_epi32(_mm512_cvttps_epi32(_mm512_add_ps(gx, p.shift)), p.ishift);
+  const __m512i row = _mm512_sub_epi32(_mm512_cvttps_epi32(_mm512_add_ps(gy, p.shift)), p.ishift);
+  const __mmask16 inside = _mm512_cmplt_epu32_mask(col, p.width) & _mm512_cmplt_epu32_mask(row, p.height) & used;
+  const __m512i index = _mm512_add_epi32(_mm512_mullo_epi32(row, p.width), col);
+  return _mm512_and_si512(_mm512_mask_i32gather_epi32(_mm512_maskz_mov_epi32(used, p.off), inside, index, field, 2), p.low16);
+}
+
 __attribute__((target("avx512f"))) std::uint32_t sum_avx512(const BeamSumInput& in, float px, float py, float cr, float sr) {
-  const __m512 vpx = _mm512_set1_ps(px), vpy = _mm512_set1_ps(py), vcr = _mm512_set1_ps(cr), vsr = _mm512_set1_ps(sr);
-  const __m512 lo = _mm512_set1_ps(-kShift), shift = _mm512_set1_ps(kShift);
-  const __m512 max_col = _mm512_set1_ps(static_cast<float>(in.width)), max_row = _mm512_set1_ps(static_cast<float>(in.height));
-  const __m512i vw = _mm512_set1_epi32(in.width), vh = _mm512_set1_epi32(in.height), ishift = _mm512_set1_epi32(static_cast<int>(kShift));
-  const __m512i low16 = _mm512_set1_epi32(0xFFFF), off = _mm512_set1_epi32(static_cast<int>(in.off_map));
+  const Avx512Particle p{_mm512_set1_ps(px),           _mm512_set1_ps(py),
+                         _mm512_set1_ps(cr),           _mm512_set1_ps(sr),
+                         _mm512_set1_ps(kShift),       _mm512_set1_epi32(in.width),
+                         _mm512_set1_epi32(in.height), _mm512_set1_epi32(static_cast<int>(kShift)),
+                         _mm512_set1_epi32(0xFFFF),    _mm512_set1_epi32(static_cast<int>(in.off_map))};
   __m512i acc = _mm512_setzero_si512();
-  for (std::size_t b = 0; b < in.beams; b += 16) {
-    const auto used = static_cast<__mmask16>((1u << std::min<std::size_t>(16, in.beams - b)) - 1u);
-    const __m512 x = _mm512_maskz_loadu_ps(used, in.ex + b), y = _mm512_maskz_loadu_ps(used, in.ey + b);
-    const __m512 gx =
-        _mm512_min_ps(_mm512_max_ps(_mm512_sub_ps(_mm512_add_ps(vpx, _mm512_mul_ps(vcr, x)), _mm512_mul_ps(vsr, y)), lo), max_col);
-    const __m512 gy =
-        _mm512_min_ps(_mm512_max_ps(_mm512_add_ps(_mm512_add_ps(vpy, _mm512_mul_ps(vsr, x)), _mm512_mul_ps(vcr, y)), lo), max_row);
-    const __m512i col = _mm512_sub_epi32(_mm512_cvttps_epi32(_mm512_add_ps(gx, shift)), ishift);
-    const __m512i row = _mm512_sub_epi32(_mm512_cvttps_epi32(_mm512_add_ps(gy, shift)), ishift);
-    const __mmask16 inside = _mm512_cmplt_epu32_mask(col, vw) & _mm512_cmplt_epu32_mask(row, vh) & used;
-    const __m512i index = _mm512_add_epi32(_mm512_mullo_epi32(row, vw), col);
-    const __m512i value = _mm512_and_si512(_mm512_mask_i32gather_epi32(_mm512_setzero_si512(), inside, index, in.field, 2), low16);
-    acc = _mm512_add_epi32(acc, value);
-    acc = _mm512_mask_add_epi32(acc, static_cast<__mmask16>(used & ~inside), acc, off);
+  std::size_t b = 0;
+  for (; b + 16 <= in.beams; b += 16)
+    acc = _mm512_add_epi32(acc, end_values(p, in.field, _mm512_loadu_ps(in.ex + b), _mm512_loadu_ps(in.ey + b), 0xFFFF));
+  if (b < in.beams) {
+    const auto used = static_cast<__mmask16>((1u << (in.beams - b)) - 1u);
+    acc = _mm512_add_epi32(acc,
+                           end_values(p, in.field, _mm512_maskz_loadu_ps(used, in.ex + b), _mm512_maskz_loadu_ps(used, in.ey + b), used));
   }
   alignas(64) std::uint32_t lanes[16];
   _mm512_store_si512(lanes, acc);

@@ -20,7 +20,7 @@ struct BeamSumInput {
   const std::uint16_t* field = nullptr;
   int width = 0;
   int height = 0;
-  std::uint32_t off_map = 0;  ///< counted for an end point off the map
+  std::uint32_t off_map = 0;  ///< counted for an end point off the map; 16 bits, as the field's values
 };
 
 /// Sum for a particle at (px, py) cells with heading cos and sin divided by the resolution
