@@ -1,8 +1,12 @@
 #include "cmcl/localization/exchange/fox.hpp"
 
+#include "cmcl/localization/vector_clones.hpp"
+
 #include <algorithm>
 #include <array>
-#include <numeric>
+#include <bit>
+#include <cstdint>
+#include <limits>
 
 namespace cmcl::localization {
 namespace {
@@ -14,36 +18,84 @@ struct Node {
   double gain = 0.0;
   int axis = -1;
   double at = 0.0;
+  std::size_t left_count = 0;  ///< sorted values before the split (a capacity hint for the left child)
+};
+
+/// Buffers of find_split, kept across the nodes of one tree.
+struct SplitScratch {
+  std::vector<double> values, gains, counts;
 };
 
 double volume(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) { return (hi.x() - lo.x()) * (hi.y() - lo.y()); }
 
+/// gains[left] for left in [first, last], the split between the left-th and the next sorted
+/// value (see find_split), or -infinity between equal values. `counts[i]` = i as a double.
+CMCL_VECTOR_CLONES void split_gains(const double* values, const double* counts, std::size_t first, std::size_t last, double n, double v,
+                                    double lo, double hi, double base, double* gains) {
+  for (std::size_t left = first; left <= last; ++left) {
+    const double at = 0.5 * (values[left - 1] + values[left]);
+    const double vl = v * (at - lo) / (hi - lo), vr = v * (hi - at) / (hi - lo);
+    const double nl = counts[left], nr = n - counts[left];
+    const double gain = nl * nl / vl + nr * nr / vr - base;
+    gains[left] = values[left - 1] == values[left] ? -std::numeric_limits<double>::infinity() : gain;
+  }
+}
+
 /// Ram and Gray's L2 criterion: the risk of a leaf with n of N points in volume V is
-/// -n^2 / (N^2 V); a split gains n_L^2 / V_L + n_R^2 / V_R - n^2 / V (times 1 / N^2).
-void find_split(Node& node, std::span<const Eigen::Vector2d> points, int min_leaf) {
+/// -n^2 / (N^2 V); a split gains n_L^2 / V_L + n_R^2 / V_R - n^2 / V (times 1 / N^2). Splits lie
+/// between distinct values only; the first of equal best gains wins.
+void find_split(Node& node, std::span<const Eigen::Vector2d> points, int min_leaf, SplitScratch& scratch) {
   node.gain = 0.0;
   node.axis = -1;
   const std::size_t n = node.members[0].size();
   if (n < static_cast<std::size_t>(2 * min_leaf)) return;
   const double v = volume(node.lo, node.hi);
   const double base = static_cast<double>(n) * static_cast<double>(n) / v;
-  std::vector<double> values(n);
+  const auto first = static_cast<std::size_t>(min_leaf), last = n - static_cast<std::size_t>(min_leaf);
+  scratch.values.resize(n);
+  scratch.gains.resize(n);
+  while (scratch.counts.size() < n) scratch.counts.push_back(static_cast<double>(scratch.counts.size()));
   for (int axis = 0; axis < 2; ++axis) {
-    for (std::size_t i = 0; i < n; ++i) values[i] = points[node.members[static_cast<std::size_t>(axis)][i]][axis];
-    const double lo = node.lo[axis], hi = node.hi[axis];
-    for (std::size_t left = static_cast<std::size_t>(min_leaf); left + static_cast<std::size_t>(min_leaf) <= n; ++left) {
-      if (values[left - 1] == values[left]) continue;  // split between distinct values only
-      const double at = 0.5 * (values[left - 1] + values[left]);
-      const double vl = v * (at - lo) / (hi - lo), vr = v * (hi - at) / (hi - lo);
-      const double nl = static_cast<double>(left), nr = static_cast<double>(n - left);
-      const double gain = nl * nl / vl + nr * nr / vr - base;
-      if (gain > node.gain) {
-        node.gain = gain;
+    for (std::size_t i = 0; i < n; ++i) scratch.values[i] = points[node.members[static_cast<std::size_t>(axis)][i]][axis];
+    split_gains(scratch.values.data(), scratch.counts.data(), first, last, static_cast<double>(n), v, node.lo[axis], node.hi[axis], base,
+                scratch.gains.data());
+    for (std::size_t left = first; left <= last; ++left) {
+      if (scratch.gains[left] > node.gain) {
+        node.gain = scratch.gains[left];
         node.axis = axis;
-        node.at = at;
+        node.at = 0.5 * (scratch.values[left - 1] + scratch.values[left]);
+        node.left_count = left;
       }
     }
   }
+}
+
+/// The indices of `points` ordered by their `axis` coordinate, equal values by index (what a
+/// stable sort of 0 .. n-1 gives): a stable radix sort of the doubles' bits, mapped so that
+/// unsigned order is numeric order (-0 taken as +0; digits all points share are skipped).
+std::vector<std::size_t> order_along(std::span<const Eigen::Vector2d> points, int axis) {
+  const std::size_t n = points.size();
+  std::vector<std::uint64_t> keys(n), keys_next(n);
+  std::vector<std::size_t> order(n), order_next(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto bits = std::bit_cast<std::uint64_t>(points[i][axis] + 0.0);
+    keys[i] = bits >> 63 ? ~bits : bits | (std::uint64_t{1} << 63);
+    order[i] = i;
+  }
+  for (int shift = 0; shift < 64; shift += 8) {
+    std::array<std::size_t, 257> start{};
+    for (const std::uint64_t k : keys) ++start[((k >> shift) & 0xFF) + 1];
+    if (std::find(start.begin(), start.end(), n) != start.end()) continue;  // one digit for all
+    for (std::size_t d = 1; d < start.size(); ++d) start[d] += start[d - 1];
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t to = start[(keys[i] >> shift) & 0xFF]++;
+      keys_next[to] = keys[i];
+      order_next[to] = order[i];
+    }
+    keys.swap(keys_next);
+    order.swap(order_next);
+  }
+  return order;
 }
 
 }  // namespace
@@ -66,13 +118,9 @@ DetPayload build_density_tree(std::span<const Eigen::Vector2d> points, int max_l
       root.hi[axis] = c + 0.5 * kMinExtent_m;
     }
   }
-  for (int axis = 0; axis < 2; ++axis) {
-    auto& order = root.members[static_cast<std::size_t>(axis)];
-    order.resize(points.size());
-    std::iota(order.begin(), order.end(), std::size_t{0});
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return points[a][axis] < points[b][axis]; });
-  }
-  find_split(root, points, std::max(min_leaf, 1));
+  for (int axis = 0; axis < 2; ++axis) root.members[static_cast<std::size_t>(axis)] = order_along(points, axis);
+  SplitScratch scratch;
+  find_split(root, points, std::max(min_leaf, 1), scratch);
 
   // Best-first growth: always split the leaf whose split gains most (ties: the older leaf).
   std::vector<Node> leaves{std::move(root)};
@@ -90,10 +138,12 @@ DetPayload build_density_tree(std::span<const Eigen::Vector2d> points, int max_l
     right.lo[parent.axis] = parent.at;
     // Partitioning each sorted list keeps both children's lists sorted.
     for (std::size_t axis = 0; axis < 2; ++axis) {
+      left.members[axis].reserve(parent.left_count);
+      right.members[axis].reserve(parent.members[axis].size() - parent.left_count);
       for (std::size_t m : parent.members[axis]) (points[m][parent.axis] < parent.at ? left : right).members[axis].push_back(m);
     }
-    find_split(left, points, std::max(min_leaf, 1));
-    find_split(right, points, std::max(min_leaf, 1));
+    find_split(left, points, std::max(min_leaf, 1), scratch);
+    find_split(right, points, std::max(min_leaf, 1), scratch);
     leaves[best] = std::move(left);
     leaves.insert(leaves.begin() + static_cast<std::ptrdiff_t>(best) + 1, std::move(right));
   }
