@@ -28,10 +28,11 @@ constexpr std::array<double, 6> kCos{4.16666666666666019037e-02,  -1.38888888888
 constexpr double kRelativeBound = 0x1p-46, kAbsoluteBound = 0x1p-80;
 constexpr double kLargestReduced = 8.0;
 
-/// Whether every double within the bound of v rounds to the float f = float(v).
-inline bool surely_rounds_to(double v, float f) {
+/// 1 if every double within the bound of v rounds to the float f = float(v), else 0 (an integer,
+/// so that the loop combines the tests without a branch).
+inline std::uint32_t surely_rounds_to(double v, float f) {
   const double bound = std::abs(v) * kRelativeBound + kAbsoluteBound;
-  return (static_cast<float>(v - bound) == f) & (static_cast<float>(v + bound) == f);
+  return static_cast<std::uint32_t>(static_cast<float>(v - bound) == f) & static_cast<std::uint32_t>(static_cast<float>(v + bound) == f);
 }
 
 CMCL_VECTOR_CLONES void approximate(const double* theta, std::size_t n, float* cos_out, float* sin_out, std::uint32_t* sure_out) {
@@ -48,12 +49,14 @@ CMCL_VECTOR_CLONES void approximate(const double* theta, std::size_t n, float* c
     const double quadrant = k_mod_4 < 0.0 ? k_mod_4 + 4.0 : k_mod_4;
     const bool odd = (quadrant == 1.0) | (quadrant == 3.0);
     const double c = odd ? sin_r : cos_r, s = odd ? cos_r : sin_r;
-    const double cos_t = (quadrant == 1.0) | (quadrant == 2.0) ? -c : c, sin_t = quadrant >= 2.0 ? -s : s;
+    const bool negate_cos = (quadrant == 1.0) | (quadrant == 2.0), negate_sin = quadrant >= 2.0;
+    const double cos_t = negate_cos ? -c : c, sin_t = negate_sin ? -s : s;
     const auto cos_f = static_cast<float>(cos_t), sin_f = static_cast<float>(sin_t);
     cos_out[i] = cos_f;
     sin_out[i] = sin_f;
     // False for NaN too.
-    sure_out[i] = (std::abs(t) <= kLargestReduced) & surely_rounds_to(cos_t, cos_f) & surely_rounds_to(sin_t, sin_f);
+    sure_out[i] =
+        static_cast<std::uint32_t>(std::abs(t) <= kLargestReduced) & surely_rounds_to(cos_t, cos_f) & surely_rounds_to(sin_t, sin_f);
   }
 }
 
