@@ -129,6 +129,100 @@ TEST(Exchange, DensityTreeIsANormalisedPartition) {
   EXPECT_EQ(tree_density(tree, {100.0, 0.0}), 0.0);
 }
 
+/// The density tree as the method states it, in the plainest form: each axis's order by a stable
+/// sort, every split between distinct values scored one by one, best-first growth.
+DetPayload plain_density_tree(const std::vector<Eigen::Vector2d>& pts, int max_leaves, int min_leaf) {
+  struct Leaf {
+    Eigen::Vector2d lo, hi;
+    std::vector<std::size_t> members;
+    double gain = 0.0, at = 0.0;
+    int axis = -1;
+  };
+  const auto score = [&](Leaf& leaf) {
+    leaf.gain = 0.0, leaf.axis = -1;
+    const std::size_t n = leaf.members.size();
+    if (n < static_cast<std::size_t>(2 * min_leaf)) return;
+    const double v = (leaf.hi.x() - leaf.lo.x()) * (leaf.hi.y() - leaf.lo.y());
+    for (int axis = 0; axis < 2; ++axis) {
+      std::vector<std::size_t> order = leaf.members;
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return pts[a][axis] < pts[b][axis]; });
+      for (std::size_t left = static_cast<std::size_t>(min_leaf); left + static_cast<std::size_t>(min_leaf) <= n; ++left) {
+        const double a = pts[order[left - 1]][axis], b = pts[order[left]][axis];
+        if (a == b) continue;
+        const double at = 0.5 * (a + b), lo = leaf.lo[axis], hi = leaf.hi[axis];
+        const double vl = v * (at - lo) / (hi - lo), vr = v * (hi - at) / (hi - lo);
+        const double nl = static_cast<double>(left), nr = static_cast<double>(n - left);
+        const double gain = nl * nl / vl + nr * nr / vr - static_cast<double>(n) * static_cast<double>(n) / v;
+        if (gain > leaf.gain) leaf.gain = gain, leaf.axis = axis, leaf.at = at;
+      }
+    }
+  };
+  Leaf root{pts[0], pts[0], {}};
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    root.lo = root.lo.cwiseMin(pts[i]), root.hi = root.hi.cwiseMax(pts[i]);
+    root.members.push_back(i);
+  }
+  for (int axis = 0; axis < 2; ++axis) {
+    if (root.hi[axis] - root.lo[axis] < 1e-3) {
+      const double c = 0.5 * (root.hi[axis] + root.lo[axis]);
+      root.lo[axis] = c - 0.5e-3, root.hi[axis] = c + 0.5e-3;
+    }
+  }
+  score(root);
+  std::vector<Leaf> leaves{root};
+  while (static_cast<int>(leaves.size()) < max_leaves) {
+    std::size_t best = leaves.size();
+    for (std::size_t i = 0; i < leaves.size(); ++i)
+      if (leaves[i].axis >= 0 && (best == leaves.size() || leaves[i].gain > leaves[best].gain)) best = i;
+    if (best == leaves.size()) break;
+    const Leaf parent = leaves[best];
+    Leaf left{parent.lo, parent.hi, {}}, right{parent.lo, parent.hi, {}};
+    left.hi[parent.axis] = right.lo[parent.axis] = parent.at;
+    for (std::size_t m : parent.members) (pts[m][parent.axis] < parent.at ? left : right).members.push_back(m);
+    score(left);
+    score(right);
+    leaves[best] = left;
+    leaves.insert(leaves.begin() + static_cast<std::ptrdiff_t>(best) + 1, right);
+  }
+  DetPayload out;
+  for (const Leaf& l : leaves) {
+    const double v = (l.hi.x() - l.lo.x()) * (l.hi.y() - l.lo.y());
+    out.leaves.push_back({l.lo.cast<float>(), l.hi.cast<float>(),
+                          static_cast<float>(static_cast<double>(l.members.size()) / (static_cast<double>(pts.size()) * v))});
+  }
+  return out;
+}
+
+TEST(Exchange, DensityTreeEqualsThePlainAlgorithm) {
+  // Negative coordinates, zeros of both signs, values repeated by rounding to 1 cm and by
+  // resampling: the tree's sort and vectorised split scan must give the plain version's leaves.
+  Rng rng(17);
+  for (int trial = 0; trial < 6; ++trial) {
+    std::vector<Eigen::Vector2d> pts;
+    const int n = 300 + 700 * trial;
+    for (int i = 0; i < n; ++i) {
+      Eigen::Vector2d p =
+          i % 3 ? Eigen::Vector2d(rng.normal(-2.0, 1.0), rng.normal(0.0, 0.5)) : Eigen::Vector2d(rng.uniform(-1, 4), rng.uniform(-3, 0));
+      if (trial % 2) p = (100.0 * p).array().round() / 100.0;
+      if (i % 50 == 0) p.x() = i % 100 ? 0.0 : -0.0;
+      pts.push_back(p);
+    }
+    if (trial >= 4) {
+      const auto source = pts;
+      for (auto& p : pts) p = source[rng.uniform_index(source.size() / 4)];
+    }
+    for (const int leaves : {5, 20, 64}) {
+      const DetPayload expected = plain_density_tree(pts, leaves, 20), got = build_density_tree(pts, leaves, 20);
+      ASSERT_EQ(got.leaves.size(), expected.leaves.size()) << trial << " " << leaves;
+      for (std::size_t i = 0; i < got.leaves.size(); ++i) {
+        EXPECT_EQ(got.leaves[i].min_m, expected.leaves[i].min_m);
+        EXPECT_EQ(got.leaves[i].max_m, expected.leaves[i].max_m);
+        EXPECT_EQ(got.leaves[i].density, expected.leaves[i].density);
+      }
+    }
+  }
+}
+
 TEST(Exchange, FuseReweightsResamplesAndReciprocalSamples) {
   const ParticleSet a = observer_set(4000, 12);
   const ExchangeConfig config;
