@@ -125,11 +125,8 @@ void fuse_belief(const ExchangeMessage& message, ParticleFilter& receiver, const
     const auto p = sample_proposal(message, config, rng);
     if (!p) break;
     const double theta = rng.uniform(-std::numbers::pi, std::numbers::pi);
-    if (!message.reply) {
-      particles.set(i, {p->x(), p->y(), theta});
-      continue;
-    }
-    particles.set(i, {p->x() - r * std::cos(theta + phi), p->y() - r * std::sin(theta + phi), theta});
+    const Eigen::Vector2d at = message.reply ? Eigen::Vector2d(p->x() - r * std::cos(theta + phi), p->y() - r * std::sin(theta + phi)) : *p;
+    particles.set(i, {at.x(), at.y(), theta});
   }
 }
 
