@@ -9,6 +9,7 @@
 #include "particle_fixtures.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace cmcl::localization {
@@ -218,6 +219,108 @@ TEST(Exchange, DensityTreeEqualsThePlainAlgorithm) {
         EXPECT_EQ(got.leaves[i].min_m, expected.leaves[i].min_m);
         EXPECT_EQ(got.leaves[i].max_m, expected.leaves[i].max_m);
         EXPECT_EQ(got.leaves[i].density, expected.leaves[i].density);
+      }
+    }
+  }
+}
+
+/// k-means++ and Lloyd's iterations in their plainest form: point by point, sums in order.
+std::vector<Eigen::Vector2d> plain_kmeans_plus_plus(const std::vector<Eigen::Vector2d>& points, int k, Rng& rng) {
+  const std::size_t n = points.size();
+  std::vector<Eigen::Vector2d> centres{points[rng.uniform_index(n)]};
+  std::vector<double> d2(n, std::numeric_limits<double>::infinity());
+  while (static_cast<int>(centres.size()) < k) {
+    double total = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      d2[i] = std::min(d2[i], (points[i] - centres.back()).squaredNorm());
+      total += d2[i];
+    }
+    if (!(total > 0.0)) break;
+    double u = rng.uniform01() * total;
+    std::size_t pick = n - 1;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (u < d2[i]) {
+        pick = i;
+        break;
+      }
+      u -= d2[i];
+    }
+    centres.push_back(points[pick]);
+  }
+  return centres;
+}
+
+GaussianMixturePayload plain_kmeans(const std::vector<Eigen::Vector2d>& points, int k, int iterations, Rng& rng) {
+  std::vector<Eigen::Vector2d> centres = plain_kmeans_plus_plus(points, k, rng);
+  const std::size_t n = points.size(), kc = centres.size();
+  std::vector<std::size_t> label(n);
+  std::vector<Eigen::Vector2d> sum;
+  std::vector<std::size_t> count;
+  for (int it = 0; it <= iterations; ++it) {
+    for (std::size_t i = 0; i < n; ++i) {
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t c = 0; c < kc; ++c) {
+        const double d = (points[i] - centres[c]).squaredNorm();
+        if (d < best) best = d, label[i] = c;
+      }
+    }
+    sum.assign(kc, Eigen::Vector2d::Zero());
+    count.assign(kc, 0);
+    for (std::size_t i = 0; i < n; ++i) sum[label[i]] += points[i], ++count[label[i]];
+    for (std::size_t c = 0; c < kc; ++c)
+      if (count[c]) centres[c] = sum[c] / static_cast<double>(count[c]);
+  }
+  std::vector<Eigen::Matrix2d> covs(kc, Eigen::Matrix2d::Zero());
+  for (std::size_t i = 0; i < n; ++i) covs[label[i]] += (points[i] - centres[label[i]]) * (points[i] - centres[label[i]]).transpose();
+  GaussianMixturePayload out;
+  for (std::size_t c = 0; c < kc; ++c) {
+    if (count[c] == 0) continue;
+    const Eigen::Matrix2d cov = covs[c] / static_cast<double>(count[c]);
+    out.clusters.push_back({centres[c].cast<float>(),
+                            Eigen::Vector3f(static_cast<float>(cov(0, 0)), static_cast<float>(cov(0, 1)), static_cast<float>(cov(1, 1))),
+                            static_cast<float>(static_cast<double>(count[c]) / static_cast<double>(n))});
+  }
+  return out;
+}
+
+TEST(Exchange, KMeansEqualsThePlainAlgorithm) {
+  // Blobs, resampled copies side by side, 1 cm rounding, zeros of both signs, fewer distinct
+  // points than clusters; the draws' bound widened so that many are made point by point too.
+  Rng rng(23);
+  for (int trial = 0; trial < 8; ++trial) {
+    std::vector<Eigen::Vector2d> pts;
+    const int n = trial == 7 ? 40 : 500 + 1300 * trial;
+    for (int i = 0; i < n; ++i) {
+      const double mode = static_cast<double>(i % 5);
+      Eigen::Vector2d p(rng.normal(3.0 * mode - 6.0, 0.4), rng.normal(mode, 0.3));
+      if (trial % 2) p = (100.0 * p).array().round() / 100.0;
+      if (i % 60 == 0) p.x() = i % 120 ? 0.0 : -0.0;
+      pts.push_back(p);
+    }
+    if (trial >= 3) {  // copies side by side, as low-variance resampling leaves them
+      const auto source = pts;
+      std::size_t j = 0;
+      for (auto& p : pts) {
+        p = source[j];
+        j = (j + (rng.uniform01() < 0.3)) % (trial == 7 ? 5 : source.size());
+      }
+    }
+    for (const double scale : {1.0, 1e4, 1e6, 1e9}) {
+      for (const int k : {8, 64}) {
+        Rng a(100 + trial), b(100 + trial);
+        const auto expected = plain_kmeans_plus_plus(pts, k, a), got = kmeans_plus_plus(pts, k, b, scale);
+        ASSERT_EQ(got, expected) << trial << " " << scale << " " << k;
+        EXPECT_EQ(a(), b());  // the same draws
+      }
+    }
+    for (const int k : {8, 64}) {
+      Rng a(200 + trial), b(200 + trial);
+      const auto expected = plain_kmeans(pts, k, 5, a).clusters, got = kmeans_clusters(pts, k, 5, b).clusters;
+      ASSERT_EQ(got.size(), expected.size()) << trial << " " << k;
+      for (std::size_t c = 0; c < got.size(); ++c) {
+        EXPECT_EQ(got[c].mean_m, expected[c].mean_m);
+        EXPECT_EQ(got[c].covariance_m2, expected[c].covariance_m2);
+        EXPECT_EQ(got[c].weight, expected[c].weight);
       }
     }
   }

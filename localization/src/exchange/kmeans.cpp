@@ -5,37 +5,170 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
 
 namespace cmcl::localization {
 namespace {
 
+/// The points as runs of bitwise-equal neighbours: a resampled set holds each survivor's copies
+/// side by side, so its 10000 hypotheses are a few thousand runs. Every step below treats a run's
+/// points one by one in their order where the order matters (sums), and once where it does not.
+struct PointRuns {
+  std::vector<double> x, y;
+  std::vector<std::uint32_t> length;
+  std::vector<double> copies;  ///< the lengths as doubles, for the seeding's sums
+  std::size_t points = 0;
+
+  std::size_t size() const { return length.size(); }
+  Eigen::Vector2d at(std::size_t r) const { return {x[r], y[r]}; }
+};
+
+/// The runs of `source`, in buffers kept by the thread (their pages stay mapped between messages).
+const PointRuns& runs_of(std::span<const Eigen::Vector2d> source) {
+  thread_local PointRuns runs;
+  runs.x.clear(), runs.y.clear(), runs.length.clear(), runs.copies.clear();
+  runs.points = source.size();
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
+  for (std::size_t i = 0; i < source.size(); ++i) {
+    const Eigen::Vector2d& p = source[i];
+    if (i > 0 && bits(p.x()) == bits(runs.x.back()) && bits(p.y()) == bits(runs.y.back()) &&
+        runs.length.back() < std::numeric_limits<std::uint32_t>::max()) {
+      ++runs.length.back(), ++runs.copies.back();
+    } else {
+      runs.x.push_back(p.x()), runs.y.push_back(p.y()), runs.length.push_back(1), runs.copies.push_back(1.0);
+    }
+  }
+  return runs;
+}
+
+/// Vectors of eight lanes (GCC's and Clang's vector extension; each target clone lowers them to
+/// its own registers).
+using Doubles = double __attribute__((vector_size(64)));
+using Int64s = std::int64_t __attribute__((vector_size(64)));
+constexpr std::size_t kLanes = 8;
+
+inline void load(Doubles& v, const double* from) { std::memcpy(&v, from, sizeof v); }
+
+/// Runs per block of the seeding's sums.
+constexpr std::size_t kSumBlock = 256;
+
+/// One seeding step over the runs: d2[r] = min(d2[r], |p_r - c|^2), the expression of a point by
+/// point loop, and block_sum[b] = the points' d2 summed over runs [b kSumBlock, (b + 1) kSumBlock)
+/// in eight lanes (an order of its own).
+CMCL_VECTOR_CLONES void nearer_distances(const double* __restrict px, const double* __restrict py, const double* __restrict copies,
+                                         std::size_t runs, double x, double y, double* __restrict d2, double* __restrict block_sum) {
+  for (std::size_t b0 = 0; b0 < runs; b0 += kSumBlock) {
+    const std::size_t end = std::min(runs, b0 + kSumBlock);
+    Doubles lanes = {};
+    std::size_t i = b0;
+    for (; i + kLanes <= end; i += kLanes) {
+      Doubles vx, vy, near, count;
+      load(vx, px + i), load(vy, py + i), load(near, d2 + i), load(count, copies + i);
+      const Doubles dx = vx - x, dy = vy - y, d = dx * dx + dy * dy;
+      near = d < near ? d : near;
+      std::memcpy(d2 + i, &near, sizeof near);
+      lanes += count * near;
+    }
+    double sum = 0.0;
+    for (; i < end; ++i) {
+      const double dx = px[i] - x, dy = py[i] - y;
+      d2[i] = std::min(d2[i], dx * dx + dy * dy);
+      sum += copies[i] * d2[i];
+    }
+    for (std::size_t l = 0; l < kLanes; ++l) sum += lanes[l];
+    block_sum[b0 / kSumBlock] = sum;
+  }
+}
+
+/// The k-means++ draw as the plain algorithm makes it, point by point: the total of d2 summed in
+/// order, u = r total, and the first point whose d2 exceeds what is left of u.
+std::size_t sequential_pick(const PointRuns& runs, const std::vector<double>& d2, double r) {
+  double total = 0.0;
+  for (std::size_t k = 0; k < runs.size(); ++k)
+    for (std::uint32_t l = 0; l < runs.length[k]; ++l) total += d2[k];
+  double u = r * total;
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    for (std::uint32_t l = 0; l < runs.length[k]; ++l) {
+      if (u < d2[k]) return k;
+      u -= d2[k];
+    }
+  }
+  return runs.size() - 1;
+}
+
+/// The same draw from the block sums, without the two sequential chains. Every partial sum here
+/// and in the plain algorithm is a sum of n non-negative terms, so each is within (n - 1) 2^-53
+/// times the total of the exact one (Higham, "Accuracy and Stability of Numerical Algorithms",
+/// 4.2), and so are u and what is left of it. Where the run found is further than 16 (n + 1) 2^-53
+/// total (four times those errors together) from both its neighbouring thresholds, the plain
+/// algorithm picks the same run; otherwise it is asked.
+std::size_t pick_by_distance(const PointRuns& runs, const std::vector<double>& d2, const std::vector<double>& block_sum, double total,
+                             double r, double margin_scale) {
+  const double u = r * total;
+  const double margin = margin_scale * static_cast<double>(runs.points + 1) * 0x1.0p-49 * total;
+  if (!std::isfinite(total) || !(margin < total)) return sequential_pick(runs, d2, r);
+  double before = 0.0;
+  std::size_t block = 0;
+  for (; block < block_sum.size() && !(before + block_sum[block] > u); ++block) before += block_sum[block];
+  if (block == block_sum.size()) return u - before > margin ? runs.size() - 1 : sequential_pick(runs, d2, r);
+  const std::size_t end = std::min(runs.size(), (block + 1) * kSumBlock);
+  for (std::size_t k = block * kSumBlock; k < end; ++k) {
+    const double through = before + runs.copies[k] * d2[k];
+    if (through > u) return u - before > margin && through - u > margin ? k : sequential_pick(runs, d2, r);
+    before = through;
+  }
+  return sequential_pick(runs, d2, r);
+}
+
+std::vector<Eigen::Vector2d> seed_centres(const PointRuns& runs, int k, Rng& rng, double margin_scale) {
+  const std::size_t n = runs.size();
+  if (n == 0 || k < 1) return {};
+  std::size_t first = rng.uniform_index(runs.points);
+  std::size_t run = 0;
+  while (first >= runs.length[run]) first -= runs.length[run++];
+  std::vector<Eigen::Vector2d> centres{runs.at(run)};
+  thread_local std::vector<double> d2, block_sum;
+  d2.assign(n, std::numeric_limits<double>::infinity());
+  block_sum.resize((n + kSumBlock - 1) / kSumBlock);
+  while (static_cast<int>(centres.size()) < k) {
+    nearer_distances(runs.x.data(), runs.y.data(), runs.copies.data(), n, centres.back().x(), centres.back().y(), d2.data(),
+                     block_sum.data());
+    double total = 0.0;
+    for (double s : block_sum) total += s;
+    // The plain sum is positive, infinite or NaN exactly when this one is.
+    if (!(total > 0.0)) break;
+    centres.push_back(runs.at(pick_by_distance(runs, d2, block_sum, total, rng.uniform01(), margin_scale)));
+  }
+  return centres;
+}
+
 /// Lloyd's assignment step: label[i] is the first centre of least squared distance to point i.
-/// Blocks of points go through all centres with their best distances in registers, so the
-/// block's loop vectorises; the expression and the order of the centres are those of a point by
-/// point search, so the labels are the same.
+/// Sixteen points at a time go through all centres with their coordinates, best distances and
+/// labels in vector registers; the expression and the order of the centres are those of a point
+/// by point search, so the labels are the same.
 CMCL_VECTOR_CLONES void assign_nearest(const double* __restrict px, const double* __restrict py, std::size_t n, const double* __restrict cx,
                                        const double* __restrict cy, std::size_t kc, std::uint32_t* __restrict label) {
-  constexpr std::size_t kBlock = 64;
   std::size_t i0 = 0;
-  for (; i0 + kBlock <= n; i0 += kBlock) {
-    double best[kBlock];
-    std::uint32_t nearest[kBlock];
-    for (std::size_t j = 0; j < kBlock; ++j) best[j] = std::numeric_limits<double>::infinity(), nearest[j] = 0;
+  for (; i0 + 2 * kLanes <= n; i0 += 2 * kLanes) {
+    Doubles x0, x1, y0, y1;
+    load(x0, px + i0), load(x1, px + i0 + kLanes), load(y0, py + i0), load(y1, py + i0 + kLanes);
+    Doubles best0 = Doubles{} + std::numeric_limits<double>::infinity(), best1 = best0;
+    Int64s nearest0 = {}, nearest1 = {};
     for (std::size_t c = 0; c < kc; ++c) {
-      const double x = cx[c], y = cy[c];
-      const auto index = static_cast<std::uint32_t>(c);
-      for (std::size_t j = 0; j < kBlock; ++j) {
-        const double dx = px[i0 + j] - x, dy = py[i0 + j] - y;
-        const double d = dx * dx + dy * dy;
-        nearest[j] = d < best[j] ? index : nearest[j];
-        best[j] = std::min(best[j], d);  // d where d < best[j]
-      }
+      const Doubles dx0 = x0 - cx[c], dy0 = y0 - cy[c], dx1 = x1 - cx[c], dy1 = y1 - cy[c];
+      const Doubles d0 = dx0 * dx0 + dy0 * dy0, d1 = dx1 * dx1 + dy1 * dy1;
+      const Int64s nearer0 = d0 < best0, nearer1 = d1 < best1, index = Int64s{} + static_cast<std::int64_t>(c);
+      nearest0 = nearer0 ? index : nearest0, nearest1 = nearer1 ? index : nearest1;
+      best0 = nearer0 ? d0 : best0, best1 = nearer1 ? d1 : best1;
     }
-    for (std::size_t j = 0; j < kBlock; ++j) label[i0 + j] = nearest[j];
+    for (std::size_t j = 0; j < kLanes; ++j) {
+      label[i0 + j] = static_cast<std::uint32_t>(nearest0[j]), label[i0 + kLanes + j] = static_cast<std::uint32_t>(nearest1[j]);
+    }
   }
   for (std::size_t i = i0; i < n; ++i) {
     double best = std::numeric_limits<double>::infinity();
@@ -49,75 +182,53 @@ CMCL_VECTOR_CLONES void assign_nearest(const double* __restrict px, const double
 
 }  // namespace
 
-std::vector<Eigen::Vector2d> kmeans_plus_plus(std::span<const Eigen::Vector2d> points, int k, Rng& rng) {
-  const std::size_t n = points.size();
-  if (n == 0 || k < 1) return {};
-  std::vector<Eigen::Vector2d> centres{points[rng.uniform_index(n)]};
-  std::vector<double> d2(n, std::numeric_limits<double>::infinity());
-  while (static_cast<int>(centres.size()) < k) {
-    double total = 0.0;
-    for (std::size_t i = 0; i < n; ++i) {
-      d2[i] = std::min(d2[i], (points[i] - centres.back()).squaredNorm());
-      total += d2[i];
-    }
-    if (!(total > 0.0)) break;
-    double u = rng.uniform01() * total;
-    std::size_t pick = n - 1;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (u < d2[i]) {
-        pick = i;
-        break;
-      }
-      u -= d2[i];
-    }
-    centres.push_back(points[pick]);
-  }
-  return centres;
+std::vector<Eigen::Vector2d> kmeans_plus_plus(std::span<const Eigen::Vector2d> points, int k, Rng& rng, double margin_scale) {
+  return seed_centres(runs_of(points), k, rng, margin_scale);
 }
 
 GaussianMixturePayload kmeans_clusters(std::span<const Eigen::Vector2d> points, int k, int iterations, Rng& rng) {
   GaussianMixturePayload out;
-  const std::size_t n = points.size();
-  if (n == 0 || k < 1) return out;
-  std::vector<Eigen::Vector2d> centres = kmeans_plus_plus(points, k, rng);
+  if (points.empty() || k < 1) return out;
+  const PointRuns& runs = runs_of(points);
+  std::vector<Eigen::Vector2d> centres = seed_centres(runs, k, rng, 1.0);
   // Lloyd iterations; an empty cluster keeps its centre (and is dropped at the end if still empty).
-  const std::size_t kc = centres.size();
-  std::vector<double> px(n), py(n), cx(kc), cy(kc);
-  for (std::size_t i = 0; i < n; ++i) px[i] = points[i].x(), py[i] = points[i].y();
-  std::vector<std::uint32_t> label(n, 0);
-  const auto assign = [&] {
+  // The clusters' sums add their points one by one in the points' order.
+  const std::size_t kc = centres.size(), nr = runs.size();
+  std::vector<double> cx(kc), cy(kc);
+  thread_local std::vector<std::uint32_t> label;
+  label.resize(nr);
+  std::vector<Eigen::Vector2d> sum(kc);
+  std::vector<std::size_t> count(kc);
+  const auto assign_and_sum = [&] {
     for (std::size_t c = 0; c < kc; ++c) cx[c] = centres[c].x(), cy[c] = centres[c].y();
-    assign_nearest(px.data(), py.data(), n, cx.data(), cy.data(), kc, label.data());
-  };
-  for (int it = 0; it < iterations; ++it) {
-    assign();
-    std::vector<Eigen::Vector2d> sum(kc, Eigen::Vector2d::Zero());
-    std::vector<std::size_t> count(kc, 0);
-    for (std::size_t i = 0; i < n; ++i) sum[label[i]] += points[i], ++count[label[i]];
+    assign_nearest(runs.x.data(), runs.y.data(), nr, cx.data(), cy.data(), kc, label.data());
+    std::fill(sum.begin(), sum.end(), Eigen::Vector2d::Zero());
+    std::fill(count.begin(), count.end(), 0);
+    for (std::size_t r = 0; r < nr; ++r) {
+      const Eigen::Vector2d p = runs.at(r);
+      Eigen::Vector2d s = sum[label[r]];
+      for (std::uint32_t l = 0; l < runs.length[r]; ++l) s += p;
+      sum[label[r]] = s, count[label[r]] += runs.length[r];
+    }
     for (std::size_t c = 0; c < kc; ++c) {
       if (count[c]) centres[c] = sum[c] / static_cast<double>(count[c]);
     }
-  }
-  assign();
-  std::vector<Eigen::Vector2d> means(kc, Eigen::Vector2d::Zero());
-  std::vector<std::size_t> counts(kc, 0);
-  for (std::size_t i = 0; i < n; ++i) means[label[i]] += points[i], ++counts[label[i]];
+  };
+  for (int it = 0; it < iterations; ++it) assign_and_sum();
+  assign_and_sum();  // the final labels; their means are the clusters'
   std::vector<Eigen::Matrix2d> covs(kc, Eigen::Matrix2d::Zero());
-  for (std::size_t c = 0; c < kc; ++c) {
-    if (counts[c]) means[c] /= static_cast<double>(counts[c]);
+  for (std::size_t r = 0; r < nr; ++r) {
+    const Eigen::Vector2d d = runs.at(r) - centres[label[r]];
+    const Eigen::Matrix2d dd = d * d.transpose();
+    Eigen::Matrix2d& cov = covs[label[r]];
+    for (std::uint32_t l = 0; l < runs.length[r]; ++l) cov += dd;
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d d = points[i] - means[label[i]];
-    covs[label[i]] += d * d.transpose();
-  }
   for (std::size_t c = 0; c < kc; ++c) {
-    const std::size_t count = counts[c];
-    if (count == 0) continue;
-    const Eigen::Vector2d mean = means[c];
-    const Eigen::Matrix2d cov = covs[c] / static_cast<double>(count);
-    out.clusters.push_back({mean.cast<float>(),
+    if (count[c] == 0) continue;
+    const Eigen::Matrix2d cov = covs[c] / static_cast<double>(count[c]);
+    out.clusters.push_back({centres[c].cast<float>(),
                             Eigen::Vector3f(static_cast<float>(cov(0, 0)), static_cast<float>(cov(0, 1)), static_cast<float>(cov(1, 1))),
-                            static_cast<float>(static_cast<double>(count) / static_cast<double>(n))});
+                            static_cast<float>(static_cast<double>(count[c]) / static_cast<double>(runs.points))});
   }
   return out;
 }

@@ -19,8 +19,10 @@ struct GaussianMixturePayload {
 
 /// k-means++ seeding: the first centre uniformly, each next with probability proportional to the
 /// squared distance to the nearest centre so far; stops early when every point is a centre. One
-/// index draw, then one uniform draw per further centre.
-std::vector<Eigen::Vector2d> kmeans_plus_plus(std::span<const Eigen::Vector2d> points, int k, Rng& rng);
+/// index draw, then one uniform draw per further centre. The draws are found from block sums and
+/// checked against a bound on their rounding, else made point by point (docs/exchange-methods.md#kmeans);
+/// `margin_scale` widens that bound so that tests reach both ways.
+std::vector<Eigen::Vector2d> kmeans_plus_plus(std::span<const Eigen::Vector2d> points, int k, Rng& rng, double margin_scale = 1.0);
 
 /// K-means of equal-weight points: k-means++ start, `iterations` Lloyd iterations; empty clusters
 /// are dropped. Weights are the clusters' shares of the points.
