@@ -1,4 +1,5 @@
 #include "cmcl/localization/exchange.hpp"
+#include "cmcl/localization/pose.hpp"
 
 #include <stdexcept>
 
@@ -23,9 +24,11 @@ void ExchangeConfig::set_size(int k) {
 
 void detection_hypotheses(const ParticleSet& observer, double range_m, double bearing_rad, std::vector<Eigen::Vector2d>& out) {
   out.resize(observer.size());
+  RepeatedCosSin cos_sin;
   for (std::size_t j = 0; j < observer.size(); ++j) {
-    const double a = observer.theta[j] + bearing_rad;
-    out[j] = {observer.x[j] + range_m * std::cos(a), observer.y[j] + range_m * std::sin(a)};
+    double c, s;
+    cos_sin(observer.theta[j] + bearing_rad, c, s);
+    out[j] = {observer.x[j] + range_m * c, observer.y[j] + range_m * s};
   }
 }
 

@@ -326,6 +326,97 @@ TEST(Exchange, KMeansEqualsThePlainAlgorithm) {
   }
 }
 
+/// Prorok et al.'s clusters in their plainest form: index lists, one axis's statistics at a time,
+/// every transcendental called for every particle.
+ProrokPayload plain_prorok(const ParticleSet& p, const std::vector<Eigen::Vector2d>& h, int k, double range_var, double bearing_var) {
+  std::vector<std::vector<std::size_t>> clusters(1);
+  for (std::size_t i = 0; i < p.size(); ++i) clusters[0].push_back(i);
+  const auto axis_stats = [&](const std::vector<std::size_t>& c, int axis) {
+    const auto& v = axis == 0 ? p.x : p.y;
+    double w = 0, m = 0, var = 0;
+    for (std::size_t i : c) w += p.weight[i], m += p.weight[i] * v[i];
+    if (!(w > 0.0)) return std::pair{0.0, 0.0};
+    m /= w;
+    for (std::size_t i : c) var += p.weight[i] * (v[i] - m) * (v[i] - m);
+    return std::pair{m, var / w};
+  };
+  while (static_cast<int>(clusters.size()) < k) {
+    double best_var = 0.0, best_mean = 0.0;
+    std::size_t best = clusters.size();
+    int best_axis = 0;
+    for (std::size_t c = 0; c < clusters.size(); ++c) {
+      for (int axis = 0; axis < 2; ++axis) {
+        const auto [mean, var] = axis_stats(clusters[c], axis);
+        if (var > best_var) best_var = var, best = c, best_axis = axis, best_mean = mean;
+      }
+    }
+    if (best == clusters.size()) break;
+    std::vector<std::size_t> left, right;
+    for (std::size_t i : clusters[best]) ((best_axis == 0 ? p.x : p.y)[i] < best_mean ? left : right).push_back(i);
+    if (left.empty() || right.empty()) break;
+    clusters[best] = left;
+    clusters.insert(clusters.begin() + static_cast<std::ptrdiff_t>(best) + 1, right);
+  }
+  ProrokPayload out;
+  double total = 0.0;
+  for (double w : p.weight) total += w;
+  for (const auto& c : clusters) {
+    double w = 0, x = 0, y = 0, sc = 0, ss = 0;
+    for (std::size_t i : c) {
+      w += p.weight[i], x += p.weight[i] * p.x[i], y += p.weight[i] * p.y[i];
+      sc += p.weight[i] * std::cos(p.theta[i]), ss += p.weight[i] * std::sin(p.theta[i]);
+    }
+    if (!(w > 0.0)) continue;
+    ProrokCluster pc;
+    pc.centroid = Eigen::Vector3f(static_cast<float>(x / w), static_cast<float>(y / w), static_cast<float>(std::atan2(ss, sc)));
+    pc.weight = static_cast<float>(w / total);
+    std::vector<Eigen::Vector2d> polar;
+    double mr = 0, mbc = 0, mbs = 0, vr = 0, vb = 0;
+    for (std::size_t i : c) {
+      polar.push_back(polar_from(pc.centroid, h[i]));
+      mr += p.weight[i] * polar.back().x(), mbc += p.weight[i] * std::cos(polar.back().y()),
+          mbs += p.weight[i] * std::sin(polar.back().y());
+    }
+    mr /= w;
+    const double mb = std::atan2(mbs, mbc);
+    for (std::size_t j = 0; j < c.size(); ++j) {
+      const double db = wrap_angle(polar[j].y() - mb);
+      vr += p.weight[c[j]] * (polar[j].x() - mr) * (polar[j].x() - mr), vb += p.weight[c[j]] * db * db;
+    }
+    pc.mean = Eigen::Vector2f(static_cast<float>(mr), static_cast<float>(mb));
+    pc.variance = Eigen::Vector2f(static_cast<float>(vr / w + range_var), static_cast<float>(vb / w + bearing_var));
+    out.clusters.push_back(pc);
+  }
+  return out;
+}
+
+TEST(Exchange, ProrokEqualsThePlainAlgorithm) {
+  // Observer sets with unequal weights, resampled as the exchange does (copies side by side), and
+  // rounded so that coordinates repeat across particles that are not copies.
+  for (int trial = 0; trial < 4; ++trial) {
+    ParticleSet p = observer_set(1500 + 2500 * static_cast<std::size_t>(trial), static_cast<std::uint64_t>(40 + trial));
+    if (trial % 2) {
+      for (std::size_t i = 0; i < p.size(); ++i) p.x[i] = std::round(100.0 * p.x[i]) / 100.0;
+    }
+    Rng rng(static_cast<std::uint64_t>(60 + trial));
+    for (double& w : p.weight) w = 0.1 + rng.uniform01();
+    p.normalize();
+    ParticleSet scratch;
+    if (trial >= 1) low_variance_resample(p, rng, scratch);
+    const auto h = detection_hypotheses(p, 1.7, 0.3);
+    for (const int k : {1, 8, 64}) {
+      const auto expected = plain_prorok(p, h, k, 0.01, 0.002).clusters, got = prorok_clusters(p, h, k, 0.01, 0.002).clusters;
+      ASSERT_EQ(got.size(), expected.size()) << trial << " " << k;
+      for (std::size_t c = 0; c < got.size(); ++c) {
+        EXPECT_EQ(got[c].centroid, expected[c].centroid);
+        EXPECT_EQ(got[c].weight, expected[c].weight);
+        EXPECT_EQ(got[c].mean, expected[c].mean);
+        EXPECT_EQ(got[c].variance, expected[c].variance);
+      }
+    }
+  }
+}
+
 TEST(Exchange, FuseReweightsResamplesAndReciprocalSamples) {
   const ParticleSet a = observer_set(4000, 12);
   const ExchangeConfig config;

@@ -3,6 +3,8 @@
 #include "cmcl/localization/pose.hpp"
 
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <numbers>
 
@@ -15,25 +17,38 @@ Eigen::Vector2d polar_from(const Eigen::Vector3f& centroid, const Eigen::Vector2
 
 ProrokPayload prorok_clusters(const ParticleSet& observer, std::span<const Eigen::Vector2d> hypotheses, int k, double range_var_m2,
                               double bearing_var_rad2) {
-  std::vector<std::vector<std::size_t>> clusters(1);
-  for (std::size_t i = 0; i < observer.size(); ++i) clusters[0].push_back(i);
+  // Every cluster is a range of one index order, its indices ascending; a split partitions its
+  // range stably. The buffers are kept by the thread (fresh ones cost more in page faults).
+  struct Cluster {
+    std::size_t begin, end;
+  };
+  thread_local std::vector<std::uint32_t> order, right;
+  order.resize(observer.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
+  std::vector<Cluster> clusters{{0, order.size()}};
 
-  // Weighted mean and variance of one axis (0: x, 1: y) over a cluster.
-  const auto axis_stats = [&](const std::vector<std::size_t>& c, int axis) {
-    const auto& v = axis == 0 ? observer.x : observer.y;
-    double w = 0, m = 0;
-    for (std::size_t i : c) w += observer.weight[i], m += observer.weight[i] * v[i];
-    if (!(w > 0.0)) return std::pair{0.0, 0.0};
-    m /= w;
-    double var = 0;
-    for (std::size_t i : c) var += observer.weight[i] * (v[i] - m) * (v[i] - m);
-    return std::pair{m, var / w};
+  // Weighted mean and variance of both axes (0: x, 1: y) over a cluster: each sum as a loop over
+  // one axis would make it, the two axes side by side.
+  using AxisStats = std::array<std::pair<double, double>, 2>;
+  const auto cluster_stats = [&](Cluster c) {
+    double w = 0, mx = 0, my = 0;
+    for (std::size_t j = c.begin; j < c.end; ++j) {
+      const std::uint32_t i = order[j];
+      w += observer.weight[i], mx += observer.weight[i] * observer.x[i], my += observer.weight[i] * observer.y[i];
+    }
+    if (!(w > 0.0)) return AxisStats{};
+    mx /= w, my /= w;
+    double vx = 0, vy = 0;
+    for (std::size_t j = c.begin; j < c.end; ++j) {
+      const std::uint32_t i = order[j];
+      vx += observer.weight[i] * (observer.x[i] - mx) * (observer.x[i] - mx);
+      vy += observer.weight[i] * (observer.y[i] - my) * (observer.y[i] - my);
+    }
+    return AxisStats{std::pair{mx, vx / w}, std::pair{my, vy / w}};
   };
 
   // Split the cluster of largest single-axis variance at its weighted mean, K - 1 times. A
   // cluster's statistics are kept until it is split: only the two new halves are computed.
-  using AxisStats = std::array<std::pair<double, double>, 2>;
-  const auto cluster_stats = [&](const std::vector<std::size_t>& c) { return AxisStats{axis_stats(c, 0), axis_stats(c, 1)}; };
   std::vector<AxisStats> stats{cluster_stats(clusters[0])};
   while (static_cast<int>(clusters.size()) < k) {
     double best_var = 0.0;
@@ -47,26 +62,43 @@ ProrokPayload prorok_clusters(const ParticleSet& observer, std::span<const Eigen
       }
     }
     if (best == clusters.size()) break;  // every cluster is a single point
-    std::vector<std::size_t> left, right;
     const auto& v = best_axis == 0 ? observer.x : observer.y;
-    for (std::size_t i : clusters[best]) (v[i] < best_mean ? left : right).push_back(i);
-    if (left.empty() || right.empty()) break;
+    const Cluster parent = clusters[best];
+    std::size_t left_end = parent.begin;
+    right.clear();
+    for (std::size_t j = parent.begin; j < parent.end; ++j) {
+      if (v[order[j]] < best_mean) {
+        order[left_end++] = order[j];
+      } else {
+        right.push_back(order[j]);
+      }
+    }
+    std::copy(right.begin(), right.end(), order.begin() + static_cast<std::ptrdiff_t>(left_end));
+    if (left_end == parent.begin || left_end == parent.end) break;
+    const Cluster left{parent.begin, left_end}, upper{left_end, parent.end};
     const auto at = static_cast<std::ptrdiff_t>(best) + 1;
     stats[best] = cluster_stats(left);
-    stats.insert(stats.begin() + at, cluster_stats(right));
-    clusters[best] = std::move(left);
-    clusters.insert(clusters.begin() + at, std::move(right));
+    stats.insert(stats.begin() + at, cluster_stats(upper));
+    clusters[best] = left;
+    clusters.insert(clusters.begin() + at, upper);
   }
 
   ProrokPayload out;
   double total = 0.0;
   for (double w : observer.weight) total += w;
-  for (const auto& c : clusters) {
+  // A resampled set holds its copies side by side, and a cluster keeps them in order: the
+  // transcendentals of a copy are those of the point before it.
+  thread_local std::vector<Eigen::Vector2d> polar;
+  for (const Cluster& cluster : clusters) {
+    const std::span<const std::uint32_t> c(order.data() + cluster.begin, cluster.end - cluster.begin);
     double w = 0, x = 0, y = 0, sc = 0, ss = 0;
+    RepeatedCosSin heading;
     for (std::size_t i : c) {
       const double wi = observer.weight[i];
+      double cos_i, sin_i;
+      heading(observer.theta[i], cos_i, sin_i);
       w += wi, x += wi * observer.x[i], y += wi * observer.y[i];
-      sc += wi * std::cos(observer.theta[i]), ss += wi * std::sin(observer.theta[i]);
+      sc += wi * cos_i, ss += wi * sin_i;
     }
     if (!(w > 0.0)) continue;
     ProrokCluster pc;
@@ -74,13 +106,21 @@ ProrokPayload prorok_clusters(const ParticleSet& observer, std::span<const Eigen
     pc.weight = static_cast<float>(w / total);
     // (range, bearing) of the cluster's hypotheses seen from its centroid.
     double mr = 0, mbc = 0, mbs = 0;
-    std::vector<Eigen::Vector2d> polar;
-    polar.reserve(c.size());
-    for (std::size_t i : c) {
-      polar.push_back(polar_from(pc.centroid, hypotheses[i]));
+    polar.clear();
+    RepeatedCosSin bearing;
+    const auto same_bits = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      return std::bit_cast<std::uint64_t>(a.x()) == std::bit_cast<std::uint64_t>(b.x()) &&
+             std::bit_cast<std::uint64_t>(a.y()) == std::bit_cast<std::uint64_t>(b.y());
+    };
+    for (std::size_t j = 0; j < c.size(); ++j) {
+      const std::size_t i = c[j];
+      const bool copy = j > 0 && same_bits(hypotheses[i], hypotheses[c[j - 1]]);
+      polar.push_back(copy ? polar.back() : polar_from(pc.centroid, hypotheses[i]));
+      double cos_b, sin_b;
+      bearing(polar.back().y(), cos_b, sin_b);
       mr += observer.weight[i] * polar.back().x();
-      mbc += observer.weight[i] * std::cos(polar.back().y());
-      mbs += observer.weight[i] * std::sin(polar.back().y());
+      mbc += observer.weight[i] * cos_b;
+      mbs += observer.weight[i] * sin_b;
     }
     mr /= w;
     const double mb = std::atan2(mbs, mbc);

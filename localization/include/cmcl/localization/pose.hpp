@@ -3,7 +3,9 @@
 
 #include <Eigen/Core>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace cmcl::localization {
@@ -21,6 +23,22 @@ inline double wrap_angle(double angle_rad) {
   const double wrapped = a - kPi;
   return wrapped < kPi ? wrapped : -kPi;
 }
+
+/// cos and sin of angles that often repeat the one before (the copies a resampled set holds side
+/// by side): the library is asked again only when the angle's bits change, so the values are its own.
+class RepeatedCosSin {
+ public:
+  void operator()(double angle_rad, double& c, double& s) {
+    const auto bits = std::bit_cast<std::uint64_t>(angle_rad);
+    if (!known_ || bits != bits_) known_ = true, bits_ = bits, cos_ = std::cos(angle_rad), sin_ = std::sin(angle_rad);
+    c = cos_, s = sin_;
+  }
+
+ private:
+  bool known_ = false;
+  std::uint64_t bits_ = 0;
+  double cos_ = 0.0, sin_ = 0.0;
+};
 
 /// A planar rigid transform `a_T_b`: the pose of frame b in frame a (x, y in m, theta in rad).
 struct Pose2 {
