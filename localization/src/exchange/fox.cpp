@@ -13,17 +13,25 @@ namespace {
 
 struct Node {
   Eigen::Vector2d lo, hi;
-  std::array<std::vector<std::size_t>, 2> members;  ///< the node's points, sorted by x and by y
+  std::size_t begin = 0, end = 0;  ///< the node's points: [begin, end) of both axes' sorted lists
   // Best split found for this node.
   double gain = 0.0;
   int axis = -1;
   double at = 0.0;
-  std::size_t left_count = 0;  ///< sorted values before the split (a capacity hint for the left child)
+  std::size_t size() const { return end - begin; }
 };
 
-/// Buffers of find_split, kept across the nodes of one tree.
-struct SplitScratch {
-  std::vector<double> values, gains, counts;
+/// The points sorted by x and by y: per axis their indices and coordinates in that order. Every
+/// node's points are one range of each list (a split partitions both stably); with the split
+/// scan's buffers, all kept by the thread (fresh ones cost more in page faults than the work).
+struct SortedLists {
+  std::array<std::vector<std::uint32_t>, 2> index;
+  std::array<std::vector<double>, 2> value;
+  std::vector<std::uint8_t> goes_left;  ///< per point, during a split
+  std::vector<std::uint32_t> index_right;
+  std::vector<double> value_right, gains, counts;
+  std::vector<std::uint64_t> keys, keys_next;
+  std::vector<std::uint32_t> order_next;
 };
 
 double volume(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi) { return (hi.x() - lo.x()) * (hi.y() - lo.y()); }
@@ -44,43 +52,44 @@ CMCL_VECTOR_CLONES void split_gains(const double* values, const double* counts, 
 /// Ram and Gray's L2 criterion: the risk of a leaf with n of N points in volume V is
 /// -n^2 / (N^2 V); a split gains n_L^2 / V_L + n_R^2 / V_R - n^2 / V (times 1 / N^2). Splits lie
 /// between distinct values only; the first of equal best gains wins.
-void find_split(Node& node, std::span<const Eigen::Vector2d> points, int min_leaf, SplitScratch& scratch) {
+void find_split(Node& node, int min_leaf, SortedLists& lists) {
   node.gain = 0.0;
   node.axis = -1;
-  const std::size_t n = node.members[0].size();
+  const std::size_t n = node.size();
   if (n < static_cast<std::size_t>(2 * min_leaf)) return;
   const double v = volume(node.lo, node.hi);
   const double base = static_cast<double>(n) * static_cast<double>(n) / v;
   const auto first = static_cast<std::size_t>(min_leaf), last = n - static_cast<std::size_t>(min_leaf);
-  scratch.values.resize(n);
-  scratch.gains.resize(n);
-  while (scratch.counts.size() < n) scratch.counts.push_back(static_cast<double>(scratch.counts.size()));
+  lists.gains.resize(n);
+  while (lists.counts.size() < n) lists.counts.push_back(static_cast<double>(lists.counts.size()));
   for (int axis = 0; axis < 2; ++axis) {
-    for (std::size_t i = 0; i < n; ++i) scratch.values[i] = points[node.members[static_cast<std::size_t>(axis)][i]][axis];
-    split_gains(scratch.values.data(), scratch.counts.data(), first, last, static_cast<double>(n), v, node.lo[axis], node.hi[axis], base,
-                scratch.gains.data());
+    const double* values = lists.value[static_cast<std::size_t>(axis)].data() + node.begin;
+    split_gains(values, lists.counts.data(), first, last, static_cast<double>(n), v, node.lo[axis], node.hi[axis], base,
+                lists.gains.data());
     for (std::size_t left = first; left <= last; ++left) {
-      if (scratch.gains[left] > node.gain) {
-        node.gain = scratch.gains[left];
+      if (lists.gains[left] > node.gain) {
+        node.gain = lists.gains[left];
         node.axis = axis;
-        node.at = 0.5 * (scratch.values[left - 1] + scratch.values[left]);
-        node.left_count = left;
+        node.at = 0.5 * (values[left - 1] + values[left]);
       }
     }
   }
 }
 
-/// The indices of `points` ordered by their `axis` coordinate, equal values by index (what a
-/// stable sort of 0 .. n-1 gives): a stable radix sort of the doubles' bits, mapped so that
-/// unsigned order is numeric order (-0 taken as +0; digits all points share are skipped).
-std::vector<std::size_t> order_along(std::span<const Eigen::Vector2d> points, int axis) {
+/// lists.index[axis] = the indices of `points` ordered by their `axis` coordinate, equal values by
+/// index (what a stable sort of 0 .. n-1 gives): a stable radix sort of the doubles' bits, mapped
+/// so that unsigned order is numeric order (-0 taken as +0; digits all points share are skipped).
+/// lists.value[axis] = those coordinates in that order.
+void sort_along(std::span<const Eigen::Vector2d> points, int axis, SortedLists& lists) {
   const std::size_t n = points.size();
-  std::vector<std::uint64_t> keys(n), keys_next(n);
-  std::vector<std::size_t> order(n), order_next(n);
+  auto& order = lists.index[static_cast<std::size_t>(axis)];
+  auto &keys = lists.keys, &keys_next = lists.keys_next;
+  auto& order_next = lists.order_next;
+  keys.resize(n), keys_next.resize(n), order.resize(n), order_next.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const auto bits = std::bit_cast<std::uint64_t>(points[i][axis] + 0.0);
     keys[i] = bits >> 63 ? ~bits : bits | (std::uint64_t{1} << 63);
-    order[i] = i;
+    order[i] = static_cast<std::uint32_t>(i);
   }
   for (int shift = 0; shift < 64; shift += 8) {
     std::array<std::size_t, 257> start{};
@@ -95,7 +104,35 @@ std::vector<std::size_t> order_along(std::span<const Eigen::Vector2d> points, in
     keys.swap(keys_next);
     order.swap(order_next);
   }
-  return order;
+  auto& value = lists.value[static_cast<std::size_t>(axis)];
+  value.resize(n);
+  for (std::size_t j = 0; j < n; ++j) value[j] = points[order[j]][axis];
+}
+
+/// Moves the node's points below `at` on `axis` to the front of its range in both lists, each
+/// side in its sorted order; returns where the right side begins.
+std::size_t partition_node(const Node& node, int axis, double at, SortedLists& lists) {
+  const auto a = static_cast<std::size_t>(axis);
+  lists.goes_left.resize(lists.index[0].size());
+  for (std::size_t j = node.begin; j < node.end; ++j) lists.goes_left[lists.index[a][j]] = lists.value[a][j] < at;
+  std::size_t middle = node.begin;
+  for (std::size_t list = 0; list < 2; ++list) {
+    auto& index = lists.index[list];
+    auto& value = lists.value[list];
+    lists.index_right.clear(), lists.value_right.clear();
+    std::size_t to = node.begin;
+    for (std::size_t j = node.begin; j < node.end; ++j) {
+      if (lists.goes_left[index[j]]) {
+        index[to] = index[j], value[to] = value[j], ++to;
+      } else {
+        lists.index_right.push_back(index[j]), lists.value_right.push_back(value[j]);
+      }
+    }
+    std::copy(lists.index_right.begin(), lists.index_right.end(), index.begin() + static_cast<std::ptrdiff_t>(to));
+    std::copy(lists.value_right.begin(), lists.value_right.end(), value.begin() + static_cast<std::ptrdiff_t>(to));
+    middle = to;
+  }
+  return middle;
 }
 
 }  // namespace
@@ -118,39 +155,34 @@ DetPayload build_density_tree(std::span<const Eigen::Vector2d> points, int max_l
       root.hi[axis] = c + 0.5 * kMinExtent_m;
     }
   }
-  for (int axis = 0; axis < 2; ++axis) root.members[static_cast<std::size_t>(axis)] = order_along(points, axis);
-  SplitScratch scratch;
-  find_split(root, points, std::max(min_leaf, 1), scratch);
+  thread_local SortedLists lists;
+  for (int axis = 0; axis < 2; ++axis) sort_along(points, axis, lists);
+  root.begin = 0, root.end = points.size();
+  const int leaf_min = std::max(min_leaf, 1);
+  find_split(root, leaf_min, lists);
 
   // Best-first growth: always split the leaf whose split gains most (ties: the older leaf).
-  std::vector<Node> leaves{std::move(root)};
+  std::vector<Node> leaves{root};
   while (static_cast<int>(leaves.size()) < max_leaves) {
     std::size_t best = leaves.size();
     for (std::size_t i = 0; i < leaves.size(); ++i) {
       if (leaves[i].axis >= 0 && (best == leaves.size() || leaves[i].gain > leaves[best].gain)) best = i;
     }
     if (best == leaves.size()) break;
-    Node parent = std::move(leaves[best]);
-    Node left, right;
-    left.lo = right.lo = parent.lo;
-    left.hi = right.hi = parent.hi;
+    const Node parent = leaves[best];
+    Node left = parent, right = parent;
     left.hi[parent.axis] = parent.at;
     right.lo[parent.axis] = parent.at;
-    // Partitioning each sorted list keeps both children's lists sorted.
-    for (std::size_t axis = 0; axis < 2; ++axis) {
-      left.members[axis].reserve(parent.left_count);
-      right.members[axis].reserve(parent.members[axis].size() - parent.left_count);
-      for (std::size_t m : parent.members[axis]) (points[m][parent.axis] < parent.at ? left : right).members[axis].push_back(m);
-    }
-    find_split(left, points, std::max(min_leaf, 1), scratch);
-    find_split(right, points, std::max(min_leaf, 1), scratch);
-    leaves[best] = std::move(left);
-    leaves.insert(leaves.begin() + static_cast<std::ptrdiff_t>(best) + 1, std::move(right));
+    left.end = right.begin = partition_node(parent, parent.axis, parent.at, lists);
+    find_split(left, leaf_min, lists);
+    find_split(right, leaf_min, lists);
+    leaves[best] = left;
+    leaves.insert(leaves.begin() + static_cast<std::ptrdiff_t>(best) + 1, right);
   }
   const double total = static_cast<double>(points.size());
   for (const Node& leaf : leaves) {
     out.leaves.push_back({leaf.lo.cast<float>(), leaf.hi.cast<float>(),
-                          static_cast<float>(static_cast<double>(leaf.members[0].size()) / (total * volume(leaf.lo, leaf.hi)))});
+                          static_cast<float>(static_cast<double>(leaf.size()) / (total * volume(leaf.lo, leaf.hi)))});
   }
   return out;
 }
