@@ -121,14 +121,24 @@ void BM_CorrectStep_10000x667(benchmark::State& state) {
 }
 BENCHMARK(BM_CorrectStep_10000x667)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
+/// Arg 0: the particles all distinct. Arg 1: each prediction right after a resampling of
+/// uneven weights (u^8 of a uniform u: about a third of the particles survive, their copies side
+/// by side), as in a run.
 void BM_Predict_10000(benchmark::State& state) {
   auto filter = make_filter(1);
+  localization::Rng rng(5);
   for (auto _ : state) {
+    if (state.range(0) == 1) {
+      state.PauseTiming();
+      for (auto& w : filter.particles_mut().weight) w = std::pow(rng.uniform01(), 8);
+      filter.resample_now();
+      state.ResumeTiming();
+    }
     filter.predict({0.05, 0.01, 0.02});
     benchmark::DoNotOptimize(filter.particles().x.data());
   }
 }
-BENCHMARK(BM_Predict_10000)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Predict_10000)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_Resample_10000(benchmark::State& state) {
   auto filter = make_filter(1);

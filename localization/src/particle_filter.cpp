@@ -12,11 +12,12 @@ ParticleFilter::ParticleFilter(const LocalizationMap& map, const FilterConfig& c
     : map_(&map), config_(config), beam_(map, config.beam), rng_(rng), particles_(static_cast<std::size_t>(config.particles)) {}
 
 void ParticleFilter::init_global() {
-  for (std::size_t i = 0; i < particles_.size(); ++i) {
+  ParticleSet& particles = changed();
+  for (std::size_t i = 0; i < particles.size(); ++i) {
     const Eigen::Vector2d p = map_->sample_free(rng_);
-    particles_.set(i, {p.x(), p.y(), rng_.uniform(-std::numbers::pi, std::numbers::pi)});
+    particles.set(i, {p.x(), p.y(), rng_.uniform(-std::numbers::pi, std::numbers::pi)});
   }
-  particles_.reset_weights();
+  particles.reset_weights();
 }
 
 Pose2 ParticleFilter::draw_around(const Pose2& mean, const std::array<double, 3>& sigma) {
@@ -27,8 +28,9 @@ Pose2 ParticleFilter::draw_around(const Pose2& mean, const std::array<double, 3>
 }
 
 void ParticleFilter::init_tracking(const Pose2& mean, const std::array<double, 3>& sigma) {
-  for (std::size_t i = 0; i < particles_.size(); ++i) particles_.set(i, draw_around(mean, sigma));
-  particles_.reset_weights();
+  ParticleSet& particles = changed();
+  for (std::size_t i = 0; i < particles.size(); ++i) particles.set(i, draw_around(mean, sigma));
+  particles.reset_weights();
 }
 
 void ParticleFilter::init_hypotheses(const std::vector<Pose2>& means, const std::vector<double>& weights,
@@ -37,14 +39,15 @@ void ParticleFilter::init_hypotheses(const std::vector<Pose2>& means, const std:
     throw std::invalid_argument("init_hypotheses: one weight per hypothesis, at least one");
   double total = 0.0;
   for (const double w : weights) total += w;
-  for (std::size_t i = 0; i < particles_.size(); ++i) {
+  ParticleSet& particles = changed();
+  for (std::size_t i = 0; i < particles.size(); ++i) {
     const double u = rng_.uniform01() * total;
     std::size_t k = 0;
     for (double cumulative = weights[0]; k + 1 < means.size() && u >= cumulative; cumulative += weights[++k]) {
     }
-    particles_.set(i, draw_around(means[k], sigma));
+    particles.set(i, draw_around(means[k], sigma));
   }
-  particles_.reset_weights();
+  particles.reset_weights();
 }
 
 bool ParticleFilter::on_odometry(const Pose2& odom_T_robot) {
@@ -66,7 +69,7 @@ bool ParticleFilter::on_scan(const RangeScan& scan) {
 }
 
 void ParticleFilter::predict(const Pose2& u) {
-  config_.motion.sample(particles_, u, rng_, noise_);
+  config_.motion.sample(changed(), u, rng_, noise_);
   if (config_.redraw_outside_free) {
     const double w = 1.0 / static_cast<double>(particles_.size());
     for (std::size_t i = 0; i < particles_.size(); ++i) {
@@ -99,6 +102,7 @@ void ParticleFilter::weigh(const BeamEndModel::Endpoints& endpoints) {
 }
 
 void ParticleFilter::correct(const RangeScan& scan) {
+  changed();
   const auto endpoints = beam_.endpoints(scan);
   weigh(endpoints);
   normalize_and_maybe_resample();
@@ -107,12 +111,12 @@ void ParticleFilter::correct(const RangeScan& scan) {
 }
 
 bool ParticleFilter::normalize_and_maybe_resample() {
-  particles_.normalize();
+  changed().normalize();
   return resample_if_needed(particles_, config_.resample_threshold, rng_, scratch_);
 }
 
 void ParticleFilter::resample_now() {
-  particles_.normalize();
+  changed().normalize();
   low_variance_resample(particles_, rng_, scratch_);
 }
 

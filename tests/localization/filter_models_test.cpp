@@ -242,6 +242,45 @@ TEST(ParticleFilter, GlobalInitIsUniformOverFreeCells) {
   EXPECT_NEAR(left / 20000.0, 20.0 / 39.0, 0.015);  // 20 of the 39 free columns lie left of the wall
 }
 
+TEST(ParticleFilter, TheKeptEstimateFollowsEveryChange) {
+  // After each way the particles can change, the estimate is that of the particles as they are.
+  const LocalizationMap map = wall_map();
+  FilterConfig config;
+  config.particles = 500;
+  ParticleFilter filter(map, config, Rng(8));
+  const auto expect_current = [&](const char* after) {
+    const PoseEstimate kept = filter.estimate(), fresh = weighted_mean(filter.particles());
+    EXPECT_EQ(kept.pose.x, fresh.pose.x) << after;
+    EXPECT_EQ(kept.pose.y, fresh.pose.y) << after;
+    EXPECT_EQ(kept.pose.theta, fresh.pose.theta) << after;
+    EXPECT_EQ(kept.covariance_xy, fresh.covariance_xy) << after;
+    EXPECT_EQ(kept.circular_variance, fresh.circular_variance) << after;
+  };
+  const std::vector<float> ranges{0.9f, 1.3f, 0.4f, 2.0f};
+  const std::vector<std::uint8_t> valid{1, 1, 1, 1};
+  filter.init_global();
+  expect_current("init_global");
+  filter.init_tracking({1.0, 1.0, 0.3}, {0.1, 0.1, 0.1});
+  expect_current("init_tracking");
+  filter.predict({0.1, 0.0, 0.05});
+  expect_current("predict");
+  filter.correct({-0.5, 0.3, 12.0, ranges, valid});
+  expect_current("correct");
+  filter.particles_mut().weight[0] *= 100.0;
+  expect_current("particles_mut");
+  filter.normalize_and_maybe_resample();
+  expect_current("normalize_and_maybe_resample");
+  filter.resample_now();
+  expect_current("resample_now");
+  filter.init_hypotheses({{3.0, 1.0, 1.0}}, {1.0}, {0.05, 0.05, 0.02});
+  expect_current("init_hypotheses");
+  filter.on_odometry({0, 0, 0});  // the reference pose
+  EXPECT_TRUE(filter.on_odometry({0.2, 0.0, 0.0}));
+  expect_current("on_odometry");
+  EXPECT_TRUE(filter.on_scan({-0.5, 0.3, 12.0, ranges, valid}));
+  expect_current("on_scan");
+}
+
 TEST(ParticleFilter, WeightsDoNotDependOnThreadCount) {
   const LocalizationMap map = wall_map();
   const std::vector<float> ranges{0.9f, 1.3f, 0.4f, 2.0f};

@@ -21,9 +21,13 @@ struct OmniMotionModel {
     const double sf = alpha[0] * std::abs(u.x), ss = alpha[1] * std::abs(u.y), sr = alpha[2] * std::abs(u.theta);
     noise.resize(3 * particles.size());
     rng.normals(noise);
+    // After a resampling the copies sit side by side: their heading's cosine and sine are asked once.
+    RepeatedCosSin heading;
     for (std::size_t i = 0; i < particles.size(); ++i) {
       const Pose2 noisy{u.x + sf * noise[3 * i], u.y + ss * noise[3 * i + 1], u.theta + sr * noise[3 * i + 2]};
-      particles.set(i, particles.pose(i) * noisy);
+      double c, s;
+      heading(particles.theta[i], c, s);
+      particles.set(i, particles.pose(i).compose(noisy, c, s));
     }
   }
 };

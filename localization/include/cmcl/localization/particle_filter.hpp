@@ -51,12 +51,17 @@ class ParticleFilter {
   /// Normalises and resamples unconditionally.
   void resample_now();
 
-  PoseEstimate estimate() const { return weighted_mean(particles_); }
+  /// The weighted mean of the particles, computed once per state of them (estimates are sampled
+  /// more often than the filter changes).
+  PoseEstimate estimate() const {
+    if (!estimate_) estimate_ = weighted_mean(particles_);
+    return *estimate_;
+  }
   Pose2 mode() const { return mode_estimate(particles_); }
   /// Read-only view of the particles; no copy.
   const ParticleSet& particles() const { return particles_; }
-  /// Write access for fusion and reciprocal sampling.
-  ParticleSet& particles_mut() { return particles_; }
+  /// Write access for fusion and reciprocal sampling: the particles count as changed from this call on.
+  ParticleSet& particles_mut() { return changed(); }
   const LocalizationMap& map() const { return *map_; }
   const FilterConfig& config() const { return config_; }
   Rng& rng() { return rng_; }
@@ -67,6 +72,11 @@ class ParticleFilter {
   Pose2 draw_around(const Pose2& mean, const std::array<double, 3>& sigma);
 
   void weigh(const BeamEndModel::Endpoints& endpoints);
+  /// The particles, about to change: the cached estimate is dropped.
+  ParticleSet& changed() {
+    estimate_.reset();
+    return particles_;
+  }
 
   const LocalizationMap* map_;
   FilterConfig config_;
@@ -78,6 +88,7 @@ class ParticleFilter {
   std::optional<Pose2> last_odometry_;
   bool predicted_since_correction_ = false;
   std::size_t corrections_ = 0;
+  mutable std::optional<PoseEstimate> estimate_;  ///< of the particles as they are, once asked for
 };
 
 }  // namespace cmcl::localization

@@ -49,8 +49,9 @@ struct Pose2 {
   Eigen::Vector2d translation() const { return {x, y}; }
 
   /// a_T_c = a_T_b * b_T_c.
-  Pose2 operator*(const Pose2& b_T_c) const {
-    const double c = std::cos(theta), s = std::sin(theta);
+  Pose2 operator*(const Pose2& b_T_c) const { return compose(b_T_c, std::cos(theta), std::sin(theta)); }
+  /// The same, given c = cos(theta) and s = sin(theta).
+  Pose2 compose(const Pose2& b_T_c, double c, double s) const {
     return {x + c * b_T_c.x - s * b_T_c.y, y + s * b_T_c.x + c * b_T_c.y, wrap_angle(theta + b_T_c.theta)};
   }
   /// b_T_a from a_T_b.
