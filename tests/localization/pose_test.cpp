@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace cmcl::localization {
@@ -90,6 +93,19 @@ TEST(Random, DistributionMoments) {
   std::vector<int> counts(7, 0);
   for (int i = 0; i < 70000; ++i) ++counts[rng.uniform_index(7)];
   for (int c : counts) EXPECT_NEAR(c, 10000, 4 * std::sqrt(10000.0));
+}
+
+TEST(Pose2, RepeatedCosSinGivesTheLibrarysValues) {
+  // Repeats, then values equal as numbers but not as bits (+0 after -0: sin keeps the sign), NaN.
+  const double angles[] = {0.3, 0.3, 0.3, -2.0, 0.3, -0.0, 0.0, 0.0, -0.0, std::nan(""), std::nan(""), 1e300, 1e300};
+  RepeatedCosSin cos_sin;
+  for (const double a : angles) {
+    double c, s;
+    cos_sin(a, c, s);
+    const double lc = std::cos(a), ls = std::sin(a);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(c), std::bit_cast<std::uint64_t>(lc)) << a;
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(s), std::bit_cast<std::uint64_t>(ls)) << a;
+  }
 }
 
 TEST(Random, BlockNormalsAreTheSingleDraws) {
