@@ -37,8 +37,22 @@ bool exponents_stay_above_min(const double* xs, const double* ys, std::size_t n,
   return (dx * dx + dy * dy) * neg_inv_lambda2 > kMinExponent;
 }
 
+// The four loops of gaussian_row's far-point case on j < count.
+inline void clamped_gaussian_row(const double* xs, const double* ys, std::size_t count, double xi, double yi, double neg_inv_lambda2,
+                                 double* exponents, double* out) {
+  for (std::size_t j = 0; j < count; ++j) {
+    const double dx = xs[j] - xi;
+    const double dy = ys[j] - yi;
+    exponents[j] = (dx * dx + dy * dy) * neg_inv_lambda2;
+  }
+  for (std::size_t j = 0; j < count; ++j) exponents[j] = exponents[j] < kMinExponent ? kMinExponent : exponents[j];
+  for (std::size_t j = 0; j < count; ++j) out[j] = exp_core(exponents[j]);
+  for (std::size_t j = 0; j < count; ++j) out[j] = exponents[j] == kMinExponent ? 0.0 : out[j];
+}
+
 // out[j] = exp(-((xs[j] - xi)^2 + (ys[j] - yi)^2) / lambda2), j < count. With far points, four
-// simple loops instead of one, because each of them vectorises (a select after arithmetic does not).
+// simple loops instead of one, because each of them vectorises (a select after arithmetic does not),
+// over blocks of kBlock so that a long row's exponents stay in the first-level cache between them.
 CMCL_VECTOR_CLONES void gaussian_row(const double* xs, const double* ys, std::size_t count, double xi, double yi, double neg_inv_lambda2,
                                      bool clamp, double* exponents, double* out) {
   if (!clamp) {
@@ -49,14 +63,14 @@ CMCL_VECTOR_CLONES void gaussian_row(const double* xs, const double* ys, std::si
     }
     return;
   }
-  for (std::size_t j = 0; j < count; ++j) {
-    const double dx = xs[j] - xi;
-    const double dy = ys[j] - yi;
-    exponents[j] = (dx * dx + dy * dy) * neg_inv_lambda2;
+  constexpr std::size_t kBlock = 512;
+  if (count <= kBlock) {
+    clamped_gaussian_row(xs, ys, count, xi, yi, neg_inv_lambda2, exponents, out);
+    return;
   }
-  for (std::size_t j = 0; j < count; ++j) exponents[j] = exponents[j] < kMinExponent ? kMinExponent : exponents[j];
-  for (std::size_t j = 0; j < count; ++j) out[j] = exp_core(exponents[j]);
-  for (std::size_t j = 0; j < count; ++j) out[j] = exponents[j] == kMinExponent ? 0.0 : out[j];
+  for (std::size_t j0 = 0; j0 < count; j0 += kBlock) {
+    clamped_gaussian_row(xs + j0, ys + j0, std::min(kBlock, count - j0), xi, yi, neg_inv_lambda2, exponents, out + j0);
+  }
 }
 
 IndexList iota_list(std::size_t n) {
