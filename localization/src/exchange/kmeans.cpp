@@ -1,11 +1,11 @@
 #include "cmcl/localization/exchange/kmeans.hpp"
+#include "cmcl/localization/pose.hpp"
 #include "cmcl/localization/vector_clones.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -21,7 +21,6 @@ namespace {
 struct PointRuns {
   std::vector<double> x, y;
   std::vector<std::uint32_t> length;
-  std::vector<double> copies;  ///< the lengths as doubles, for the seeding's sums
   std::size_t points = 0;
 
   std::size_t size() const { return length.size(); }
@@ -31,16 +30,14 @@ struct PointRuns {
 /// The runs of `source`, in buffers kept by the thread (their pages stay mapped between messages).
 const PointRuns& runs_of(std::span<const Eigen::Vector2d> source) {
   thread_local PointRuns runs;
-  runs.x.clear(), runs.y.clear(), runs.length.clear(), runs.copies.clear();
+  runs.x.clear(), runs.y.clear(), runs.length.clear();
   runs.points = source.size();
-  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
   for (std::size_t i = 0; i < source.size(); ++i) {
     const Eigen::Vector2d& p = source[i];
-    if (i > 0 && bits(p.x()) == bits(runs.x.back()) && bits(p.y()) == bits(runs.y.back()) &&
-        runs.length.back() < std::numeric_limits<std::uint32_t>::max()) {
-      ++runs.length.back(), ++runs.copies.back();
+    if (i > 0 && same_bits(p, source[i - 1]) && runs.length.back() < std::numeric_limits<std::uint32_t>::max()) {
+      ++runs.length.back();
     } else {
-      runs.x.push_back(p.x()), runs.y.push_back(p.y()), runs.length.push_back(1), runs.copies.push_back(1.0);
+      runs.x.push_back(p.x()), runs.y.push_back(p.y()), runs.length.push_back(1);
     }
   }
   return runs;
@@ -50,6 +47,7 @@ const PointRuns& runs_of(std::span<const Eigen::Vector2d> source) {
 /// its own registers).
 using Doubles = double __attribute__((vector_size(64)));
 using Int64s = std::int64_t __attribute__((vector_size(64)));
+using Uint32s = std::uint32_t __attribute__((vector_size(32)));
 constexpr std::size_t kLanes = 8;
 
 inline void load(Doubles& v, const double* from) { std::memcpy(&v, from, sizeof v); }
@@ -60,15 +58,18 @@ constexpr std::size_t kSumBlock = 256;
 /// One seeding step over the runs: d2[r] = min(d2[r], |p_r - c|^2), the expression of a point by
 /// point loop, and block_sum[b] = the points' d2 summed over runs [b kSumBlock, (b + 1) kSumBlock)
 /// in eight lanes (an order of its own).
-CMCL_VECTOR_CLONES void nearer_distances(const double* __restrict px, const double* __restrict py, const double* __restrict copies,
+CMCL_VECTOR_CLONES void nearer_distances(const double* __restrict px, const double* __restrict py, const std::uint32_t* __restrict length,
                                          std::size_t runs, double x, double y, double* __restrict d2, double* __restrict block_sum) {
   for (std::size_t b0 = 0; b0 < runs; b0 += kSumBlock) {
     const std::size_t end = std::min(runs, b0 + kSumBlock);
     Doubles lanes = {};
     std::size_t i = b0;
     for (; i + kLanes <= end; i += kLanes) {
-      Doubles vx, vy, near, count;
-      load(vx, px + i), load(vy, py + i), load(near, d2 + i), load(count, copies + i);
+      Doubles vx, vy, near;
+      Uint32s copies;
+      load(vx, px + i), load(vy, py + i), load(near, d2 + i);
+      std::memcpy(&copies, length + i, sizeof copies);
+      const Doubles count = __builtin_convertvector(copies, Doubles);
       const Doubles dx = vx - x, dy = vy - y, d = dx * dx + dy * dy;
       near = d < near ? d : near;
       std::memcpy(d2 + i, &near, sizeof near);
@@ -78,7 +79,7 @@ CMCL_VECTOR_CLONES void nearer_distances(const double* __restrict px, const doub
     for (; i < end; ++i) {
       const double dx = px[i] - x, dy = py[i] - y;
       d2[i] = std::min(d2[i], dx * dx + dy * dy);
-      sum += copies[i] * d2[i];
+      sum += static_cast<double>(length[i]) * d2[i];
     }
     for (std::size_t l = 0; l < kLanes; ++l) sum += lanes[l];
     block_sum[b0 / kSumBlock] = sum;
@@ -118,7 +119,7 @@ std::size_t pick_by_distance(const PointRuns& runs, const std::vector<double>& d
   if (block == block_sum.size()) return u - before > margin ? runs.size() - 1 : sequential_pick(runs, d2, r);
   const std::size_t end = std::min(runs.size(), (block + 1) * kSumBlock);
   for (std::size_t k = block * kSumBlock; k < end; ++k) {
-    const double through = before + runs.copies[k] * d2[k];
+    const double through = before + static_cast<double>(runs.length[k]) * d2[k];
     if (through > u) return u - before > margin && through - u > margin ? k : sequential_pick(runs, d2, r);
     before = through;
   }
@@ -136,7 +137,7 @@ std::vector<Eigen::Vector2d> seed_centres(const PointRuns& runs, int k, Rng& rng
   d2.assign(n, std::numeric_limits<double>::infinity());
   block_sum.resize((n + kSumBlock - 1) / kSumBlock);
   while (static_cast<int>(centres.size()) < k) {
-    nearer_distances(runs.x.data(), runs.y.data(), runs.copies.data(), n, centres.back().x(), centres.back().y(), d2.data(),
+    nearer_distances(runs.x.data(), runs.y.data(), runs.length.data(), n, centres.back().x(), centres.back().y(), d2.data(),
                      block_sum.data());
     double total = 0.0;
     for (double s : block_sum) total += s;

@@ -3,7 +3,6 @@
 #include "cmcl/localization/pose.hpp"
 
 #include <array>
-#include <bit>
 #include <cstdint>
 #include <cmath>
 #include <numbers>
@@ -108,10 +107,6 @@ ProrokPayload prorok_clusters(const ParticleSet& observer, std::span<const Eigen
     double mr = 0, mbc = 0, mbs = 0;
     polar.clear();
     RepeatedCosSin bearing;
-    const auto same_bits = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-      return std::bit_cast<std::uint64_t>(a.x()) == std::bit_cast<std::uint64_t>(b.x()) &&
-             std::bit_cast<std::uint64_t>(a.y()) == std::bit_cast<std::uint64_t>(b.y());
-    };
     for (std::size_t j = 0; j < c.size(); ++j) {
       const std::size_t i = c[j];
       const bool copy = j > 0 && same_bits(hypotheses[i], hypotheses[c[j - 1]]);

@@ -24,6 +24,12 @@ inline double wrap_angle(double angle_rad) {
   return wrapped < kPi ? wrapped : -kPi;
 }
 
+/// Whether two points are the same to the bit (a copy, not merely equal: -0 differs from +0).
+inline bool same_bits(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return std::bit_cast<std::uint64_t>(a.x()) == std::bit_cast<std::uint64_t>(b.x()) &&
+         std::bit_cast<std::uint64_t>(a.y()) == std::bit_cast<std::uint64_t>(b.y());
+}
+
 /// cos and sin of angles that often repeat the one before (the copies a resampled set holds side
 /// by side): the library is asked again only when the angle's bits change, so the values are its own.
 class RepeatedCosSin {
