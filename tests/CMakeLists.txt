@@ -34,3 +34,6 @@ cmcl_module_tests(apps cmcl::world cmcl::scenarios opencv_imgcodecs opencv_video
 # The fuzz targets' entry points on their seeds and findings (fuzz/README.md).
 include(${PROJECT_SOURCE_DIR}/fuzz/targets.cmake)
 cmcl_module_tests(fuzz cmcl_fuzz_targets)
+# The golden results: event logs and results of two bundled scenarios, to the bit (tests/golden/check.sh).
+add_test(NAME golden COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/check.sh $<TARGET_FILE:cmcl> ${CMAKE_CURRENT_BINARY_DIR}/golden)
+set_tests_properties(golden PROPERTIES LABELS apps TIMEOUT 600)
