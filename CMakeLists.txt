@@ -64,8 +64,11 @@ function(cmcl_module name)
   target_link_libraries(cmcl_${name} PUBLIC ${ARGN} PRIVATE cmcl_warnings)
 endfunction()
 
-cmcl_module(localization Eigen3::Eigen)
-cmcl_module(world cmcl::localization cmcl::render Eigen3::Eigen box2d::box2d yaml-cpp opencv_core opencv_imgproc)
+# The base layer (docs/architecture.md): poses, seeded streams, grid geometry, input errors,
+# checked output files, the media plugin's loader and image codecs.
+cmcl_module(core Eigen3::Eigen ${CMAKE_DL_LIBS})
+cmcl_module(localization cmcl::core Eigen3::Eigen)
+cmcl_module(world cmcl::core Eigen3::Eigen box2d::box2d yaml-cpp)
 target_compile_definitions(cmcl_world PRIVATE CMCL_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/world/maps")
 cmcl_module(robots cmcl::world cmcl::localization box2d::box2d)
 cmcl_module(scenarios cmcl::world cmcl::robots yaml-cpp)
@@ -76,11 +79,11 @@ cmcl_module(eval cmcl::localization cmcl::sim cmcl::render nlohmann_json::nlohma
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_library(cmcl_media MODULE render/plugin/gl_context.cpp render/plugin/media_plugin.cpp render/src/scene.cpp)
-target_include_directories(cmcl_media PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/render/include)
+target_include_directories(cmcl_media PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/render/include ${CMAKE_CURRENT_SOURCE_DIR}/core/include)
 target_link_libraries(cmcl_media PRIVATE PkgConfig::OSMESA opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio cmcl_warnings)
 set_target_properties(cmcl_media PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin CXX_VISIBILITY_PRESET hidden
                                             VISIBILITY_INLINES_HIDDEN ON)
-cmcl_module(render cmcl::localization opencv_core opencv_imgproc ${CMAKE_DL_LIBS})
+cmcl_module(render cmcl::core opencv_core opencv_imgproc)
 add_dependencies(cmcl_render cmcl_media)
 cmcl_module(viz cmcl::render cmcl::sim cmcl::localization)
 

@@ -1,7 +1,7 @@
 #include "cli.hpp"
 
 #include "cmcl/localization/exchange/registry.hpp"
-#include "cmcl/input_error.hpp"
+#include "cmcl/core/input_error.hpp"
 
 #include <unistd.h>
 

@@ -1,12 +1,12 @@
 #include "cli.hpp"
-#include "cmcl/output_file.hpp"
+#include "cmcl/core/output_file.hpp"
 #include "commands.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include "cmcl/localization/exchange.hpp"
 #include "cmcl/localization/exchange_codec.hpp"
-#include "cmcl/input_error.hpp"
+#include "cmcl/core/input_error.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -124,7 +124,7 @@ int compress_command(const std::vector<std::string>& argv) {
       config.set_size(k);
     }
     const localization::ParticleSet input = read_points(points_file);
-    localization::Rng rng(seed);
+    Rng rng(seed);
 
     // The points are the hypotheses themselves: a detection at range 0 maps each point onto itself.
     const auto start = std::chrono::steady_clock::now();
@@ -157,7 +157,7 @@ int compress_command(const std::vector<std::string>& argv) {
       mmd = localization::mmd(p, weights, q, input_weights, lambda2);
       mmd_kind = "exact";
     } else if (mmd_mode == "auto") {
-      localization::Rng draw(localization::derive_seed(seed, "mmd-resample"));
+      Rng draw(derive_seed(seed, "mmd-resample"));
       std::vector<double> cumulative(input_weights.size());
       std::partial_sum(input_weights.begin(), input_weights.end(), cumulative.begin());
       localization::PointSet2 sample(static_cast<Eigen::Index>(kExactMmdPoints), 2);

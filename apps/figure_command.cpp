@@ -1,11 +1,11 @@
 #include "cli.hpp"
-#include "cmcl/output_file.hpp"
+#include "cmcl/core/output_file.hpp"
 #include "cmcl/render/video.hpp"
 #include <sstream>
 #include "commands.hpp"
 
 #include "cmcl/eval/clustering_figure.hpp"
-#include "cmcl/input_error.hpp"
+#include "cmcl/core/input_error.hpp"
 
 #include <fstream>
 #include <iostream>

@@ -1,5 +1,5 @@
 #include "cli.hpp"
-#include "cmcl/output_file.hpp"
+#include "cmcl/core/output_file.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
 
@@ -8,7 +8,7 @@
 #include "cmcl/scenarios/scenario_io.hpp"
 #include "cmcl/sim/scenario_generator.hpp"
 #include "cmcl/sim/simulation.hpp"
-#include "cmcl/input_error.hpp"
+#include "cmcl/core/input_error.hpp"
 #include "cmcl/world/planner.hpp"
 
 #include <algorithm>

@@ -4,14 +4,14 @@
 #include <cstdint>
 
 #include "cmcl/localization/kernel_thinning.hpp"
-#include "cmcl/localization/random.hpp"
+#include "cmcl/core/random.hpp"
 
 namespace {
 
 using cmcl::localization::CompressPPConfig;
 using cmcl::localization::CompressPPWorkspace;
 using cmcl::localization::PointSet2;
-using cmcl::localization::Rng;
+using cmcl::Rng;
 
 // A particle-like cloud: a seeded mixture of 4 blobs (sigma 0.4 m) spread over a 10 m map, in
 // the order a resampler leaves it (blob by blob).

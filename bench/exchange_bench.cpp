@@ -14,6 +14,7 @@
 
 namespace {
 
+using namespace cmcl;
 using namespace cmcl::localization;
 
 /// A somewhat-localized observer: particles spread around (2, 1) with a heading spread.

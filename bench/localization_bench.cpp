@@ -32,7 +32,7 @@ struct SyntheticScan {
   std::vector<float> ranges;
   std::vector<std::uint8_t> valid;
   SyntheticScan() {
-    localization::Rng rng(5);
+    Rng rng(5);
     for (int i = 0; i < 667; ++i) {
       ranges.push_back(static_cast<float>(rng.uniform(0.5, 8.0)));
       valid.push_back(1);
@@ -45,7 +45,7 @@ localization::ParticleFilter make_filter(int threads) {
   localization::FilterConfig config;
   config.particles = 10000;
   config.threads = threads;
-  localization::ParticleFilter filter(env2(), config, localization::Rng(1));
+  localization::ParticleFilter filter(env2(), config, Rng(1));
   filter.init_global();
   return filter;
 }
@@ -71,10 +71,10 @@ void BM_CorrectionRealScan_10000x667(benchmark::State& state) {
   b2World world(b2Vec2(0.0f, 0.0f));
   world::add_static_geometry(world, env2_world());
   const world::RayCaster rays(world);
-  localization::Rng rng(11);
+  Rng rng(11);
   const world::Traversability space(env2_world().grid, 0.2);
   const Eigen::Vector2d at = world::sample_passable(space, [&] { return rng.uniform01(); });
-  const localization::Pose2 truth{at.x(), at.y(), 0.7};
+  const Pose2 truth{at.x(), at.y(), 0.7};
   const robots::LidarConfig lidar;
   const robots::Scan scan = robots::simulate_scan(rays, nullptr, truth, lidar, rng, rng);
   auto filter = make_filter(1);
@@ -126,7 +126,7 @@ BENCHMARK(BM_CorrectStep_10000x667)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecon
 /// by side), as in a run.
 void BM_Predict_10000(benchmark::State& state) {
   auto filter = make_filter(1);
-  localization::Rng rng(5);
+  Rng rng(5);
   for (auto _ : state) {
     if (state.range(0) == 1) {
       state.PauseTiming();
@@ -142,7 +142,7 @@ BENCHMARK(BM_Predict_10000)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_Resample_10000(benchmark::State& state) {
   auto filter = make_filter(1);
-  localization::Rng rng(3);
+  Rng rng(3);
   for (auto _ : state) {
     state.PauseTiming();
     for (auto& w : filter.particles_mut().weight) w = rng.uniform01();

@@ -1,6 +1,6 @@
 // World benchmarks (docs/benchmarks.md): map load + distance field, A* across Env2, Box2D LiDAR rays.
 
-#include "cmcl/localization/random.hpp"
+#include "cmcl/core/random.hpp"
 #include "cmcl/world/box2d_geometry.hpp"
 #include "cmcl/world/distance_field.hpp"
 #include "cmcl/world/map.hpp"
@@ -70,7 +70,7 @@ void BM_Env2Box2DScan667(benchmark::State& state) {
   const cmcl::world::RayCaster rays(world);
   const bool static_tree = state.range(0) == 1;
   const cmcl::world::Traversability space(map.grid, 0.2);
-  cmcl::localization::Rng rng(7);
+  cmcl::Rng rng(7);
   std::vector<Eigen::Vector2d> origins;
   for (int i = 0; i < 64; ++i) origins.push_back(cmcl::world::sample_passable(space, [&] { return rng.uniform01(); }));
   constexpr int kBeams = 667;

@@ -11,7 +11,7 @@ ClusteringCase make_clustering_case(bool with_centre, std::uint64_t seed) {
   c.with_centre = with_centre;
   c.blob_centres = {{0.0, 3.0}, {3.0, 0.0}, {0.0, -3.0}, {-3.0, 0.0}};
   if (with_centre) c.blob_centres.push_back({0.0, 0.0});
-  localization::Rng rng = localization::Rng::stream(seed, "clustering figure");
+  Rng rng = Rng::stream(seed, "clustering figure");
   for (const auto& centre : c.blob_centres) {
     for (int i = 0; i < 20; ++i) c.points.push_back(centre + Eigen::Vector2d(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5)));
   }
@@ -23,7 +23,7 @@ std::vector<Eigen::Vector2d> clustering_representatives(localization::MethodId m
   for (std::size_t i = 0; i < input.points.size(); ++i) set.set(i, {input.points[i].x(), input.points[i].y(), 0.0});
   localization::ExchangeConfig config;
   config.set_size(8);
-  localization::Rng rng = localization::Rng::stream(seed, method.name());
+  Rng rng = Rng::stream(seed, method.name());
   // The points are the hypotheses: a detection at range 0 maps each onto itself.
   const auto message = localization::compress_belief(method, set, 0.0, 0.0, 0, 1, 0.0, config, rng);
   return localization::message_geometry(message).points;

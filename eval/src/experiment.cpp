@@ -1,7 +1,7 @@
 #include "cmcl/eval/experiment.hpp"
 
 #include "cmcl/scenarios/scenario_io.hpp"
-#include "cmcl/input_error.hpp"
+#include "cmcl/core/input_error.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -151,7 +151,7 @@ std::vector<std::vector<EvaluationResult>> evaluate_unit(const std::vector<Evalu
   spec.replay_log = log_path;
   spec.threads = threads;
   // Repeats differ in the localization seed only; the sensor data are the recorded ones.
-  spec.seed = localization::derive_seed(spec.scenario.seed, "repeat", static_cast<std::uint64_t>(first.repeat));
+  spec.seed = derive_seed(spec.scenario.seed, "repeat", static_cast<std::uint64_t>(first.repeat));
   Run run(std::move(spec));
   const std::vector<RunOutcome> outcomes = run.execute();
   std::vector<std::vector<EvaluationResult>> out(unit.size());

@@ -6,7 +6,7 @@ namespace cmcl::eval {
 
 double position_error(const Sample& s) { return (s.truth.translation() - s.estimate.translation()).norm(); }
 
-double heading_error(const Sample& s) { return std::abs(localization::wrap_angle(s.truth.theta - s.estimate.theta)); }
+double heading_error(const Sample& s) { return std::abs(wrap_angle(s.truth.theta - s.estimate.theta)); }
 
 bool within(const Sample& s, const Thresholds& th) { return position_error(s) < th.position_m && heading_error(s) < th.heading_rad; }
 

@@ -1,10 +1,10 @@
 #include "cmcl/eval/report.hpp"
 #include "cmcl/eval/team_report.hpp"
 #include "cmcl/eval/resource_report.hpp"
-#include "cmcl/output_file.hpp"
+#include "cmcl/core/output_file.hpp"
 #include "cmcl/eval/run_files.hpp"
-#include "cmcl/input_error.hpp"
-#include "cmcl/localization/random.hpp"
+#include "cmcl/core/input_error.hpp"
+#include "cmcl/core/random.hpp"
 
 #include "cmcl/render/plot.hpp"
 #include "cmcl/render/video.hpp"
@@ -237,7 +237,7 @@ std::string paired_comparisons_markdown(const std::vector<EvaluationResult>& res
       }
       c.units = differences.size();
       if (c.units == 0) continue;
-      const std::uint64_t seed = localization::derive_seed(0, "bootstrap/" + c.first + "/" + c.second);
+      const std::uint64_t seed = derive_seed(0, "bootstrap/" + c.first + "/" + c.second);
       c.bootstrap = bootstrap_mean_interval(differences, seed);
       std::vector<std::vector<int>> clusters;
       for (auto& [scenario, d] : of_scenario) clusters.push_back(std::move(d));

@@ -1,7 +1,7 @@
 #include "cmcl/eval/run.hpp"
 
 #include "cmcl/scenarios/scenario_io.hpp"
-#include "cmcl/input_error.hpp"
+#include "cmcl/core/input_error.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -1,5 +1,5 @@
 #include "cmcl/eval/run_files.hpp"
-#include "cmcl/output_file.hpp"
+#include "cmcl/core/output_file.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "cmcl/eval/statistics.hpp"
 
-#include "cmcl/localization/random.hpp"
+#include "cmcl/core/random.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -52,7 +52,7 @@ Interval cluster_bootstrap_mean_interval(std::span<const std::vector<int>> clust
   if (n == 0 || resamples <= 0) return {NAN, NAN};
   std::vector<long> sums;
   for (const auto& c : clusters) sums.push_back(std::accumulate(c.begin(), c.end(), 0L));
-  localization::Rng rng(seed);
+  Rng rng(seed);
   std::vector<double> means;
   for (int k = 0; k < resamples; ++k) {
     long sum = 0;

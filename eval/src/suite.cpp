@@ -2,8 +2,8 @@
 
 #include "cmcl/eval/report.hpp"
 #include "cmcl/eval/run_files.hpp"
-#include "cmcl/input_error.hpp"
-#include "cmcl/output_file.hpp"
+#include "cmcl/core/input_error.hpp"
+#include "cmcl/core/output_file.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>

@@ -1,7 +1,7 @@
 #include "cmcl/eval/sweep.hpp"
 
 #include "cmcl/eval/experiment.hpp"
-#include "cmcl/input_error.hpp"
+#include "cmcl/core/input_error.hpp"
 
 #include <algorithm>
 #include <charconv>

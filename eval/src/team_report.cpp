@@ -2,7 +2,7 @@
 
 #include "cmcl/eval/report.hpp"
 #include "cmcl/eval/statistics.hpp"
-#include "cmcl/output_file.hpp"
+#include "cmcl/core/output_file.hpp"
 #include "cmcl/render/plot.hpp"
 #include "cmcl/render/video.hpp"
 

@@ -1,7 +1,7 @@
 #include "targets.hpp"
 
 #include "cmcl/eval/run.hpp"
-#include "cmcl/input_error.hpp"
+#include "cmcl/core/input_error.hpp"
 #include "cmcl/scenarios/scenario_io.hpp"
 #include "cmcl/sim/event_log.hpp"
 #include "cmcl/sim/localization_runner.hpp"

@@ -34,7 +34,7 @@ void use(const localization::ExchangeMessage& message) {
     return p;
   }();
   const localization::ExchangeConfig config;
-  localization::Rng rng(1);
+  Rng rng(1);
   for (const double f : localization::message_likelihood(message, receiver, config)) {
     require(std::isfinite(f) && f >= 0.0, "a likelihood that is negative or not finite");
   }

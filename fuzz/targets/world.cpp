@@ -1,6 +1,6 @@
 #include "targets.hpp"
 
-#include "cmcl/input_error.hpp"
+#include "cmcl/core/input_error.hpp"
 #include "cmcl/world/map.hpp"
 
 #include "scratch.hpp"

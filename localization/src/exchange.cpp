@@ -1,5 +1,5 @@
 #include "cmcl/localization/exchange.hpp"
-#include "cmcl/localization/pose.hpp"
+#include "cmcl/core/pose.hpp"
 
 #include <stdexcept>
 

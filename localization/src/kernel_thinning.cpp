@@ -13,7 +13,7 @@
 #include <utility>
 
 #include "cmcl/localization/fast_exp.hpp"
-#include "cmcl/localization/random.hpp"
+#include "cmcl/core/random.hpp"
 #include "cmcl/localization/vector_clones.hpp"
 
 namespace cmcl::localization {

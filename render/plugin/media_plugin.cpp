@@ -1,11 +1,14 @@
-/// The media plugin (cmcl/render/media.hpp): OSMesa, OpenCV's image codecs and video encoders
-/// behind the Backend interface. Only cmcl_media_backend is exported.
+/// The media plugin (cmcl/core/media_plugin.hpp): OSMesa, OpenCV's image codecs and video
+/// encoders behind the render::media::Backend and ImageCodec interfaces. Only cmcl_media_backend
+/// and cmcl_image_codec are exported.
 
 #include "gl_context.hpp"
+#include "cmcl/core/image_codec.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <cstring>
 #include <stdexcept>
 
 namespace cmcl::render {
@@ -40,13 +43,38 @@ class OpenCvBackend final : public media::Backend {
     }
     return bytes;
   }
+};
 
-  cv::Mat read(const std::string& path) const override {
+/// ImageCodec through OpenCV: files decoded as stored (depth and channels unchanged).
+class OpenCvImageCodec final : public ImageCodec {
+ public:
+  Image read(const std::string& path) const override {
+    cv::Mat mat;
     try {
-      return cv::imread(path, cv::IMREAD_UNCHANGED);
+      mat = cv::imread(path, cv::IMREAD_UNCHANGED);
     } catch (const cv::Exception&) {
       return {};
     }
+    if (mat.empty()) return {};
+    Image image{mat.cols, mat.rows, mat.channels(), 0, {}};
+    if (mat.depth() != CV_8U && mat.depth() != CV_16U) return image;  // its samples left out
+    image.sample_bits = mat.depth() == CV_8U ? 8 : 16;
+    const std::size_t row_bytes = static_cast<std::size_t>(mat.cols) * mat.elemSize();
+    image.samples.resize(row_bytes * static_cast<std::size_t>(mat.rows));
+    for (int r = 0; r < mat.rows; ++r) std::memcpy(image.samples.data() + row_bytes * r, mat.ptr(r), row_bytes);
+    return image;
+  }
+
+  std::vector<std::uint8_t> encode(const std::string& extension, const Image& image) const override {
+    if (image.sample_bits != 8) throw std::runtime_error("cannot encode an image of " + std::to_string(image.sample_bits) + "-bit samples");
+    const cv::Mat mat(image.height, image.width, CV_MAKETYPE(CV_8U, image.channels), const_cast<std::uint8_t*>(image.samples.data()));
+    std::vector<std::uint8_t> bytes;
+    try {
+      if (!cv::imencode(extension, mat, bytes)) throw std::runtime_error("cannot encode the image as " + extension);
+    } catch (const cv::Exception& e) {
+      throw std::runtime_error(e.what());
+    }
+    return bytes;
   }
 };
 
@@ -56,4 +84,9 @@ class OpenCvBackend final : public media::Backend {
 extern "C" __attribute__((visibility("default"))) const cmcl::render::media::Backend* cmcl_media_backend() {
   static const cmcl::render::OpenCvBackend backend;
   return &backend;
+}
+
+extern "C" __attribute__((visibility("default"))) const cmcl::ImageCodec* cmcl_image_codec() {
+  static const cmcl::render::OpenCvImageCodec codec;
+  return &codec;
 }

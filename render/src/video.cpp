@@ -1,6 +1,6 @@
 #include "cmcl/render/video.hpp"
 
-#include "cmcl/output_file.hpp"
+#include "cmcl/core/output_file.hpp"
 #include "cmcl/render/media.hpp"
 
 #include <opencv2/imgproc.hpp>

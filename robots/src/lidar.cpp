@@ -29,8 +29,8 @@ bool in_sector(const AngleSector& sector, double angle_rad) {
   return ccw_from(sector.from_deg) < (width == 0.0 ? turn : width);
 }
 
-Scan simulate_scan(const world::RayCaster& rays, const b2Body* own_body, const localization::Pose2& map_T_robot, const LidarConfig& config,
-                   localization::Rng& rng, localization::Rng& faults) {
+Scan simulate_scan(const world::RayCaster& rays, const b2Body* own_body, const Pose2& map_T_robot, const LidarConfig& config,
+                   Rng& rng, Rng& faults) {
   Scan scan = empty_scan(config);
   const Eigen::Vector2d origin = map_T_robot.translation();
   const double p_drop = config.dropout_probability, p_max = p_drop + config.max_range_probability,

@@ -52,7 +52,7 @@ double PathFollower::project(const Eigen::Vector2d& p) const {
   return best_s;
 }
 
-VelocityCommand PathFollower::update(const localization::Pose2& map_T_robot, std::span<const Eigen::Vector2d> others_m, double dt_s) {
+VelocityCommand PathFollower::update(const Pose2& map_T_robot, std::span<const Eigen::Vector2d> others_m, double dt_s) {
   const Eigen::Vector2d p = map_T_robot.translation();
   if (done_) return {};
   const double total = cumulative_.back();
@@ -106,7 +106,7 @@ VelocityCommand PathFollower::update(const localization::Pose2& map_T_robot, std
   speed *= yield;
 
   // Omnidirectional base: translate along the path, turn to face the direction of travel.
-  const double heading_error = localization::wrap_angle(std::atan2(direction.y(), direction.x()) - map_T_robot.theta);
+  const double heading_error = wrap_angle(std::atan2(direction.y(), direction.x()) - map_T_robot.theta);
   const Eigen::Vector2d v_world = speed * direction;
   const double c = std::cos(map_T_robot.theta), s = std::sin(map_T_robot.theta);
   return {c * v_world.x() + s * v_world.y(), -s * v_world.x() + c * v_world.y(), config_.heading_gain * heading_error};

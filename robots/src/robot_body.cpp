@@ -5,7 +5,7 @@
 
 namespace cmcl::robots {
 
-RobotBody::RobotBody(b2World& world, const BodyConfig& config, const localization::Pose2& map_T_start) : config_(config) {
+RobotBody::RobotBody(b2World& world, const BodyConfig& config, const Pose2& map_T_start) : config_(config) {
   b2BodyDef def;
   def.type = b2_dynamicBody;
   def.position.Set(static_cast<float>(map_T_start.x), static_cast<float>(map_T_start.y));
@@ -44,9 +44,9 @@ void RobotBody::apply(const VelocityCommand& command, double dt_s) {
   body_->SetAngularVelocity(static_cast<float>(omega_next));
 }
 
-localization::Pose2 RobotBody::pose() const {
+Pose2 RobotBody::pose() const {
   const b2Vec2 p = body_->GetPosition();
-  return {p.x, p.y, localization::wrap_angle(body_->GetAngle())};
+  return {p.x, p.y, wrap_angle(body_->GetAngle())};
 }
 
 Eigen::Vector2d RobotBody::velocity_mps() const {

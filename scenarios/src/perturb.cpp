@@ -1,7 +1,7 @@
 #include "cmcl/scenarios/perturb.hpp"
 
-#include "cmcl/input_error.hpp"
-#include "cmcl/localization/random.hpp"
+#include "cmcl/core/input_error.hpp"
+#include "cmcl/core/random.hpp"
 #include "cmcl/world/planner.hpp"
 
 #include <algorithm>
@@ -49,7 +49,7 @@ std::vector<WalkerSpec> place_walkers(const Scenario& scenario, const PerturbPro
   std::vector<WalkerSpec> walkers;
   if (profile.walkers == 0) return walkers;
   const world::Traversability space(grid, profile.walker.radius_m + 0.1);
-  localization::Rng rng = localization::Rng::stream(scenario.seed, "perturb/walkers");
+  Rng rng = Rng::stream(scenario.seed, "perturb/walkers");
   const auto uniform01 = [&] { return rng.uniform01(); };
   for (int attempt = 0; attempt < 200 * profile.walkers && static_cast<int>(walkers.size()) < profile.walkers; ++attempt) {
     const Eigen::Vector2d from = world::sample_passable(space, uniform01), to = world::sample_passable(space, uniform01);

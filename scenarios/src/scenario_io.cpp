@@ -1,10 +1,10 @@
 #include "cmcl/scenarios/scenario_io.hpp"
-#include "cmcl/output_file.hpp"
+#include "cmcl/core/output_file.hpp"
 
 #include "cmcl/localization/beam_end_model.hpp"
 #include "cmcl/world/distance_field.hpp"
 #include "cmcl/world/geometry.hpp"
-#include "cmcl/input_error.hpp"
+#include "cmcl/core/input_error.hpp"
 #include "cmcl/world/planner.hpp"
 #include "cmcl/world/yaml_reader.hpp"
 #include "scenario_schema.hpp"
@@ -111,7 +111,7 @@ class Reader {
     const auto items = node->elements();
     for (std::size_t i = 0; i < value.size(); ++i) value[i] = in_range(items[i], range);
   }
-  void pose(const char* key, localization::Pose2& value) {
+  void pose(const char* key, Pose2& value) {
     const auto xyt = child(key, Presence::kRequired)->as_numbers(3);
     value = {xyt[0], xyt[1], xyt[2]};
   }
@@ -520,7 +520,7 @@ class Writer {
     if (presence == Presence::kOmittedAtDefault && value == std::array<double, 3>{}) return;
     list(key, {value[0], value[1], value[2]});
   }
-  void pose(const char* key, const localization::Pose2& value) { list(key, {value.x, value.y, value.theta}); }
+  void pose(const char* key, const Pose2& value) { list(key, {value.x, value.y, value.theta}); }
   void points(const char* key, const std::vector<Eigen::Vector2d>& value, std::size_t, const char*) {
     out_ << YAML::Key << key << YAML::Value;
     number_rows(rows_of(value));

@@ -35,7 +35,7 @@ void put(std::vector<char>& out, T value) {
 }
 void put_double(std::vector<char>& out, double v) { put(out, std::bit_cast<std::uint64_t>(v)); }
 void put_float(std::vector<char>& out, float v) { put(out, std::bit_cast<std::uint32_t>(v)); }
-void put_pose(std::vector<char>& out, const localization::Pose2& p) {
+void put_pose(std::vector<char>& out, const Pose2& p) {
   put_double(out, p.x);
   put_double(out, p.y);
   put_double(out, p.theta);
@@ -64,7 +64,7 @@ class Cursor {
   }
   double get_double() { return std::bit_cast<double>(get<std::uint64_t>()); }
   float get_float() { return std::bit_cast<float>(get<std::uint32_t>()); }
-  localization::Pose2 get_pose() {
+  Pose2 get_pose() {
     const double x = get_double(), y = get_double(), t = get_double();
     return {x, y, t};
   }
@@ -92,7 +92,7 @@ std::uint32_t checksum(const std::vector<char>& bytes, std::size_t from, std::si
   return crc32(std::string_view(bytes.data() + from, to - from));
 }
 
-bool finite(const localization::Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
+bool finite(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
 
 }  // namespace
 
@@ -148,14 +148,14 @@ void EventLogWriter::close() {
   out_.commit();
 }
 
-void EventLogWriter::on_ground_truth(std::int64_t step, int robot, const localization::Pose2& p) {
+void EventLogWriter::on_ground_truth(std::int64_t step, int robot, const Pose2& p) {
   put(block_, static_cast<std::uint8_t>(Record::kGroundTruth));
   put(block_, step);
   put(block_, static_cast<std::uint16_t>(robot));
   put_pose(block_, p);
 }
 
-void EventLogWriter::on_odometry(std::int64_t step, int robot, const localization::Pose2& p) {
+void EventLogWriter::on_odometry(std::int64_t step, int robot, const Pose2& p) {
   put(block_, static_cast<std::uint8_t>(Record::kOdometry));
   put(block_, step);
   put(block_, static_cast<std::uint16_t>(robot));
@@ -258,7 +258,7 @@ void EventLogReader::walk(EventSink* sink) const {
         case Record::kGroundTruth:
         case Record::kOdometry: {
           const int r = robot_index(c.get<std::uint16_t>());
-          const localization::Pose2 p = c.get_pose();
+          const Pose2 p = c.get_pose();
           if (!finite(p)) c.fail("a pose that is not finite");
           if (sink && type == Record::kGroundTruth) sink->on_ground_truth(step, r, p);
           if (sink && type == Record::kOdometry) sink->on_odometry(step, r, p);

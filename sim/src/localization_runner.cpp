@@ -38,11 +38,11 @@ LocalizationRunner::LocalizationRunner(const scenarios::Scenario& scenario, cons
     exchange_configs_.push_back(config.exchange);
     exchange_configs_.back().noise = spec.camera.noise;
     auto filter =
-        std::make_shared<localization::ParticleFilter>(map, config.filter, localization::Rng::stream(seed, spec.name + "/filter"));
+        std::make_shared<localization::ParticleFilter>(map, config.filter, Rng::stream(seed, spec.name + "/filter"));
     if (spec.filter_init == scenarios::FilterInit::kGlobal) {
       filter->init_global();
     } else if (spec.filter_init == scenarios::FilterInit::kHypotheses) {
-      std::vector<localization::Pose2> means;
+      std::vector<Pose2> means;
       std::vector<double> weights;
       for (const auto& h : spec.prior) means.push_back(h.pose), weights.push_back(h.weight);
       filter->init_hypotheses(means, weights, spec.tracking_sigma);
@@ -54,8 +54,8 @@ LocalizationRunner::LocalizationRunner(const scenarios::Scenario& scenario, cons
   }
   // Every method starts from the same filters and identical copies of the exchange streams.
   for (const auto method : config.methods) {
-    Branch b{method, filters, {}, Channel(scenario.channel, localization::Rng::stream(seed, "channel")), {}, {}, {}, {}, {}};
-    for (const auto& spec : scenario.robots) b.exchange_rngs.push_back(localization::Rng::stream(seed, spec.name + "/exchange"));
+    Branch b{method, filters, {}, Channel(scenario.channel, Rng::stream(seed, "channel")), {}, {}, {}, {}, {}};
+    for (const auto& spec : scenario.robots) b.exchange_rngs.push_back(Rng::stream(seed, spec.name + "/exchange"));
     b.first_message_s.resize(scenario.robots.size());
     b.estimates.resize(scenario.robots.size());
     b.update_ms.resize(scenario.robots.size());
@@ -110,11 +110,11 @@ localization::ParticleFilter& LocalizationRunner::own_filter(Branch& branch, int
   return *filter;
 }
 
-void LocalizationRunner::on_ground_truth(std::int64_t step, int robot, const localization::Pose2& p) {
+void LocalizationRunner::on_ground_truth(std::int64_t step, int robot, const Pose2& p) {
   truth_.on_ground_truth(step, robot, p);
 }
 
-void LocalizationRunner::on_odometry(std::int64_t, int robot, const localization::Pose2& p) {
+void LocalizationRunner::on_odometry(std::int64_t, int robot, const Pose2& p) {
   odometry_[index(robot)] = p;
   timed_for_each_filter(robot, [&](localization::ParticleFilter& f) {
     f.on_odometry(p);
@@ -139,9 +139,9 @@ void LocalizationRunner::on_detection(std::int64_t step, const Detection& d) {
   // Gate (paper Sec. III-B): the first detection of a robot always sends; later ones only after
   // the observer has moved gate_distance_m or turned gate_angle_rad since its last message to it.
   const auto key = std::pair{d.observer, d.target};
-  const localization::Pose2& now = odometry_[index(d.observer)];
+  const Pose2& now = odometry_[index(d.observer)];
   if (const auto it = last_sent_from_.find(key); it != last_sent_from_.end()) {
-    const localization::Pose2 moved = localization::relative_motion(it->second, now);
+    const Pose2 moved = relative_motion(it->second, now);
     if (std::hypot(moved.x, moved.y) < config_.gate_distance_m && std::abs(moved.theta) < config_.gate_angle_rad) return;
   }
   last_sent_from_[key] = now;
@@ -228,7 +228,7 @@ void LocalizationRunner::on_step_end(std::int64_t step) {
   if (step % truth_.sample_period_steps() != 0) return;
   for (std::size_t i = 0; i < scenario_.robots.size(); ++i) {
     // One estimate per distinct filter, shared by the methods that see it.
-    std::vector<std::pair<const localization::ParticleFilter*, localization::Pose2>> done;
+    std::vector<std::pair<const localization::ParticleFilter*, Pose2>> done;
     for (Branch& branch : branches_) {
       const localization::ParticleFilter* f = branch.filters[i].get();
       auto it = std::find_if(done.begin(), done.end(), [f](const auto& e) { return e.first == f; });

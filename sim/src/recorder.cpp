@@ -1,5 +1,5 @@
 #include "cmcl/sim/recorder.hpp"
-#include "cmcl/output_file.hpp"
+#include "cmcl/core/output_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +17,7 @@ GroundTruthRecorder::GroundTruthRecorder(std::size_t robots, int steps_per_secon
   }
 }
 
-void GroundTruthRecorder::on_ground_truth(std::int64_t, int robot, const localization::Pose2& p) {
+void GroundTruthRecorder::on_ground_truth(std::int64_t, int robot, const Pose2& p) {
   latest_[static_cast<std::size_t>(robot)] = p;
 }
 

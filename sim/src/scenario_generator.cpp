@@ -15,8 +15,6 @@
 namespace cmcl::sim {
 namespace {
 
-using localization::Pose2;
-using localization::Rng;
 
 /// Counts the detections of every (observer, target) pair.
 class DetectionCounter final : public EventSink {

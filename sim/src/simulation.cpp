@@ -1,6 +1,6 @@
 #include "cmcl/sim/simulation.hpp"
 
-#include "cmcl/input_error.hpp"
+#include "cmcl/core/input_error.hpp"
 #include "cmcl/robots/path_follower.hpp"
 #include "cmcl/world/box2d_geometry.hpp"
 #include "cmcl/world/geometry.hpp"
@@ -79,7 +79,7 @@ void SimWorld::build_walls() {
   if ((sigma == 0.0 && scenario_.world.removed.empty()) || !map_->vector) return;
   built_ = *map_->vector;
   built_->shapes.clear();
-  localization::Rng rng = localization::Rng::stream(scenario_.seed, "world/walls");
+  Rng rng = Rng::stream(scenario_.seed, "world/walls");
   for (const world::Shape& shape : map_->vector->shapes) {
     // One offset per drawn shape, shared by its pieces.
     Eigen::Vector2d offset = Eigen::Vector2d::Zero();
@@ -110,7 +110,7 @@ void SimWorld::place_clutter() {
   }
   // Centres in the free space inflated by the largest box's half diagonal, so every box fits.
   const world::Traversability& fits = space(clutter.size_max_m * std::sqrt(0.5));
-  localization::Rng rng = localization::Rng::stream(scenario_.seed, "world/clutter");
+  Rng rng = Rng::stream(scenario_.seed, "world/clutter");
   std::vector<std::pair<Eigen::Vector2d, double>> placed;  // centre, half diagonal
   for (int attempt = 0; attempt < 200 * clutter.count && static_cast<int>(placed.size()) < clutter.count; ++attempt) {
     const double a = rng.uniform(clutter.size_min_m, clutter.size_max_m), b = rng.uniform(clutter.size_min_m, clutter.size_max_m);
@@ -181,11 +181,11 @@ Simulation::Simulation(const SimWorld& world, std::uint64_t seed) : world_(world
     robots_.push_back(RobotState{
         robots::RobotBody(*physics_, spec.body, spec.start),
         robots::PathFollower(spec.drive, world.space(spec.drive.clearance_m), spec.start.translation(), spec.goals),
-        robots::Odometry(spec.odometry, spec.start, localization::Rng::stream(seed, spec.name + "/odometry")),
-        localization::Rng::stream(seed, spec.name + "/lidar"),
-        localization::Rng::stream(seed, spec.name + "/lidar/faults"),
-        localization::Rng::stream(seed, spec.name + "/camera"),
-        localization::Rng::stream(seed, spec.name + "/camera/faults"),
+        robots::Odometry(spec.odometry, spec.start, Rng::stream(seed, spec.name + "/odometry")),
+        Rng::stream(seed, spec.name + "/lidar"),
+        Rng::stream(seed, spec.name + "/lidar/faults"),
+        Rng::stream(seed, spec.name + "/camera"),
+        Rng::stream(seed, spec.name + "/camera/faults"),
         &spec,
     });
   }

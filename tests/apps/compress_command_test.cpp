@@ -20,7 +20,7 @@ std::string write_points(const testing::TempDir& dir) {
   const std::string path = dir.file("points.csv");
   std::ofstream out(path);
   out << "x,y\n";
-  localization::Rng rng(3);
+  Rng rng(3);
   for (int i = 0; i < 2000; ++i) out << (i % 2 ? -2.0 : 2.0) + 0.3 * rng.normal() << "," << 0.3 * rng.normal() << "\n";
   return path;
 }

@@ -2,7 +2,7 @@
 #include "cmcl/eval/team_report.hpp"
 
 #include "cmcl/eval/resource_report.hpp"
-#include "cmcl/input_error.hpp"
+#include "cmcl/core/input_error.hpp"
 #include "temp_dir.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 #include "cmcl/eval/suite.hpp"
 
-#include "cmcl/input_error.hpp"
+#include "cmcl/core/input_error.hpp"
 #include "temp_dir.hpp"
 
 #include <gtest/gtest.h>

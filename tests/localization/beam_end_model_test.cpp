@@ -3,7 +3,7 @@
 // every vector version of its inner sum equals the portable one.
 
 #include "cmcl/localization/beam_end_model.hpp"
-#include "cmcl/localization/random.hpp"
+#include "cmcl/core/random.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 #include "cmcl/localization/float_sincos.hpp"
-#include "cmcl/localization/random.hpp"
+#include "cmcl/core/random.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // One cell-lookup rule for every grid: floor per axis, clamped; the index only inside the grid.
 
-#include "cmcl/localization/grid_geometry.hpp"
+#include "cmcl/core/grid_geometry.hpp"
 
 #include <gtest/gtest.h>
 

@@ -18,7 +18,7 @@
 #include <utility>
 #include <vector>
 
-#include "cmcl/localization/random.hpp"
+#include "cmcl/core/random.hpp"
 
 namespace cmcl::localization {
 namespace {

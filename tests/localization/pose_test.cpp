@@ -1,5 +1,5 @@
-#include "cmcl/localization/pose.hpp"
-#include "cmcl/localization/random.hpp"
+#include "cmcl/core/pose.hpp"
+#include "cmcl/core/random.hpp"
 
 #include <gtest/gtest.h>
 

@@ -13,7 +13,6 @@
 namespace cmcl::robots {
 namespace {
 
-using localization::Pose2;
 
 /// A 6 x 4 m room of thin two-sided segments, and a pillar, built from segments we can intersect exactly.
 struct SegmentWorld {
@@ -53,7 +52,7 @@ TEST(Lidar, MatchesAnExactRaySegmentOracle) {
   LidarConfig config;
   config.noise_m = 0.0;
   config.range_max_m = 5.0;
-  localization::Rng rng(1);
+  Rng rng(1);
   for (const Pose2 pose : {Pose2{1.0, 1.0, 0.3}, Pose2{5.0, 3.0, -2.0}, Pose2{2.0, 3.5, 3.1}}) {
     const Scan scan = simulate_scan(*w.rays, nullptr, pose, config, rng, rng);
     ASSERT_EQ(scan.ranges_m.size(), 667u);
@@ -92,7 +91,7 @@ TEST(Lidar, SeesOtherRobotsButNotItself) {
   const RobotBody other(w.physics, BodyConfig{}, {2.0, 0.5, 0.0});
   LidarConfig config;
   config.noise_m = 0.0;
-  localization::Rng rng(2);
+  Rng rng(2);
   const Scan scan = simulate_scan(*w.rays, self.body(), self.pose(), config, rng, rng);
   const std::size_t forward = 333;  // angle_min = -pi, so beam 333.5 points along +x
   EXPECT_NEAR(scan.angle_min_rad + forward * scan.angle_increment_rad, -0.5 * scan.angle_increment_rad, 1e-12);
@@ -105,7 +104,7 @@ TEST(Lidar, RangeNoiseHasTheConfiguredSpread) {
   LidarConfig config;
   config.noise_m = 0.05;
   config.beams = 1;  // one beam along -pi: the wall at x = 0, 1 m away
-  localization::Rng rng(3);
+  Rng rng(3);
   double sum = 0, sum2 = 0;
   const int n = 4000;
   for (int i = 0; i < n; ++i) {
@@ -127,7 +126,7 @@ TEST(Lidar, RangeProportionalNoiseAddsToTheFixedPart) {
   config.noise_m = 0.01;
   config.noise_rel = 0.02;
   config.beams = 1;  // along -pi: the wall 3 m away
-  localization::Rng rng(6);
+  Rng rng(6);
   double sum2 = 0;
   const int n = 4000;
   for (int i = 0; i < n; ++i) sum2 += std::pow(simulate_scan(*w.rays, nullptr, {3.0, 2.0, 0.0}, config, rng, rng).ranges_m[0] - 3.0, 2);
@@ -141,7 +140,7 @@ TEST(Lidar, NoReturnsInsideABlockedSector) {
   config.noise_m = 0.0;
   // Behind the robot (the paper's arm: 300 deg left), and one sector wrapping through 0 deg.
   config.blocked_sectors = {{150.0, 210.0}, {350.0, 5.0}};
-  localization::Rng rng(7), faults(8);
+  Rng rng(7), faults(8);
   const Scan scan = simulate_scan(*w.rays, nullptr, {3.0, 0.5, 0.4}, config, rng, faults);
   int blocked = 0;
   for (std::size_t i = 0; i < scan.ranges_m.size(); ++i) {
@@ -170,7 +169,7 @@ TEST(Lidar, FaultsAtTheirRatesAndTheOtherBeamsAsWithoutThem) {
   faulty.dropout_probability = 0.1;
   faulty.max_range_probability = 0.05;
   faulty.short_return_probability = 0.2;
-  localization::Rng rng_clean(9), rng_faulty(9), faults(10);
+  Rng rng_clean(9), rng_faulty(9), faults(10);
   int beams = 0, dropped = 0, max_range = 0, short_returns = 0;
   for (int k = 0; k < 30; ++k) {
     const Pose2 pose{1.0 + 0.1 * k, 0.5 + 0.1 * k, 0.2 * k};
@@ -225,7 +224,7 @@ TEST(Camera, NoiseIsZeroMeanWithRangeDependentSpread) {
   const RobotBody target(s.w.physics, BodyConfig{}, {2.8, 2.6, 0.0});
   const CameraConfig config;
   const auto truth = relative_range_bearing(s.observer.pose(), target.pose());
-  localization::Rng rng(4);
+  Rng rng(4);
   const int n = 4000;
   double sr = 0, sr2 = 0, sb = 0, sb2 = 0;
   for (int i = 0; i < n; ++i) {
@@ -245,7 +244,7 @@ TEST(Camera, MissesAndPhantomsAtTheirRates) {
   CameraConfig config;
   config.miss_probability = 0.3;
   config.false_detection_rate_hz = 1.0;  // at 5 Hz: one frame in five
-  localization::Rng faults(11);
+  Rng faults(11);
   const int frames = 20000;
   int kept = 0, phantoms = 0;
   for (int f = 0; f < frames; ++f) {
@@ -261,21 +260,21 @@ TEST(Camera, MissesAndPhantomsAtTheirRates) {
   EXPECT_NEAR(kept, frames * 0.7, binomial_tolerance(frames, 0.7));
   EXPECT_NEAR(phantoms, frames * 0.2, binomial_tolerance(frames, 0.2));
   // The defaults draw nothing: the stream is untouched.
-  localization::Rng untouched(11);
+  Rng untouched(11);
   EXPECT_TRUE(detection_kept(CameraConfig{}, untouched));
   EXPECT_FALSE(false_detection(CameraConfig{}, 0, 2, untouched));
-  EXPECT_EQ(untouched.uniform01(), localization::Rng(11).uniform01());
+  EXPECT_EQ(untouched.uniform01(), Rng(11).uniform01());
 }
 
 TEST(Odometry, ScaleErrorMultipliesTheIncrements) {
   OdometryConfig config;
   config.alpha = {0.0, 0.0, 0.0};
   config.scale_error = {0.05, -0.1, 0.02};
-  Odometry odom(config, {0, 0, 0}, localization::Rng(12));
+  Odometry odom(config, {0, 0, 0}, Rng(12));
   for (int i = 1; i <= 100; ++i) odom.update({0.04 * i, 0.0, 0.0});  // 4 m straight ahead
   EXPECT_NEAR(odom.pose().x, 4.0 * 1.05, 1e-9);
   EXPECT_NEAR(odom.pose().y, 0.0, 1e-12);
-  Odometry turning(config, {0, 0, 0}, localization::Rng(12));
+  Odometry turning(config, {0, 0, 0}, Rng(12));
   for (int i = 1; i <= 100; ++i) turning.update({0.0, 0.0, 0.01 * i});  // a 1 rad turn in place
   EXPECT_NEAR(turning.pose().theta, 1.02, 1e-9);
 }
@@ -287,7 +286,7 @@ TEST(Odometry, DriftVarianceGrowsWithDistanceNotWithSteps) {
     double sum = 0, sum2 = 0;
     const int runs = 2000;
     for (int k = 0; k < runs; ++k) {
-      Odometry odom(config, {0, 0, 0}, localization::Rng::stream(100, "odometry", static_cast<std::uint64_t>(k)));
+      Odometry odom(config, {0, 0, 0}, Rng::stream(100, "odometry", static_cast<std::uint64_t>(k)));
       for (int i = 1; i <= steps; ++i) odom.update({4.0 * i / steps, 0.0, 0.0});
       const double e = odom.pose().x - 4.0;
       sum += e, sum2 += e * e;
@@ -300,7 +299,7 @@ TEST(Odometry, DriftVarianceGrowsWithDistanceNotWithSteps) {
 }
 
 TEST(Odometry, NoMotionNoDrift) {
-  Odometry odom(OdometryConfig{}, {1, 2, 0.5}, localization::Rng(5));
+  Odometry odom(OdometryConfig{}, {1, 2, 0.5}, Rng(5));
   for (int i = 0; i < 100; ++i) odom.update({1, 2, 0.5});
   EXPECT_DOUBLE_EQ(odom.pose().x, 1.0);
   EXPECT_DOUBLE_EQ(odom.pose().theta, 0.5);

@@ -1,6 +1,6 @@
 #include "cmcl/scenarios/scenario_io.hpp"
-#include "cmcl/output_file.hpp"
-#include "cmcl/input_error.hpp"
+#include "cmcl/core/output_file.hpp"
+#include "cmcl/core/input_error.hpp"
 #include "temp_dir.hpp"
 
 #include "invalid_corpus.hpp"

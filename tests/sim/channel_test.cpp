@@ -11,7 +11,7 @@ std::vector<std::uint8_t> bytes(std::size_t n) { return std::vector<std::uint8_t
 
 TEST(Channel, MessagesQueueForTheSharedLinkInOrder) {
   // 8000 bit/s: 1000 bytes take 1 s on the link, then 0.5 s of latency.
-  Channel channel({.latency_s = 0.5, .drop_probability = 0.0, .bandwidth_bps = 8000.0}, localization::Rng(1));
+  Channel channel({.latency_s = 0.5, .drop_probability = 0.0, .bandwidth_bps = 8000.0}, Rng(1));
   const Transmission a = channel.send(0.0, 0, 1, 0, bytes(1000));
   const Transmission b = channel.send(0.2, 2, 3, 1, bytes(500));  // another pair: the same medium
   const Transmission c = channel.send(3.0, 0, 1, 2, bytes(1000));
@@ -30,7 +30,7 @@ TEST(Channel, MessagesQueueForTheSharedLinkInOrder) {
 }
 
 TEST(Channel, AMessageThatWouldWaitTooLongIsStaleAndLeavesTheLinkFree) {
-  Channel channel({.latency_s = 0.0, .drop_probability = 0.0, .bandwidth_bps = 8000.0, .max_wait_s = 0.5}, localization::Rng(1));
+  Channel channel({.latency_s = 0.0, .drop_probability = 0.0, .bandwidth_bps = 8000.0, .max_wait_s = 0.5}, Rng(1));
   channel.send(0.0, 0, 1, 0, bytes(1000));                            // on the link until 1 s
   const Transmission late = channel.send(0.4, 0, 1, 1, bytes(1000));  // would wait 0.6 s
   EXPECT_EQ(late.fate, Fate::kStale);
@@ -43,7 +43,7 @@ TEST(Channel, AMessageThatWouldWaitTooLongIsStaleAndLeavesTheLinkFree) {
 
 TEST(Channel, LostMessagesTakeTheLinkAndFollowTheSeed) {
   const scenarios::ChannelSpec spec{.latency_s = 0.0, .drop_probability = 0.5, .bandwidth_bps = 8000.0};
-  Channel one(spec, localization::Rng(7)), two(spec, localization::Rng(7));
+  Channel one(spec, Rng(7)), two(spec, Rng(7));
   int lost = 0;
   double previous_start = -1.0;
   for (std::size_t i = 0; i < 200; ++i) {

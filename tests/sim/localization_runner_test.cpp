@@ -15,7 +15,7 @@ double position_error(const TimedPose& truth, const TimedPose& estimate) {
   return (truth.pose.translation() - estimate.pose.translation()).norm();
 }
 double heading_error(const TimedPose& truth, const TimedPose& estimate) {
-  return std::abs(localization::wrap_angle(truth.pose.theta - estimate.pose.theta));
+  return std::abs(wrap_angle(truth.pose.theta - estimate.pose.theta));
 }
 
 /// One robot driving across the asymmetric room with a globally initialised filter.

@@ -1,6 +1,6 @@
 #include "cmcl/sim/event_log.hpp"
 #include "cmcl/sim/recorder.hpp"
-#include "cmcl/input_error.hpp"
+#include "cmcl/core/input_error.hpp"
 #include "cmcl/robots/lidar.hpp"
 #include "cmcl/world/distance_field.hpp"
 #include "cmcl/world/geometry.hpp"
@@ -21,10 +21,10 @@ namespace {
 /// Serializes every event into text with full precision, to compare streams exactly.
 class Transcript final : public EventSink {
  public:
-  void on_ground_truth(std::int64_t step, int robot, const localization::Pose2& p) override {
+  void on_ground_truth(std::int64_t step, int robot, const Pose2& p) override {
     out_ << "G" << step << " " << robot << " " << bits(p.x) << bits(p.y) << bits(p.theta) << "\n";
   }
-  void on_odometry(std::int64_t step, int robot, const localization::Pose2& p) override {
+  void on_odometry(std::int64_t step, int robot, const Pose2& p) override {
     out_ << "O" << step << " " << robot << " " << bits(p.x) << bits(p.y) << bits(p.theta) << "\n";
   }
   void on_scan(std::int64_t step, int robot, const robots::Scan& scan) override {
@@ -124,17 +124,17 @@ TEST(Simulation, EventLogReplaysTheSameStream) {
 /// Every event of a run, kept for counting.
 struct Events final : public EventSink {
   std::vector<std::pair<int, robots::Scan>> scans;
-  std::vector<std::pair<int, localization::Pose2>> truth, odometry;
+  std::vector<std::pair<int, Pose2>> truth, odometry;
   std::vector<Detection> detections;
-  void on_ground_truth(std::int64_t, int robot, const localization::Pose2& p) override { truth.emplace_back(robot, p); }
-  void on_odometry(std::int64_t, int robot, const localization::Pose2& p) override { odometry.emplace_back(robot, p); }
+  void on_ground_truth(std::int64_t, int robot, const Pose2& p) override { truth.emplace_back(robot, p); }
+  void on_odometry(std::int64_t, int robot, const Pose2& p) override { odometry.emplace_back(robot, p); }
   void on_scan(std::int64_t, int robot, const robots::Scan& scan) override { scans.emplace_back(robot, scan); }
   void on_detection(std::int64_t, const Detection& d) override { detections.push_back(d); }
   void on_step_end(std::int64_t) override {}
   /// Path length of robot 0's poses in `poses`.
-  static double path_length(const std::vector<std::pair<int, localization::Pose2>>& poses) {
+  static double path_length(const std::vector<std::pair<int, Pose2>>& poses) {
     double length = 0.0;
-    const localization::Pose2* previous = nullptr;
+    const Pose2* previous = nullptr;
     for (const auto& [robot, p] : poses) {
       if (robot != 0) continue;
       if (previous) length += (p.translation() - previous->translation()).norm();
@@ -484,7 +484,7 @@ TEST_F(EventLogBytes, EveryFlippedBitAndEveryCutIsRejected) {
 }
 
 TEST_F(EventLogBytes, RecordsThatCannotComeFromTheSimulatorAreRejected) {
-  const localization::Pose2 ok{1.0, 2.0, 0.5};
+  const Pose2 ok{1.0, 2.0, 0.5};
   robots::Scan scan;
   scan.angle_min_rad = -3.14;
   scan.angle_increment_rad = 0.1;

@@ -26,7 +26,7 @@ std::size_t count_layers(const render::Scene& scene) {
 }
 
 localization::ExchangeMessage message_of(localization::MethodId method) {
-  localization::Rng rng(1);
+  Rng rng(1);
   localization::ParticleSet observer(2000);
   for (std::size_t i = 0; i < observer.size(); ++i) {
     observer.set(i, {(i % 2 ? -1.0 : 1.0) + 0.3 * rng.normal(), 0.3 * rng.normal(), 0.1 * rng.normal()});

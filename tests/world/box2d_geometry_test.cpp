@@ -1,4 +1,4 @@
-#include "cmcl/localization/random.hpp"
+#include "cmcl/core/random.hpp"
 #include "cmcl/world/box2d_geometry.hpp"
 #include "cmcl/world/geometry.hpp"
 #include "temp_dir.hpp"
@@ -133,7 +133,7 @@ TEST(Box2DGeometry, TheStaticTreeCastsExactlyAsTheWorld) {
   }
   ASSERT_GT(seams.size(), 100u);
   std::vector<b2Body*> robots;
-  localization::Rng rng(11);
+  Rng rng(11);
   const auto& g = map.grid;
   const auto free_point = [&] {
     while (true) {

@@ -1,4 +1,4 @@
-#include "cmcl/localization/random.hpp"
+#include "cmcl/core/random.hpp"
 #include "cmcl/world/distance_field.hpp"
 
 #include <gtest/gtest.h>
@@ -23,7 +23,7 @@ std::vector<double> brute_force(const OccupancyGrid& g, Obstacles obstacles) {
 }
 
 TEST(DistanceField, MatchesBruteForceOnRandomGrids) {
-  localization::Rng rng(42);
+  Rng rng(42);
   for (int trial = 0; trial < 40; ++trial) {
     const int w = 1 + static_cast<int>(rng.uniform_index(37));
     const int h = 1 + static_cast<int>(rng.uniform_index(29));

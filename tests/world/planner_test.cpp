@@ -1,4 +1,4 @@
-#include "cmcl/localization/random.hpp"
+#include "cmcl/core/random.hpp"
 #include "cmcl/world/planner.hpp"
 
 #include <gtest/gtest.h>
@@ -53,7 +53,7 @@ TEST(Planner, ClearanceBlocksNarrowGapsAndUnknownBlocks) {
 }
 
 TEST(Planner, PathIsOptimalAgainstDijkstraOnRandomGrids) {
-  localization::Rng rng(3);
+  Rng rng(3);
   for (int trial = 0; trial < 20; ++trial) {
     OccupancyGrid g(30, 25, 0.1, {0, 0}, Cell::kFree);
     for (auto& c : g.cells) c = rng.uniform01() < 0.25 ? Cell::kOccupied : Cell::kFree;
@@ -99,7 +99,7 @@ TEST(Planner, SamplingIsSeededAndStaysPassable) {
   OccupancyGrid g(60, 60, 0.05, {-1.5, -1.5}, Cell::kFree);
   for (int c = 0; c < 60; ++c) g.at({c, 30}) = Cell::kOccupied;
   const Traversability space(g, 0.2);
-  localization::Rng r1(11), r2(11);
+  Rng r1(11), r2(11);
   for (int i = 0; i < 500; ++i) {
     const auto p = sample_passable(space, [&] { return r1.uniform01(); });
     const auto q = sample_passable(space, [&] { return r2.uniform01(); });

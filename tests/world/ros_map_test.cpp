@@ -1,5 +1,5 @@
 #include "cmcl/world/map.hpp"
-#include "cmcl/input_error.hpp"
+#include "cmcl/core/input_error.hpp"
 #include "cmcl/world/ros_map.hpp"
 #include "temp_dir.hpp"
 

@@ -30,7 +30,7 @@ constexpr int kLine = 20;                                 ///< panel line height
 constexpr double kMapMarginM = 0.5;                       ///< shown around the known part of the map
 
 Vec2 vec(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
-Vec2 vec(const localization::Pose2& p) { return {p.x, p.y}; }
+Vec2 vec(const Pose2& p) { return {p.x, p.y}; }
 std::vector<Vec2> vecs(std::span<const Eigen::Vector2d> points) {
   std::vector<Vec2> out;
   out.reserve(points.size());
@@ -41,7 +41,7 @@ std::vector<Vec2> vecs(std::span<const Eigen::Vector2d> points) {
 int even_up(long v) { return static_cast<int>(v + (v % 2)); }
 
 // Footprint corners of a body at a pose, counter-clockwise.
-std::vector<Vec2> footprint(const localization::Pose2& map_T_robot, const robots::BodyConfig& body) {
+std::vector<Vec2> footprint(const Pose2& map_T_robot, const robots::BodyConfig& body) {
   const double hx = 0.5 * body.length_m, hy = 0.5 * body.width_m;
   std::vector<Vec2> corners;
   for (const auto& [u, v] : std::array<std::pair<double, double>, 4>{{{hx, -hy}, {hx, hy}, {-hx, hy}, {-hx, -hy}}}) {
@@ -189,7 +189,7 @@ void add_panel(render::Scene& scene, const PictureLayout& layout, const RunView&
     scene.hud.push_back({std::string(r.name), c1, y, kText, 0.5, 1});
     if (r.estimate) {
       const double position = std::hypot(r.estimate->x - r.map_T_robot.x, r.estimate->y - r.map_T_robot.y);
-      const double heading = std::abs(localization::wrap_angle(r.estimate->theta - r.map_T_robot.theta));
+      const double heading = std::abs(wrap_angle(r.estimate->theta - r.map_T_robot.theta));
       scene.hud.push_back({printed("%.2f m", position), c2, y, kText, 0.5, 1});
       scene.hud.push_back({printed("%.3f rad", heading), c3, y, kText, 0.5, 1});
     } else {
@@ -505,7 +505,7 @@ RunPictures::RunPictures(const sim::SimWorld& world, const sim::LocalizationRunn
 
 RunPictures::~RunPictures() = default;
 
-void RunPictures::on_ground_truth(std::int64_t step, int robot, const localization::Pose2& map_T_robot) {
+void RunPictures::on_ground_truth(std::int64_t step, int robot, const Pose2& map_T_robot) {
   truth_.on_ground_truth(step, robot, map_T_robot);
   pose_[static_cast<std::size_t>(robot)] = map_T_robot;
 }
@@ -519,7 +519,7 @@ void RunPictures::on_scan(std::int64_t, int robot, const robots::Scan& scan) {
 
 void RunPictures::on_detection(std::int64_t step, const sim::Detection& d) {
   truth_.on_detection(step, d);
-  const localization::Pose2& observer = pose_[static_cast<std::size_t>(d.observer)];
+  const Pose2& observer = pose_[static_cast<std::size_t>(d.observer)];
   const double r = d.measurement.range_m, b = d.measurement.bearing_rad;
   detections_.push_back({sim::step_time_s(step, scenario_.steps_per_second), d.observer, d.target, observer.translation(),
                          observer.transform({r * std::cos(b), r * std::sin(b)})});

@@ -1,7 +1,7 @@
 #include "cmcl/world/ros_map.hpp"
-#include "cmcl/output_file.hpp"
+#include "cmcl/core/output_file.hpp"
 
-#include "cmcl/render/media.hpp"
+#include "cmcl/core/image_codec.hpp"
 #include "cmcl/world/yaml_reader.hpp"
 
 #include <unistd.h>
@@ -51,7 +51,7 @@ std::string shortest(double v) {
 /// the stderr file itself): nothing reaches the terminal, and the caller's one-line InputError
 /// names the YAML key and carries the decoder's words.
 struct DecodedImage {
-  cv::Mat image;
+  Image image;
   std::string decoder_said;
 };
 
@@ -60,7 +60,7 @@ DecodedImage read_image_quietly(const std::string& path) {
   // decode: our cell limit, so no image beyond it is ever decoded into memory.
   static const bool limited = ::setenv("OPENCV_IO_MAX_IMAGE_PIXELS", std::to_string(static_cast<long long>(kMaxGridCells)).c_str(), 0) == 0;
   (void)limited;
-  const render::media::Backend& codecs = render::media::backend();
+  const ImageCodec& codecs = image_codec();
   std::ostringstream swallowed;
   std::streambuf* previous = std::cerr.rdbuf(swallowed.rdbuf());
   std::fflush(stderr);
@@ -143,31 +143,34 @@ OccupancyGrid load_ros_map(const std::string& yaml_path, std::vector<std::string
     root["image"].fail("image file '" + image_path.string() + "' does not exist");
   }
   DecodedImage decoded = read_image_quietly(image_path.string());
-  cv::Mat& image = decoded.image;
+  const Image& image = decoded.image;
   if (image.empty()) {
     root["image"].fail("cannot decode '" + image_path.string() + "', expected a PGM or PNG image" +
                        (decoded.decoder_said.empty() ? std::string() : " (" + decoded.decoder_said + ")"));
   }
-  if (!grid_size_allowed(image.cols, image.rows)) {
-    root["image"].fail(std::to_string(image.cols) + " x " + std::to_string(image.rows) +
+  if (!grid_size_allowed(image.width, image.height)) {
+    root["image"].fail(std::to_string(image.width) + " x " + std::to_string(image.height) +
                        " pixels, more than the limit of 2^28 = " + std::to_string(static_cast<long long>(kMaxGridCells)) + " cells");
   }
-  if (image.depth() == CV_16U) image.convertTo(image, CV_8U, 1.0 / 257.0);
-  if (image.depth() != CV_8U) root["image"].fail("expected an 8- or 16-bit image, got another pixel depth");
-  const int channels = image.channels();
+  if (image.sample_bits != 8 && image.sample_bits != 16) root["image"].fail("expected an 8- or 16-bit image, got another pixel depth");
+  const int channels = image.channels;
   const bool has_alpha = channels == 2 || channels == 4;
   // map_server averages the alpha into the colour in trinary mode and leaves it out otherwise.
   const int colour_channels = has_alpha && meta.mode != MapMode::kTrinary ? channels - 1 : channels;
+  // A 16-bit sample v reads as the 8-bit round(v / 257) (never a tie: 257 is odd).
+  const auto eight_bit = [&](int row, int col, int channel) {
+    const int v = image.sample(row, col, channel);
+    return image.sample_bits == 16 ? static_cast<int>(std::lround(v / 257.0)) : v;
+  };
 
-  OccupancyGrid grid(image.cols, image.rows, meta.resolution_m, meta.origin_m, Cell::kUnknown);
-  for (int r = 0; r < image.rows; ++r) {
-    const std::uint8_t* px = image.ptr<std::uint8_t>(r);
-    const int grid_row = image.rows - 1 - r;  // image row 0 is the top of the map
-    for (int c = 0; c < image.cols; ++c, px += channels) {
+  OccupancyGrid grid(image.width, image.height, meta.resolution_m, meta.origin_m, Cell::kUnknown);
+  for (int r = 0; r < image.height; ++r) {
+    const int grid_row = image.height - 1 - r;  // image row 0 is the top of the map
+    for (int c = 0; c < image.width; ++c) {
       int sum = 0;
-      for (int k = 0; k < colour_channels; ++k) sum += px[k];
+      for (int k = 0; k < colour_channels; ++k) sum += eight_bit(r, c, k);
       const double grey = static_cast<double>(sum) / colour_channels;
-      const int alpha = has_alpha ? px[channels - 1] : 255;
+      const int alpha = has_alpha ? eight_bit(r, c, channels - 1) : 255;
       grid.at({c, grid_row}) = occupancy_of_pixel(grey, alpha, meta);
     }
   }
@@ -180,15 +183,15 @@ std::string save_ros_map(const OccupancyGrid& grid, const std::string& yaml_path
   pgm.replace_extension(".pgm");
   if (!yaml.parent_path().empty()) fs::create_directories(yaml.parent_path());
 
-  cv::Mat image(grid.height, grid.width, CV_8UC1);
+  Image image{grid.width, grid.height, 1, 8, std::vector<std::uint8_t>(static_cast<std::size_t>(grid.width) * grid.height)};
   for (int row = 0; row < grid.height; ++row) {
-    std::uint8_t* px = image.ptr<std::uint8_t>(grid.height - 1 - row);
+    std::uint8_t* px = image.samples.data() + static_cast<std::size_t>(grid.height - 1 - row) * grid.width;
     for (int col = 0; col < grid.width; ++col) {
       const Cell v = grid.at({col, row});
       px[col] = v == Cell::kFree ? 254 : v == Cell::kOccupied ? 0 : 205;
     }
   }
-  const std::vector<std::uint8_t> pgm_bytes = render::media::backend().encode(".pgm", image);
+  const std::vector<std::uint8_t> pgm_bytes = image_codec().encode(".pgm", image);
   write_file(pgm, std::string_view(reinterpret_cast<const char*>(pgm_bytes.data()), pgm_bytes.size()));
 
   std::ostringstream out;

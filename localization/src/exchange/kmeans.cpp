@@ -1,5 +1,5 @@
 #include "cmcl/localization/exchange/kmeans.hpp"
-#include "cmcl/localization/pose.hpp"
+#include "cmcl/core/pose.hpp"
 #include "cmcl/localization/vector_clones.hpp"
 
 #include <Eigen/Cholesky>

@@ -1,6 +1,6 @@
 #include "cmcl/localization/exchange/prorok.hpp"
 
-#include "cmcl/localization/pose.hpp"
+#include "cmcl/core/pose.hpp"
 
 #include <array>
 #include <cstdint>

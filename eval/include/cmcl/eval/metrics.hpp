@@ -2,7 +2,7 @@
 /// Localization metrics of the paper (Sec. V-D, docs/metrics.md): convergence time, success,
 /// ATE after convergence, and the convergence curve.
 
-#include "cmcl/localization/pose.hpp"
+#include "cmcl/core/pose.hpp"
 
 #include <optional>
 #include <vector>
@@ -12,8 +12,8 @@ namespace cmcl::eval {
 /// Ground truth and estimate at one sample time.
 struct Sample {
   double t_s = 0.0;
-  localization::Pose2 truth;
-  localization::Pose2 estimate;
+  Pose2 truth;
+  Pose2 estimate;
 };
 
 struct Thresholds {

@@ -2,8 +2,8 @@
 /// What the filter knows of the map, handed in as plain arrays (no file I/O, no map library):
 /// the distance field of the occupied cells and the free cells.
 
-#include "cmcl/localization/grid_geometry.hpp"
-#include "cmcl/localization/random.hpp"
+#include "cmcl/core/grid_geometry.hpp"
+#include "cmcl/core/random.hpp"
 
 #include <Eigen/Core>
 

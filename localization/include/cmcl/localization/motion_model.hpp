@@ -2,7 +2,7 @@
 /// Omnidirectional ("forward, sideways, rotation") motion model (paper Sec. III-A, Table II).
 
 #include "cmcl/localization/particles.hpp"
-#include "cmcl/localization/random.hpp"
+#include "cmcl/core/random.hpp"
 
 #include <array>
 #include <vector>

@@ -1,7 +1,7 @@
 #pragma once
 /// Particle storage, laid out as structure of arrays for the hot loops (BM_Correction).
 
-#include "cmcl/localization/pose.hpp"
+#include "cmcl/core/pose.hpp"
 
 #include <cstddef>
 #include <vector>

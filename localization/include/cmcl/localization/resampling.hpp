@@ -2,7 +2,7 @@
 /// Low-variance (systematic) resampling (Probabilistic Robotics, Table 4.4), gated by N_eff.
 
 #include "cmcl/localization/particles.hpp"
-#include "cmcl/localization/random.hpp"
+#include "cmcl/core/random.hpp"
 
 namespace cmcl::localization {
 

@@ -1,12 +1,8 @@
 #pragma once
-/// The heavy half of drawing, as a plugin loaded at first use: the OSMesa OpenGL context (it
-/// brings LLVM), OpenCV's image codecs (GDAL, libtiff, ...) and its video encoders (GStreamer,
-/// FFmpeg). They load about 230 shared libraries; a command that draws, encodes or decodes no
-/// image never loads them and starts in a few milliseconds (docs/benchmarks.md, start-up).
-///
-/// The plugin is `cmcl_media.so` in the folder of the running executable, built with it. Its
-/// interface is the abstract classes below; the project's classes (OffscreenRenderer,
-/// VideoWriter, save_png, the map image reader) are the way to use it.
+/// The drawing half of the media plugin (cmcl/core/media_plugin.hpp): the OSMesa OpenGL context,
+/// the PNG encoder of pictures and the video encoders. Its interface is the abstract classes
+/// below; the project's classes (OffscreenRenderer, VideoWriter, save_png) are the way to use it.
+/// Map images go through the plugin's other half, cmcl/core/image_codec.hpp.
 
 #include "cmcl/render/scene.hpp"
 
@@ -50,12 +46,9 @@ class Backend {
   /// Throws std::runtime_error when no context can be created.
   virtual std::unique_ptr<GlContext> gl_context() const = 0;
   virtual std::unique_ptr<VideoEncoder> video_encoder() const = 0;
-  /// Encodes `image` in the format of `extension` (".png", ".pgm"); throws std::runtime_error
-  /// with the codec's reason.
+  /// Encodes `image` in the format of `extension` (".png"); throws std::runtime_error with the
+  /// codec's reason.
   virtual std::vector<std::uint8_t> encode(const std::string& extension, const cv::Mat& image) const = 0;
-  /// Decodes the image file at `path` as it is stored (depth and channels unchanged); an empty
-  /// image when it cannot be decoded.
-  virtual cv::Mat read(const std::string& path) const = 0;
 };
 
 /// The plugin, loaded once per process; thread-safe. Throws std::runtime_error naming the file

@@ -2,8 +2,8 @@
 /// Forward camera that detects other robots (paper Sec. V-A): identity known, relative range and
 /// bearing with zero-mean noise sigma_r = 0.05 r, sigma_theta = 0.03 rad.
 
-#include "cmcl/localization/pose.hpp"
-#include "cmcl/localization/random.hpp"
+#include "cmcl/core/pose.hpp"
+#include "cmcl/core/random.hpp"
 #include "cmcl/robots/sensors_config.hpp"
 #include "cmcl/world/box2d_geometry.hpp"
 
@@ -20,21 +20,21 @@ struct RangeBearing {
 };
 
 /// True range and bearing of `map_T_target` seen from `map_T_observer`.
-RangeBearing relative_range_bearing(const localization::Pose2& map_T_observer, const localization::Pose2& map_T_target);
+RangeBearing relative_range_bearing(const Pose2& map_T_observer, const Pose2& map_T_target);
 
 /// Is the target's centre inside the field of view, within range, and in line of sight (the ray
 /// between the two centres reaches the target's body before anything else)?
-bool can_see(const world::RayCaster& rays, const b2Body* observer, const b2Body* target, const localization::Pose2& map_T_observer,
-             const localization::Pose2& map_T_target, const CameraConfig& config);
+bool can_see(const world::RayCaster& rays, const b2Body* observer, const b2Body* target, const Pose2& map_T_observer,
+             const Pose2& map_T_target, const CameraConfig& config);
 
 /// A noisy detection when the target can be seen, else nothing (no random numbers drawn then).
 std::optional<RangeBearing> detect(const world::RayCaster& rays, const b2Body* observer, const b2Body* target,
-                                   const localization::Pose2& map_T_observer, const localization::Pose2& map_T_target,
-                                   const CameraConfig& config, localization::Rng& rng);
+                                   const Pose2& map_T_observer, const Pose2& map_T_target,
+                                   const CameraConfig& config, Rng& rng);
 
 /// Whether a detection of a visible robot is kept: always at miss_probability 0 (no draw), else
 /// unless one draw from `faults` falls below it.
-bool detection_kept(const CameraConfig& config, localization::Rng& faults);
+bool detection_kept(const CameraConfig& config, Rng& faults);
 
 /// A phantom: a detection of robot `target` where it is not.
 struct FalseDetection {
@@ -45,6 +45,6 @@ struct FalseDetection {
 /// At most one phantom per frame, with probability false_detection_rate_hz / rate_hz (no draw at
 /// rate 0): of one of the other `robots` robots than `observer`, uniformly, at a range uniform in
 /// [0, range_max_m) and a bearing uniform over the field of view.
-std::optional<FalseDetection> false_detection(const CameraConfig& config, int observer, int robots, localization::Rng& faults);
+std::optional<FalseDetection> false_detection(const CameraConfig& config, int observer, int robots, Rng& faults);
 
 }  // namespace cmcl::robots

@@ -2,7 +2,7 @@
 /// Drives a robot along the shortest path through its goals: pure pursuit on the A* polyline,
 /// facing the direction of travel so the forward camera looks ahead.
 
-#include "cmcl/localization/pose.hpp"
+#include "cmcl/core/pose.hpp"
 #include "cmcl/robots/robot_body.hpp"
 #include "cmcl/robots/sensors_config.hpp"
 #include "cmcl/world/planner.hpp"
@@ -20,7 +20,7 @@ class PathFollower {
                std::vector<Eigen::Vector2d> goals_m);
 
   /// Command for the current pose; `others_m` are the other robots' positions (for yielding).
-  VelocityCommand update(const localization::Pose2& map_T_robot, std::span<const Eigen::Vector2d> others_m, double dt_s);
+  VelocityCommand update(const Pose2& map_T_robot, std::span<const Eigen::Vector2d> others_m, double dt_s);
 
   bool done() const { return done_; }
   /// The planned polyline, m.

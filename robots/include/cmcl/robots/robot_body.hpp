@@ -1,7 +1,7 @@
 #pragma once
 /// A RoboMaster body in a Box2D world, driven by body-frame velocity commands.
 
-#include "cmcl/localization/pose.hpp"
+#include "cmcl/core/pose.hpp"
 #include "cmcl/robots/sensors_config.hpp"
 
 #include <box2d/box2d.h>
@@ -18,7 +18,7 @@ struct VelocityCommand {
 /// A dynamic Box2D body with the RoboMaster footprint; it collides with walls and other robots.
 class RobotBody {
  public:
-  RobotBody(b2World& world, const BodyConfig& config, const localization::Pose2& map_T_start);
+  RobotBody(b2World& world, const BodyConfig& config, const Pose2& map_T_start);
   RobotBody(const RobotBody&) = delete;
   RobotBody& operator=(const RobotBody&) = delete;
   RobotBody(RobotBody&&) = default;
@@ -29,7 +29,7 @@ class RobotBody {
   void apply(const VelocityCommand& command, double dt_s);
 
   /// True pose in the map frame.
-  localization::Pose2 pose() const;
+  Pose2 pose() const;
   /// Current world-frame velocity, m/s.
   Eigen::Vector2d velocity_mps() const;
   const b2Body* body() const { return body_; }

@@ -2,7 +2,7 @@
 /// A scenario: the environment, the robots with their starts, goals, sensors and noise, the
 /// duration and the seed (docs/scenario-format.md). Plain data; `load_scenario` fills it.
 
-#include "cmcl/localization/pose.hpp"
+#include "cmcl/core/pose.hpp"
 #include "cmcl/robots/sensors_config.hpp"
 
 #include <Eigen/Core>
@@ -26,7 +26,7 @@ enum class FilterInit {
 
 /// One pose hypothesis of a multimodal prior and its weight (any scale; normalised over the list).
 struct PoseHypothesis {
-  localization::Pose2 pose;
+  Pose2 pose;
   double weight = 1.0;
 };
 
@@ -53,7 +53,7 @@ inline constexpr int kSampleRateHz = 10;
 
 struct RobotSpec {
   std::string name;
-  localization::Pose2 start;           ///< map frame; theta in rad
+  Pose2 start;           ///< map frame; theta in rad
   std::vector<Eigen::Vector2d> goals;  ///< visited in order, m
   robots::BodyConfig body;
   robots::DriveConfig drive;

@@ -2,7 +2,7 @@
 /// The radio between robots (docs/models.md, "Channel"): one medium for every robot, with latency,
 /// random loss, a shared bandwidth cap (one FIFO queue) and a stale-message policy.
 
-#include "cmcl/localization/random.hpp"
+#include "cmcl/core/random.hpp"
 #include "cmcl/scenarios/scenario.hpp"
 
 #include <cstdint>
@@ -42,7 +42,7 @@ const char* fate_name(Fate fate);
 
 class Channel {
  public:
-  Channel(const scenarios::ChannelSpec& spec, localization::Rng rng) : spec_(spec), rng_(rng) {}
+  Channel(const scenarios::ChannelSpec& spec, Rng rng) : spec_(spec), rng_(rng) {}
 
   /// Queues `bytes`. With a bandwidth cap a message waits for the ones before it and takes
   /// 8 * bytes / bandwidth s on the link, then the latency; without one it starts at once. A
@@ -56,7 +56,7 @@ class Channel {
 
  private:
   scenarios::ChannelSpec spec_;
-  localization::Rng rng_;
+  Rng rng_;
   std::deque<Packet> in_flight_;
   double link_free_s_ = 0.0;
 };

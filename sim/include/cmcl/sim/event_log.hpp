@@ -3,7 +3,7 @@
 /// of records carries a CRC-32, and the reader checks the whole log before the first event is
 /// replayed, so a replay never stops half way.
 
-#include "cmcl/output_file.hpp"
+#include "cmcl/core/output_file.hpp"
 #include "cmcl/sim/events.hpp"
 
 #include <cstdint>
@@ -33,8 +33,8 @@ class EventLogWriter final : public EventSink {
   /// cmcl::WriteError when the file cannot be written.
   EventLogWriter(const std::string& path, const LogHeader& header);
 
-  void on_ground_truth(std::int64_t step, int robot, const localization::Pose2& p) override;
-  void on_odometry(std::int64_t step, int robot, const localization::Pose2& p) override;
+  void on_ground_truth(std::int64_t step, int robot, const Pose2& p) override;
+  void on_odometry(std::int64_t step, int robot, const Pose2& p) override;
   void on_scan(std::int64_t step, int robot, const robots::Scan& scan) override;
   void on_detection(std::int64_t step, const Detection& d) override;
   void on_step_end(std::int64_t step) override;

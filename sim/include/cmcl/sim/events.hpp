@@ -5,7 +5,7 @@
 /// odometry, then its scan when the LiDAR fires; then, for each observer and target in order, the
 /// detections when the cameras fire; then the end of the step.
 
-#include "cmcl/localization/pose.hpp"
+#include "cmcl/core/pose.hpp"
 #include "cmcl/robots/camera.hpp"
 #include "cmcl/robots/lidar.hpp"
 
@@ -28,8 +28,8 @@ struct Detection {
 class EventSink {
  public:
   virtual ~EventSink() = default;
-  virtual void on_ground_truth(std::int64_t /*step*/, int /*robot*/, const localization::Pose2& /*map_T_robot*/) {}
-  virtual void on_odometry(std::int64_t /*step*/, int /*robot*/, const localization::Pose2& /*odom_T_robot*/) {}
+  virtual void on_ground_truth(std::int64_t /*step*/, int /*robot*/, const Pose2& /*map_T_robot*/) {}
+  virtual void on_odometry(std::int64_t /*step*/, int /*robot*/, const Pose2& /*odom_T_robot*/) {}
   virtual void on_scan(std::int64_t /*step*/, int /*robot*/, const robots::Scan& /*scan*/) {}
   virtual void on_detection(std::int64_t /*step*/, const Detection& /*detection*/) {}
   /// After every event of `step`.
@@ -40,10 +40,10 @@ class EventSink {
 class FanOut final : public EventSink {
  public:
   explicit FanOut(std::vector<EventSink*> sinks) : sinks_(std::move(sinks)) {}
-  void on_ground_truth(std::int64_t step, int robot, const localization::Pose2& p) override {
+  void on_ground_truth(std::int64_t step, int robot, const Pose2& p) override {
     for (auto* s : sinks_) s->on_ground_truth(step, robot, p);
   }
-  void on_odometry(std::int64_t step, int robot, const localization::Pose2& p) override {
+  void on_odometry(std::int64_t step, int robot, const Pose2& p) override {
     for (auto* s : sinks_) s->on_odometry(step, robot, p);
   }
   void on_scan(std::int64_t step, int robot, const robots::Scan& scan) override {

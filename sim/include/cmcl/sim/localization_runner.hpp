@@ -63,8 +63,8 @@ class LocalizationRunner : public EventSink {
   LocalizationRunner(const scenarios::Scenario& scenario, const localization::LocalizationMap& map, const RunnerConfig& config,
                      std::uint64_t seed);
 
-  void on_ground_truth(std::int64_t step, int robot, const localization::Pose2& p) override;
-  void on_odometry(std::int64_t step, int robot, const localization::Pose2& p) override;
+  void on_ground_truth(std::int64_t step, int robot, const Pose2& p) override;
+  void on_odometry(std::int64_t step, int robot, const Pose2& p) override;
   void on_scan(std::int64_t step, int robot, const robots::Scan& scan) override;
   void on_detection(std::int64_t step, const Detection& d) override;
   void on_step_end(std::int64_t step) override;
@@ -94,7 +94,7 @@ class LocalizationRunner : public EventSink {
   struct Branch {
     localization::MethodId method;
     std::vector<FilterPtr> filters;
-    std::vector<localization::Rng> exchange_rngs;
+    std::vector<Rng> exchange_rngs;
     Channel channel;
     std::vector<ExchangeRecord> exchanges;
     std::vector<std::optional<double>> first_message_s;
@@ -128,9 +128,9 @@ class LocalizationRunner : public EventSink {
   RunnerConfig config_;
   GroundTruthRecorder truth_;
   std::vector<double> delocalized_at_s_;
-  std::vector<localization::Pose2> odometry_;
+  std::vector<Pose2> odometry_;
   std::vector<localization::ExchangeConfig> exchange_configs_;         ///< per observer
-  std::map<std::pair<int, int>, localization::Pose2> last_sent_from_;  ///< (observer, target): observer odometry at the last send
+  std::map<std::pair<int, int>, Pose2> last_sent_from_;  ///< (observer, target): observer odometry at the last send
   std::vector<Branch> branches_;
   std::vector<std::vector<localization::ParticleFilter*>> distinct_;  ///< per robot, the filters of all branches once each
 };

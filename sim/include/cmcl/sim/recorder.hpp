@@ -12,7 +12,7 @@ namespace cmcl::sim {
 /// A pose at a sim time.
 struct TimedPose {
   double t_s = 0.0;
-  localization::Pose2 pose;
+  Pose2 pose;
 };
 
 /// A detection at a sim time.
@@ -28,7 +28,7 @@ class GroundTruthRecorder final : public EventSink {
   /// Throws std::invalid_argument unless `sample_rate_hz` divides `steps_per_second`.
   GroundTruthRecorder(std::size_t robots, int steps_per_second, int sample_rate_hz = 10);
 
-  void on_ground_truth(std::int64_t step, int robot, const localization::Pose2& p) override;
+  void on_ground_truth(std::int64_t step, int robot, const Pose2& p) override;
   void on_detection(std::int64_t step, const Detection& d) override;
   void on_step_end(std::int64_t step) override;
 
@@ -40,7 +40,7 @@ class GroundTruthRecorder final : public EventSink {
  private:
   int steps_per_second_;
   int period_;
-  std::vector<localization::Pose2> latest_;
+  std::vector<Pose2> latest_;
   std::vector<std::vector<TimedPose>> trajectories_;
   std::vector<TimedDetection> detections_;
 };

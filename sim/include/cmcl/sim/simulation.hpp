@@ -80,7 +80,7 @@ class Simulation {
   double time_s() const { return step_time_s(step_, world_.scenario().steps_per_second); }
   bool finished() const;
   std::size_t robot_count() const { return robots_.size(); }
-  localization::Pose2 true_pose(int robot) const { return robots_[static_cast<std::size_t>(robot)].body.pose(); }
+  Pose2 true_pose(int robot) const { return robots_[static_cast<std::size_t>(robot)].body.pose(); }
   const robots::PathFollower& follower(int robot) const { return robots_[static_cast<std::size_t>(robot)].follower; }
   const b2World& physics() const { return *physics_; }
   /// Where walker `i` is now, as the physics has it.
@@ -91,10 +91,10 @@ class Simulation {
     robots::RobotBody body;
     robots::PathFollower follower;
     robots::Odometry odometry;
-    localization::Rng lidar_rng;
-    localization::Rng lidar_faults_rng;
-    localization::Rng camera_rng;
-    localization::Rng camera_faults_rng;
+    Rng lidar_rng;
+    Rng lidar_faults_rng;
+    Rng camera_rng;
+    Rng camera_faults_rng;
     const scenarios::RobotSpec* spec;
   };
   void emit(EventSink& sink);

@@ -1,7 +1,7 @@
 #pragma once
 /// Occupancy grid in the ROS convention: cell (0, 0) is the lower-left one, rows go up in y.
 
-#include "cmcl/localization/grid_geometry.hpp"
+#include "cmcl/core/grid_geometry.hpp"
 
 #include <Eigen/Core>
 
@@ -27,10 +27,10 @@ inline bool grid_size_allowed(double width, double height) {
 }
 
 /// Integer cell coordinates (column, row); row 0 is the bottom of the map.
-using CellIndex = localization::GridCell;
+using CellIndex = GridCell;
 
 /// A 2-D occupancy grid. `origin_m` is the lower-left corner of cell (0, 0) in the map frame.
-struct OccupancyGrid : localization::GridGeometry {
+struct OccupancyGrid : GridGeometry {
   std::vector<Cell> cells;  ///< row-major from the bottom row, size width * height
 
   OccupancyGrid() = default;

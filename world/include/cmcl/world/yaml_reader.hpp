@@ -4,7 +4,7 @@
 /// one document of at most 16 MiB and 10^6 values, without anchors or aliases, and no map in it
 /// repeats a key (docs/reliability.md).
 
-#include "cmcl/input_error.hpp"
+#include "cmcl/core/input_error.hpp"
 
 #include <Eigen/Core>
 #include <yaml-cpp/yaml.h>

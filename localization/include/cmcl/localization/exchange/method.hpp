@@ -11,7 +11,7 @@
 #include "cmcl/localization/detection_noise.hpp"
 #include "cmcl/localization/exchange/wire.hpp"
 #include "cmcl/localization/particles.hpp"
-#include "cmcl/localization/random.hpp"
+#include "cmcl/core/random.hpp"
 
 #include <Eigen/Core>
 

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <numbers>
 
-namespace cmcl::localization {
+namespace cmcl {
 
 /// Angle wrapped to [-pi, pi), rad. One step of 2 pi covers sums of two wrapped angles (the hot
 /// case, BM_Predict_10000); anything farther goes through fmod.
@@ -76,4 +76,4 @@ struct Pose2 {
 /// the proper SE(2) difference prev^-1 * next, rotation wrapped.
 inline Pose2 relative_motion(const Pose2& map_T_prev, const Pose2& map_T_next) { return map_T_prev.inverse() * map_T_next; }
 
-}  // namespace cmcl::localization
+}  // namespace cmcl

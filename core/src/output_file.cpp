@@ -1,4 +1,4 @@
-#include "cmcl/output_file.hpp"
+#include "cmcl/core/output_file.hpp"
 
 #include <cerrno>
 #include <cstdint>

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <limits>
 
-namespace cmcl::localization {
+namespace cmcl {
 
 /// Integer cell coordinates (column, row); row 0 is the bottom of the map.
 struct GridCell {
@@ -57,4 +57,4 @@ struct GridGeometry {
   }
 };
 
-}  // namespace cmcl::localization
+}  // namespace cmcl

@@ -11,7 +11,7 @@
 #include <span>
 #include <string_view>
 
-namespace cmcl::localization {
+namespace cmcl {
 
 /// SplitMix64 step: a bijective 64-bit mixer (Steele, Lea, Flood 2014).
 constexpr std::uint64_t splitmix64(std::uint64_t& state) {
@@ -120,4 +120,4 @@ class Rng {
   bool has_spare_ = false;
 };
 
-}  // namespace cmcl::localization
+}  // namespace cmcl

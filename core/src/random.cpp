@@ -1,9 +1,9 @@
-#include "cmcl/localization/random.hpp"
+#include "cmcl/core/random.hpp"
 
 #include <algorithm>
 #include <array>
 
-namespace cmcl::localization {
+namespace cmcl {
 
 void Rng::normals(std::span<double> out) {
   std::size_t i = 0;
@@ -52,4 +52,4 @@ void Rng::normals(std::span<double> out) {
   }
 }
 
-}  // namespace cmcl::localization
+}  // namespace cmcl

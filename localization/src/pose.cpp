@@ -1,1 +1,0 @@
-#include "cmcl/localization/pose.hpp"
