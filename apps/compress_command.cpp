@@ -1,4 +1,5 @@
 #include "cli.hpp"
+#include "cmcl/core/csv.hpp"
 #include "cmcl/core/output_file.hpp"
 #include "commands.hpp"
 
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <numeric>
 #include <sstream>
 
@@ -26,19 +28,12 @@ constexpr std::size_t kExactMmdPoints = 20000;
 
 /// Points of a CSV file: `x,y` or `x,y,w` per line, an optional header line, '#' comments.
 localization::ParticleSet read_points(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw cmcl::InputError(path, "", "cannot open file");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   localization::ParticleSet set;
-  std::string line;
-  int number = 0;
   std::size_t columns = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> fields;
-    std::stringstream fs(line);
-    for (std::string f; std::getline(fs, f, ',');) fields.push_back(f);
+  for (const auto& [number, fields] : csv::parse(text, path, true)) {
     std::vector<double> values;
     bool numeric = true;
     for (const auto& f : fields) {
@@ -55,7 +50,7 @@ localization::ParticleSet read_points(const std::string& path) {
         columns = fields.size();
         continue;
       }
-      throw cmcl::InputError(path, number, "", "expected numbers x,y or x,y,w, got '" + line + "'");
+      throw cmcl::InputError(path, number, "", "expected numbers x,y or x,y,w, got '" + csv::join(fields) + "'");
     }
     if (values.size() != 2 && values.size() != 3) {
       throw cmcl::InputError(path, number, "", "expected 2 or 3 columns (x,y or x,y,w), got " + std::to_string(values.size()));

@@ -1,4 +1,5 @@
 #include "cli.hpp"
+#include "cmcl/core/csv.hpp"
 #include "cmcl/core/output_file.hpp"
 #include "cmcl/render/video.hpp"
 #include <sstream>
@@ -26,8 +27,13 @@ int clustering(const std::vector<std::string>& argv) {
   command->add_option("--seed", seed, "seed of the pictured sets (default 0)")->type_name("S")->check(seed_check());
   command->add_option("--seeds", seeds, "seeds for the coverage table (default 20)")->type_name("N")->check(CLI::Range(1, 100000));
   return command.run(argv, [&] {
-    std::ostringstream csv;
-    csv << "case,set,x,y\n";
+    // Coordinates as printf's %g, six significant digits.
+    const auto number = [](double v) {
+      char b[32];
+      std::snprintf(b, sizeof b, "%g", v);
+      return std::string(b);
+    };
+    std::string points_csv = csv::line({"case", "set", "x", "y"});
     std::string table = "# Fig. 6: blobs covered by 8 representatives\n\nSeeds: " + std::to_string(seeds) +
                         ". A blob is covered when a representative lies within 0.25 m of its 1 x 1 m square.\n\n"
                         "| method | case | runs covering every blob | mean blobs covered |\n|---|---|---|---|\n";
@@ -36,10 +42,10 @@ int clustering(const std::vector<std::string>& argv) {
       const auto input = eval::make_clustering_case(with_centre, seed);
       const std::string png = (dir / ("clustering_" + name + ".png")).string();
       render::save_png(png, eval::draw_clustering_case(input, seed));
-      for (const auto& p : input.points) csv << name << ",input," << p.x() << "," << p.y() << "\n";
+      for (const auto& p : input.points) points_csv += csv::line({name, "input", number(p.x()), number(p.y())});
       for (const auto method : eval::figure_methods()) {
         for (const auto& p : eval::clustering_representatives(method, input, seed)) {
-          csv << name << "," << method.name() << "," << p.x() << "," << p.y() << "\n";
+          points_csv += csv::line({name, std::string(method.name()), number(p.x()), number(p.y())});
         }
         int full = 0;
         double mean = 0;
@@ -56,7 +62,7 @@ int clustering(const std::vector<std::string>& argv) {
       }
       std::cout << png << "\n";
     }
-    cmcl::write_file(dir / "clustering_points.csv", csv.str());
+    cmcl::write_file(dir / "clustering_points.csv", points_csv);
     cmcl::write_file(dir / "clustering_coverage.md", table);
     std::cout << table;
     return 0;

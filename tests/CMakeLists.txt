@@ -20,6 +20,7 @@ function(cmcl_module_tests module)
   gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${module})
 endfunction()
 
+cmcl_module_tests(core cmcl::core)
 cmcl_module_tests(localization cmcl::localization)
 # Tests read back images and videos with OpenCV itself; the project's code loads its codecs
 # through the media plugin only (cmcl/render/media.hpp).

@@ -1,4 +1,5 @@
 #include "cmcl/eval/run_files.hpp"
+#include "cmcl/core/csv.hpp"
 #include "cmcl/core/output_file.hpp"
 
 #include <algorithm>
@@ -29,17 +30,14 @@ std::string belief_csv(const sim::ExchangeRecord& e, const std::vector<scenarios
 
 std::string exchanges_csv(const Run& run, const RunOutcome& outcome) {
   const auto& robots = run.scenario().robots;
-  std::string out =
-      "time_s,sender,receiver,method,bytes,delivered_s,compress_ms,fuse_ms,sender_n_eff,sender_modes,sender_spread_m,transmit_start_s,"
-      "fate\n";
-  char line[360];
+  std::string out = csv::line({"time_s", "sender", "receiver", "method", "bytes", "delivered_s", "compress_ms", "fuse_ms", "sender_n_eff",
+                               "sender_modes", "sender_spread_m", "transmit_start_s", "fate"});
   for (const auto& e : outcome.exchanges) {
     const std::string delivered = e.delivered_s ? std::to_string(*e.delivered_s) : std::string(sim::fate_name(e.fate));
-    std::snprintf(line, sizeof line, "%.3f,%s,%s,%s,%zu,%s,%.3f,%.3f,%.1f,%d,%.3f,%.3f,%s\n", e.sent_s,
-                  robots[static_cast<std::size_t>(e.sender)].name.c_str(), robots[static_cast<std::size_t>(e.receiver)].name.c_str(),
-                  std::string(outcome.method.name()).c_str(), e.bytes, delivered.c_str(), e.compress_ms, e.fuse_ms, e.sender_shape.n_eff,
-                  e.sender_shape.modes, e.sender_shape.spread_m, e.transmit_start_s, sim::fate_name(e.fate));
-    out += line;
+    out += csv::line({csv::fixed(e.sent_s, 3), robots[static_cast<std::size_t>(e.sender)].name, robots[static_cast<std::size_t>(e.receiver)].name,
+                      std::string(outcome.method.name()), std::to_string(e.bytes), delivered, csv::fixed(e.compress_ms, 3), csv::fixed(e.fuse_ms, 3),
+                      csv::fixed(e.sender_shape.n_eff, 1), std::to_string(e.sender_shape.modes), csv::fixed(e.sender_shape.spread_m, 3),
+                      csv::fixed(e.transmit_start_s, 3), sim::fate_name(e.fate)});
   }
   return out;
 }

@@ -1,4 +1,5 @@
 #include "cmcl/eval/suite.hpp"
+#include "cmcl/eval/results_table.hpp"
 
 #include "cmcl/eval/report.hpp"
 #include "cmcl/eval/run_files.hpp"

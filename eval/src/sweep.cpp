@@ -1,4 +1,5 @@
 #include "cmcl/eval/sweep.hpp"
+#include "cmcl/eval/results_table.hpp"
 
 #include "cmcl/eval/experiment.hpp"
 #include "cmcl/core/input_error.hpp"
@@ -52,10 +53,10 @@ std::vector<Setting> parse_sweep(const std::string& text) {
 
 std::vector<SweepPoint> sweep_points(const std::vector<Setting>& sets, const std::vector<std::vector<Setting>>& sweeps) {
   std::set<std::string> keys;
-  const std::string header = results_csv_header();
   const auto add_key = [&](const std::string& key) {
     if (!keys.insert(key).second) throw cmcl::InputError("--set/--sweep", key, "given twice");
-    if (("," + header + ",").find("," + key + ",") != std::string::npos) {
+    const auto columns = result_columns();
+    if (std::any_of(columns.begin(), columns.end(), [&](const ResultColumn& c) { return c.name == key; })) {
       throw cmcl::InputError("--set/--sweep", key, "is also a results column; set it in the scenario files");
     }
   };

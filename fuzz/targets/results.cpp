@@ -1,6 +1,7 @@
 #include "targets.hpp"
 
 #include "cmcl/eval/experiment.hpp"
+#include "cmcl/eval/results_table.hpp"
 
 #include <stdexcept>
 #include <string>

@@ -1,4 +1,5 @@
 #include "cmcl/sim/recorder.hpp"
+#include "cmcl/core/csv.hpp"
 #include "cmcl/core/output_file.hpp"
 
 #include <algorithm>
@@ -43,13 +44,10 @@ void write_tum(const std::string& path, const std::vector<TimedPose>& trajectory
 }
 
 void write_detections_csv(const std::string& path, const std::vector<TimedDetection>& detections, const std::vector<std::string>& names) {
-  std::string out = "time_s,observer,target,range_m,bearing_rad\n";
-  char line[200];
+  std::string out = csv::line({"time_s", "observer", "target", "range_m", "bearing_rad"});
   for (const auto& d : detections) {
-    std::snprintf(line, sizeof line, "%.3f,%s,%s,%.6f,%.6f\n", d.t_s, names[static_cast<std::size_t>(d.detection.observer)].c_str(),
-                  names[static_cast<std::size_t>(d.detection.target)].c_str(), d.detection.measurement.range_m,
-                  d.detection.measurement.bearing_rad);
-    out += line;
+    out += csv::line({csv::fixed(d.t_s, 3), names[static_cast<std::size_t>(d.detection.observer)], names[static_cast<std::size_t>(d.detection.target)],
+                      csv::fixed(d.detection.measurement.range_m, 6), csv::fixed(d.detection.measurement.bearing_rad, 6)});
   }
   write_file(path, out);
 }

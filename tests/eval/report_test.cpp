@@ -1,4 +1,5 @@
 #include "cmcl/eval/report.hpp"
+#include "cmcl/eval/results_table.hpp"
 #include "cmcl/eval/team_report.hpp"
 
 #include "cmcl/eval/resource_report.hpp"

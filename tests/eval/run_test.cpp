@@ -2,6 +2,7 @@
 // results rows under the same names, evaluations score every delocalized or informed robot.
 
 #include "cmcl/eval/experiment.hpp"
+#include "cmcl/eval/results_table.hpp"
 #include "cmcl/eval/run.hpp"
 #include "cmcl/eval/run_files.hpp"
 #include "cmcl/scenarios/scenario_io.hpp"

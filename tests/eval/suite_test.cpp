@@ -1,4 +1,5 @@
 #include "cmcl/eval/suite.hpp"
+#include "cmcl/eval/results_table.hpp"
 
 #include "cmcl/core/input_error.hpp"
 #include "temp_dir.hpp"

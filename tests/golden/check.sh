@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The golden results: the SHA-256 of the event log that `cmcl sim` records for each golden
 # scenario (index.yaml) and of the results.csv of `cmcl eval` over them with every method, one
-# repeat, its timing and revision columns left out (docs/determinism.md, "Golden results").
+# repeat, its timing and revision columns left out and its rows sorted (scripts/compare-results.sh
+# --project; docs/determinism.md, "Golden results").
 # A change that alters any result fails here; it updates SHA256SUMS with --update and says why
 # in docs/results.md.
 #
@@ -18,14 +19,6 @@ rm -rf "$work"
 mkdir -p "$work"
 export LC_ALL=C
 
-# A results.csv without the columns that change from one run to the next (scripts/compare-results.sh).
-deterministic_columns() {
-  awk -F',' '
-    NR == 1 { for (i = 1; i <= NF; i++) keep[i] = $i != "wall_s" && $i != "revision" && $i !~ /_ms_median$/ && $i !~ /_ms_total$/ }
-    { line = ""; for (i = 1; i <= NF; i++) if (keep[i]) line = line (line == "" ? "" : ",") $i; print line }
-  ' "$1"
-}
-
 sums="$work/SHA256SUMS"
 : >"$sums"
 while read -r scenario; do
@@ -34,7 +27,7 @@ while read -r scenario; do
   echo "$(sha256sum <"$work/sim-$name/events.log" | cut -d' ' -f1)  events/$name.log" >>"$sums"
 done < <(sed -n 's/^  - //p' "$here/index.yaml")
 "$cmcl" eval --suite "$here/index.yaml" --repeats 1 -o "$work/eval" >/dev/null
-deterministic_columns "$work/eval/results.csv" >"$work/results.csv"
+"$here/../../scripts/compare-results.sh" --project "$work/eval/results.csv" >"$work/results.csv"
 echo "$(sha256sum <"$work/results.csv" | cut -d' ' -f1)  results.csv" >>"$sums"
 
 if [[ $# -eq 3 ]]; then

@@ -72,22 +72,4 @@ std::vector<std::vector<EvaluationResult>> evaluate_unit(const std::vector<Evalu
 std::vector<EvaluationResult> evaluate(const EvaluationTask& task, const std::string& log_path, const std::string& revision,
                                        int threads = 1);
 
-/// The result with its wall times (wall_s and the summary's timing fields) set to 0: what two
-/// evaluations of one task with one seed give identically.
-EvaluationResult without_timing(EvaluationResult result);
-
-/// CSV of results: a header and one line per result; the columns of the point's settings, named by
-/// their keys, come last (`setting_keys`, "" without settings).
-std::string results_csv_header(const std::vector<std::string>& setting_keys = {});
-std::string results_csv_row(const EvaluationResult& r);
-/// The keys of a point's settings, its columns in results.
-std::vector<std::string> setting_keys(const SweepPoint& point);
-/// Parses rows written by results_csv_row under their header (which names any setting columns);
-/// throws cmcl::InputError "file:line: column: problem" on a bad row.
-std::vector<EvaluationResult> parse_results_csv(const std::string& text, const std::string& file);
-
-/// The rows of one evaluation file, checked: this version's header (and setting columns), at least one row, every row
-/// of the task `key` (when given), no robot twice. Throws cmcl::InputError naming the file.
-std::vector<EvaluationResult> read_evaluation_file(const std::string& path, const std::string& key = "");
-
 }  // namespace cmcl::eval

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <limits>
 
-namespace cmcl::localization {
+namespace cmcl {
 namespace {
 
 TEST(GridGeometry, CellAtFloorsEachAxisAndMayLieOutside) {
@@ -45,4 +45,4 @@ TEST(GridGeometry, CellIndexIsRowMajorFromTheBottomAndMinusOneOffTheGrid) {
 }
 
 }  // namespace
-}  // namespace cmcl::localization
+}  // namespace cmcl

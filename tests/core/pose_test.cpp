@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <numbers>
 
-namespace cmcl::localization {
+namespace cmcl {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -127,4 +127,4 @@ TEST(Random, BlockNormalsAreTheSingleDraws) {
 }
 
 }  // namespace
-}  // namespace cmcl::localization
+}  // namespace cmcl

@@ -1,0 +1,2 @@
+# expect: expected a YAML map at the top level
+- a.yaml

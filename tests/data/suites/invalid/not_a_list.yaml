@@ -1,0 +1,2 @@
+# expect: scenarios: expected a list of scenario files
+scenarios: a.yaml

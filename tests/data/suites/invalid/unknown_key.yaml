@@ -1,0 +1,4 @@
+# expect: unknown key
+scenarios:
+  - a.yaml
+extra: 1
