@@ -73,7 +73,7 @@ target_compile_definitions(cmcl_world PRIVATE CMCL_MAPS_DIR="${CMAKE_CURRENT_SOU
 cmcl_module(robots cmcl::world cmcl::localization box2d::box2d)
 cmcl_module(scenarios cmcl::world cmcl::robots yaml-cpp)
 cmcl_module(sim cmcl::world cmcl::robots cmcl::scenarios cmcl::localization box2d::box2d)
-cmcl_module(eval cmcl::localization cmcl::sim cmcl::render nlohmann_json::nlohmann_json opencv_core opencv_imgproc)
+cmcl_module(eval cmcl::localization cmcl::sim nlohmann_json::nlohmann_json)
 # The media plugin (render/include/cmcl/render/media.hpp): OSMesa, image codecs and video encoders,
 # loaded at first use from the executables' folder, so that nothing else loads them.
 find_package(PkgConfig REQUIRED)
@@ -86,6 +86,12 @@ set_target_properties(cmcl_media PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY $
 cmcl_module(render cmcl::core opencv_core opencv_imgproc)
 add_dependencies(cmcl_render cmcl_media)
 cmcl_module(viz cmcl::render cmcl::sim cmcl::localization)
+# The report: tables and figures drawn from results (report/data/published.yaml compiled in).
+cmcl_module(report cmcl::eval cmcl::render opencv_core opencv_imgproc)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/report/data/published.yaml PUBLISHED_YAML)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/data/published.yaml)
+configure_file(report/src/published_data.cpp.in ${CMAKE_BINARY_DIR}/generated/published_data.cpp @ONLY)
+target_sources(cmcl_report PRIVATE ${CMAKE_BINARY_DIR}/generated/published_data.cpp)
 
 add_subdirectory(apps)
 

@@ -1,6 +1,6 @@
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(cmcl ${sources})
-target_link_libraries(cmcl PRIVATE cmcl::world cmcl::scenarios cmcl::sim cmcl::eval cmcl::render cmcl::viz nlohmann_json::nlohmann_json CLI11::CLI11 cmcl_warnings)
+target_link_libraries(cmcl PRIVATE cmcl::world cmcl::scenarios cmcl::sim cmcl::eval cmcl::report cmcl::render cmcl::viz nlohmann_json::nlohmann_json CLI11::CLI11 cmcl_warnings)
 target_compile_definitions(cmcl PRIVATE CMCL_PAPER_SUITE_DIR="${PROJECT_SOURCE_DIR}/scenarios/suites/paper")
 add_dependencies(cmcl cmcl_revision)
 target_include_directories(cmcl PRIVATE ${CMAKE_BINARY_DIR}/generated)

@@ -13,5 +13,6 @@ int run_command(const std::vector<std::string>& args);
 int compress_command(const std::vector<std::string>& args);
 int figure_command(const std::vector<std::string>& args);
 int eval_command(const std::vector<std::string>& args);
+int report_command(const std::vector<std::string>& args);
 
 }  // namespace cmcl::apps

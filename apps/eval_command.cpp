@@ -3,8 +3,9 @@
 #include "commands.hpp"
 #include "progress.hpp"
 
-#include "cmcl/eval/report.hpp"
-#include "cmcl/eval/resource_report.hpp"
+#include "cmcl/report/report.hpp"
+#include "cmcl/report/resources.hpp"
+#include "cmcl/report/tables.hpp"
 #include "cmcl/eval/suite.hpp"
 
 #include <charconv>
@@ -64,9 +65,11 @@ int run_eval(const std::vector<std::string>& argv) {
       "                [--set KEY=VALUE]... [--sweep KEY=V1,V2,...]...",
       "Runs the paper's experiment: every scenario x method x repeat, the repeats using different\n"
       "localization seeds on the same recorded sensor data. Resumable: finished evaluations in\n"
-      "DIR/evaluations are kept and skipped. Writes DIR/results.csv, table.md, bandwidth.md,\n"
-      "cost.md, success_rate.png, convergence.png, pareto.png and cost.png. --suite takes paper, a\n"
-      "folder of scenario files or an index.yaml. `cmcl eval merge DIR... -o DIR` combines shards.\n\n"
+      "DIR/evaluations are kept and skipped. Writes DIR/results.csv (one row per evaluated robot) and\n"
+      "the report drawn from it (`cmcl report DIR` draws it again), where the results call for each:\n" +
+          report::outputs_help() +
+          "--suite takes paper, a folder of scenario files or an index.yaml. `cmcl eval merge DIR... -o\n"
+          "DIR` combines shards.\n\n"
       "--set and --sweep change the evaluation: KEY is budget (payload elements per message for\n"
       "every method with a size; Compress++ sends the largest power of two not above it),\n"
       "reciprocal_alpha (0 ... 1), or a scenario key path such as particles,\n"
@@ -116,11 +119,12 @@ int run_eval(const std::vector<std::string>& argv) {
                       std::to_string(p.done) + "/" + std::to_string(todo) + " " + p.last + ",");
     });
     progress.finish();
+    report::write_report(results, dir.string());
     if (spec.points.size() > 1) {
-      const std::string sweep = eval::sweep_markdown(results);
+      const std::string sweep = report::sweep_markdown(results);
       std::cout << sweep.substr(0, sweep.find("\n## ", 1)) << "\nwrote " << (dir / "sweep.md").string();
     } else {
-      std::cout << eval::success_table_markdown(results) << "\nwrote " << (dir / "table.md").string();
+      std::cout << report::success_table_markdown(results) << "\nwrote " << (dir / "table.md").string();
     }
     std::cout << " in " << progress.elapsed_s() << " s\n";
     return 0;
@@ -136,7 +140,8 @@ int merge(const std::vector<std::string>& argv) {
   command.add_output_dir(dir);
   return command.run(argv, [&] {
     const auto all = eval::merge_suites(inputs, dir.string());
-    std::cout << eval::success_table_markdown(all) << "\nwrote " << (dir / "table.md").string() << "\n";
+    report::write_report(all, dir.string());
+    std::cout << report::success_table_markdown(all) << "\nwrote " << (dir / "table.md").string() << "\n";
     return 0;
   });
 }

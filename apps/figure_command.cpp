@@ -5,7 +5,7 @@
 #include <sstream>
 #include "commands.hpp"
 
-#include "cmcl/eval/clustering_figure.hpp"
+#include "cmcl/report/clustering_figure.hpp"
 #include "cmcl/core/input_error.hpp"
 
 #include <fstream>
@@ -39,19 +39,19 @@ int clustering(const std::vector<std::string>& argv) {
                         "| method | case | runs covering every blob | mean blobs covered |\n|---|---|---|---|\n";
     for (const bool with_centre : {true, false}) {
       const std::string name = with_centre ? "with_centre" : "without_centre";
-      const auto input = eval::make_clustering_case(with_centre, seed);
+      const auto input = report::make_clustering_case(with_centre, seed);
       const std::string png = (dir / ("clustering_" + name + ".png")).string();
-      render::save_png(png, eval::draw_clustering_case(input, seed));
+      render::save_png(png, report::draw_clustering_case(input, seed));
       for (const auto& p : input.points) points_csv += csv::line({name, "input", number(p.x()), number(p.y())});
-      for (const auto method : eval::figure_methods()) {
-        for (const auto& p : eval::clustering_representatives(method, input, seed)) {
+      for (const auto method : report::figure_methods()) {
+        for (const auto& p : report::clustering_representatives(method, input, seed)) {
           points_csv += csv::line({name, std::string(method.name()), number(p.x()), number(p.y())});
         }
         int full = 0;
         double mean = 0;
         for (std::uint64_t s = 0; s < static_cast<std::uint64_t>(seeds); ++s) {
-          const auto c = eval::make_clustering_case(with_centre, s);
-          const int covered = eval::covered_blobs(c, eval::clustering_representatives(method, c, s));
+          const auto c = report::make_clustering_case(with_centre, s);
+          const int covered = report::covered_blobs(c, report::clustering_representatives(method, c, s));
           full += covered == static_cast<int>(c.blob_centres.size());
           mean += covered;
         }

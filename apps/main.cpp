@@ -20,6 +20,7 @@ constexpr const char* kUsage =
     "  compress POINTS.csv --method M -o OUT.csv   compress a 2-D point set\n"
     "  figure clustering -o DIR the paper's Fig. 6 experiment\n"
     "  eval --suite paper -o DIR             the paper's experiment and tables (eval merge: shards)\n"
+    "  report DIR               draw an evaluation's tables and figures again from its results\n"
     "  --version                print the version and source revision\n\n"
     "Every command has --help.\n";
 
@@ -48,6 +49,7 @@ int main(int argc, char** argv) {
   if (command == "compress") return cmcl::apps::compress_command(rest);
   if (command == "figure") return cmcl::apps::figure_command(rest);
   if (command == "eval") return cmcl::apps::eval_command(rest);
+  if (command == "report") return cmcl::apps::report_command(rest);
   std::cerr << "error: unknown command '" << command << "'\n\n" << kUsage;
   return 2;
 }

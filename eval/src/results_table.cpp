@@ -2,9 +2,11 @@
 
 #include "cmcl/core/csv.hpp"
 #include "cmcl/core/input_error.hpp"
+#include "cmcl/core/output_file.hpp"
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <set>
@@ -155,6 +157,23 @@ std::vector<EvaluationResult> parse_results_csv(const std::string& text, const s
     out.push_back(std::move(r));
   }
   return out;
+}
+
+void write_results_csv(std::vector<EvaluationResult> results, const std::string& dir) {
+  std::sort(results.begin(), results.end(),
+            [](const auto& x, const auto& y) { return x.task.key() + x.summary.robot < y.task.key() + y.summary.robot; });
+  // One set of setting columns: the points of one evaluation share their keys.
+  const std::vector<std::string> keys = results.empty() ? std::vector<std::string>{} : setting_keys(results.front().task.point);
+  std::string csv = results_csv_header(keys) + "\n";
+  for (const auto& r : results) {
+    if (setting_keys(r.task.point) != keys) {
+      throw cmcl::InputError(dir, "",
+                             "evaluations with different settings keys (" + point_label(r.task.point) + " beside " +
+                                 point_label(results.front().task.point) + "): report them apart");
+    }
+    csv += results_csv_row(r) + "\n";
+  }
+  write_file(std::filesystem::path(dir) / "results.csv", csv);
 }
 
 std::vector<EvaluationResult> read_evaluation_file(const std::string& path, const std::string& key) {

@@ -1,7 +1,6 @@
 #include "cmcl/eval/suite.hpp"
 #include "cmcl/eval/results_table.hpp"
 
-#include "cmcl/eval/report.hpp"
 #include "cmcl/eval/run_files.hpp"
 #include "cmcl/core/input_error.hpp"
 #include "cmcl/core/output_file.hpp"
@@ -141,13 +140,13 @@ std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::functi
     if (progress) progress(state);
   });
 
-  // The report covers the tasks of this run (a shard covers its part only).
+  // results.csv covers the tasks of this run (a shard covers its part only).
   std::vector<EvaluationResult> results;
   for (const auto& t : tasks) {
     auto rows = read_evaluation_file(result_file(t).string(), t.key());
     results.insert(results.end(), rows.begin(), rows.end());
   }
-  write_report(results, dir.string());
+  write_results_csv(results, dir.string());
   return results;
 }
 
@@ -193,7 +192,7 @@ std::vector<EvaluationResult> merge_suites(const std::vector<std::string>& input
     }
   }
   for (const auto& [key, text] : by_task) write_file(dir / "evaluations" / (key + ".csv"), text);
-  write_report(all, dir.string());
+  write_results_csv(all, dir.string());
   return all;
 }
 

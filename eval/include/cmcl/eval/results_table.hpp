@@ -48,6 +48,10 @@ std::vector<std::string> setting_keys(const SweepPoint& point);
 /// throws cmcl::InputError "file:line: column: problem" on a bad row.
 std::vector<EvaluationResult> parse_results_csv(const std::string& text, const std::string& file);
 
+/// Writes `dir`/results.csv: the results sorted by evaluation and robot, with the settings'
+/// columns; throws cmcl::InputError when the results have different settings keys.
+void write_results_csv(std::vector<EvaluationResult> results, const std::string& dir);
+
 /// The rows of one evaluation file, checked: this version's header (and setting columns), at least one row, every row
 /// of the task `key` (when given), no robot twice. Throws cmcl::InputError naming the file.
 std::vector<EvaluationResult> read_evaluation_file(const std::string& path, const std::string& key = "");

@@ -14,7 +14,7 @@ namespace cmcl::eval {
 struct SuiteSpec {
   std::string suite;            ///< "paper", a folder or an index.yaml
   std::string paper_suite_dir;  ///< where "paper" is
-  std::string output_dir;       ///< evaluations/, logs/, results and report
+  std::string output_dir;       ///< evaluations/, logs/ and results.csv
   std::vector<localization::MethodId> methods = localization::MethodId::all();
   int repeats = 5;
   std::vector<SweepPoint> points{SweepPoint{}};  ///< every task at each (--set, --sweep)
@@ -51,8 +51,9 @@ class SuiteLock {
 
 /// Runs the suite's tasks that are not done yet (each scenario's sensor data recorded once into
 /// logs/, per distinct scenario fingerprint, so points that change only the filters or the
-/// exchange share a log), one results file per task in evaluations/, then writes the report of all its tasks
-/// (write_report). `progress` is called once before the first task and after each one.
+/// exchange share a log), one results file per task in evaluations/, then results.csv of all its
+/// tasks (write_results_csv; the tables and figures are report::write_report's). `progress` is
+/// called once before the first task and after each one.
 /// Returns the results of all the tasks.
 std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::function<void(const SuiteProgress&)>& progress = {});
 
@@ -61,7 +62,7 @@ std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::functi
 std::vector<EvaluationResult> stored_results(const std::string& dir);
 
 /// Combines the evaluations of several output folders into `output_dir` (one file per task, so it
-/// resumes like any other) and writes its report. Throws cmcl::InputError on a broken file or an
+/// resumes like any other) and writes its results.csv. Throws cmcl::InputError on a broken file or an
 /// evaluation found in two inputs. Returns the combined results.
 std::vector<EvaluationResult> merge_suites(const std::vector<std::string>& inputs, const std::string& output_dir);
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace cmcl::eval {
+namespace cmcl::report {
 
 struct ClusteringCase {
   bool with_centre = true;
@@ -35,4 +35,4 @@ int covered_blobs(const ClusteringCase& input, const std::vector<Eigen::Vector2d
 /// The figure of one case: the input points and every method's representatives.
 cv::Mat draw_clustering_case(const ClusteringCase& input, std::uint64_t seed);
 
-}  // namespace cmcl::eval
+}  // namespace cmcl::report

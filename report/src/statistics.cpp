@@ -1,4 +1,4 @@
-#include "cmcl/eval/statistics.hpp"
+#include "cmcl/report/statistics.hpp"
 
 #include "cmcl/core/random.hpp"
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numeric>
 
-namespace cmcl::eval {
+namespace cmcl::report {
 
 Interval wilson_interval(int successes, int runs, double z) {
   if (runs <= 0) return {NAN, NAN};
@@ -71,4 +71,4 @@ Interval cluster_bootstrap_mean_interval(std::span<const std::vector<int>> clust
   return {at(0.025), at(0.975)};
 }
 
-}  // namespace cmcl::eval
+}  // namespace cmcl::report

@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-namespace cmcl::eval {
+namespace cmcl::report {
 
 struct Interval {
   double lo;
@@ -34,4 +34,4 @@ Interval bootstrap_mean_interval(std::span<const int> differences, std::uint64_t
 /// one unit per cluster it gives bootstrap_mean_interval's interval, draw for draw.
 Interval cluster_bootstrap_mean_interval(std::span<const std::vector<int>> clusters, std::uint64_t seed, int resamples = 2000);
 
-}  // namespace cmcl::eval
+}  // namespace cmcl::report

@@ -1,7 +1,8 @@
-#include "cmcl/eval/resource_report.hpp"
+#include "cmcl/report/resources.hpp"
 
-#include "cmcl/eval/report.hpp"
-#include "cmcl/eval/statistics.hpp"
+#include "cmcl/report/tables.hpp"
+#include "cmcl/report/published.hpp"
+#include "cmcl/report/statistics.hpp"
 #include "cmcl/core/output_file.hpp"
 #include "cmcl/render/plot.hpp"
 #include "cmcl/render/video.hpp"
@@ -13,19 +14,8 @@
 #include <map>
 #include <set>
 
-namespace cmcl::eval {
+namespace cmcl::report {
 namespace {
-
-/// Paper Table IV, laptop (i9), ms for 10000 particles: compression on A, fusion on B.
-struct PaperRuntime {
-  double compress_ms, fuse_ms;
-};
-const std::map<std::string, PaperRuntime> kPaperRuntime = {{"thinning", {0.1, 2.6}}, {"naive", {0.1, 286.1}}, {"fox", {5.4, 0.4}},
-                                                           {"prorok", {20.8, 1.0}},  {"kmeans", {1.6, 1.5}},  {"compresspp", {32.2, 2.5}}};
-/// bench/exchange_bench at the methods' defaults, 10000 particles (docs/benchmarks.md), ms.
-const std::map<std::string, PaperRuntime> kMicroBenchmark = {
-    {"thinning", {0.21, 0.78}}, {"naive", {2.5, 100.0}},     {"fox", {3.1, 0.23}}, {"prorok", {0.95, 0.74}},
-    {"kmeans", {1.9, 0.21}},    {"compresspp", {4.5, 0.72}}, {"gmm", {2.6, 0.25}}};
 
 /// Sums over the rows of one method at one point or in one environment.
 struct Costs {
@@ -33,8 +23,8 @@ struct Costs {
   std::size_t messages = 0, bytes = 0;
   double elements = 0.0, compress_ms = 0.0, fuse_ms = 0.0;
   std::vector<double> update_ms_medians;
-  void add(const EvaluationResult& r) {
-    const RobotSummary& s = r.summary;
+  void add(const eval::EvaluationResult& r) {
+    const eval::RobotSummary& s = r.summary;
     ++runs;
     successes += s.metrics.success;
     messages += s.exchanges;
@@ -53,16 +43,16 @@ struct Costs {
   }
 };
 
-std::map<std::pair<std::string, std::string>, Costs> by_point(const std::vector<EvaluationResult>& results) {
+std::map<std::pair<std::string, std::string>, Costs> by_point(const std::vector<eval::EvaluationResult>& results) {
   std::map<std::pair<std::string, std::string>, Costs> out;
-  for (const auto& r : results) out[{point_label(r.task.point), std::string(r.task.method.name())}].add(r);
+  for (const auto& r : results) out[{eval::point_label(r.task.point), std::string(r.task.method.name())}].add(r);
   return out;
 }
 
 /// Success against a cost per message: one line per method through the points (in order of the
 /// cost), Wilson 95 % bars, the paper's points where `paper_x` gives one.
-cv::Mat tradeoff_figure(const std::vector<EvaluationResult>& results, const std::string& title, const std::string& x_label,
-                        double (*x_of)(const Costs&), std::optional<double> (*paper_x)(const std::string&)) {
+cv::Mat tradeoff_figure(const std::vector<eval::EvaluationResult>& results, const std::string& title, const std::string& x_label,
+                        double (*x_of)(const Costs&), std::optional<double> (*paper_x)(localization::MethodId)) {
   const auto costs = by_point(results);
   render::LineChart chart;
   chart.title = title;
@@ -72,7 +62,7 @@ cv::Mat tradeoff_figure(const std::vector<EvaluationResult>& results, const std:
   chart.x_log = true;
   const auto methods = methods_of(results);
   for (const auto& m : methods) {
-    if (m == "mcl") continue;  // sends nothing
+    if (method_named(m).is_mcl()) continue;  // sends nothing
     std::vector<std::pair<double, const Costs*>> line;
     for (const auto& [key, c] : costs) {
       if (key.second == m && std::isfinite(x_of(c)) && x_of(c) > 0) line.emplace_back(x_of(c), &c);
@@ -90,11 +80,11 @@ cv::Mat tradeoff_figure(const std::vector<EvaluationResult>& results, const std:
     const std::size_t series = chart.series.size();
     chart.series.push_back(std::move(s));
     // The paper's point: its mean success over Env1-3 (Table III) at its cost for 10000 particles.
-    const auto px = paper_x ? paper_x(m) : std::nullopt;
+    const auto px = paper_x ? paper_x(method_named(m)) : std::nullopt;
     double sum = 0;
     int count = 0;
     for (const char* e : {"env1", "env2", "env3"}) {
-      if (const auto p = paper_success_pct(m, e)) sum += *p / 100.0, ++count;
+      if (const auto p = paper_success(method_named(m), e)) sum += p->success_pct / 100.0, ++count;
     }
     if (px && count) chart.marks.push_back({*px, sum / count, series});
   }
@@ -104,14 +94,18 @@ cv::Mat tradeoff_figure(const std::vector<EvaluationResult>& results, const std:
 
 double bytes_per_message(const Costs& c) { return c.per_message(static_cast<double>(c.bytes)); }
 double compute_per_message(const Costs& c) { return c.per_message(c.compress_ms + c.fuse_ms); }
-std::optional<double> paper_compute(const std::string& method) {
-  const auto p = kPaperRuntime.find(method);
-  return p == kPaperRuntime.end() ? std::nullopt : std::optional(p->second.compress_ms + p->second.fuse_ms);
+std::optional<double> paper_compute(localization::MethodId method) {
+  const auto p = paper_runtime(method);
+  return p ? std::optional(p->compress_ms + p->fuse_ms) : std::nullopt;
+}
+std::optional<double> paper_bytes_per_message(localization::MethodId method) {
+  const auto p = paper_bytes(method);
+  return p ? std::optional(p->bytes) : std::nullopt;
 }
 
 }  // namespace
 
-std::string cost_markdown(const std::vector<EvaluationResult>& results) {
+std::string cost_markdown(const std::vector<eval::EvaluationResult>& results) {
   std::map<std::pair<std::string, std::string>, Costs> cells;
   std::set<std::string> environments;
   for (const auto& r : results) {
@@ -140,19 +134,15 @@ std::string cost_markdown(const std::vector<EvaluationResult>& results) {
       out += " " + std::to_string(c.messages) + " | " + format_number("%.2f", c.per_message(c.compress_ms)) + " / " +
              format_number("%.2f", c.per_message(c.fuse_ms)) + " | " + format_number("%.2f", c.update_ms_median()) + " |";
     }
-    const auto micro = kMicroBenchmark.find(m);
-    const auto paper = kPaperRuntime.find(m);
-    out += micro == kMicroBenchmark.end()
-               ? " - |"
-               : " " + format_number("%.2f", micro->second.compress_ms) + " / " + format_number("%.2f", micro->second.fuse_ms) + " |";
-    out += paper == kPaperRuntime.end()
-               ? " - |\n"
-               : " " + format_number("%.1f", paper->second.compress_ms) + " / " + format_number("%.1f", paper->second.fuse_ms) + " |\n";
+    const auto micro = micro_benchmark(method_named(m));
+    const auto paper = paper_runtime(method_named(m));
+    out += micro ? " " + format_number("%.2f", micro->compress_ms) + " / " + format_number("%.2f", micro->fuse_ms) + " |" : " - |";
+    out += paper ? " " + format_number("%.1f", paper->compress_ms) + " / " + format_number("%.1f", paper->fuse_ms) + " |\n" : " - |\n";
   }
   return out;
 }
 
-std::string sweep_markdown(const std::vector<EvaluationResult>& results) {
+std::string sweep_markdown(const std::vector<eval::EvaluationResult>& results) {
   const auto costs = by_point(results);
   std::string out =
       "## Every point\n\nSuccess of the scored robots with its Wilson 95 % interval, then per message received: bytes "
@@ -172,8 +162,8 @@ std::string sweep_markdown(const std::vector<EvaluationResult>& results) {
     }
   }
   for (const auto& p : points) {
-    std::vector<EvaluationResult> at;
-    std::copy_if(results.begin(), results.end(), std::back_inserter(at), [&](const auto& r) { return point_label(r.task.point) == p; });
+    std::vector<eval::EvaluationResult> at;
+    std::copy_if(results.begin(), results.end(), std::back_inserter(at), [&](const auto& r) { return eval::point_label(r.task.point) == p; });
     std::string table = success_table_markdown(at);
     // One level down: each point's tables are subsections.
     for (std::size_t k = 0; (k = table.find("## ", k)) != std::string::npos; k += 4) table.insert(k, "#");
@@ -182,17 +172,14 @@ std::string sweep_markdown(const std::vector<EvaluationResult>& results) {
   return out;
 }
 
-void write_resource_report(const std::vector<EvaluationResult>& results, const std::string& dir) {
-  namespace fs = std::filesystem;
-  const fs::path d(dir);
-  write_file(d / "cost.md", "# Cost inside the loop\n\n" + cost_markdown(results));
-  if (points_of(results).size() > 1) write_file(d / "sweep.md", "# Sweep\n\n" + sweep_markdown(results));
-  render::save_png((d / "pareto.png").string(),
-                   tradeoff_figure(results, "Success against bandwidth", "bytes per message received (log scale)", bytes_per_message,
-                                   paper_bytes_per_message));
-  render::save_png((d / "cost.png").string(),
-                   tradeoff_figure(results, "Success against compute", "compression + fusion per message, ms (log scale)",
-                                   compute_per_message, paper_compute));
+cv::Mat pareto_figure(const std::vector<eval::EvaluationResult>& results) {
+  return tradeoff_figure(results, "Success against bandwidth", "bytes per message received (log scale)", bytes_per_message,
+                         paper_bytes_per_message);
 }
 
-}  // namespace cmcl::eval
+cv::Mat cost_figure(const std::vector<eval::EvaluationResult>& results) {
+  return tradeoff_figure(results, "Success against compute", "compression + fusion per message, ms (log scale)", compute_per_message,
+                         paper_compute);
+}
+
+}  // namespace cmcl::report

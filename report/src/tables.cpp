@@ -1,7 +1,8 @@
-#include "cmcl/eval/report.hpp"
+#include "cmcl/report/tables.hpp"
+#include "cmcl/report/published.hpp"
 #include "cmcl/eval/results_table.hpp"
-#include "cmcl/eval/team_report.hpp"
-#include "cmcl/eval/resource_report.hpp"
+#include "cmcl/report/teams.hpp"
+#include "cmcl/report/resources.hpp"
 #include "cmcl/core/output_file.hpp"
 #include "cmcl/eval/run_files.hpp"
 #include "cmcl/core/input_error.hpp"
@@ -18,34 +19,8 @@
 #include <set>
 #include <stdexcept>
 
-namespace cmcl::eval {
+namespace cmcl::report {
 namespace {
-
-/// Paper Table III: success rate % and convergence time s; env3_real is its Env3 (real) column,
-/// the group of scenarios/suites/env3_real.
-struct PaperCell {
-  double success_pct;
-  double convergence_s;  ///< NaN where the paper has none
-};
-const std::map<std::string, std::map<std::string, PaperCell>> kPaperTable = {
-    {"mcl", {{"env1", {17.8, 11.2}}, {"env2", {16.7, 7.8}}, {"env3", {0.0, NAN}}, {"env3_real", {0.0, NAN}}}},
-    {"thinning", {{"env1", {51.1, 32.4}}, {"env2", {90.0, 24.5}}, {"env3", {100.0, 45.6}}, {"env3_real", {70.6, 43.8}}}},
-    {"naive", {{"env1", {51.1, 29.7}}, {"env2", {90.0, 24.6}}, {"env3", {90.0, 53.1}}, {"env3_real", {76.5, 38.2}}}},
-    {"fox", {{"env1", {46.7, 34.8}}, {"env2", {76.7, 17.4}}, {"env3", {10.0, 91.1}}, {"env3_real", {5.9, 39.5}}}},
-    {"prorok", {{"env1", {40.0, 43.3}}, {"env2", {93.3, 18.3}}, {"env3", {95.0, 41.0}}, {"env3_real", {17.6, 27.5}}}},
-    {"kmeans", {{"env1", {33.3, 51.9}}, {"env2", {70.0, 16.5}}, {"env3", {0.0, NAN}}, {"env3_real", {5.9, 39.9}}}},
-    {"compresspp", {{"env1", {60.0, 34.2}}, {"env2", {100.0, 23.1}}, {"env3", {100.0, 47.9}}, {"env3_real", {88.2, 41.2}}}},
-};
-/// Paper's message sizes for 10000 particles (Sec. VI-B): bytes, and as the paper gives them.
-struct PaperBytes {
-  double bytes;
-  const char* text;
-};
-const std::map<std::string, PaperBytes> kPaperBytes = {{"naive", {120000, "120 kB"}},
-                                                       {"fox", {1000, "about 1 kB"}},
-                                                       {"prorok", {256, "256 B"}},
-                                                       {"kmeans", {192, "192 B"}},
-                                                       {"compresspp", {512, "512 B"}}};
 
 struct Cell {
   int runs = 0;
@@ -64,7 +39,7 @@ struct Aggregate {
   std::map<std::pair<std::string, std::string>, Cell> cells;  ///< (method, environment)
 };
 
-Aggregate aggregate(const std::vector<EvaluationResult>& results) {
+Aggregate aggregate(const std::vector<eval::EvaluationResult>& results) {
   Aggregate a;
   std::set<std::string> envs, methods;
   for (const auto& r : results) {
@@ -90,7 +65,7 @@ Aggregate aggregate(const std::vector<EvaluationResult>& results) {
 }
 
 /// Whether point a comes before b: setting by setting, numbers by value, other text as text.
-bool point_before(const SweepPoint& a, const SweepPoint& b) {
+bool point_before(const eval::SweepPoint& a, const eval::SweepPoint& b) {
   for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
     if (a[i].value == b[i].value) continue;
     char* end_a = nullptr;
@@ -117,7 +92,13 @@ std::string rate_text(int successes, int runs) {
          format_number("%.0f]", 100.0 * ci.hi);
 }
 
-std::vector<std::string> methods_of(const std::vector<EvaluationResult>& results) {
+localization::MethodId method_named(const std::string& name) {
+  const auto id = localization::MethodId::parse(name);
+  if (!id) throw std::invalid_argument("not a method of the registry: " + name);
+  return *id;
+}
+
+std::vector<std::string> methods_of(const std::vector<eval::EvaluationResult>& results) {
   std::set<std::string> present;
   for (const auto& r : results) present.insert(std::string(r.task.method.name()));
   std::vector<std::string> out;
@@ -127,30 +108,18 @@ std::vector<std::string> methods_of(const std::vector<EvaluationResult>& results
   return out;
 }
 
-std::vector<std::string> points_of(const std::vector<EvaluationResult>& results) {
-  std::vector<SweepPoint> points;
+std::vector<std::string> points_of(const std::vector<eval::EvaluationResult>& results) {
+  std::vector<eval::SweepPoint> points;
   for (const auto& r : results) {
     if (std::find(points.begin(), points.end(), r.task.point) == points.end()) points.push_back(r.task.point);
   }
   std::sort(points.begin(), points.end(), point_before);
   std::vector<std::string> out;
-  for (const auto& p : points) out.push_back(point_label(p));
+  for (const auto& p : points) out.push_back(eval::point_label(p));
   return out;
 }
 
-std::optional<double> paper_success_pct(const std::string& method, const std::string& environment) {
-  const auto m = kPaperTable.find(method);
-  if (m == kPaperTable.end()) return std::nullopt;
-  const auto e = m->second.find(environment);
-  return e == m->second.end() ? std::nullopt : std::optional(e->second.success_pct);
-}
-
-std::optional<double> paper_bytes_per_message(const std::string& method) {
-  const auto p = kPaperBytes.find(method);
-  return p == kPaperBytes.end() ? std::nullopt : std::optional(p->second.bytes);
-}
-
-std::string success_table_markdown(const std::vector<EvaluationResult>& results) {
+std::string success_table_markdown(const std::vector<eval::EvaluationResult>& results) {
   const Aggregate a = aggregate(results);
   std::string out =
       "## Success rate (mean convergence time after t0, s)\n\nOurs with its Wilson 95 % interval, then the paper's Table III in "
@@ -173,12 +142,10 @@ std::string success_table_markdown(const std::vector<EvaluationResult>& results)
       out += " " + rate_text(c.successes, c.runs);
       if (c.successes) out += format_number(" (%.1f)", c.convergence_sum / c.successes);
       out += " [" + std::to_string(c.runs) + " runs]";
-      if (const auto p = kPaperTable.find(m); p != kPaperTable.end()) {
-        if (const auto pe = p->second.find(e); pe != p->second.end()) {
-          out += format_number(" [paper %.1f%%", pe->second.success_pct);
-          if (!std::isnan(pe->second.convergence_s)) out += format_number(" (%.1f)", pe->second.convergence_s);
-          out += "]";
-        }
+      if (const auto paper = paper_success(method_named(m), e)) {
+        out += format_number(" [paper %.1f%%", paper->success_pct);
+        if (paper->convergence_s) out += format_number(" (%.1f)", *paper->convergence_s);
+        out += "]";
       }
       out += " |";
       sum += c.success_rate();
@@ -207,7 +174,7 @@ std::string success_table_markdown(const std::vector<EvaluationResult>& results)
   return out;
 }
 
-std::string paired_comparisons_markdown(const std::vector<EvaluationResult>& results) {
+std::string paired_comparisons_markdown(const std::vector<eval::EvaluationResult>& results) {
   const Aggregate a = aggregate(results);
   // Success per method and unit: (scenario, repeat, robot), the scenario first.
   std::map<std::string, std::map<std::pair<std::string, std::string>, bool>> success;
@@ -272,7 +239,7 @@ std::string paired_comparisons_markdown(const std::vector<EvaluationResult>& res
   return out;
 }
 
-std::string bandwidth_markdown(const std::vector<EvaluationResult>& results) {
+std::string bandwidth_markdown(const std::vector<eval::EvaluationResult>& results) {
   const Aggregate a = aggregate(results);
   std::string out = "## Bytes per message (encoded, header and checksum included)\n\n| method |";
   for (const auto& e : a.environments) out += " " + e + " |";
@@ -280,7 +247,7 @@ std::string bandwidth_markdown(const std::vector<EvaluationResult>& results) {
   for (std::size_t i = 0; i <= a.environments.size(); ++i) out += "---|";
   out += "\n";
   for (const auto& m : a.methods) {
-    if (m == "mcl") continue;
+    if (method_named(m).is_mcl()) continue;  // sends nothing
     out += "| " + m + " |";
     for (const auto& e : a.environments) {
       const auto it = a.cells.find({m, e});
@@ -289,40 +256,15 @@ std::string bandwidth_markdown(const std::vector<EvaluationResult>& results) {
                  : format_number(" %.0f B", static_cast<double>(it->second.bytes) / static_cast<double>(it->second.messages)) +
                        format_number(" (%.0f msgs) |", static_cast<double>(it->second.messages));
     }
-    const auto p = kPaperBytes.find(m);
-    out += " " + (p == kPaperBytes.end() ? std::string("-") : std::string(p->second.text)) + " |\n";
+    const auto paper = paper_bytes(method_named(m));
+    out += " " + (paper ? paper->text : std::string("-")) + " |\n";
   }
   return out;
 }
 
-void write_report(const std::vector<EvaluationResult>& results, const std::string& dir) {
-  namespace fs = std::filesystem;
-  const fs::path d(dir);
-  std::vector<EvaluationResult> sorted = results;
-  std::sort(sorted.begin(), sorted.end(),
-            [](const auto& x, const auto& y) { return x.task.key() + x.summary.robot < y.task.key() + y.summary.robot; });
-  // One set of setting columns: the points of one evaluation share their keys.
-  const std::vector<std::string> keys = sorted.empty() ? std::vector<std::string>{} : setting_keys(sorted.front().task.point);
-  std::string csv = results_csv_header(keys) + "\n";
-  for (const auto& r : sorted) {
-    if (setting_keys(r.task.point) != keys) {
-      throw cmcl::InputError(dir, "",
-                             "evaluations with different settings keys (" + point_label(r.task.point) + " beside " +
-                                 point_label(sorted.front().task.point) + "): report them apart");
-    }
-    csv += results_csv_row(r) + "\n";
-  }
-  write_file(d / "results.csv", csv);
-  write_resource_report(sorted, dir);
-  if (has_teams(sorted)) write_team_report(sorted, dir);
-  // A sweep's tables are per point, in sweep.md; pooled over the points they would mean nothing.
-  if (std::any_of(sorted.begin(), sorted.end(), [&](const auto& r) { return r.task.point != sorted.front().task.point; })) return;
-  write_file(d / "table.md",
-             "# Localization of the delocalized robot\n\n" + success_table_markdown(sorted) + "\n" + paired_comparisons_markdown(sorted));
-  write_file(d / "bandwidth.md", "# Bandwidth\n\n" + bandwidth_markdown(sorted));
-
+cv::Mat success_rate_figure(const std::vector<eval::EvaluationResult>& results) {
   // Fig. 7: success rate per environment and method.
-  const Aggregate a = aggregate(sorted);
+  const Aggregate a = aggregate(results);
   render::BarChart bars;
   bars.title = "Success rate of the delocalized robot";
   bars.x_label = "environment";
@@ -337,8 +279,11 @@ void write_report(const std::vector<EvaluationResult>& results, const std::strin
     }
     bars.values.push_back(row);
   }
-  render::save_png((d / "success_rate.png").string(), render::bar_chart(bars, {1000, 520}));
+  return render::bar_chart(bars, {1000, 520});
+}
 
+cv::Mat convergence_figure(const std::vector<eval::EvaluationResult>& results) {
+  const Aggregate a = aggregate(results);
   // Fig. 9: fraction of runs within the thresholds against time since the first message, per environment.
   std::vector<cv::Mat> panels;
   for (const auto& e : a.environments) {
@@ -347,14 +292,14 @@ void write_report(const std::vector<EvaluationResult>& results, const std::strin
     chart.x_label = "time since the first message, s";
     chart.y_label = "fraction within 0.3 m / 0.3 rad";
     chart.y_range = std::pair{0.0, 1.0};
-    chart.x_range = std::pair{0.0, static_cast<double>(kCurveSeconds)};
+    chart.x_range = std::pair{0.0, static_cast<double>(eval::kCurveSeconds)};
     chart.markers = false;
     for (const auto& m : a.methods) {
       render::LineSeries s;
       s.name = m;
-      for (int tau = 0; tau <= kCurveSeconds; ++tau) {
+      for (int tau = 0; tau <= eval::kCurveSeconds; ++tau) {
         int runs = 0, within_count = 0;
-        for (const auto& r : sorted) {
+        for (const auto& r : results) {
           if (r.task.environment != e || r.task.method.name() != m || r.summary.within_per_second.empty()) continue;
           ++runs;
           // A run that has ended counts as it was at its last sample.
@@ -368,11 +313,9 @@ void write_report(const std::vector<EvaluationResult>& results, const std::strin
     }
     panels.push_back(render::line_chart(chart, {560, 420}));
   }
-  if (!panels.empty()) {
-    cv::Mat all;
-    cv::hconcat(panels, all);
-    render::save_png((d / "convergence.png").string(), all);
-  }
+  cv::Mat all;
+  cv::hconcat(panels, all);
+  return all;
 }
 
-}  // namespace cmcl::eval
+}  // namespace cmcl::report

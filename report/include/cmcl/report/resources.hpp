@@ -5,23 +5,26 @@
 
 #include "cmcl/eval/experiment.hpp"
 
+#include <opencv2/core.hpp>
+
 #include <string>
 #include <vector>
 
-namespace cmcl::eval {
+namespace cmcl::report {
 
 /// Markdown: per method and environment, compression and decoding-plus-fusion time per message
 /// and filter time per update, measured inside the loop, beside the micro-benchmarks and the
 /// paper's Table IV.
-std::string cost_markdown(const std::vector<EvaluationResult>& results);
+std::string cost_markdown(const std::vector<eval::EvaluationResult>& results);
 
 /// Markdown: per sweep point and method, the success rate with its Wilson 95 % interval, bytes,
 /// elements and compute per message; then every point's success table.
-std::string sweep_markdown(const std::vector<EvaluationResult>& results);
+std::string sweep_markdown(const std::vector<eval::EvaluationResult>& results);
 
-/// Writes cost.md, pareto.png (success against bytes per message, log axis, one line per method
-/// across the points, 95 % intervals, the paper's points marked) and cost.png (the same against
-/// compression plus fusion time per message) into `dir`, and sweep.md when there are several points.
-void write_resource_report(const std::vector<EvaluationResult>& results, const std::string& dir);
+/// Success against bytes per message: log axis, one line per method across the points, 95 %
+/// intervals, the paper's points marked (pareto.png).
+cv::Mat pareto_figure(const std::vector<eval::EvaluationResult>& results);
+/// The same against compression plus fusion time per message (cost.png).
+cv::Mat cost_figure(const std::vector<eval::EvaluationResult>& results);
 
-}  // namespace cmcl::eval
+}  // namespace cmcl::report

@@ -1,10 +1,10 @@
-#include "cmcl/eval/clustering_figure.hpp"
+#include "cmcl/report/clustering_figure.hpp"
 
 #include <opencv2/imgproc.hpp>
 
 #include <cmath>
 
-namespace cmcl::eval {
+namespace cmcl::report {
 
 ClusteringCase make_clustering_case(bool with_centre, std::uint64_t seed) {
   ClusteringCase c;
@@ -78,4 +78,4 @@ cv::Mat draw_clustering_case(const ClusteringCase& input, std::uint64_t seed) {
   return image;
 }
 
-}  // namespace cmcl::eval
+}  // namespace cmcl::report

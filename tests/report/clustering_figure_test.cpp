@@ -1,8 +1,8 @@
-#include "cmcl/eval/clustering_figure.hpp"
+#include "cmcl/report/clustering_figure.hpp"
 
 #include <gtest/gtest.h>
 
-namespace cmcl::eval {
+namespace cmcl::report {
 namespace {
 
 TEST(ClusteringFigure, CasesHaveTwentyPointsPerBlob) {
@@ -35,4 +35,4 @@ TEST(ClusteringFigure, CompressPlusPlusCoversEveryBlobInAtLeast18Of20Seeds) {
 }
 
 }  // namespace
-}  // namespace cmcl::eval
+}  // namespace cmcl::report

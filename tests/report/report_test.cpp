@@ -1,8 +1,9 @@
-#include "cmcl/eval/report.hpp"
+#include "cmcl/report/tables.hpp"
+#include "cmcl/report/report.hpp"
 #include "cmcl/eval/results_table.hpp"
-#include "cmcl/eval/team_report.hpp"
+#include "cmcl/report/teams.hpp"
 
-#include "cmcl/eval/resource_report.hpp"
+#include "cmcl/report/resources.hpp"
 #include "cmcl/core/input_error.hpp"
 #include "temp_dir.hpp"
 
@@ -13,7 +14,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace cmcl::eval {
+namespace cmcl::report {
 namespace {
 
 TEST(WilsonInterval, MatchesTheClosedFormAndItsKnownValues) {
@@ -87,9 +88,9 @@ TEST(Bootstrap, ResamplingClustersWidensTheIntervalOfCorrelatedUnits) {
 
 /// A scored robot's row at a budget: `messages` of `bytes` each with `elements` elements, each
 /// compressed in 2 ms and fused in 1 ms.
-EvaluationResult row(const char* method, const char* budget, int repeat, bool success, std::size_t messages, std::size_t bytes,
+eval::EvaluationResult row(const char* method, const char* budget, int repeat, bool success, std::size_t messages, std::size_t bytes,
                      double elements) {
-  EvaluationResult r;
+  eval::EvaluationResult r;
   r.task.scenario = "s";
   r.task.environment = "env1";
   r.task.method = *localization::MethodId::parse(method);
@@ -114,7 +115,7 @@ std::string read(const std::filesystem::path& file) {
 }
 
 TEST(ResourceReport, SweepTablesCostAndFiguresPerPoint) {
-  const std::vector<EvaluationResult> results = {
+  const std::vector<eval::EvaluationResult> results = {
       row("thinning", "8", 0, true, 2, 96, 8),      row("thinning", "8", 1, false, 2, 96, 8),    row("thinning", "64", 0, true, 4, 544, 64),
       row("thinning", "64", 1, true, 4, 544, 64),   row("compresspp", "8", 0, false, 1, 96, 8),  row("compresspp", "8", 1, false, 1, 96, 8),
       row("compresspp", "64", 0, true, 3, 544, 64), row("compresspp", "64", 1, true, 1, 544, 64)};
@@ -130,31 +131,38 @@ TEST(ResourceReport, SweepTablesCostAndFiguresPerPoint) {
   EXPECT_NE(cost.find("32.2 / 2.5"), std::string::npos) << cost;  // the paper's Table IV beside it
 
   testing::TempDir dir;
-  write_report(results, dir.path().string());
+  eval::write_results_csv(results, dir.path().string());
+  const auto written = write_report(results, dir.path().string());
+  EXPECT_EQ(written.size(), 4u);
   for (const char* f : {"results.csv", "sweep.md", "cost.md", "pareto.png", "cost.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir.path() / f)) << f;
   }
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "table.md"));
   const std::string csv = read(dir.path() / "results.csv");
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), results_csv_header({"budget"}));
-  EXPECT_EQ(parse_results_csv(csv, "results.csv").size(), results.size());
-  EXPECT_EQ(parse_results_csv(csv, "results.csv")[2].task.point, (SweepPoint{{"budget", "64"}}));
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), eval::results_csv_header({"budget"}));
+  EXPECT_EQ(eval::parse_results_csv(csv, "results.csv").size(), results.size());
+  EXPECT_EQ(eval::parse_results_csv(csv, "results.csv")[2].task.point, (eval::SweepPoint{{"budget", "64"}}));
+  // The report drawn again from results.csv alone is the same.
+  testing::TempDir again;
+  std::filesystem::copy_file(dir.path() / "results.csv", again.path() / "results.csv");
+  write_report(read_results(again.path().string()), again.path().string());
+  for (const char* f : {"sweep.md", "cost.md"}) EXPECT_EQ(read(again.path() / f), read(dir.path() / f)) << f;
 
   // One point: the usual tables. Rows with different settings keys are not one report.
   testing::TempDir single;
-  const std::vector<EvaluationResult> one(results.begin() + 2, results.begin() + 4);
+  const std::vector<eval::EvaluationResult> one(results.begin() + 2, results.begin() + 4);
   write_report(one, single.path().string());
   EXPECT_TRUE(std::filesystem::exists(single.path() / "table.md"));
   EXPECT_FALSE(std::filesystem::exists(single.path() / "sweep.md"));
   auto mixed = results;
   mixed[0].task.point = {{"reciprocal_alpha", "0"}};
-  EXPECT_THROW(write_report(mixed, single.path().string()), cmcl::InputError);
+  EXPECT_THROW(eval::write_results_csv(mixed, single.path().string()), cmcl::InputError);
 }
 
 /// A delocalized robot's row of a team run of `robots` robots over a network of `bandwidth` bit/s.
-EvaluationResult team_row(const char* method, const char* bandwidth, int repeat, const char* robot, std::size_t robots, bool success,
+eval::EvaluationResult team_row(const char* method, const char* bandwidth, int repeat, const char* robot, std::size_t robots, bool success,
                           double load_bps) {
-  EvaluationResult r = row(method, "8", repeat, success, 1, 100, 8);
+  eval::EvaluationResult r = row(method, "8", repeat, success, 1, 100, 8);
   r.task.scenario = "team" + std::to_string(robots);
   r.task.point = {{"channel.bandwidth_bps", bandwidth}};
   r.summary.robot = robot;
@@ -168,7 +176,7 @@ EvaluationResult team_row(const char* method, const char* bandwidth, int repeat,
 }
 
 TEST(TeamReport, ATeamSucceedsWhenEveryDelocalizedRobotIsLocalized) {
-  std::vector<EvaluationResult> results = {
+  std::vector<eval::EvaluationResult> results = {
       // Two runs of four robots: C and D are delocalized; both localized in repeat 0 only.
       team_row("thinning", "20000", 0, "C", 4, true, 800), team_row("thinning", "20000", 0, "D", 4, true, 800),
       team_row("thinning", "20000", 1, "C", 4, true, 1200), team_row("thinning", "20000", 1, "D", 4, false, 1200),
@@ -193,4 +201,4 @@ TEST(TeamReport, ATeamSucceedsWhenEveryDelocalizedRobotIsLocalized) {
 }
 
 }  // namespace
-}  // namespace cmcl::eval
+}  // namespace cmcl::report

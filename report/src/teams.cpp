@@ -1,7 +1,7 @@
-#include "cmcl/eval/team_report.hpp"
+#include "cmcl/report/teams.hpp"
 
-#include "cmcl/eval/report.hpp"
-#include "cmcl/eval/statistics.hpp"
+#include "cmcl/report/tables.hpp"
+#include "cmcl/report/statistics.hpp"
 #include "cmcl/core/output_file.hpp"
 #include "cmcl/render/plot.hpp"
 #include "cmcl/render/video.hpp"
@@ -12,13 +12,13 @@
 #include <functional>
 #include <map>
 
-namespace cmcl::eval {
+namespace cmcl::report {
 namespace {
 
 /// One evaluation of a team: its delocalized robots and its network.
 struct TeamRun {
   int delocalized = 0, localized = 0;
-  const RobotSummary* any = nullptr;  ///< a row of it: the network columns are the run's
+  const eval::RobotSummary* any = nullptr;  ///< a row of it: the network columns are the run's
 };
 
 /// Sums over the team runs of one (team size, point, method).
@@ -42,11 +42,11 @@ struct TeamCell {
 using CellKey = std::tuple<std::size_t, std::string, std::string>;
 
 /// The team runs (rows of one task; a robot is the team's when it was delocalized), by cell.
-std::map<CellKey, TeamCell> team_cells(const std::vector<EvaluationResult>& results) {
+std::map<CellKey, TeamCell> team_cells(const std::vector<eval::EvaluationResult>& results) {
   std::map<std::string, std::pair<CellKey, TeamRun>> runs;
   for (const auto& r : results) {
     auto& [key, run] = runs[r.task.key()];
-    key = {r.summary.team_robots, point_label(r.task.point), std::string(r.task.method.name())};
+    key = {r.summary.team_robots, eval::point_label(r.task.point), std::string(r.task.method.name())};
     if (!run.any) run.any = &r.summary;
     if (!r.summary.delocalized_at_s) continue;
     ++run.delocalized;
@@ -61,10 +61,10 @@ std::map<CellKey, TeamCell> team_cells(const std::vector<EvaluationResult>& resu
 
 /// The one setting whose value differs between the points, when there is one and its values are
 /// numbers: its key and its value at each point's label.
-std::optional<std::pair<std::string, std::map<std::string, double>>> swept_setting(const std::vector<EvaluationResult>& results) {
+std::optional<std::pair<std::string, std::map<std::string, double>>> swept_setting(const std::vector<eval::EvaluationResult>& results) {
   std::optional<std::size_t> varying;
   for (const auto& r : results) {
-    const SweepPoint& first = results.front().task.point;
+    const eval::SweepPoint& first = results.front().task.point;
     for (std::size_t i = 0; i < r.task.point.size() && i < first.size(); ++i) {
       if (r.task.point[i].value == first[i].value) continue;
       if (varying && *varying != i) return std::nullopt;
@@ -78,7 +78,7 @@ std::optional<std::pair<std::string, std::map<std::string, double>>> swept_setti
     char* end = nullptr;
     const double v = std::strtod(text.c_str(), &end);
     if (end == text.c_str() || *end != '\0') return std::nullopt;
-    values[point_label(r.task.point)] = v;
+    values[eval::point_label(r.task.point)] = v;
   }
   return std::pair{results.front().task.point[*varying].key, values};
 }
@@ -130,7 +130,7 @@ cv::Mat success_and_load(const std::map<CellKey, TeamCell>& cells, const std::st
 
 }  // namespace
 
-bool has_teams(const std::vector<EvaluationResult>& results) {
+bool has_teams(const std::vector<eval::EvaluationResult>& results) {
   std::map<std::string, int> delocalized;
   for (const auto& r : results) {
     if (r.summary.team_robots > 2) return true;
@@ -139,7 +139,7 @@ bool has_teams(const std::vector<EvaluationResult>& results) {
   return false;
 }
 
-std::string team_markdown(const std::vector<EvaluationResult>& results) {
+std::string team_markdown(const std::vector<eval::EvaluationResult>& results) {
   std::string out =
       "## Per team size, point and method\n\nA run's team is its delocalized robots; the team succeeds when every one of them "
       "is localized (docs/metrics.md). Robot success pools the delocalized robots of all runs. Success with its Wilson 95 % "
@@ -167,25 +167,28 @@ std::string team_markdown(const std::vector<EvaluationResult>& results) {
   return out;
 }
 
-void write_team_report(const std::vector<EvaluationResult>& results, const std::string& dir) {
-  namespace fs = std::filesystem;
-  const fs::path d(dir);
-  write_file(d / "team.md", "# Teams\n\n" + team_markdown(results));
-  const auto cells = team_cells(results);
-  render::save_png((d / "team_size.png").string(), success_and_load(
-                                                       cells, "team size", "robots in the team",
-                                                       [](const CellKey& k) { return static_cast<double>(std::get<0>(k)); }, false));
+cv::Mat team_size_figure(const std::vector<eval::EvaluationResult>& results) {
+  return success_and_load(team_cells(results), "team size", "robots in the team",
+                          [](const CellKey& k) { return static_cast<double>(std::get<0>(k)); }, false);
+}
+
+std::optional<std::string> swept_key_file_name(const std::vector<eval::EvaluationResult>& results) {
   const auto swept = swept_setting(results);
-  if (!swept) return;
+  if (!swept) return std::nullopt;
+  std::string file = swept->first;
+  std::replace_if(
+      file.begin(), file.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
+  return "team_" + file + ".png";
+}
+
+cv::Mat team_sweep_figure(const std::vector<eval::EvaluationResult>& results) {
+  const auto swept = swept_setting(results);
+  if (!swept) throw std::invalid_argument("team_sweep_figure: the results sweep no one numeric setting");
   const std::string& key = swept->first;
   const std::map<std::string, double>& values = swept->second;
   const auto value = [&values](const CellKey& k) { return values.at(std::get<1>(k)); };
-  std::string file = key;
-  std::replace_if(
-      file.begin(), file.end(), [](char c) { return !std::isalnum(static_cast<unsigned char>(c)); }, '_');
   const bool positive = std::all_of(values.begin(), values.end(), [](const auto& v) { return v.second > 0; });
-  render::save_png((d / ("team_" + file + ".png")).string(),
-                   success_and_load(cells, key, key + (positive ? " (log scale)" : ""), value, positive));
+  return success_and_load(team_cells(results), key, key + (positive ? " (log scale)" : ""), value, positive);
 }
 
-}  // namespace cmcl::eval
+}  // namespace cmcl::report
