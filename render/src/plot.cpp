@@ -79,10 +79,72 @@ void check_size(cv::Size size, const char* what) {
   }
 }
 
+constexpr int kShift = 4;  // bits of subpixel of the lines of a line chart
+/// Half the height of a legend entry's swatch.
+constexpr int swatch_h_half() { return 6; }
+
+/// The dash pattern of line series `i` (lengths in pixels, on and off in turn; empty: solid), so
+/// that series that coincide stay apart by their look as well as their colour.
+const std::vector<double>& series_dashes(std::size_t i) {
+  static const std::vector<double> kDashes[4] = {{}, {10, 5}, {3, 4}, {10, 4, 3, 4}};
+  return kDashes[i % 4];
+}
+
+/// Draws the marker of line series `i` at `p` (subpixel, kShift bits): a disc, a square, a
+/// diamond, an up or down triangle, a cross or a diagonal cross, in turn.
+void draw_series_marker(cv::Mat& img, cv::Point p, std::size_t i, const cv::Scalar& color) {
+  const int r = 4 << kShift;
+  const auto polygon = [&](std::initializer_list<cv::Point> offsets) {
+    std::vector<cv::Point> corners;
+    for (const cv::Point& o : offsets) corners.push_back(p + o);
+    cv::fillConvexPoly(img, corners, color, cv::LINE_AA, kShift);
+  };
+  switch (i % 7) {
+    case 0: cv::circle(img, p, 3 << kShift, color, cv::FILLED, cv::LINE_AA, kShift); break;
+    case 1: polygon({{-r * 3 / 4, -r * 3 / 4}, {r * 3 / 4, -r * 3 / 4}, {r * 3 / 4, r * 3 / 4}, {-r * 3 / 4, r * 3 / 4}}); break;
+    case 2: polygon({{0, -r}, {r, 0}, {0, r}, {-r, 0}}); break;
+    case 3: polygon({{0, -r}, {r, r * 3 / 4}, {-r, r * 3 / 4}}); break;
+    case 4: polygon({{0, r}, {r, -r * 3 / 4}, {-r, -r * 3 / 4}}); break;
+    case 5:
+      cv::line(img, p - cv::Point(r, 0), p + cv::Point(r, 0), color, 2, cv::LINE_AA, kShift);
+      cv::line(img, p - cv::Point(0, r), p + cv::Point(0, r), color, 2, cv::LINE_AA, kShift);
+      break;
+    default:
+      cv::line(img, p - cv::Point(r, r), p + cv::Point(r, r), color, 2, cv::LINE_AA, kShift);
+      cv::line(img, p - cv::Point(r, -r), p + cv::Point(r, -r), color, 2, cv::LINE_AA, kShift);
+  }
+}
+
+/// Draws a -> b (subpixel, kShift bits) in `dashes`, going on from `phase` (pixels along the
+/// pattern), which it advances: a polyline's dashes run on across its corners.
+void draw_dashed(cv::Mat& img, cv::Point a, cv::Point b, const std::vector<double>& dashes, const cv::Scalar& color, double& phase) {
+  if (dashes.empty()) return cv::line(img, a, b, color, 2, cv::LINE_AA, kShift);
+  const cv::Point2d d = cv::Point2d(b - a) / static_cast<double>(1 << kShift);
+  const double length = std::hypot(d.x, d.y);
+  double period = 0;
+  for (const double v : dashes) period += v;
+  double at = 0;
+  while (at < length) {
+    double within = std::fmod(phase + at, period), start = 0;
+    std::size_t k = 0;
+    while (within >= start + dashes[k]) start += dashes[k], k = (k + 1) % dashes.size();
+    const double end = std::min(length, at + (start + dashes[k] - within));
+    if (k % 2 == 0) {
+      const auto point = [&](double t) { return a + cv::Point(cv::Point2d(b - a) * (t / length)); };
+      cv::line(img, point(at), point(end), color, 2, cv::LINE_AA, kShift);
+    }
+    at = end + 1e-9;
+  }
+  phase = std::fmod(phase + length, period);
+}
+
+/// How the legend shows a series: a filled swatch (bars) or a short line in its dashes and marker.
+enum class Swatch { kBar, kLine, kLineWithMarker };
+
 // Title, legend, y axis with ticks and grid, the plot frame. Returns the plot area.
 cv::Rect draw_frame(cv::Mat& img, const std::string& title, const std::string& x_label, const std::string& y_label,
                     const std::vector<std::string>& legend, const std::vector<std::pair<double, std::string>>& y_ticks, double y_lo,
-                    double y_hi) {
+                    double y_hi, Swatch swatch_kind = Swatch::kBar) {
   const int w = img.cols, h = img.rows;
   int top = kPad;
   if (!title.empty()) {
@@ -90,7 +152,7 @@ cv::Rect draw_frame(cv::Mat& img, const std::string& title, const std::string& x
     top += text_size(title, kTitleScale).height + kPad + 2;
   }
   // Legend entries in rows that wrap at the image width: a swatch, then the name.
-  const int swatch = 12, row_h = 18;
+  const int swatch = swatch_kind == Swatch::kBar ? 12 : 26, row_h = 18;
   int x = kPad;
   bool row_used = false;
   for (std::size_t i = 0; i < legend.size(); ++i) {
@@ -99,8 +161,15 @@ cv::Rect draw_frame(cv::Mat& img, const std::string& title, const std::string& x
       x = kPad;
       top += row_h;
     }
-    cv::rectangle(img, cv::Rect(x, top + 1, swatch, swatch), series_color(i), cv::FILLED);
-    put(img, legend[i], {x + swatch + 4, top + 1 + swatch / 2}, kLabelScale, HAlign::kLeft, VAlign::kMiddle);
+    if (swatch_kind == Swatch::kBar) {
+      cv::rectangle(img, cv::Rect(x, top + 1, swatch, swatch), series_color(i), cv::FILLED);
+    } else {
+      const int y = (top + 1 + swatch_h_half()) << kShift;
+      double phase = 0;
+      draw_dashed(img, {x << kShift, y}, {(x + swatch) << kShift, y}, series_dashes(i), series_color(i), phase);
+      if (swatch_kind == Swatch::kLineWithMarker) draw_series_marker(img, {(x + swatch / 2) << kShift, y}, i, series_color(i));
+    }
+    put(img, legend[i], {x + swatch + 4, top + 1 + swatch_h_half()}, kLabelScale, HAlign::kLeft, VAlign::kMiddle);
     x += entry_w;
     row_used = true;
   }
@@ -220,7 +289,7 @@ cv::Mat bar_chart(const BarChart& chart, cv::Size size) {
 namespace {
 
 /// Ticks of a log axis over [lo, hi] (lo > 0): 1, 2 and 5 times the powers of ten inside it,
-/// labelled "20", "500", "2k", "10k".
+/// labelled "20", "500", "2k", "10k", "1M".
 std::vector<std::pair<double, std::string>> log_ticks(double lo, double hi) {
   std::vector<std::pair<double, std::string>> ticks;
   for (int e = static_cast<int>(std::floor(std::log10(lo))); e <= static_cast<int>(std::ceil(std::log10(hi))); ++e) {
@@ -228,7 +297,11 @@ std::vector<std::pair<double, std::string>> log_ticks(double lo, double hi) {
       const double v = f * std::pow(10.0, e);
       if (v < lo * (1 - 1e-9) || v > hi * (1 + 1e-9)) continue;
       char text[32];
-      if (v >= 1000)
+      if (v >= 1e9)
+        std::snprintf(text, sizeof text, "%gG", v / 1e9);
+      else if (v >= 1e6)
+        std::snprintf(text, sizeof text, "%gM", v / 1e6);
+      else if (v >= 1000)
         std::snprintf(text, sizeof text, "%gk", v / 1000);
       else
         std::snprintf(text, sizeof text, "%g", v);
@@ -300,9 +373,13 @@ cv::Mat line_chart(const LineChart& chart, cv::Size size) {
   cv::Mat img(size, CV_8UC3, kWhite);
   std::vector<std::pair<double, std::string>> y_ticks = chart.y_log ? log_ticks(yl, yh) : linear_ticks(yl, yh);
   for (auto& tick : y_ticks) tick.first = up(tick.first);
-  const double bl = up(yl), bh = up(yh);
-  const cv::Rect plot = draw_frame(img, chart.title, chart.x_label, chart.y_label, names, y_ticks, bl, bh);
-  const double al = along(xl), ah = along(xh);
+  // The axes reach 3 % beyond the range each side, so that points, markers and error bars at its
+  // ends are drawn whole inside the frame.
+  constexpr double kMargin = 0.03;
+  const double bl = up(yl) - kMargin * (up(yh) - up(yl)), bh = up(yh) + kMargin * (up(yh) - up(yl));
+  const cv::Rect plot = draw_frame(img, chart.title, chart.x_label, chart.y_label, names, y_ticks, bl, bh,
+                                   chart.markers ? Swatch::kLineWithMarker : Swatch::kLine);
+  const double al = along(xl) - kMargin * (along(xh) - along(xl)), ah = along(xh) + kMargin * (along(xh) - along(xl));
   const auto x_ticks = chart.x_log ? log_ticks(xl, xh) : linear_ticks(xl, xh);
   for (const auto& [t, label] : x_ticks) {
     const int px = static_cast<int>(std::lround(col_of(along(t), al, ah, plot)));
@@ -313,7 +390,6 @@ cv::Mat line_chart(const LineChart& chart, cv::Size size) {
 
   // Lines drawn inside the plot area only (a view into the image clips them), 4 bits of subpixel.
   cv::Mat area = img(plot);
-  constexpr int kShift = 4;
   const auto to_area = [&](double x, double y) {
     return cv::Point(static_cast<int>(std::lround((col_of(along(x), al, ah, plot) - plot.x) * (1 << kShift))),
                      static_cast<int>(std::lround((row_of(up(y), bl, bh, plot) - plot.y) * (1 << kShift))));
@@ -323,14 +399,15 @@ cv::Mat line_chart(const LineChart& chart, cv::Size size) {
     const cv::Scalar color = series_color(s);
     bool have_previous = false;
     cv::Point previous;
+    double phase = 0;
     for (std::size_t i = 0; i < line.x.size(); ++i) {
       if (!std::isfinite(along(line.x[i])) || !std::isfinite(up(line.y[i]))) {
         have_previous = false;
         continue;
       }
       const cv::Point p = to_area(line.x[i], line.y[i]);
-      if (have_previous) cv::line(area, previous, p, color, 2, cv::LINE_AA, kShift);
-      if (chart.markers) cv::circle(area, p, 3 << kShift, color, cv::FILLED, cv::LINE_AA, kShift);
+      if (have_previous) draw_dashed(area, previous, p, series_dashes(s), color, phase);
+      if (chart.markers) draw_series_marker(area, p, s, color);
       if (!line.y_lo.empty() && std::isfinite(up(line.y_lo[i])) && std::isfinite(up(line.y_hi[i]))) {
         const cv::Point lo = to_area(line.x[i], line.y_lo[i]), hi = to_area(line.x[i], line.y_hi[i]);
         const cv::Point cap(4 << kShift, 0);

@@ -90,6 +90,37 @@ TEST(LineChart, DrawsEachSeriesInItsColour) {
   EXPECT_THROW(line_chart(c, {640, 400}), std::invalid_argument);
 }
 
+// A point with its error bar in the top right corner of fixed ranges and one in the middle: both
+// drawn whole.
+TEST(LineChart, PointsAndErrorBarsAtTheRangesEndsAreNotCut) {
+  const auto drawn = [](double x, double y) {
+    LineChart c;
+    c.y_range = std::pair{0.0, 1.0};
+    c.x_range = std::pair{0.0, 2.0};
+    c.series.push_back({"m", {x}, {y}, {y - 0.05}, {y}});
+    return pixels_of(line_chart(c, {400, 300}), series_color(0));
+  };
+  EXPECT_GT(drawn(1.0, 0.5), 10);
+  EXPECT_NEAR(drawn(2.0, 1.0), drawn(1.0, 0.5), 0.1 * drawn(1.0, 0.5));  // anti-aliased edges fall on other pixels
+}
+
+// Series drawn over each other stay apart: each has its own dash pattern and marker.
+TEST(LineChart, CoincidingSeriesDifferInDashesAndMarkers) {
+  LineChart c;
+  c.x_range = std::pair{0.0, 10.0};
+  c.y_range = std::pair{0.0, 1.0};
+  for (int s = 0; s < 2; ++s) c.series.push_back({"m" + std::to_string(s), {0, 5, 10}, {0.5, 0.5, 0.5}, {}, {}});
+  c.series[1].name = "m1";
+  LineChart solid_only = c;
+  solid_only.series.resize(1);
+  // The second series, dashed, leaves gaps through which the first shows.
+  EXPECT_GT(pixels_of(line_chart(c, {400, 300}), series_color(0)), 20);
+  const cv::Mat one = line_chart(solid_only, {400, 300});
+  const cv::Mat both = line_chart(c, {400, 300});
+  EXPECT_GT(pixels_of(both, series_color(1)), 20);
+  EXPECT_LT(pixels_of(both, series_color(0)), pixels_of(one, series_color(0)));
+}
+
 TEST(LineChart, LogAxisErrorBarsAndMarks) {
   LineChart log;
   log.x_log = true;

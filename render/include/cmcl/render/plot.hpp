@@ -39,7 +39,9 @@ struct MarkedPoint {
   std::size_t series = 0;
 };
 
-/// Several lines on shared axes, e.g. the localization error over time per method.
+/// Several lines on shared axes, e.g. the localization error over time per method. Each series
+/// has its colour, dash pattern and marker shape, so that lines that coincide stay visible; the
+/// axes reach a little beyond their ranges, so that nothing at a range's end is cut.
 struct LineChart {
   std::string title;
   std::string x_label;
@@ -47,7 +49,7 @@ struct LineChart {
   std::vector<LineSeries> series;
   std::optional<std::pair<double, double>> x_range;  ///< [min, max]; from the data, rounded to ticks, when empty
   std::optional<std::pair<double, double>> y_range;  ///< [min, max]; from the data, rounded to ticks, when empty
-  bool markers = true;                               ///< a dot at each point
+  bool markers = true;                               ///< the series' marker at each point
   bool x_log = false;                                ///< logarithmic x axis (x > 0; others are left out)
   bool y_log = false;                                ///< logarithmic y axis (y > 0; others are left out)
   std::vector<MarkedPoint> marks;
