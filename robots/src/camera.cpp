@@ -31,12 +31,12 @@ std::optional<RangeBearing> detect(const world::RayCaster& rays, const b2Body* o
 }
 
 bool detection_kept(const CameraConfig& config, Rng& faults) {
-  return config.miss_probability <= 0.0 || faults.uniform01() >= config.miss_probability;
+  return config.faults.miss_probability <= 0.0 || faults.uniform01() >= config.faults.miss_probability;
 }
 
 std::optional<FalseDetection> false_detection(const CameraConfig& config, int observer, int robots, Rng& faults) {
-  if (config.false_detection_rate_hz <= 0.0 || robots < 2) return std::nullopt;
-  if (faults.uniform01() >= config.false_detection_rate_hz / config.rate_hz) return std::nullopt;
+  if (config.faults.false_detection_rate_hz <= 0.0 || robots < 2) return std::nullopt;
+  if (faults.uniform01() >= config.faults.false_detection_rate_hz / config.rate_hz) return std::nullopt;
   // One of the robots-1 others: index k among them, skipping the observer.
   const int k = std::min(robots - 2, static_cast<int>(faults.uniform01() * (robots - 1)));
   const int target = k < observer ? k : k + 1;

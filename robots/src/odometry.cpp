@@ -11,7 +11,7 @@ void Odometry::update(const Pose2& map_T_robot) {
   // depend on how finely the motion is sampled.
   // A systematic scale error multiplies the increment (exactly 1 at its default of 0).
   const auto noisy = [&](double value, int i) {
-    return value * (1.0 + config_.scale_error[i]) + config_.alpha[i] * std::sqrt(std::abs(value)) * rng_.normal();
+    return value * (1.0 + config_.faults.scale_error[i]) + config_.alpha[i] * std::sqrt(std::abs(value)) * rng_.normal();
   };
   const Pose2 noisy_u{noisy(u.x, 0), noisy(u.y, 1), noisy(u.theta, 2)};
   odom_T_robot_ = odom_T_robot_ * noisy_u;

@@ -18,14 +18,10 @@ const std::vector<PerturbProfile>& perturb_profiles() {
         .name = "realistic",
         .clutter = {.count = 10, .size_min_m = 0.2, .size_max_m = 0.6, .clearance_m = 0.5},
         .wall_offset_sigma_m = 0.02,
-        .lidar_blocked_sectors = {},
         .lidar_noise_rel = 0.01,
-        .lidar_dropout_probability = 0.02,
-        .lidar_max_range_probability = 0.01,
-        .lidar_short_return_probability = 0.03,
-        .camera_miss_probability = 0.1,
-        .camera_false_detection_rate_hz = 0.05,
-        .odometry_scale_error = {0.02, -0.02, 0.03},
+        .lidar_faults = {.blocked_sectors = {}, .dropout_probability = 0.02, .max_range_probability = 0.01, .short_return_probability = 0.03},
+        .camera_faults = {.miss_probability = 0.1, .false_detection_rate_hz = 0.05},
+        .odometry_faults = {.scale_error = {0.02, -0.02, 0.03}},
         .walkers = 2,
         .walker = {.radius_m = 0.25, .speed_mps = 0.8, .path = {}},
     };
@@ -36,7 +32,7 @@ const std::vector<PerturbProfile>& perturb_profiles() {
     lab.name = "lab";
     lab.clutter = {.count = 4, .size_min_m = 0.2, .size_max_m = 0.4, .clearance_m = 0.4};
     lab.wall_offset_sigma_m = 0.03;
-    lab.lidar_blocked_sectors = {{330.0, 30.0}};
+    lab.lidar_faults.blocked_sectors = {{330.0, 30.0}};
     lab.walkers = 0;
     return std::vector<PerturbProfile>{realistic, lab};
   }();
@@ -78,14 +74,10 @@ Scenario perturbed(const Scenario& scenario, const PerturbProfile& profile, cons
   out.world.clutter = profile.clutter;
   out.world.wall_offset_sigma_m = profile.wall_offset_sigma_m;
   for (RobotSpec& robot : out.robots) {
-    robot.lidar.blocked_sectors = profile.lidar_blocked_sectors;
     robot.lidar.noise_rel = profile.lidar_noise_rel;
-    robot.lidar.dropout_probability = profile.lidar_dropout_probability;
-    robot.lidar.max_range_probability = profile.lidar_max_range_probability;
-    robot.lidar.short_return_probability = profile.lidar_short_return_probability;
-    robot.camera.miss_probability = profile.camera_miss_probability;
-    robot.camera.false_detection_rate_hz = profile.camera_false_detection_rate_hz;
-    robot.odometry.scale_error = profile.odometry_scale_error;
+    robot.lidar.faults = profile.lidar_faults;
+    robot.camera.faults = profile.camera_faults;
+    robot.odometry.faults = profile.odometry_faults;
   }
   return out;
 }

@@ -260,7 +260,7 @@ void check_robot(const YamlNode& node, const RobotSpec& robot, int steps_per_sec
     node["prior"].fail("a prior is used only with filter: hypotheses");
   }
   const robots::LidarConfig& lidar = robot.lidar;
-  if (lidar.dropout_probability + lidar.max_range_probability + lidar.short_return_probability > 1.0) {
+  if (lidar.faults.dropout_probability + lidar.faults.max_range_probability + lidar.faults.short_return_probability > 1.0) {
     const char* last_given = "dropout_probability";
     for (const char* key : {"max_range_probability", "short_return_probability"}) {
       if (find_in(node, "lidar", key)) last_given = key;
@@ -269,9 +269,9 @@ void check_robot(const YamlNode& node, const RobotSpec& robot, int steps_per_sec
             "fault probabilities sum above 1 (dropout_probability + max_range_probability + short_return_probability: one beam has one "
             "fault at most)");
   }
-  if (robot.camera.false_detection_rate_hz > robot.camera.rate_hz) {
+  if (robot.camera.faults.false_detection_rate_hz > robot.camera.rate_hz) {
     fail_at(node, "camera", "false_detection_rate_hz",
-            number_text(robot.camera.false_detection_rate_hz) + " Hz is above camera.rate_hz (" + std::to_string(robot.camera.rate_hz) +
+            number_text(robot.camera.faults.false_detection_rate_hz) + " Hz is above camera.rate_hz (" + std::to_string(robot.camera.rate_hz) +
                 " Hz): at most one phantom per frame");
   }
   if (robot.drive.cruise_speed_mps > robot.body.max_speed_mps) {

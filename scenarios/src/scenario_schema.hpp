@@ -126,10 +126,10 @@ struct LidarBlock {
     v.integer("rate_hz", l.rate_hz, 1, kMaxRateHz, Presence::kOptional);
     v.number("noise_m", l.noise_m, kNonNegative, Presence::kOptional);
     v.number("noise_rel", l.noise_rel, kNonNegative, Presence::kOmittedAtDefault);
-    v.sectors("blocked_sectors_deg", l.blocked_sectors);
-    v.number("dropout_probability", l.dropout_probability, kProbability, Presence::kOmittedAtDefault);
-    v.number("max_range_probability", l.max_range_probability, kProbability, Presence::kOmittedAtDefault);
-    v.number("short_return_probability", l.short_return_probability, kProbability, Presence::kOmittedAtDefault);
+    v.sectors("blocked_sectors_deg", l.faults.blocked_sectors);
+    v.number("dropout_probability", l.faults.dropout_probability, kProbability, Presence::kOmittedAtDefault);
+    v.number("max_range_probability", l.faults.max_range_probability, kProbability, Presence::kOmittedAtDefault);
+    v.number("short_return_probability", l.faults.short_return_probability, kProbability, Presence::kOmittedAtDefault);
   }
 };
 
@@ -144,8 +144,8 @@ struct CameraBlock {
     v.integer("rate_hz", c.rate_hz, 1, kMaxRateHz, Presence::kOptional);
     v.number("sigma_range_rel", c.noise.sigma_range_rel, kNonNegative, Presence::kOptional);
     v.number("sigma_bearing_rad", c.noise.sigma_bearing_rad, kNonNegative, Presence::kOptional);
-    v.number("miss_probability", c.miss_probability, kProbability, Presence::kOmittedAtDefault);
-    v.number("false_detection_rate_hz", c.false_detection_rate_hz, kNonNegative, Presence::kOmittedAtDefault);
+    v.number("miss_probability", c.faults.miss_probability, kProbability, Presence::kOmittedAtDefault);
+    v.number("false_detection_rate_hz", c.faults.false_detection_rate_hz, kNonNegative, Presence::kOmittedAtDefault);
   }
 };
 
@@ -154,7 +154,7 @@ struct OdometryBlock {
   template <class V, class R>
   static void fields(V& v, R& robot) {
     v.numbers("alpha", robot.odometry.alpha, kNonNegative, Presence::kOptional);
-    v.numbers("scale_error", robot.odometry.scale_error, kScaleError, Presence::kOmittedAtDefault);
+    v.numbers("scale_error", robot.odometry.faults.scale_error, kScaleError, Presence::kOmittedAtDefault);
   }
 };
 

@@ -129,9 +129,9 @@ TEST(ScenarioCommand, PerturbWritesHarderCopiesThatLoad) {
     EXPECT_GT(copy.world.clutter.count, 0) << relative;
     EXPECT_EQ(copy.world.walkers.size(), 2u) << relative;
     EXPECT_EQ(copy.world.wall_offset_sigma_m, 0.02) << relative;  // every map here is a cmcl-world
-    EXPECT_EQ(copy.robots[0].lidar.dropout_probability, 0.02);
-    EXPECT_EQ(copy.robots[0].camera.miss_probability, 0.1);
-    EXPECT_EQ(copy.robots[0].odometry.scale_error, (std::array<double, 3>{0.02, -0.02, 0.03}));
+    EXPECT_EQ(copy.robots[0].lidar.faults.dropout_probability, 0.02);
+    EXPECT_EQ(copy.robots[0].camera.faults.miss_probability, 0.1);
+    EXPECT_EQ(copy.robots[0].odometry.faults.scale_error, (std::array<double, 3>{0.02, -0.02, 0.03}));
     ++copies;
   }
   EXPECT_EQ(copies, 3);
@@ -154,8 +154,8 @@ TEST(ScenarioCommand, TheEnv3RealSuiteHasSeventeenLabRuns) {
     EXPECT_EQ(s.robots[0].filter_init, scenarios::FilterInit::kTracking);
     EXPECT_EQ(s.robots[1].filter_init, scenarios::FilterInit::kDelocalized);
     for (const auto& robot : s.robots) {
-      ASSERT_EQ(robot.lidar.blocked_sectors.size(), 1u);  // 60 degrees of 360: the paper's 300-degree LiDAR
-      const auto& sector = robot.lidar.blocked_sectors[0];
+      ASSERT_EQ(robot.lidar.faults.blocked_sectors.size(), 1u);  // 60 degrees of 360: the paper's 300-degree LiDAR
+      const auto& sector = robot.lidar.faults.blocked_sectors[0];
       EXPECT_EQ(std::fmod(sector.to_deg - sector.from_deg + 360.0, 360.0), 60.0);
     }
     ++runs;

@@ -139,7 +139,7 @@ TEST(Lidar, NoReturnsInsideABlockedSector) {
   LidarConfig config;
   config.noise_m = 0.0;
   // Behind the robot (the paper's arm: 300 deg left), and one sector wrapping through 0 deg.
-  config.blocked_sectors = {{150.0, 210.0}, {350.0, 5.0}};
+  config.faults.blocked_sectors = {{150.0, 210.0}, {350.0, 5.0}};
   Rng rng(7), faults(8);
   const Scan scan = simulate_scan(*w.rays, nullptr, {3.0, 0.5, 0.4}, config, rng, faults);
   int blocked = 0;
@@ -166,9 +166,9 @@ TEST(Lidar, FaultsAtTheirRatesAndTheOtherBeamsAsWithoutThem) {
   LidarConfig clean;
   clean.noise_m = 0.02;
   LidarConfig faulty = clean;
-  faulty.dropout_probability = 0.1;
-  faulty.max_range_probability = 0.05;
-  faulty.short_return_probability = 0.2;
+  faulty.faults.dropout_probability = 0.1;
+  faulty.faults.max_range_probability = 0.05;
+  faulty.faults.short_return_probability = 0.2;
   Rng rng_clean(9), rng_faulty(9), faults(10);
   int beams = 0, dropped = 0, max_range = 0, short_returns = 0;
   for (int k = 0; k < 30; ++k) {
@@ -242,8 +242,8 @@ TEST(Camera, NoiseIsZeroMeanWithRangeDependentSpread) {
 
 TEST(Camera, MissesAndPhantomsAtTheirRates) {
   CameraConfig config;
-  config.miss_probability = 0.3;
-  config.false_detection_rate_hz = 1.0;  // at 5 Hz: one frame in five
+  config.faults.miss_probability = 0.3;
+  config.faults.false_detection_rate_hz = 1.0;  // at 5 Hz: one frame in five
   Rng faults(11);
   const int frames = 20000;
   int kept = 0, phantoms = 0;
@@ -269,7 +269,7 @@ TEST(Camera, MissesAndPhantomsAtTheirRates) {
 TEST(Odometry, ScaleErrorMultipliesTheIncrements) {
   OdometryConfig config;
   config.alpha = {0.0, 0.0, 0.0};
-  config.scale_error = {0.05, -0.1, 0.02};
+  config.faults.scale_error = {0.05, -0.1, 0.02};
   Odometry odom(config, {0, 0, 0}, Rng(12));
   for (int i = 1; i <= 100; ++i) odom.update({0.04 * i, 0.0, 0.0});  // 4 m straight ahead
   EXPECT_NEAR(odom.pose().x, 4.0 * 1.05, 1e-9);

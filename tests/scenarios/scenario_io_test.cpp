@@ -75,13 +75,13 @@ void expect_identical(const Scenario& expected, const Scenario& actual) {
     EXPECT_EQ(a.lidar.rate_hz, e.lidar.rate_hz);
     EXPECT_EQ(a.lidar.noise_m, e.lidar.noise_m);
     EXPECT_EQ(a.lidar.noise_rel, e.lidar.noise_rel);
-    EXPECT_EQ(a.lidar.blocked_sectors, e.lidar.blocked_sectors);
-    EXPECT_EQ(a.lidar.dropout_probability, e.lidar.dropout_probability);
-    EXPECT_EQ(a.lidar.max_range_probability, e.lidar.max_range_probability);
-    EXPECT_EQ(a.lidar.short_return_probability, e.lidar.short_return_probability);
-    EXPECT_EQ(a.camera.miss_probability, e.camera.miss_probability);
-    EXPECT_EQ(a.camera.false_detection_rate_hz, e.camera.false_detection_rate_hz);
-    EXPECT_EQ(a.odometry.scale_error, e.odometry.scale_error);
+    EXPECT_EQ(a.lidar.faults.blocked_sectors, e.lidar.faults.blocked_sectors);
+    EXPECT_EQ(a.lidar.faults.dropout_probability, e.lidar.faults.dropout_probability);
+    EXPECT_EQ(a.lidar.faults.max_range_probability, e.lidar.faults.max_range_probability);
+    EXPECT_EQ(a.lidar.faults.short_return_probability, e.lidar.faults.short_return_probability);
+    EXPECT_EQ(a.camera.faults.miss_probability, e.camera.faults.miss_probability);
+    EXPECT_EQ(a.camera.faults.false_detection_rate_hz, e.camera.faults.false_detection_rate_hz);
+    EXPECT_EQ(a.odometry.faults.scale_error, e.odometry.faults.scale_error);
     EXPECT_EQ(a.camera.fov_rad, e.camera.fov_rad);
     EXPECT_EQ(a.camera.range_max_m, e.camera.range_max_m);
     EXPECT_EQ(a.camera.rate_hz, e.camera.rate_hz);
@@ -293,16 +293,16 @@ Scenario unusual_scenario() {
   a.lidar.range_max_m = 15.0;
   a.lidar.rate_hz = 8;
   a.lidar.noise_m = 0.02;
-  a.camera = {1.2345, 9.0, 4, 0.06, 0.04};  // no double in degrees converts to exactly 1.2345 rad
+  a.camera = {1.2345, 9.0, 4, {0.06, 0.04}, {}};  // no double in degrees converts to exactly 1.2345 rad
   a.lidar.noise_rel = 0.015;
-  a.lidar.blocked_sectors = {{150.0, 210.0}, {350.5, 4.0}};
-  a.lidar.dropout_probability = 0.01;
-  a.lidar.max_range_probability = 0.02;
-  a.lidar.short_return_probability = 0.1 + 0.2;
-  a.camera.miss_probability = 0.1;
-  a.camera.false_detection_rate_hz = 0.5;
+  a.lidar.faults.blocked_sectors = {{150.0, 210.0}, {350.5, 4.0}};
+  a.lidar.faults.dropout_probability = 0.01;
+  a.lidar.faults.max_range_probability = 0.02;
+  a.lidar.faults.short_return_probability = 0.1 + 0.2;
+  a.camera.faults.miss_probability = 0.1;
+  a.camera.faults.false_detection_rate_hz = 0.5;
   a.odometry.alpha = {0.01, 0.03, 0.05};
-  a.odometry.scale_error = {0.01, -0.02, 0.003};
+  a.odometry.faults.scale_error = {0.01, -0.02, 0.003};
   a.filter_init = FilterInit::kHypotheses;
   a.prior = {{{-12.0, 3.5, 0.1}, 2.0}, {{10.0, 3.5, 0.1 + 0.2}, 0.5}};
   a.tracking_sigma = {0.3, 0.2, 0.1};

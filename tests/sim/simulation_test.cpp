@@ -158,11 +158,11 @@ TEST(Simulation, SensorFaultsShowInTheRecordedEvents) {
   const auto clean = testing::two_robots_env1(13, 20.0);
   auto faulty = clean;
   robots::LidarConfig& lidar = faulty.robots[0].lidar;
-  lidar.dropout_probability = 0.1;
+  lidar.faults.dropout_probability = 0.1;
   faulty.robots[0].odometry.alpha = {0.0, 0.0, 0.0};
-  faulty.robots[0].odometry.scale_error = {0.1, 0.1, 0.0};
-  faulty.robots[0].camera.miss_probability = 1.0;  // every detection of A is a phantom
-  faulty.robots[0].camera.false_detection_rate_hz = 1.0;
+  faulty.robots[0].odometry.faults.scale_error = {0.1, 0.1, 0.0};
+  faulty.robots[0].camera.faults.miss_probability = 1.0;  // every detection of A is a phantom
+  faulty.robots[0].camera.faults.false_detection_rate_hz = 1.0;
   const Events a = run_events(clean), b = run_events(faulty);
   ASSERT_EQ(a.scans.size(), b.scans.size());
   ASSERT_EQ(a.truth.size(), b.truth.size());
@@ -199,13 +199,13 @@ TEST(Simulation, SensorFaultsShowInTheRecordedEvents) {
 TEST(Simulation, ABlockedSectorHasNoReturnsAndFaultyRunsReplayIdentically) {
   auto scenario = testing::two_robots_env1(14, 8.0);
   robots::LidarConfig& lidar = scenario.robots[0].lidar;
-  lidar.blocked_sectors = {{150.0, 210.0}};
+  lidar.faults.blocked_sectors = {{150.0, 210.0}};
   lidar.noise_rel = 0.01;
-  lidar.max_range_probability = 0.02;
-  lidar.short_return_probability = 0.05;
-  scenario.robots[0].camera.miss_probability = 0.5;
-  scenario.robots[0].camera.false_detection_rate_hz = 0.5;
-  scenario.robots[0].odometry.scale_error = {0.02, -0.01, 0.03};
+  lidar.faults.max_range_probability = 0.02;
+  lidar.faults.short_return_probability = 0.05;
+  scenario.robots[0].camera.faults.miss_probability = 0.5;
+  scenario.robots[0].camera.faults.false_detection_rate_hz = 0.5;
+  scenario.robots[0].odometry.faults.scale_error = {0.02, -0.01, 0.03};
   const SimWorld world(scenario);
   testing::TempDir dir;
   Transcript live;
@@ -222,7 +222,7 @@ TEST(Simulation, ABlockedSectorHasNoReturnsAndFaultyRunsReplayIdentically) {
     if (robot != 0) continue;
     for (std::size_t i = 0; i < scan.hit.size(); ++i) {
       const double angle = scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;
-      if (!robots::in_sector(lidar.blocked_sectors[0], angle)) continue;
+      if (!robots::in_sector(lidar.faults.blocked_sectors[0], angle)) continue;
       ++in_sector;
       EXPECT_EQ(scan.hit[i], 0);
     }

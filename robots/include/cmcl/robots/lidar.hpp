@@ -9,6 +9,7 @@
 #include <box2d/box2d.h>
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace cmcl::robots {
@@ -26,6 +27,17 @@ struct Scan {
 /// Beam geometry of a configuration: a full circle spreads the beams without repeating the
 /// first direction; a partial field of view spans it end to end, centred on the x axis.
 Scan empty_scan(const LidarConfig& config);
+
+/// One beam's reading: its range and whether it counts as a return.
+struct BeamReading {
+  double range_m = 0.0;
+  bool returned = false;
+};
+
+/// The beam's `ideal` reading after its faults (LidarFaults): one draw from `rng` when any fault
+/// has a probability above 0 (two for a short return, uniform in [0, the true range or, without
+/// a hit, max range)); `ideal` itself otherwise.
+BeamReading with_faults(const LidarFaults& faults, BeamReading ideal, std::optional<double> true_range_m, double range_max_m, Rng& rng);
 
 /// Whether the direction `angle_rad` (robot frame, any value) lies in the sector.
 bool in_sector(const AngleSector& sector, double angle_rad);

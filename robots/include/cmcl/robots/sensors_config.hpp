@@ -47,9 +47,33 @@ struct AngleSector {
   bool operator==(const AngleSector&) const = default;
 };
 
-/// 2-D LiDAR: closest-hit ray casts, Gaussian range noise; no hit reads max range, flagged. The
-/// faults (docs/models.md) default to none: a beam is dropped, reads max range or returns short
-/// with their probabilities (one draw per beam, so they exclude each other).
+/// What goes wrong with a LiDAR (docs/models.md, "Imperfect sensors"); nothing by default. A beam
+/// in a blocked sector is never cast; every other beam's ideal reading may then be dropped, read
+/// max range or return short, with their probabilities (one draw per beam, so they exclude each
+/// other: lidar.cpp, `with_faults`).
+struct LidarFaults {
+  std::vector<AngleSector> blocked_sectors;  ///< no returns there (the paper's arm left 300 deg)
+  double dropout_probability = 0.0;          ///< a return lost: no hit
+  double max_range_probability = 0.0;        ///< a reading of range_max_m, flagged as a return
+  double short_return_probability = 0.0;     ///< a return uniform in [0, true range), as from unmapped things
+  /// Whether a beam that is cast can be changed (and so draws from the faults' stream).
+  bool any_beam_fault() const { return dropout_probability + max_range_probability + short_return_probability > 0.0; }
+};
+
+/// What goes wrong with a camera: a visible robot missed in a frame, and phantom detections of
+/// another robot at a rate; nothing by default.
+struct CameraFaults {
+  double miss_probability = 0.0;         ///< a visible robot is not detected in a frame
+  double false_detection_rate_hz = 0.0;  ///< phantoms per second, at most one per frame (at most rate_hz)
+};
+
+/// What goes wrong with odometry beyond its noise: a systematic scale error; none by default.
+struct OdometryFaults {
+  std::array<double, 3> scale_error{0.0, 0.0, 0.0};  ///< each increment component times (1 + e_i)
+};
+
+/// 2-D LiDAR: closest-hit ray casts, Gaussian range noise; no hit reads max range, flagged; then
+/// its faults.
 struct LidarConfig {
   int beams = 667;                     ///< over the field of view
   double fov_rad = 6.283185307179586;  ///< 360 deg; the paper's real robot saw 300 deg
@@ -57,29 +81,25 @@ struct LidarConfig {
   int rate_hz = 6;
   double noise_m = 0.01;                     ///< range noise standard deviation
   double noise_rel = 0.0;                    ///< plus this fraction of the range
-  std::vector<AngleSector> blocked_sectors;  ///< no returns there (the paper's arm left 300 deg)
-  double dropout_probability = 0.0;          ///< a return lost: no hit
-  double max_range_probability = 0.0;        ///< a reading of range_max_m, flagged as a return
-  double short_return_probability = 0.0;     ///< a return uniform in [0, true range), as from unmapped things
+  LidarFaults faults;
 };
 
-/// Forward camera that detects other robots: range and bearing with range-dependent noise; a
-/// visible robot may be missed, and phantom detections of another robot appear at a rate.
+/// Forward camera that detects other robots: range and bearing with range-dependent noise; then
+/// its faults.
 struct CameraConfig {
   double fov_rad = 1.780235837034216;  ///< 102 deg horizontal
   double range_max_m = 10.0;
   int rate_hz = 5;
-  localization::DetectionNoise noise;    ///< sigma_r = 0.05 r, sigma_bearing = 0.03 rad; fusion models the same
-  double miss_probability = 0.0;         ///< a visible robot is not detected in a frame
-  double false_detection_rate_hz = 0.0;  ///< phantoms per second, at most one per frame (at most rate_hz)
+  localization::DetectionNoise noise;  ///< sigma_r = 0.05 r, sigma_bearing = 0.03 rad; fusion models the same
+  CameraFaults faults;
 };
 
-/// Odometry integrated from the body's true motion, scaled, with noise proportional to it: each
-/// increment's component i gets variance alpha_i^2 * |u_i| * (1 m or 1 rad), so the drift's
-/// variance grows with distance travelled and does not depend on the step rate.
+/// Odometry integrated from the body's true motion, scaled by its faults, with noise proportional
+/// to it: each increment's component i gets variance alpha_i^2 * |u_i| * (1 m or 1 rad), so the
+/// drift's variance grows with distance travelled and does not depend on the step rate.
 struct OdometryConfig {
-  std::array<double, 3> alpha{0.02, 0.02, 0.03};     ///< forward, sideways, rotation
-  std::array<double, 3> scale_error{0.0, 0.0, 0.0};  ///< systematic: each increment component times (1 + e_i)
+  std::array<double, 3> alpha{0.02, 0.02, 0.03};  ///< forward, sideways, rotation
+  OdometryFaults faults;
 };
 
 }  // namespace cmcl::robots

@@ -16,14 +16,10 @@ struct PerturbProfile {
   std::string name;
   ClutterSpec clutter;               ///< its count is the most boxes; fewer where the free space holds fewer
   double wall_offset_sigma_m = 0.0;  ///< on cmcl-world maps only
-  std::vector<robots::AngleSector> lidar_blocked_sectors;
-  double lidar_noise_rel = 0.0;
-  double lidar_dropout_probability = 0.0;
-  double lidar_max_range_probability = 0.0;
-  double lidar_short_return_probability = 0.0;
-  double camera_miss_probability = 0.0;
-  double camera_false_detection_rate_hz = 0.0;
-  std::array<double, 3> odometry_scale_error{0.0, 0.0, 0.0};
+  double lidar_noise_rel = 0.0;  ///< range-proportional noise, beside the faults
+  robots::LidarFaults lidar_faults;
+  robots::CameraFaults camera_faults;
+  robots::OdometryFaults odometry_faults;
   int walkers = 0;    ///< people, each walking back and forth on a shortest path
   WalkerSpec walker;  ///< their radius and speed
 };
