@@ -1,7 +1,7 @@
 #pragma once
 /// The scenario schema, stated once (docs/scenario-format.md): every key of a scenario file, its
 /// place in the structs, its type and its bounds. The reader, the writer and the key check of
-/// `scenario_io.cpp` are visitors of this one table, so a key added here is read, written and
+/// `scenario_reader.cpp` and `scenario_writer.cpp` are visitors of this one table, so a key added here is read, written and
 /// allowed everywhere at once.
 ///
 /// A visitor provides, for a value `v` of the scenario or of a robot (const when writing):
@@ -27,11 +27,20 @@
 #include "cmcl/scenarios/scenario.hpp"
 
 #include <array>
+#include <charconv>
 #include <limits>
+#include <string>
 #include <numbers>
 #include <utility>
 
 namespace cmcl::scenarios::schema {
+
+/// Shortest text that reads back to exactly `v` (std::to_chars without a format).
+inline std::string number_text(double v) {
+  std::array<char, 64> buf{};
+  const auto result = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  return std::string(buf.data(), result.ptr);
+}
 
 /// Whether a key must be given, and whether the writer leaves it out at its default (T{}).
 enum class Presence { kRequired, kOptional, kOmittedAtDefault };
