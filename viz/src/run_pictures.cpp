@@ -1,4 +1,7 @@
 #include "cmcl/viz/run_pictures.hpp"
+#include "message_drawing.hpp"
+#include "panel.hpp"
+#include "style.hpp"
 
 #include "cmcl/localization/exchange.hpp"
 
@@ -16,20 +19,15 @@ namespace {
 
 using render::Color;
 using render::Vec2;
+using namespace style;
+using style::vec;
 
-constexpr Color kBlack{0, 0, 0, 1};
-constexpr Color kText = render::rgba8(30, 30, 30);
-constexpr Color kGreyText = render::rgba8(110, 110, 110);
-constexpr Color kMessage = render::rgba8(0, 158, 60);     ///< what was sent: green
-constexpr Color kDetection = render::rgba8(214, 39, 40);  ///< camera detections: red
 constexpr int kBeamStride = 8;                            ///< every 8th LiDAR beam is drawn
 constexpr double kFlightS = 1.0;                          ///< a message is drawn on its way at least this long
-constexpr double kMessageHoldS = 2.0;                     ///< a frame shows the last message this long after it was sent
 constexpr double kEstimateBreakM = 1.0;                   ///< the estimate line breaks at jumps longer than this between samples
-constexpr int kLine = 20;                                 ///< panel line height, px
 constexpr double kMapMarginM = 0.5;                       ///< shown around the known part of the map
 
-Vec2 vec(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
+
 Vec2 vec(const Pose2& p) { return {p.x, p.y}; }
 std::vector<Vec2> vecs(std::span<const Eigen::Vector2d> points) {
   std::vector<Vec2> out;
@@ -89,201 +87,10 @@ render::Segments dashed(const std::vector<Vec2>& points, double on_m, double off
   return out;
 }
 
-Color darker(Color c, float f = 0.7f) { return {c.r * f, c.g * f, c.b * f, c.a}; }
-
-// Parts of the map the simulator does not build: a faint fill, the unmapped colour's outline.
-const Color kRemovedFill = render::with_alpha(kUnmappedColor, 0.15f);
-const Color kRemovedOutline = darker(kUnmappedColor, 0.7f);
-
 // Text with a white halo, readable over the map.
 void label(render::Scene& scene, const std::string& text, int x_px, int y_px, Color color, double scale) {
   scene.hud.push_back({text, x_px, y_px, {1, 1, 1, 1}, scale, 4});
   scene.hud.push_back({text, x_px, y_px, color, scale, 2});
-}
-
-// The message drawn from its geometry: DET boxes shaded by density, Gaussians as 2-sigma ellipses
-// with their centres, equal-weight points as dots, other representatives as dots sized by weight.
-void add_message(render::Scene& scene, const localization::ExchangeMessage& message) {
-  const localization::MessageGeometry g = localization::message_geometry(message);
-  if (!g.boxes.empty()) {
-    double densest = 0.0;
-    for (const auto& b : g.boxes) densest = std::max(densest, b.density);
-    for (const auto& b : g.boxes) {
-      const float shade = densest > 0 ? static_cast<float>(b.density) / static_cast<float>(densest) : 0.0f;
-      scene.add(render::Boxes{{{b.min_m.x(), b.min_m.y(), b.max_m.x(), b.max_m.y()}},
-                              render::with_alpha(kMessage, 0.05f + 0.45f * shade),
-                              darker(kMessage),
-                              1.5f});
-    }
-  } else if (!g.gaussians.empty()) {
-    render::Markers centres{{}, render::MarkerShape::kCircle, kMessage, 6, true, 1};
-    for (const auto& c : g.gaussians) {
-      scene.add(render::Ellipse{vec(c.mean_m), c.covariance_m2(0, 0), c.covariance_m2(0, 1), c.covariance_m2(1, 1), 2.0,
-                                render::with_alpha(kMessage, 0.18f), darker(kMessage), 2});
-      centres.positions_m.push_back(vec(c.mean_m));
-    }
-    scene.add(std::move(centres));
-  } else if (std::adjacent_find(g.weights.begin(), g.weights.end(), std::not_equal_to<>()) == g.weights.end()) {
-    // A few points get a dark ring each; a dense set is drawn as plain dots (rings would merge).
-    const bool many = g.points.size() > 512;
-    render::Markers dots{{},
-                         many ? render::MarkerShape::kSquare : render::MarkerShape::kCircle,
-                         render::with_alpha(kMessage, 0.9f),
-                         many ? 3.0f : 5.0f,
-                         true,
-                         1};
-    dots.positions_m.reserve(g.points.size());
-    for (const auto& q : g.points) dots.positions_m.push_back(vec(q));
-    render::Markers rings = dots;
-    rings.color = darker(kMessage, 0.5f);
-    rings.filled = false;
-    rings.size_px += 1;
-    scene.add(std::move(dots));
-    if (g.points.size() <= 24) scene.add(std::move(rings));
-  } else {
-    for (std::size_t i = 0; i < g.points.size(); ++i) {
-      const float size = static_cast<float>(5.0 + 14.0 * std::sqrt(g.weights[i]));
-      scene.add(render::Markers{{vec(g.points[i])}, render::MarkerShape::kCircle, render::with_alpha(kMessage, 0.85f), size, true, 1});
-      scene.add(render::Markers{{vec(g.points[i])}, render::MarkerShape::kCircle, kBlack, size + 1, false, 1});
-    }
-  }
-}
-
-std::string printed(const char* pattern, double a) {
-  char buffer[96];
-  std::snprintf(buffer, sizeof buffer, pattern, a);
-  return buffer;
-}
-
-// The panel: title, time, per-robot errors, traffic, then a legend whose swatches are drawn as
-// layers in the panel's world rectangle.
-void add_panel(render::Scene& scene, const PictureLayout& layout, const RunView& run) {
-  const bool frame = run.kind == PictureKind::kFrame;
-  const bool filters = !run.method.empty();
-  const int x0 = layout.map_width_px + 16;
-  int y = 14;
-  const auto line = [&](const std::string& text, Color color = kText, double scale = 0.5, int thickness = 1) {
-    scene.hud.push_back({text, x0, y, color, scale, thickness});
-    y += kLine;
-  };
-  line(run.title.empty() ? std::string(run.scenario) : run.title, kText, 0.65, 2);
-  y += 4;
-  line(printed("t = %.1f s", run.t_s));
-  if (filters) line("method: " + std::string(run.method));
-  y += 8;
-
-  // Per-robot table: colour swatch, name, position and heading errors of the estimate.
-  const int c1 = x0 + 22, c2 = x0 + 92, c3 = x0 + 182;
-  if (filters) {
-    scene.hud.push_back({"robot", c1, y, kGreyText, 0.45, 1});
-    scene.hud.push_back({"pos. error", c2, y, kGreyText, 0.45, 1});
-    scene.hud.push_back({"heading err.", c3, y, kGreyText, 0.45, 1});
-  } else {
-    scene.hud.push_back({"robot", c1, y, kGreyText, 0.45, 1});
-    scene.hud.push_back({"x, y (m)", c2, y, kGreyText, 0.45, 1});
-  }
-  y += kLine;
-  for (std::size_t i = 0; i < run.robots.size(); ++i) {
-    const RobotView& r = run.robots[i];
-    scene.add(render::Markers{{layout.at_px(x0 + 6, y + 6)}, render::MarkerShape::kSquare, robot_color(i), 12, true, 1});
-    scene.hud.push_back({std::string(r.name), c1, y, kText, 0.5, 1});
-    if (r.estimate) {
-      const double position = std::hypot(r.estimate->x - r.map_T_robot.x, r.estimate->y - r.map_T_robot.y);
-      const double heading = std::abs(wrap_angle(r.estimate->theta - r.map_T_robot.theta));
-      scene.hud.push_back({printed("%.2f m", position), c2, y, kText, 0.5, 1});
-      scene.hud.push_back({printed("%.3f rad", heading), c3, y, kText, 0.5, 1});
-    } else {
-      scene.hud.push_back({printed("%.2f, ", r.map_T_robot.x) + printed("%.2f", r.map_T_robot.y), c2, y, kText, 0.5, 1});
-    }
-    y += kLine;
-  }
-  y += 6;
-  if (filters) {
-    line("sent: " + std::to_string(run.messages) + (run.messages == 1 ? " message, " : " messages, ") + std::to_string(run.bytes) +
-         " bytes");
-    if (frame) {
-      line("network: " + printed("%.1f kbit/s", run.network_load_bps / 1000.0) + " last second");
-      line("  " + std::to_string(run.queued) + " queued, " + std::to_string(run.dropped) + " dropped so far");
-    }
-    if (run.message) {
-      const auto& m = *run.message;
-      line("last: " + std::string(run.robots[m.sender].name) + " -> " + std::string(run.robots[m.receiver].name) +
-               printed(" at %.1f s", run.message_sent_s),
-           kMessage);
-      line("  " + std::to_string(m.size()) + " " + std::string(m.method().info()->element) + ", " + std::to_string(run.message_bytes) +
-               " bytes",
-           kMessage);
-    }
-  } else {
-    line((frame ? "detections so far: " : "detections: ") + std::to_string(run.detection_count));
-  }
-
-  // Legend.
-  y += 14;
-  line("legend", kGreyText, 0.45);
-  const int sx = x0 + 4, tx = x0 + 44;
-  const Color c = robot_color(0);
-  const auto entry = [&](const std::string& text) {
-    scene.hud.push_back({text, tx, y, kText, 0.45, 1});
-    y += kLine;
-  };
-  const auto mid = [&](int dx) { return layout.at_px(sx + dx, y + 6); };
-  scene.add(render::Polygon{{mid(4), mid(28), layout.at_px(sx + 28, y + 14), layout.at_px(sx + 4, y + 14)}, c, kBlack, 1});
-  entry(frame ? "robot, true pose" : "robot, final pose");
-  scene.add(render::Polyline{{mid(0), mid(32)}, c, 2});
-  entry("ground truth");
-  if (filters) {
-    scene.add(render::Segments{{{mid(0), mid(9)}, {mid(14), mid(23)}}, c, 2});
-    entry("estimate");
-    render::PointCloud cloud{{}, render::with_alpha(c, 0.6f), 2};
-    for (int k = 0; k < 24; ++k) cloud.points_m.push_back(layout.at_px(sx + 2 + (k * 7) % 30, y + 2 + (k * 5) % 9));
-    scene.add(std::move(cloud));
-    entry(frame ? "particles (faint: low weight)" : "final particles");
-  }
-  if (frame) {
-    scene.add(render::Polyline{{mid(0), mid(32)}, render::with_alpha(c, 0.5f), 1});
-    entry("planned path");
-    scene.add(render::Segments{
-        {{mid(0), layout.at_px(sx + 32, y)}, {mid(0), mid(32)}, {mid(0), layout.at_px(sx + 32, y + 12)}}, render::with_alpha(c, 0.35f), 1});
-    entry("LiDAR beams (1 in 8)");
-    scene.add(render::Wedge{mid(0), 0.0, 0.45, 32 * layout.m_per_px, render::with_alpha(c, 0.12f), render::with_alpha(c, 0.5f), 1});
-    entry("camera field of view");
-  }
-  scene.add(render::Segments{{{mid(0), mid(26)}}, render::with_alpha(kDetection, frame ? 0.9f : 0.35f), frame ? 2.0f : 1.0f});
-  scene.add(render::Markers{{mid(28)}, render::MarkerShape::kCross, kDetection, 9, true, 2});
-  entry(frame ? "detection (observer to target)" : "detections (seen positions)");
-  // A small square in the legend's picture column.
-  const auto swatch = [&](Color fill, Color outline, float outline_px) {
-    scene.add(render::Polygon{
-        {layout.at_px(sx + 8, y + 12), layout.at_px(sx + 24, y + 12), layout.at_px(sx + 24, y + 2), layout.at_px(sx + 8, y + 2)},
-        fill,
-        outline,
-        outline_px});
-  };
-  if (!run.unmapped.empty()) {
-    swatch(kUnmappedColor, darker(kUnmappedColor), 1);
-    entry("object not in the map");
-  }
-  if (!run.removed.empty()) {
-    swatch(kRemovedFill, kRemovedOutline, 2);
-    entry("part of the map not built");
-  }
-  if (!run.walkers.empty()) {
-    if (frame) {
-      scene.add(render::Markers{{mid(16)}, render::MarkerShape::kCircle, kWalkerColor, 11, true, 1});
-    } else {
-      scene.add(render::Polyline{{mid(0), mid(32)}, render::with_alpha(kWalkerColor, 0.6f), 1});
-    }
-    entry(frame ? "person walking (not in the map)" : "walkers' loops");
-  }
-  if (filters && frame) {
-    scene.add(render::Markers{{mid(16)}, render::MarkerShape::kCircle, kMessage, 8, true, 1});
-    scene.add(render::Markers{{mid(16)}, render::MarkerShape::kCircle, darker(kMessage, 0.5f), 9, false, 1});
-    entry("last message sent (shown " + std::to_string(static_cast<int>(kMessageHoldS)) + " s)");
-    scene.add(render::Polyline{{mid(0), mid(32)}, render::with_alpha(kMessage, 0.8f), 2});
-    scene.add(render::Markers{{mid(20)}, render::MarkerShape::kCircle, render::with_alpha(kMessage, 0.8f), 9, true, 2});
-    entry("message on its way");
-  }
 }
 
 }  // namespace
