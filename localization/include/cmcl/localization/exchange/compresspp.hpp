@@ -8,12 +8,12 @@
 namespace cmcl::localization {
 
 struct CompressPP : PointSampleMethod {
-  static constexpr MethodInfo kInfo{"compresspp",
-                                    "Compress++ kernel-thinning coreset of about sqrt(n) points (the paper's)",
-                                    6,
-                                    2,
-                                    "points",
-                                    "points sent at most, a power of two (default about sqrt(n))"};
+  static constexpr MethodInfo kInfo{.name = "compresspp",
+                                    .summary = "Compress++ kernel-thinning coreset of about sqrt(n) points (the paper's)",
+                                    .codec_tag = 6,
+                                    .element_floats = 2,
+                                    .element = "points",
+                                    .size_meaning = "points sent at most, a power of two (default about sqrt(n))"};
   using Config = CompressPPConfig;  ///< g = 3, lambda^2 = 1 m^2, delta = 0.5, 4 bins
   static Payload compress(const CompressInput& input, const Config& config, Rng& rng);
   static void set_size(Config& config, int k) { config.max_points = k; }

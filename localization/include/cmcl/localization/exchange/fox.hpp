@@ -25,8 +25,12 @@ DetPayload build_density_tree(std::span<const Eigen::Vector2d> points, int max_l
 double tree_density(const DetPayload& tree, const Eigen::Vector2d& p);
 
 struct Fox {
-  static constexpr MethodInfo kInfo{
-      "fox", "density estimation tree leaves (Fox et al.; no reciprocal sampling)", 3, 5, "DET leaves", "leaves at most (default 20)"};
+  static constexpr MethodInfo kInfo{.name = "fox",
+                                    .summary = "density estimation tree leaves (Fox et al.; no reciprocal sampling)",
+                                    .codec_tag = 3,
+                                    .element_floats = 5,
+                                    .element = "DET leaves",
+                                    .size_meaning = "leaves at most (default 20)"};
   using Payload = DetPayload;
   struct Config {
     int max_leaves = 20;      ///< paper Sec. V-E

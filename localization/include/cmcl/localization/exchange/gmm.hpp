@@ -9,8 +9,12 @@
 namespace cmcl::localization {
 
 struct Gmm : GaussianMixtureMethod {
-  static constexpr MethodInfo kInfo{
-      "gmm", "Gaussian mixture fitted by EM (weights, means, full covariances)", 7, 6, "Gaussians", "components (default 8)"};
+  static constexpr MethodInfo kInfo{.name = "gmm",
+                                    .summary = "Gaussian mixture fitted by EM (weights, means, full covariances)",
+                                    .codec_tag = 7,
+                                    .element_floats = 6,
+                                    .element = "Gaussians",
+                                    .size_meaning = "components (default 8)"};
   struct Config {
     int k = 8;                          ///< components
     int iterations = 10;                ///< EM iterations after the k-means++ start

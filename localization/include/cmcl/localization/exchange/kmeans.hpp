@@ -46,8 +46,12 @@ struct GaussianMixtureMethod {
 };
 
 struct KMeans : GaussianMixtureMethod {
-  static constexpr MethodInfo kInfo{
-      "kmeans", "K-means clusters as Gaussians (mean, covariance, weight)", 5, 6, "Gaussians", "clusters (default 8)"};
+  static constexpr MethodInfo kInfo{.name = "kmeans",
+                                    .summary = "K-means clusters as Gaussians (mean, covariance, weight)",
+                                    .codec_tag = 5,
+                                    .element_floats = 6,
+                                    .element = "Gaussians",
+                                    .size_meaning = "clusters (default 8)"};
   struct Config {
     int k = 8;           ///< clusters (paper K = 8)
     int iterations = 5;  ///< Lloyd iterations

@@ -7,7 +7,13 @@
 namespace cmcl::localization {
 
 struct Naive : PointSampleMethod {
-  static constexpr MethodInfo kInfo{"naive", "every hypothesis, uncompressed (the upper bound)", 1, 2, "points", "", false};
+  static constexpr MethodInfo kInfo{.name = "naive",
+                                    .summary = "every hypothesis, uncompressed (the upper bound)",
+                                    .codec_tag = 1,
+                                    .element_floats = 2,
+                                    .element = "points",
+                                    .size_meaning = "",
+                                    .compresses = false};
   struct Config {};
   static Payload compress(const CompressInput& input, const Config& config, Rng& rng);
 };

@@ -27,9 +27,13 @@ ProrokPayload prorok_clusters(const ParticleSet& observer, std::span<const Eigen
 Eigen::Vector2d polar_from(const Eigen::Vector3f& centroid, const Eigen::Vector2d& p);
 
 struct Prorok {
-  static constexpr MethodInfo kInfo{
-      "prorok", "clusters of the observer's particles in polar form (Prorok et al.)", 4, 8, "clusters", "clusters (default 8)", true,
-      false};
+  static constexpr MethodInfo kInfo{.name = "prorok",
+                                    .summary = "clusters of the observer's particles in polar form (Prorok et al.)",
+                                    .codec_tag = 4,
+                                    .element_floats = 8,
+                                    .element = "clusters",
+                                    .size_meaning = "clusters (default 8)",
+                                    .replies = false};
   using Payload = ProrokPayload;
   struct Config {
     int k = 8;  ///< clusters (paper K = 8)

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <optional>
+#include <span>
 #include <string>
 #include <tuple>
 #include <type_traits>
@@ -61,6 +62,19 @@ using Methods = MethodList<
     CompressPP,
     Gmm>;
 // clang-format on
+
+/// Every method's wire tag is its own and in [1, 127] (docs/messages.md: byte 3 of a message, plus
+/// 128 for a reply), so that a message's tag names one method.
+consteval bool wire_tags_are_unique(std::span<const MethodInfo> rows) {
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].codec_tag == 0 || rows[i].codec_tag >= 128) return false;
+    for (std::size_t j = i + 1; j < rows.size(); ++j) {
+      if (rows[i].codec_tag == rows[j].codec_tag) return false;
+    }
+  }
+  return true;
+}
+static_assert(wire_tags_are_unique(Methods::kInfo), "two exchange methods share a wire tag (MethodInfo::codec_tag)");
 
 /// A payload tagged with the method that made it: the alternatives of a message's variant.
 template <class M>

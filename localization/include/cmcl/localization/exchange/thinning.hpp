@@ -7,7 +7,12 @@
 namespace cmcl::localization {
 
 struct Thinning : PointSampleMethod {
-  static constexpr MethodInfo kInfo{"thinning", "K hypotheses drawn without replacement", 2, 2, "points", "points sent (default 64)"};
+  static constexpr MethodInfo kInfo{.name = "thinning",
+                                    .summary = "K hypotheses drawn without replacement",
+                                    .codec_tag = 2,
+                                    .element_floats = 2,
+                                    .element = "points",
+                                    .size_meaning = "points sent (default 64)"};
   struct Config {
     int k = 64;  ///< points sent
   };
