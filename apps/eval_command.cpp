@@ -1,6 +1,7 @@
 #include "cmcl_revision.hpp"
 #include "cli.hpp"
 #include "commands.hpp"
+#include "dispatch.hpp"
 #include "progress.hpp"
 
 #include "cmcl/report/report.hpp"
@@ -149,8 +150,10 @@ int merge(const std::vector<std::string>& argv) {
 }  // namespace
 
 int eval_command(const std::vector<std::string>& args) {
-  if (!args.empty() && args[0] == "merge") return merge({args.begin() + 1, args.end()});
-  return run_eval(args);
+  static constexpr Subcommand kSubcommands[] = {
+      {"merge", "merge DIR... -o DIR   combine the evaluations of several outputs (e.g. --shard parts)", merge},
+  };
+  return dispatch({"cmcl eval", "", kSubcommands, run_eval}, args);
 }
 
 }  // namespace cmcl::apps

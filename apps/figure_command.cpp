@@ -4,6 +4,7 @@
 #include "cmcl/render/video.hpp"
 #include <sstream>
 #include "commands.hpp"
+#include "dispatch.hpp"
 
 #include "cmcl/report/clustering_figure.hpp"
 #include "cmcl/core/input_error.hpp"
@@ -72,14 +73,10 @@ int clustering(const std::vector<std::string>& argv) {
 }  // namespace
 
 int figure_command(const std::vector<std::string>& args) {
-  static const char* kUsage = "usage: cmcl figure clustering -o DIR   (the paper's Fig. 6; see --help)\n";
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    (args.empty() ? std::cerr : std::cout) << kUsage;
-    return args.empty() ? 2 : 0;
-  }
-  if (args[0] == "clustering") return clustering({args.begin() + 1, args.end()});
-  std::cerr << "error: unknown figure '" << args[0] << "'\n" << kUsage;
-  return 2;
+  static constexpr Subcommand kSubcommands[] = {
+      {"clustering", "clustering -o DIR   the paper's Fig. 6: clustering with and without a centre blob", clustering},
+  };
+  return dispatch({"cmcl figure", "Each figure has --help.\n", kSubcommands}, args);
 }
 
 }  // namespace cmcl::apps

@@ -2,6 +2,7 @@
 
 #include "cmcl_revision.hpp"
 #include "commands.hpp"
+#include "dispatch.hpp"
 
 #include <iostream>
 #include <string>
@@ -9,47 +10,32 @@
 
 namespace {
 
-constexpr const char* kUsage =
-    "cmcl: a deterministic testbed for resource-aware collaborative Monte Carlo localization\n\n"
-    "usage: cmcl <command> [arguments]\n\n"
-    "commands:\n"
-    "  map info|export|plan     inspect, rasterize and plan on maps\n"
-    "  scenario check|generate  validate and generate scenario files\n"
-    "  sim SCENARIO -o DIR      simulate without localization\n"
-    "  run SCENARIO --method M -o DIR   run the filters in the loop\n"
-    "  compress POINTS.csv --method M -o OUT.csv   compress a 2-D point set\n"
-    "  figure clustering -o DIR the paper's Fig. 6 experiment\n"
-    "  eval --suite paper -o DIR             the paper's experiment and tables (eval merge: shards)\n"
-    "  report DIR               draw an evaluation's tables and figures again from its results\n"
+using cmcl::apps::Subcommand;
+
+constexpr Subcommand kCommands[] = {
+    {"map", "map info|export|plan     inspect, rasterize and plan on maps", cmcl::apps::map_command},
+    {"scenario", "scenario check|generate|perturb  validate, generate and perturb scenario files", cmcl::apps::scenario_command},
+    {"sim", "sim SCENARIO -o DIR      simulate without localization", cmcl::apps::sim_command},
+    {"run", "run SCENARIO --method M -o DIR   run the filters in the loop", cmcl::apps::run_command},
+    {"compress", "compress POINTS.csv --method M -o OUT.csv   compress a 2-D point set", cmcl::apps::compress_command},
+    {"figure", "figure clustering -o DIR the paper's Fig. 6 experiment", cmcl::apps::figure_command},
+    {"eval", "eval --suite paper -o DIR             the paper's experiment and tables (eval merge: shards)", cmcl::apps::eval_command},
+    {"report", "report DIR               draw an evaluation's tables and figures again from its results", cmcl::apps::report_command},
+};
+
+constexpr cmcl::apps::CommandGroup kCmcl{
+    "cmcl",
     "  --version                print the version and source revision\n\n"
-    "Every command has --help.\n";
+    "cmcl: a deterministic testbed for resource-aware collaborative Monte Carlo localization. Every command has --help.\n",
+    kCommands};
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty()) {
-    std::cerr << kUsage;
-    return 2;
-  }
-  const std::string& command = args[0];
-  const std::vector<std::string> rest(args.begin() + 1, args.end());
-  if (command == "--help" || command == "-h" || command == "help") {
-    std::cout << kUsage;
-    return 0;
-  }
-  if (command == "--version") {
+  if (args.size() == 1 && args[0] == "--version") {
     std::cout << "cmcl 0.1.0 (" << CMCL_REVISION << ")\n";
     return 0;
   }
-  if (command == "map") return cmcl::apps::map_command(rest);
-  if (command == "scenario") return cmcl::apps::scenario_command(rest);
-  if (command == "sim") return cmcl::apps::sim_command(rest);
-  if (command == "run") return cmcl::apps::run_command(rest);
-  if (command == "compress") return cmcl::apps::compress_command(rest);
-  if (command == "figure") return cmcl::apps::figure_command(rest);
-  if (command == "eval") return cmcl::apps::eval_command(rest);
-  if (command == "report") return cmcl::apps::report_command(rest);
-  std::cerr << "error: unknown command '" << command << "'\n\n" << kUsage;
-  return 2;
+  return cmcl::apps::dispatch(kCmcl, args);
 }

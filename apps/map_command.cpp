@@ -1,5 +1,6 @@
 #include "cli.hpp"
 #include "commands.hpp"
+#include "dispatch.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -135,22 +136,12 @@ int plan(const std::vector<std::string>& argv) {
 }  // namespace
 
 int map_command(const std::vector<std::string>& args) {
-  static const char* kUsage =
-      "usage: cmcl map <info|export|plan> ...\n\n"
-      "  info MAP [--json]                       size, resolution, origin, free area, cell counts\n"
-      "  export MAP -o OUT.yaml                  write a ROS map (YAML + PGM)\n"
-      "  plan MAP --from X,Y --to X,Y [--json]   shortest path with clearance\n\n"
-      "MAP is a ROS map_server YAML, a cmcl-world file, or env1, env2, env3. Each has --help.\n";
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    std::cout << kUsage;
-    return args.empty() ? 2 : 0;
-  }
-  const std::vector<std::string> rest(args.begin() + 1, args.end());
-  if (args[0] == "info") return info(rest);
-  if (args[0] == "export") return export_map(rest);
-  if (args[0] == "plan") return plan(rest);
-  std::cerr << "error: unknown map subcommand '" << args[0] << "'\n" << kUsage;
-  return 2;
+  static constexpr Subcommand kSubcommands[] = {
+      {"info", "info MAP [--json]                       size, resolution, origin, free area, cell counts", info},
+      {"export", "export MAP -o OUT.yaml                  write a ROS map (YAML + PGM)", export_map},
+      {"plan", "plan MAP --from X,Y --to X,Y [--json]   shortest path with clearance", plan},
+  };
+  return dispatch({"cmcl map", "MAP is a ROS map_server YAML, a cmcl-world file, or env1, env2, env3. Each has --help.\n", kSubcommands}, args);
 }
 
 }  // namespace cmcl::apps

@@ -1,6 +1,7 @@
 #include "cli.hpp"
 #include "cmcl/core/output_file.hpp"
 #include "commands.hpp"
+#include "dispatch.hpp"
 #include "cmcl/scenarios/suite_index.hpp"
 #include "progress.hpp"
 
@@ -261,39 +262,16 @@ int perturb(const std::vector<std::string>& argv) {
   });
 }
 
-/// The scenario subcommands.
-struct Subcommand {
-  const char* name;
-  const char* usage;
-  int (*run)(const std::vector<std::string>&);
-};
-
-constexpr Subcommand kSubcommands[] = {
-    {"check", "check FILE          validate a scenario file and summarise its robots", check},
-    {"generate", "generate --env E --count N --seed S -o DIR   write scenarios by the paper's procedure", generate},
-    {"perturb", "perturb --profile P SRC -o DST   write harder copies of a suite (clutter, walkers, faults)", perturb},
-};
-
-std::string usage() {
-  std::string text = "usage: cmcl scenario <check|generate|perturb> ...\n\n";
-  for (const Subcommand& sub : kSubcommands) text += std::string("  ") + sub.usage + "\n";
-  return text + "\nScenario files are described in docs/scenario-format.md. Each subcommand has --help.\n";
-}
-
 }  // namespace
 
 int scenario_command(const std::vector<std::string>& args) {
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    (args.empty() ? std::cerr : std::cout) << usage();
-    return args.empty() ? 2 : 0;
-  }
-  const std::vector<std::string> rest(args.begin() + 1, args.end());
-  for (const Subcommand& sub : kSubcommands) {
-    if (args[0] != sub.name) continue;
-    return sub.run(rest);
-  }
-  std::cerr << "error: unknown scenario subcommand '" << args[0] << "'\n" << usage();
-  return 2;
+  static constexpr Subcommand kSubcommands[] = {
+      {"check", "check FILE          validate a scenario file and summarise its robots", check},
+      {"generate", "generate --env E --count N --seed S -o DIR   write scenarios by the paper's procedure", generate},
+      {"perturb", "perturb --profile P SRC -o DST   write harder copies of a suite (clutter, walkers, faults)", perturb},
+  };
+  return dispatch({"cmcl scenario", "Scenario files are described in docs/scenario-format.md. Each subcommand has --help.\n", kSubcommands},
+                  args);
 }
 
 }  // namespace cmcl::apps
