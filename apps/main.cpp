@@ -37,5 +37,6 @@ int main(int argc, char** argv) {
     std::cout << "cmcl 0.1.0 (" << CMCL_REVISION << ")\n";
     return 0;
   }
+  if (args.size() == 1 && args[0] == "help") return cmcl::apps::dispatch(kCmcl, {"--help"});
   return cmcl::apps::dispatch(kCmcl, args);
 }

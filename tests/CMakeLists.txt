@@ -39,3 +39,6 @@ cmcl_module_tests(fuzz cmcl_fuzz_targets)
 # The golden results: event logs and results of two bundled scenarios, to the bit (tests/golden/check.sh).
 add_test(NAME golden COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/check.sh $<TARGET_FILE:cmcl> ${CMAKE_CURRENT_BINARY_DIR}/golden)
 set_tests_properties(golden PROPERTIES LABELS apps TIMEOUT 600)
+# The layers of docs/architecture.md, include by include (scripts/check-layers.sh).
+add_test(NAME layers COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh)
+set_tests_properties(layers PROPERTIES LABELS apps)

@@ -1,6 +1,6 @@
 #pragma once
 /// `--set KEY=VALUE` applied to a scenario file's YAML tree before it is read
-/// (docs/scenario-format.md, "Settings").
+/// (docs/cli.md, "Settings and sweeps").
 
 #include "cmcl/scenarios/scenario_io.hpp"
 
