@@ -14,6 +14,17 @@
 namespace cmcl::render {
 namespace {
 
+/// `image` in the format of `extension`; std::runtime_error with the codec's reason.
+std::vector<std::uint8_t> encoded(const std::string& extension, const cv::Mat& image) {
+  std::vector<std::uint8_t> bytes;
+  try {
+    if (!cv::imencode(extension, image, bytes)) throw std::runtime_error("cannot encode the image as " + extension);
+  } catch (const cv::Exception& e) {
+    throw std::runtime_error(e.what());
+  }
+  return bytes;
+}
+
 class OpenCvVideoEncoder final : public media::VideoEncoder {
  public:
   bool open(const std::string& path, media::Codec codec, double fps, cv::Size size) override {
@@ -34,15 +45,7 @@ class OpenCvBackend final : public media::Backend {
   std::unique_ptr<media::GlContext> gl_context() const override { return make_gl_context(); }
   std::unique_ptr<media::VideoEncoder> video_encoder() const override { return std::make_unique<OpenCvVideoEncoder>(); }
 
-  std::vector<std::uint8_t> encode(const std::string& extension, const cv::Mat& image) const override {
-    std::vector<std::uint8_t> bytes;
-    try {
-      if (!cv::imencode(extension, image, bytes)) throw std::runtime_error("cannot encode the image as " + extension);
-    } catch (const cv::Exception& e) {
-      throw std::runtime_error(e.what());
-    }
-    return bytes;
-  }
+  std::vector<std::uint8_t> encode(const std::string& extension, const cv::Mat& image) const override { return encoded(extension, image); }
 };
 
 /// ImageCodec through OpenCV: files decoded as stored (depth and channels unchanged).
@@ -67,14 +70,7 @@ class OpenCvImageCodec final : public ImageCodec {
 
   std::vector<std::uint8_t> encode(const std::string& extension, const Image& image) const override {
     if (image.sample_bits != 8) throw std::runtime_error("cannot encode an image of " + std::to_string(image.sample_bits) + "-bit samples");
-    const cv::Mat mat(image.height, image.width, CV_MAKETYPE(CV_8U, image.channels), const_cast<std::uint8_t*>(image.samples.data()));
-    std::vector<std::uint8_t> bytes;
-    try {
-      if (!cv::imencode(extension, mat, bytes)) throw std::runtime_error("cannot encode the image as " + extension);
-    } catch (const cv::Exception& e) {
-      throw std::runtime_error(e.what());
-    }
-    return bytes;
+    return encoded(extension, cv::Mat(image.height, image.width, CV_MAKETYPE(CV_8U, image.channels), const_cast<std::uint8_t*>(image.samples.data())));
   }
 };
 

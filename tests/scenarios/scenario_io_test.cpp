@@ -104,21 +104,7 @@ void expect_identical(const Scenario& expected, const Scenario& actual) {
 // Every file of tests/data/scenarios/invalid names the message it must produce on its first line
 // ("# expect: key: problem"); the message must also start with the file's path and be one line.
 TEST(ScenarioIo, InvalidCorpusGivesOneLineMessagesNamingFileAndKey) {
-  int cases = 0;
-  for (const auto& [path, expected] : testing::invalid_corpus(kData / "invalid")) {
-    SCOPED_TRACE(path.filename().string());
-    try {
-      load_scenario(path.string());
-      ADD_FAILURE() << "no error";
-    } catch (const cmcl::InputError& e) {
-      const std::string message = e.what();
-      EXPECT_EQ(message.rfind(path.string() + ":", 0), 0u) << message;
-      EXPECT_NE(message.find(expected), std::string::npos) << message;
-      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-    }
-    ++cases;
-  }
-  EXPECT_GE(cases, 30);
+  EXPECT_GE(cmcl::testing::expect_corpus_errors(kData / "invalid", [](const std::string& file) { load_scenario(file); }), 30);
 }
 
 TEST(ScenarioIo, ErrorsGiveTheLineOfTheKey) {

@@ -30,21 +30,7 @@ TEST(SuiteIndex, TheBundledIndexesRead) {
 }
 
 TEST(SuiteIndex, InvalidCorpusGivesOneLineMessagesNamingFileAndKey) {
-  int cases = 0;
-  for (const auto& [path, expected] : cmcl::testing::invalid_corpus(kData / "invalid")) {
-    SCOPED_TRACE(path.filename().string());
-    try {
-      read_suite_index(path.string());
-      ADD_FAILURE() << "no error";
-    } catch (const cmcl::InputError& e) {
-      const std::string message = e.what();
-      EXPECT_EQ(message.rfind(path.string() + ":", 0), 0u) << message;
-      EXPECT_NE(message.find(expected), std::string::npos) << message;
-      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-    }
-    ++cases;
-  }
-  EXPECT_GE(cases, 7);
+  EXPECT_GE(cmcl::testing::expect_corpus_errors(kData / "invalid", [](const std::string& file) { read_suite_index(file); }), 7);
 }
 
 }  // namespace

@@ -155,21 +155,7 @@ TEST(RosMap, ExportWritesMapSaverValuesAndReadsBack) {
 // ("# expect: key: problem"); the message must also start with the file's path.
 TEST(RosMap, InvalidCorpusGivesMessagesNamingFileAndKey) {
   const std::filesystem::path dir = std::filesystem::path(CMCL_TEST_DATA_DIR) / "maps" / "invalid";
-  int cases = 0;
-  for (const auto& [path, expected] : testing::invalid_corpus(dir)) {
-    SCOPED_TRACE(path.filename().string());
-    try {
-      load_map(path.string());
-      ADD_FAILURE() << "no error";
-    } catch (const InputError& e) {
-      const std::string message = e.what();
-      EXPECT_EQ(message.rfind(path.string(), 0), 0u) << message;
-      EXPECT_NE(message.find(expected), std::string::npos) << message;
-      EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-    }
-    ++cases;
-  }
-  EXPECT_GE(cases, 40);
+  EXPECT_GE(cmcl::testing::expect_corpus_errors(dir, [](const std::string& file) { load_map(file); }), 40);
 }
 
 }  // namespace
