@@ -21,8 +21,8 @@ std::string group_usage(const CommandGroup& group) {
 
 int dispatch(const CommandGroup& group, const std::vector<std::string>& args) {
   const std::string usage = group_usage(group);
-  const bool names_subcommand =
-      !args.empty() && std::any_of(group.subcommands.begin(), group.subcommands.end(), [&](const Subcommand& s) { return s.name == args[0]; });
+  const bool names_subcommand = !args.empty() && std::any_of(group.subcommands.begin(), group.subcommands.end(),
+                                                             [&](const Subcommand& s) { return s.name == args[0]; });
   if (group.default_run && !names_subcommand) return group.default_run(args);
   CLI::App app(std::string(group.path));
   app.require_subcommand(1, 1);

@@ -13,7 +13,7 @@ namespace cmcl::apps {
 /// One subcommand of a group.
 struct Subcommand {
   std::string_view name;
-  std::string_view synopsis;  ///< its arguments and what it does: a line of the group's usage
+  std::string_view synopsis;                         ///< its arguments and what it does: a line of the group's usage
   int (*run)(const std::vector<std::string>& args);  ///< takes the arguments after the name, returns the exit code
 };
 

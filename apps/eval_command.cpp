@@ -71,13 +71,13 @@ int run_eval(const std::vector<std::string>& argv) {
           report::outputs_help() +
           "--suite takes paper, a folder of scenario files or an index.yaml. `cmcl eval merge DIR... -o\n"
           "DIR` combines shards.\n\n"
-      "--set and --sweep change the evaluation: KEY is budget (payload elements per message for\n"
-      "every method with a size; Compress++ sends the largest power of two not above it),\n"
-      "reciprocal_alpha (0 ... 1), or a scenario key path such as particles,\n"
-      "channel.drop_probability, robots[*].lidar.beams or robots[1].camera.sigma_range_rel, read\n"
-      "as if written in every scenario file. --sweep runs every combination of its values; each\n"
-      "row of results.csv carries the values in columns named by the keys, and sweep.md has the\n"
-      "tables per point.");
+          "--set and --sweep change the evaluation: KEY is budget (payload elements per message for\n"
+          "every method with a size; Compress++ sends the largest power of two not above it),\n"
+          "reciprocal_alpha (0 ... 1), or a scenario key path such as particles,\n"
+          "channel.drop_probability, robots[*].lidar.beams or robots[1].camera.sigma_range_rel, read\n"
+          "as if written in every scenario file. --sweep runs every combination of its values; each\n"
+          "row of results.csv carries the values in columns named by the keys, and sweep.md has the\n"
+          "tables per point.");
   eval::SuiteSpec spec;
   spec.paper_suite_dir = CMCL_PAPER_SUITE_DIR;
   spec.revision = CMCL_REVISION;

@@ -141,7 +141,8 @@ int map_command(const std::vector<std::string>& args) {
       {"export", "export MAP -o OUT.yaml                  write a ROS map (YAML + PGM)", export_map},
       {"plan", "plan MAP --from X,Y --to X,Y [--json]   shortest path with clearance", plan},
   };
-  return dispatch({"cmcl map", "MAP is a ROS map_server YAML, a cmcl-world file, or env1, env2, env3. Each has --help.\n", kSubcommands}, args);
+  return dispatch({"cmcl map", "MAP is a ROS map_server YAML, a cmcl-world file, or env1, env2, env3. Each has --help.\n", kSubcommands},
+                  args);
 }
 
 }  // namespace cmcl::apps

@@ -41,13 +41,19 @@ const char* filter_name(scenarios::FilterInit init) {
 int check(const std::vector<std::string>& argv) {
   Command command("cmcl scenario check FILE",
                   "Validates a scenario file (docs/scenario-format.md) with its map, starts and goals, and prints\n"
-                  "one line per robot: start, goals and the planned path length through all goals. Exit 2 with\n"
-                  "'error: file:line: key: problem' on the first problem.");
+                  "one line per robot: start, goals and the planned path length through all goals. The world is\n"
+                  "built as a run builds it (clutter, walls, bodies), so what a run refuses, this refuses. Exit 2\n"
+                  "with 'error: file:line: key: problem' on the first problem.");
   std::string file;
   command->add_option("FILE", file, "scenario file")->type_name("")->required();
   return command.run(argv, [&] {
     const scenarios::LoadedScenario loaded = scenarios::load_scenario_and_map(file);
     const scenarios::Scenario& s = loaded.scenario;
+    // What a run refuses, and the world as a run builds it: clutter, walls, bodies, the ray caster.
+    sim::check_event_log_size(s);
+    sim::check_particles(s, scenarios::particle_count(s));
+    const sim::SimWorld world(s);
+    const sim::Simulation simulation(world, s.seed);
     std::cout << s.file << ": scenario '" << s.name << "' on " << s.environment << ", seed " << s.seed << ", " << s.duration_s << " s at "
               << s.steps_per_second << " steps/s, " << scenarios::particle_count(s) << " particles, " << s.robots.size()
               << (s.robots.size() == 1 ? " robot\n" : " robots\n");

@@ -8,10 +8,10 @@
 
 namespace {
 
+using cmcl::Rng;
 using cmcl::localization::CompressPPConfig;
 using cmcl::localization::CompressPPWorkspace;
 using cmcl::localization::PointSet2;
-using cmcl::Rng;
 
 // A particle-like cloud: a seeded mixture of 4 blobs (sigma 0.4 m) spread over a 10 m map, in
 // the order a resampler leaves it (blob by blob).

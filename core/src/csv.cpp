@@ -6,8 +6,8 @@
 namespace cmcl::csv {
 
 std::string field(std::string_view text) {
-  const bool quoted = text.find_first_of(",\"\r\n") != std::string_view::npos ||
-                      (!text.empty() && (text.front() == ' ' || text.back() == ' '));
+  const bool quoted =
+      text.find_first_of(",\"\r\n") != std::string_view::npos || (!text.empty() && (text.front() == ' ' || text.back() == ' '));
   if (!quoted) return std::string(text);
   std::string out = "\"";
   for (const char c : text) {
@@ -38,7 +38,9 @@ std::vector<Record> parse(std::string_view text, const std::string& file, bool c
   std::vector<Record> records;
   std::size_t i = 0;
   int line_number = 1;
-  const auto at_line_end = [&](std::size_t k) { return k == text.size() || text[k] == '\n' || (text[k] == '\r' && k + 1 < text.size() && text[k + 1] == '\n'); };
+  const auto at_line_end = [&](std::size_t k) {
+    return k == text.size() || text[k] == '\n' || (text[k] == '\r' && k + 1 < text.size() && text[k + 1] == '\n');
+  };
   const auto skip_line_end = [&] {
     if (i < text.size() && text[i] == '\r') ++i;
     if (i < text.size() && text[i] == '\n') ++i, ++line_number;

@@ -59,6 +59,11 @@ std::vector<std::string> suite_files(const std::string& suite, const std::string
   }
   std::sort(files.begin(), files.end());
   if (files.empty()) throw cmcl::InputError(suite, "--suite", "no scenario files found");
+  std::set<fs::path> seen;
+  for (const auto& file : files) {
+    if (!seen.insert(fs::weakly_canonical(file)).second)
+      throw cmcl::InputError(file, "--suite", "the suite lists this scenario file twice");
+  }
   return files;
 }
 
@@ -76,6 +81,7 @@ std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, co
   for (const auto& point : points) {
     exchange_config(point);  // checks the point's exchange settings
     std::set<std::string> environments_seen;
+    std::map<std::string, std::string> file_named;  // evaluations are keyed by the scenario's name
     for (const auto& file : files) {
       const auto [it, fresh] = read.try_emplace({file, point_label(scenario_settings(point))});
       if (fresh) {
@@ -88,6 +94,12 @@ std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, co
         it->second = {s.name, environment, scenarios::scenario_fingerprint(s)};
       }
       const Read& s = it->second;
+      if (const auto [named, fresh_name] = file_named.try_emplace(s.name, file); !fresh_name) {
+        throw cmcl::InputError(file, "name",
+                               "scenario '" + s.name + "' is also the name of " + named->second +
+                                   (point_label(point).empty() ? "" : " at " + point_label(point)) +
+                                   "; evaluations are named by their scenario: give each scenario of a suite its own name");
+      }
       if (quick && !environments_seen.insert(s.environment).second) continue;
       const int r_count = quick ? 1 : repeats;
       for (const auto method : methods) {

@@ -19,19 +19,22 @@ namespace {
 using Value = SummaryField::Value;
 
 // The evaluation's own columns: how to read each from a result and set it from CSV text.
-#define CMCL_TASK_COLUMN(name, expression, assignment, varies)                                             \
-  ResultColumn {                                                                                          \
-    name, [](const EvaluationResult& r) -> Value { return expression; },                                  \
-        [](EvaluationResult& r, const std::string& t) { assignment; }, nullptr, varies                    \
+#define CMCL_TASK_COLUMN(name, expression, assignment, varies)                                                                          \
+  ResultColumn {                                                                                                                        \
+    name, [](const EvaluationResult& r) -> Value { return expression; }, [](EvaluationResult& r, const std::string& t) { assignment; }, \
+        nullptr, varies                                                                                                                 \
   }
 const ResultColumn kTaskColumns[] = {
     CMCL_TASK_COLUMN("scenario", r.task.scenario, r.task.scenario = t, false),
     CMCL_TASK_COLUMN("environment", r.task.environment, r.task.environment = t, false),
-    CMCL_TASK_COLUMN("method", std::string(r.task.method.name()), {
-      const auto method = localization::MethodId::parse(t);
-      if (!method) throw std::invalid_argument("unknown method '" + t + "'");
-      r.task.method = *method;
-    }, false),
+    CMCL_TASK_COLUMN(
+        "method", std::string(r.task.method.name()),
+        {
+          const auto method = localization::MethodId::parse(t);
+          if (!method) throw std::invalid_argument("unknown method '" + t + "'");
+          r.task.method = *method;
+        },
+        false),
     CMCL_TASK_COLUMN("repeat", std::to_string(r.task.repeat), r.task.repeat = std::stoi(t), false),
     CMCL_TASK_COLUMN("robot", r.summary.robot, r.summary.robot = t, false),
     CMCL_TASK_COLUMN("seed", std::to_string(r.seed), r.seed = std::stoull(t), false),
@@ -42,11 +45,25 @@ const ResultColumn kTaskColumns[] = {
 
 /// The columns of the first results files come first, in their order; later fields follow in the
 /// order of summary_fields().
-constexpr std::string_view kFirstColumns[] = {
-    "scenario",           "environment",    "method",          "repeat",         "robot",
-    "seed",               "received_message", "success",       "t0_s",           "convergence_time_s",
-    "ate_position_m",     "ate_heading_rad", "mean_position_error_m", "final_position_error_m", "exchanges",
-    "bytes_total",        "wall_s",         "revision",        "within_per_second"};
+constexpr std::string_view kFirstColumns[] = {"scenario",
+                                              "environment",
+                                              "method",
+                                              "repeat",
+                                              "robot",
+                                              "seed",
+                                              "received_message",
+                                              "success",
+                                              "t0_s",
+                                              "convergence_time_s",
+                                              "ate_position_m",
+                                              "ate_heading_rad",
+                                              "mean_position_error_m",
+                                              "final_position_error_m",
+                                              "exchanges",
+                                              "bytes_total",
+                                              "wall_s",
+                                              "revision",
+                                              "within_per_second"};
 
 std::vector<ResultColumn> make_columns() {
   std::vector<ResultColumn> columns;
@@ -131,17 +148,20 @@ std::vector<EvaluationResult> parse_results_csv(const std::string& text, const s
   std::vector<std::string> keys;  // of the setting columns, from the header
   for (const auto& [line, f] : csv::parse(text, file)) {
     if (!f.empty() && f.front() == "scenario") {
-      const bool ours = f.size() >= columns.size() &&
-                        std::equal(columns.begin(), columns.end(), f.begin(), [](const ResultColumn& c, const std::string& name) { return c.name == name; });
+      const bool ours =
+          f.size() >= columns.size() && std::equal(columns.begin(), columns.end(), f.begin(),
+                                                   [](const ResultColumn& c, const std::string& name) { return c.name == name; });
       if (!ours) {
         throw cmcl::InputError(
-            file, line, "", "expected the results header of this version (" + std::to_string(columns.size()) + " columns, then any setting columns)");
+            file, line, "",
+            "expected the results header of this version (" + std::to_string(columns.size()) + " columns, then any setting columns)");
       }
       keys.assign(f.begin() + static_cast<std::ptrdiff_t>(columns.size()), f.end());
       continue;
     }
     if (f.size() != columns.size() + keys.size()) {
-      throw cmcl::InputError(file, line, "", "expected " + std::to_string(columns.size() + keys.size()) + " columns, got " + std::to_string(f.size()));
+      throw cmcl::InputError(file, line, "",
+                             "expected " + std::to_string(columns.size() + keys.size()) + " columns, got " + std::to_string(f.size()));
     }
     EvaluationResult r;
     for (std::size_t k = 0; k < keys.size(); ++k) r.task.point.push_back({keys[k], f[columns.size() + k]});
@@ -182,7 +202,8 @@ std::vector<EvaluationResult> read_evaluation_file(const std::string& path, cons
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string header = results_csv_header();
   if (text.compare(0, header.size() + 1, header + "\n") != 0 && text.compare(0, header.size() + 1, header + ",") != 0) {
-    throw cmcl::InputError(path, 1, "", "expected the results header of this version (" + std::to_string(result_columns().size()) + " columns)");
+    throw cmcl::InputError(path, 1, "",
+                           "expected the results header of this version (" + std::to_string(result_columns().size()) + " columns)");
   }
   auto rows = parse_results_csv(text, path);
   if (rows.empty()) throw cmcl::InputError(path, "", "no results rows");
@@ -192,7 +213,8 @@ std::vector<EvaluationResult> read_evaluation_file(const std::string& path, cons
     if (!key.empty() && rows[i].task.key() != key) {
       throw cmcl::InputError(path, line, "", "a row of evaluation " + rows[i].task.key() + ", expected " + key);
     }
-    if (!robots.insert(rows[i].summary.robot).second) throw cmcl::InputError(path, line, "robot", "robot " + rows[i].summary.robot + " twice");
+    if (!robots.insert(rows[i].summary.robot).second)
+      throw cmcl::InputError(path, line, "robot", "robot " + rows[i].summary.robot + " twice");
   }
   return rows;
 }

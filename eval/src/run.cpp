@@ -130,17 +130,20 @@ NetworkSummary summarize_network(const std::vector<sim::ExchangeRecord>& exchang
   NetworkSummary n;
   n.messages = exchanges.size();
   std::vector<double> waits;
-  std::map<long, double> bits_per_second;  // bits on the link within each whole second
+  // Bits on the link within the whole seconds a message starts or ends in, by the second's start:
+  // the seconds other messages may share. The link carries one message at a time, so a second
+  // wholly inside one message's time carries bandwidth_bps bits and no others.
+  std::map<double, double> bits_per_second;
   for (const auto& e : exchanges) {
     n.delivered += e.fate == sim::Fate::kDelivered, n.lost += e.fate == sim::Fate::kLost, n.stale += e.fate == sim::Fate::kStale;
     if (e.fate == sim::Fate::kStale) continue;
     n.bytes_sent += e.bytes;
     waits.push_back(e.transmit_start_s - e.sent_s);
-    // Second by second over its time on the link.
     const double end = e.transmit_start_s + (bandwidth_bps > 0.0 ? 8.0 * static_cast<double>(e.bytes) / bandwidth_bps : 0.0);
-    for (auto k = static_cast<long>(std::floor(e.transmit_start_s)); static_cast<double>(k) <= end; ++k) {
-      bits_per_second[k] += sim::bits_on_link(e, bandwidth_bps, static_cast<double>(k), static_cast<double>(k + 1));
-    }
+    const double first = std::floor(e.transmit_start_s), last = std::floor(end);
+    bits_per_second[first] += sim::bits_on_link(e, bandwidth_bps, first, first + 1.0);
+    if (last > first) bits_per_second[last] += sim::bits_on_link(e, bandwidth_bps, last, last + 1.0);
+    if (last - first >= 2.0) n.peak_load_bps = std::max(n.peak_load_bps, bandwidth_bps);
   }
   for (const auto& [second, bits] : bits_per_second) n.peak_load_bps = std::max(n.peak_load_bps, bits);
   n.mean_load_bps = duration_s > 0 ? 8.0 * static_cast<double>(n.bytes_sent) / duration_s : 0.0;
@@ -234,7 +237,9 @@ Run::Run(RunSpec spec) : spec_(std::move(spec)), world_(spec_.scenario) {
   }
   seed_ = spec_.seed.value_or(log_ ? log_->header().seed : scenario.seed);
   particles_ = spec_.particles.value_or(scenarios::particle_count(scenario));
+  if (!spec_.replay_log) sim::check_event_log_size(scenario);
   if (!spec_.localize) return;
+  sim::check_particles(scenario, particles_);
   map_.emplace(sim::make_localization_map(world_.map().grid));
   sim::RunnerConfig config;
   config.filter.particles = particles_;

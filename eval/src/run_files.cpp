@@ -34,10 +34,11 @@ std::string exchanges_csv(const Run& run, const RunOutcome& outcome) {
                                "sender_modes", "sender_spread_m", "transmit_start_s", "fate"});
   for (const auto& e : outcome.exchanges) {
     const std::string delivered = e.delivered_s ? std::to_string(*e.delivered_s) : std::string(sim::fate_name(e.fate));
-    out += csv::line({csv::fixed(e.sent_s, 3), robots[static_cast<std::size_t>(e.sender)].name, robots[static_cast<std::size_t>(e.receiver)].name,
-                      std::string(outcome.method.name()), std::to_string(e.bytes), delivered, csv::fixed(e.compress_ms, 3), csv::fixed(e.fuse_ms, 3),
-                      csv::fixed(e.sender_shape.n_eff, 1), std::to_string(e.sender_shape.modes), csv::fixed(e.sender_shape.spread_m, 3),
-                      csv::fixed(e.transmit_start_s, 3), sim::fate_name(e.fate)});
+    out += csv::line({csv::fixed(e.sent_s, 3), robots[static_cast<std::size_t>(e.sender)].name,
+                      robots[static_cast<std::size_t>(e.receiver)].name, std::string(outcome.method.name()), std::to_string(e.bytes),
+                      delivered, csv::fixed(e.compress_ms, 3), csv::fixed(e.fuse_ms, 3), csv::fixed(e.sender_shape.n_eff, 1),
+                      std::to_string(e.sender_shape.modes), csv::fixed(e.sender_shape.spread_m, 3), csv::fixed(e.transmit_start_s, 3),
+                      sim::fate_name(e.fate)});
   }
   return out;
 }

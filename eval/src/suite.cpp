@@ -7,6 +7,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -28,19 +29,39 @@ namespace fs = std::filesystem;
 namespace {
 
 /// Temporaries left by a writer that was killed (cmcl/output_file.hpp names them
-/// ".NAME.partial-..."); only called under the folder's lock, so no live writer owns them.
+/// ".NAME.partial-..."); only called under the folder's lock, so no live writer owns them. A
+/// link is never followed, nor removed.
 void remove_partial_files(const fs::path& dir) {
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
-    if (name.starts_with(".") && name.find(".partial-") != std::string::npos) fs::remove(e.path());
+    if (name.starts_with(".") && name.find(".partial-") != std::string::npos && e.is_regular_file() && !e.is_symlink())
+      fs::remove(e.path());
   }
+}
+
+/// The subfolder `dir` of an output folder, made when missing; an existing one must be a real
+/// folder, not a link to one elsewhere (docs/reliability.md): results are written into the output
+/// folder only.
+void make_real_folder(const fs::path& dir) {
+  std::error_code error;
+  if (fs::is_symlink(fs::symlink_status(dir, error))) {
+    throw cmcl::InputError(dir.string(), "-o", "is a symbolic link; cmcl writes only into real folders of the output folder");
+  }
+  fs::create_directories(dir);
+  if (!fs::is_directory(fs::symlink_status(dir))) throw cmcl::InputError(dir.string(), "-o", "is not a folder");
 }
 
 }  // namespace
 
 SuiteLock::SuiteLock(const std::filesystem::path& dir) : path_(dir / ".lock") {
-  fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  // Never through a link: a linked lock would have its target overwritten with the PID.
+  fd_ = ::open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
   if (fd_ < 0) throw cmcl::InputError(path_.string(), "", std::string("cannot open the folder's lock: ") + std::strerror(errno));
+  struct stat info {};
+  if (::fstat(fd_, &info) != 0 || !S_ISREG(info.st_mode)) {
+    ::close(fd_);
+    throw cmcl::InputError(path_.string(), "", "the folder's lock is not a regular file");
+  }
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     std::ifstream in(path_);
     std::string holder;
@@ -88,8 +109,8 @@ std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::functi
   const fs::path dir = spec.output_dir;
   fs::create_directories(dir);
   const SuiteLock lock(dir);
-  fs::create_directories(dir / "evaluations");
-  fs::create_directories(dir / "logs");
+  make_real_folder(dir / "evaluations");
+  make_real_folder(dir / "logs");
   for (const auto& d : {dir, dir / "evaluations", dir / "logs"}) remove_partial_files(d);  // the report's too
   const auto result_file = [&](const EvaluationTask& t) { return dir / "evaluations" / (t.key() + ".csv"); };
   // A file that does not check (cut, edited, of another version or task) is done again.
@@ -170,7 +191,6 @@ std::vector<EvaluationResult> merge_suites(const std::vector<std::string>& input
   const fs::path dir = output_dir;
   fs::create_directories(dir);
   const SuiteLock lock(dir);
-  fs::create_directories(dir / "evaluations");
   // Every evaluation comes from exactly one input: a task found twice is refused, not doubled.
   std::vector<EvaluationResult> all;
   std::map<std::string, std::string> source_of;
@@ -191,6 +211,8 @@ std::vector<EvaluationResult> merge_suites(const std::vector<std::string>& input
       all.push_back(std::move(r));
     }
   }
+  // Written only once every input has been read: a refused merge leaves the output as it was.
+  make_real_folder(dir / "evaluations");
   for (const auto& [key, text] : by_task) write_file(dir / "evaluations" / (key + ".csv"), text);
   write_results_csv(all, dir.string());
   return all;

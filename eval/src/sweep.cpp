@@ -25,6 +25,30 @@ std::optional<T> parse_number(const std::string& text) {
   return v;
 }
 
+/// Refuses a value that would carry raw text into labels and tables: control characters (a line
+/// break, a tab) and YAML comments.
+void check_value_text(const Setting& s, const std::string& option) {
+  if (std::any_of(s.value.begin(), s.value.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; })) {
+    throw cmcl::InputError(option, s.key, "the value holds a control character (a line break, a tab): expected one line of text");
+  }
+  if (s.value.front() == '#' || s.value.find(" #") != std::string::npos) {
+    throw cmcl::InputError(option, s.key, "the value '" + s.value + "' holds a YAML comment (#): give the value alone");
+  }
+}
+
+/// A key path with its list selectors dropped, "robots[*].lidar.beams" -> "robots.lidar.beams":
+/// what two keys that may set the same value have in common.
+std::string path_of(const std::string& key) {
+  std::string out;
+  bool inside = false;
+  for (const char c : key) {
+    if (c == '[') inside = true;
+    if (!inside) out += c;
+    if (c == ']') inside = false;
+  }
+  return out;
+}
+
 }  // namespace
 
 Setting parse_setting(const std::string& text, const std::string& option) {
@@ -32,7 +56,9 @@ Setting parse_setting(const std::string& text, const std::string& option) {
   if (equals == std::string::npos || equals == 0 || equals + 1 == text.size()) {
     throw cmcl::InputError(option, "", "expected KEY=VALUE, got '" + text + "'");
   }
-  return {text.substr(0, equals), text.substr(equals + 1)};
+  const Setting setting{text.substr(0, equals), text.substr(equals + 1)};
+  check_value_text(setting, option);
+  return setting;
 }
 
 std::vector<Setting> parse_sweep(const std::string& text) {
@@ -55,6 +81,16 @@ std::vector<SweepPoint> sweep_points(const std::vector<Setting>& sets, const std
   std::set<std::string> keys;
   const auto add_key = [&](const std::string& key) {
     if (!keys.insert(key).second) throw cmcl::InputError("--set/--sweep", key, "given twice");
+    // A block and a key inside it (world and world.clutter.count) would depend on their order.
+    for (const auto& other : keys) {
+      const std::string a = path_of(key), b = path_of(other);
+      const auto inside = [](const std::string& outer, const std::string& inner) {
+        return inner.size() > outer.size() && inner.starts_with(outer + ".");
+      };
+      if (other != key && (a == b || inside(a, b) || inside(b, a))) {
+        throw cmcl::InputError("--set/--sweep", key, "overlaps " + other + ": set each value by one key");
+      }
+    }
     const auto columns = result_columns();
     if (std::any_of(columns.begin(), columns.end(), [&](const ResultColumn& c) { return c.name == key; })) {
       throw cmcl::InputError("--set/--sweep", key, "is also a results column; set it in the scenario files");
@@ -79,7 +115,10 @@ std::vector<SweepPoint> sweep_points(const std::vector<Setting>& sets, const std
 std::string point_label(const SweepPoint& point) {
   std::string out;
   for (const auto& s : point) out += (out.empty() ? "" : "+") + s.key + "=" + s.value;
-  return out;
+  // A label is also part of file names: a '/' (a map's path as a value) and '%' as %2F and %25.
+  std::string safe;
+  for (const char c : out) safe += c == '/' ? "%2F" : c == '%' ? "%25" : std::string(1, c);
+  return safe;
 }
 
 localization::ExchangeConfig exchange_config(const SweepPoint& point) {

@@ -2,6 +2,7 @@
 
 #include "cmcl/core/input_error.hpp"
 #include "cmcl/scenarios/scenario_io.hpp"
+#include "cmcl/sim/simulation.hpp"
 
 #include <string>
 
@@ -10,7 +11,12 @@ namespace cmcl::fuzz {
 bool scenario_input(Bytes bytes) {
   const std::string text(bytes.begin(), bytes.end());
   try {
-    scenarios::load_scenario_string(text, "fuzz.yaml", CMCL_SOURCE_DIR "/tests/data/scenarios/valid");
+    const scenarios::Scenario scenario = scenarios::load_scenario_string(text, "fuzz.yaml", CMCL_SOURCE_DIR "/tests/data/scenarios/valid");
+    // Then built as a run builds it: what the reader lets through must not break the simulator.
+    sim::check_event_log_size(scenario);
+    sim::check_particles(scenario, scenarios::particle_count(scenario));
+    const sim::SimWorld world(scenario);
+    const sim::Simulation simulation(world, scenario.seed);
     return true;
   } catch (const InputError&) {
     return false;

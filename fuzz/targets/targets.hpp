@@ -13,7 +13,9 @@ namespace cmcl::fuzz {
 using Bytes = std::span<const std::uint8_t>;
 
 /// Scenario YAML through `scenarios::load_scenario_string`, relative maps taken from
-/// tests/data/scenarios/valid (bundled environments by name). InputError is documented.
+/// tests/data/scenarios/valid (bundled environments by name), then the limits a run checks and
+/// the simulated world built from it (clutter, walls, bodies, ray caster), as `cmcl scenario check`
+/// and every run do. InputError is documented.
 bool scenario_input(Bytes bytes);
 /// A map file through `world::load_map` (a cmcl-world file is parsed and rasterized, a ROS map
 /// YAML finds no image beside it). InputError is documented.

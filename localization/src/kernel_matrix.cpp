@@ -125,7 +125,6 @@ CMCL_VECTOR_CLONES double lane_sum(const double* v, std::size_t n) {
 
 }  // namespace
 
-
 void KernelMatrix::resize(std::size_t n) {
   size_ = n;
   // Rows a multiple of 4 kB apart share cache sets, which makes the strided accesses of the mirror
@@ -262,6 +261,5 @@ double mmd(const PointsRef& p, std::span<const double> p_weights, const PointsRe
   const double pq = gaussian_kernel_mean(p, p_weights, q, q_weights, lambda2);
   return std::sqrt(std::max(0.0, pp + qq - 2.0 * pq));
 }
-
 
 }  // namespace cmcl::localization

@@ -32,7 +32,6 @@ bool is_power_of_four(std::size_t n) { return n != 0 && (n & (n - 1)) == 0 && (s
 
 int log4(std::size_t n) { return std::countr_zero(n) / 2; }
 
-
 // stat[y] = (stat[y] + coef add[y]) - coef sub[y], y < n: two refine steps' updates in one pass,
 // bit-identical to two passes. add or sub may be null.
 CMCL_VECTOR_CLONES void add_sub_rows(double* stat, const double* add, const double* sub, double coef, std::size_t n) {
@@ -143,7 +142,6 @@ void refine_unique_impl(const KernelMatrix& kernel, IndexList& coreset, IndexLis
   }
 }
 
-
 // §4a COMPRESS on 4^k rows, k >= g; `leaf` = 4^g.
 IndexList compress_recursive(const PointsRef& points, std::span<const std::size_t> indices, std::size_t leaf, double halve_prob,
                              double lambda2, const UniformSource& uniform01, KernelMatrix& halve_kernel) {
@@ -189,7 +187,6 @@ void validate(const CompressPPConfig& config) {
 }
 
 }  // namespace
-
 
 KernelHalves kernel_halving(const KernelMatrix& kernel, std::span<const std::size_t> positions, double delta,
                             const UniformSource& uniform01) {

@@ -70,7 +70,8 @@ class OpenCvImageCodec final : public ImageCodec {
 
   std::vector<std::uint8_t> encode(const std::string& extension, const Image& image) const override {
     if (image.sample_bits != 8) throw std::runtime_error("cannot encode an image of " + std::to_string(image.sample_bits) + "-bit samples");
-    return encoded(extension, cv::Mat(image.height, image.width, CV_MAKETYPE(CV_8U, image.channels), const_cast<std::uint8_t*>(image.samples.data())));
+    return encoded(extension,
+                   cv::Mat(image.height, image.width, CV_MAKETYPE(CV_8U, image.channels), const_cast<std::uint8_t*>(image.samples.data())));
   }
 };
 

@@ -36,7 +36,8 @@ Published load() {
   const world::YamlNode root = world::YamlNode::load_string(kPublishedYaml, "report/data/published.yaml");
   root.expect_unique_keys();
   root.expect_keys({"format", "version", "table_iii", "bytes_per_message", "table_iv", "micro_benchmarks"});
-  if (root["format"].as_string() != "cmcl-published" || root["version"].as_int() != 1) root.fail("expected format cmcl-published, version 1");
+  if (root["format"].as_string() != "cmcl-published" || root["version"].as_int() != 1)
+    root.fail("expected format cmcl-published, version 1");
   Published p;
   for (const auto& [method, row] : methods_of(root["table_iii"])) {
     for (const auto& cell : row.raw()) {

@@ -27,8 +27,7 @@ bool teams(const Results& results) { return !results.empty() && has_teams(result
 bool teams_swept(const Results& results) { return teams(results) && swept_key_file_name(results).has_value(); }
 
 const Output kOutputs[] = {
-    {"table.md", "the paper's Table III: success with 95 % intervals, convergence time and ATE per environment, paired tests",
-     one_point,
+    {"table.md", "the paper's Table III: success with 95 % intervals, convergence time and ATE per environment, paired tests", one_point,
      [](const Results& r) -> Content {
        return "# Localization of the delocalized robot\n\n" + success_table_markdown(r) + "\n" + paired_comparisons_markdown(r);
      }},
@@ -40,8 +39,8 @@ const Output kOutputs[] = {
      [](const Results& r) -> Content { return convergence_figure(r); }},
     {"cost.md", "the paper's Table IV: compression, fusion and filter update times measured in the loop", always,
      [](const Results& r) -> Content { return "# Cost inside the loop\n\n" + cost_markdown(r); }},
-    {"sweep.md", "per sweep point and method: success, bytes, elements and compute per message; each point's tables",
-     several_points, [](const Results& r) -> Content { return "# Sweep\n\n" + sweep_markdown(r); }},
+    {"sweep.md", "per sweep point and method: success, bytes, elements and compute per message; each point's tables", several_points,
+     [](const Results& r) -> Content { return "# Sweep\n\n" + sweep_markdown(r); }},
     {"pareto.png", "success against bytes per message, one line per method across the points", always,
      [](const Results& r) -> Content { return pareto_figure(r); }},
     {"cost.png", "success against compression plus fusion time per message", always,

@@ -163,7 +163,8 @@ std::string sweep_markdown(const std::vector<eval::EvaluationResult>& results) {
   }
   for (const auto& p : points) {
     std::vector<eval::EvaluationResult> at;
-    std::copy_if(results.begin(), results.end(), std::back_inserter(at), [&](const auto& r) { return eval::point_label(r.task.point) == p; });
+    std::copy_if(results.begin(), results.end(), std::back_inserter(at),
+                 [&](const auto& r) { return eval::point_label(r.task.point) == p; });
     std::string table = success_table_markdown(at);
     // One level down: each point's tables are subsections.
     for (std::size_t k = 0; (k = table.find("## ", k)) != std::string::npos; k += 4) table.insert(k, "#");

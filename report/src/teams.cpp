@@ -168,8 +168,8 @@ std::string team_markdown(const std::vector<eval::EvaluationResult>& results) {
 }
 
 cv::Mat team_size_figure(const std::vector<eval::EvaluationResult>& results) {
-  return success_and_load(team_cells(results), "team size", "robots in the team",
-                          [](const CellKey& k) { return static_cast<double>(std::get<0>(k)); }, false);
+  return success_and_load(
+      team_cells(results), "team size", "robots in the team", [](const CellKey& k) { return static_cast<double>(std::get<0>(k)); }, false);
 }
 
 std::optional<std::string> swept_key_file_name(const std::vector<eval::EvaluationResult>& results) {

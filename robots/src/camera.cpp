@@ -20,9 +20,8 @@ bool can_see(const world::RayCaster& rays, const b2Body* observer, const b2Body*
   return hit && hit->fixture->GetBody() == target;
 }
 
-std::optional<RangeBearing> detect(const world::RayCaster& rays, const b2Body* observer, const b2Body* target,
-                                   const Pose2& map_T_observer, const Pose2& map_T_target,
-                                   const CameraConfig& config, Rng& rng) {
+std::optional<RangeBearing> detect(const world::RayCaster& rays, const b2Body* observer, const b2Body* target, const Pose2& map_T_observer,
+                                   const Pose2& map_T_target, const CameraConfig& config, Rng& rng) {
   if (!can_see(rays, observer, target, map_T_observer, map_T_target, config)) return std::nullopt;
   const RangeBearing truth = relative_range_bearing(map_T_observer, map_T_target);
   const double range = truth.range_m + config.noise.sigma_range_rel * truth.range_m * rng.normal();

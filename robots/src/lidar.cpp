@@ -42,8 +42,8 @@ BeamReading with_faults(const LidarFaults& faults, BeamReading ideal, std::optio
   return ideal;
 }
 
-Scan simulate_scan(const world::RayCaster& rays, const b2Body* own_body, const Pose2& map_T_robot, const LidarConfig& config,
-                   Rng& rng, Rng& faults) {
+Scan simulate_scan(const world::RayCaster& rays, const b2Body* own_body, const Pose2& map_T_robot, const LidarConfig& config, Rng& rng,
+                   Rng& faults) {
   Scan scan = empty_scan(config);
   const Eigen::Vector2d origin = map_T_robot.translation();
   const auto& blocked = config.faults.blocked_sectors;

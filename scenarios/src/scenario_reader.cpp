@@ -32,6 +32,10 @@ using cmcl::InputError;
 using world::YamlNode;
 
 using schema::number_text;
+
+/// Polygons of the world: coordinates within this of the origin, every side at least this long.
+constexpr double kMaxCoordinateM = 1e5;
+constexpr double kMinPolygonSideM = 0.01;
 using schema::Presence;
 using schema::Range;
 
@@ -166,9 +170,21 @@ class Reader {
     if (!node) return;
     for (const YamlNode& item : node->elements()) {
       std::vector<Eigen::Vector2d> polygon;
-      for (const YamlNode& point : item.elements()) polygon.push_back(point.as_vec2());
+      for (const YamlNode& point : item.elements()) {
+        polygon.push_back(point.as_vec2());
+        if (!(polygon.back().cwiseAbs().maxCoeff() <= kMaxCoordinateM)) {
+          point.fail("expected coordinates within +-1e5 m, got " + point_text(polygon.back()));
+        }
+      }
       if (polygon.size() < 3 || polygon.size() > 8) {
         item.fail("expected a convex polygon of 3 to 8 points [x, y], got " + std::to_string(polygon.size()) + " points");
+      }
+      // Box2D welds points closer than its linear slop (5 mm): every side at least twice that.
+      for (std::size_t k = 0; k < polygon.size(); ++k) {
+        if ((polygon[k] - polygon[(k + 1) % polygon.size()]).norm() < kMinPolygonSideM) {
+          item.fail("a side of " + number_text(std::round((polygon[k] - polygon[(k + 1) % polygon.size()]).norm() * 1e4) / 1e4) +
+                    " m, expected every side at least 0.01 m (the physics merges closer points)");
+        }
       }
       // Kept counter-clockwise, as the physics and the pictures take polygons.
       if (world::signed_area(polygon) < 0.0) std::reverse(polygon.begin(), polygon.end());
@@ -265,8 +281,8 @@ void check_robot(const YamlNode& node, const RobotSpec& robot, int steps_per_sec
   }
   if (robot.camera.faults.false_detection_rate_hz > robot.camera.rate_hz) {
     fail_at(node, "camera", "false_detection_rate_hz",
-            number_text(robot.camera.faults.false_detection_rate_hz) + " Hz is above camera.rate_hz (" + std::to_string(robot.camera.rate_hz) +
-                " Hz): at most one phantom per frame");
+            number_text(robot.camera.faults.false_detection_rate_hz) + " Hz is above camera.rate_hz (" +
+                std::to_string(robot.camera.rate_hz) + " Hz): at most one phantom per frame");
   }
   if (robot.drive.cruise_speed_mps > robot.body.max_speed_mps) {
     const std::string cruise = number_text(robot.drive.cruise_speed_mps);
@@ -396,6 +412,16 @@ LoadedScenario read_scenario(const YamlNode& root, const std::string& file, cons
                                 std::to_string(kSampleRateHz) + " Hz), got " + std::to_string(s.steps_per_second);
     if (at) at->fail(problem);
     throw InputError(file, "steps_per_second", problem);
+  }
+  if (const double all = static_cast<double>(particle_count(s)) * static_cast<double>(s.robots.size()); all > kMaxParticlesInAllFilters) {
+    const auto particles = root.find("particles");
+    (particles ? *particles : root)
+        .fail(std::to_string(particle_count(s)) + " particles for each of " + std::to_string(s.robots.size()) + " robots need about " +
+              number_text(std::round(150.0 * all / 1e8) / 10) + " GB; at most 2e7 particles over all the filters of a run");
+  }
+  // Below 1 bit/s a message would stay on the link for longer than any run.
+  if (const double b = s.channel.bandwidth_bps; b != 0.0 && b < 1.0) {
+    root["channel"]["bandwidth_bps"].fail("expected 0 (unlimited) or a number in [1, 1e12] bit/s, got " + number_text(b));
   }
   if (const double z = s.observation.z_rand; z != 0.0 && (z < localization::kMinOutlierWeight || z >= 1.0)) {
     root["observation"]["z_rand"].fail("expected 0 or a number in [0.002, 1), got " + number_text(z));

@@ -71,6 +71,13 @@ inline constexpr Range kHalfTurn{0.0, true, std::numbers::pi, "an angle in (0, p
 inline constexpr Range kFovDeg{0.0, true, 360.0, "a field of view in (0, 360] degrees"};
 inline constexpr Range kSectorEndDeg{0.0, false, 360.0, "an angle in [0, 360] degrees"};
 inline constexpr Range kFovRad{0.0, true, 2.0 * std::numbers::pi, "a field of view in (0, 2 pi] rad"};
+/// Bounds that keep a run finite and its world buildable (docs/reliability.md, "Limits").
+inline constexpr Range kDuration{0.0, true, 3600.0, "a duration in (0, 3600] s"};
+inline constexpr Range kBandwidth{0.0, false, 1e12, "0 (unlimited) or a number in [1, 1e12] bit/s"};
+/// A clutter box's side: at least twice Box2D's linear slop (5 mm), at most 50 m.
+inline constexpr Range kBoxSide{0.01, false, 50.0, "a side in [0.01, 50] m"};
+inline constexpr Range kClearance{0.0, false, 100.0, "a clearance in [0, 100] m"};
+inline constexpr Range kWallOffset{0.0, false, 1.0, "a standard deviation in [0, 1] m"};
 
 inline constexpr int kMaxStepsPerSecond = 10000;
 inline constexpr int kMaxRateHz = 10000;
@@ -192,7 +199,7 @@ struct ChannelBlock {
     auto& c = scenario.channel;
     v.number("latency_s", c.latency_s, kNonNegative, Presence::kOptional);
     v.number("drop_probability", c.drop_probability, kProbability, Presence::kOptional);
-    v.number("bandwidth_bps", c.bandwidth_bps, kNonNegative, Presence::kOptional);
+    v.number("bandwidth_bps", c.bandwidth_bps, kBandwidth, Presence::kOptional);
     v.number("max_wait_s", c.max_wait_s, kNonNegative, Presence::kOmittedAtDefault);
   }
   template <class S>
@@ -234,9 +241,9 @@ struct ClutterBlock {
   static void fields(V& v, S& scenario) {
     auto& c = scenario.world.clutter;
     v.integer("count", c.count, 0, kMaxClutter, Presence::kOptional);
-    v.number("size_min_m", c.size_min_m, kPositive, Presence::kOptional);
-    v.number("size_max_m", c.size_max_m, kPositive, Presence::kOptional);
-    v.number("clearance_m", c.clearance_m, kNonNegative, Presence::kOptional);
+    v.number("size_min_m", c.size_min_m, kBoxSide, Presence::kOptional);
+    v.number("size_max_m", c.size_max_m, kBoxSide, Presence::kOptional);
+    v.number("clearance_m", c.clearance_m, kClearance, Presence::kOptional);
   }
   template <class S>
   static bool at_default(const S& scenario) {
@@ -261,7 +268,7 @@ struct WorldBlock {
     v.polygons("objects", scenario.world.objects);
     v.template block<ClutterBlock>(scenario);
     v.template list<WalkerFields>("walkers", scenario.world.walkers, 0, "");
-    v.number("wall_offset_sigma_m", scenario.world.wall_offset_sigma_m, kNonNegative, Presence::kOmittedAtDefault);
+    v.number("wall_offset_sigma_m", scenario.world.wall_offset_sigma_m, kWallOffset, Presence::kOmittedAtDefault);
     v.polygons("removed", scenario.world.removed);
   }
   template <class S>
@@ -279,7 +286,7 @@ struct ScenarioFields {
     v.text("group", s.group, Presence::kOmittedAtDefault);
     v.text("environment", s.environment, Presence::kRequired);
     v.seed("seed", s.seed);
-    v.number("duration_s", s.duration_s, kPositive, Presence::kRequired);
+    v.number("duration_s", s.duration_s, kDuration, Presence::kRequired);
     v.integer("steps_per_second", s.steps_per_second, 1, kMaxStepsPerSecond, Presence::kOptional);
     v.integer("particles", s.particles, 1, kMaxParticles, Presence::kOmittedAtDefault);
     v.template block<ChannelBlock>(s);

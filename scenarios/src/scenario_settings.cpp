@@ -1,5 +1,6 @@
 #include "scenario_settings.hpp"
 #include "cmcl/core/input_error.hpp"
+#include "cmcl/world/yaml_reader.hpp"
 
 #include <charconv>
 #include <optional>
@@ -9,12 +10,7 @@ namespace cmcl::scenarios {
 
 void apply_setting(YAML::Node root, const Setting& setting, const std::string& file) {
   const auto fail = [&](const std::string& problem) { throw cmcl::InputError(file, setting.key, problem); };
-  YAML::Node value;
-  try {
-    value = YAML::Load(setting.value);
-  } catch (const YAML::Exception& e) {
-    fail("the value '" + setting.value + "' is not YAML: " + e.msg);
-  }
+  YAML::Node value = world::YamlNode::load_value(setting.value, file, setting.key);
   if (!value || value.IsNull()) fail("expected a value after '='");
   // A scalar without a position: messages about it name the key, not a line of the file.
   if (value.IsScalar()) value = YAML::Node(value.Scalar());
@@ -69,6 +65,5 @@ void apply_setting(YAML::Node root, const Setting& setting, const std::string& f
     at = std::move(next);
   }
 }
-
 
 }  // namespace cmcl::scenarios

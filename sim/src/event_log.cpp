@@ -19,7 +19,6 @@ enum class Record : std::uint8_t { kGroundTruth = 1, kOdometry = 2, kScan = 3, k
 constexpr std::size_t kBlockBytes = 1u << 20;       ///< a block is written once it holds this much, at a step end
 constexpr std::uint32_t kMaxBlockBytes = 1u << 26;  ///< what the reader accepts
 constexpr std::uint32_t kMaxRobots = 1024;
-constexpr std::uintmax_t kMaxLogBytes = std::uintmax_t{4} << 30;
 constexpr std::uint32_t kMaxBeams = 100000;
 
 // Little-endian primitives, whatever the host.
@@ -95,6 +94,19 @@ std::uint32_t checksum(const std::vector<char>& bytes, std::size_t from, std::si
 bool finite(const Pose2& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
 
 }  // namespace
+
+double event_log_bytes(const scenarios::Scenario& scenario) {
+  // The records' sizes as the writer puts them: type, step, robot, then the payload.
+  constexpr double kPose = 1 + 8 + 2 + 24, kScanHead = 1 + 8 + 2 + 24 + 4, kDetection = 1 + 8 + 2 + 2 + 16, kStepEnd = 1 + 8;
+  const double steps = scenario.duration_s * scenario.steps_per_second + 1;
+  const double robots = static_cast<double>(scenario.robots.size());
+  double per_second = 0.0;
+  for (const auto& r : scenario.robots) {
+    per_second += r.lidar.rate_hz * (kScanHead + 5.0 * r.lidar.beams);
+    if (r.camera_enabled) per_second += r.camera.rate_hz * robots * kDetection;
+  }
+  return steps * (kStepEnd + robots * 2 * kPose) + scenario.duration_s * per_second + 4096;
+}
 
 std::uint32_t crc32(std::string_view bytes) {
   static const std::array<std::uint32_t, 256> table = [] {
@@ -193,7 +205,7 @@ void EventLogWriter::on_step_end(std::int64_t step) {
 EventLogReader::EventLogReader(const std::string& path) : path_(path) {
   std::error_code error;
   const auto size = std::filesystem::file_size(path, error);
-  if (!error && size > kMaxLogBytes) {
+  if (!error && size > kMaxEventLogBytes) {
     throw LogError(path + ": " + std::to_string(size) + " bytes, more than the 4 GiB limit of an event log (it is read into memory)");
   }
   std::ifstream in(path, std::ios::binary);

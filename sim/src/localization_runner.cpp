@@ -37,8 +37,7 @@ LocalizationRunner::LocalizationRunner(const scenarios::Scenario& scenario, cons
   for (const auto& spec : scenario.robots) {
     exchange_configs_.push_back(config.exchange);
     exchange_configs_.back().noise = spec.camera.noise;
-    auto filter =
-        std::make_shared<localization::ParticleFilter>(map, config.filter, Rng::stream(seed, spec.name + "/filter"));
+    auto filter = std::make_shared<localization::ParticleFilter>(map, config.filter, Rng::stream(seed, spec.name + "/filter"));
     if (spec.filter_init == scenarios::FilterInit::kGlobal) {
       filter->init_global();
     } else if (spec.filter_init == scenarios::FilterInit::kHypotheses) {
@@ -110,9 +109,7 @@ localization::ParticleFilter& LocalizationRunner::own_filter(Branch& branch, int
   return *filter;
 }
 
-void LocalizationRunner::on_ground_truth(std::int64_t step, int robot, const Pose2& p) {
-  truth_.on_ground_truth(step, robot, p);
-}
+void LocalizationRunner::on_ground_truth(std::int64_t step, int robot, const Pose2& p) { truth_.on_ground_truth(step, robot, p); }
 
 void LocalizationRunner::on_odometry(std::int64_t, int robot, const Pose2& p) {
   odometry_[index(robot)] = p;

@@ -18,9 +18,7 @@ GroundTruthRecorder::GroundTruthRecorder(std::size_t robots, int steps_per_secon
   }
 }
 
-void GroundTruthRecorder::on_ground_truth(std::int64_t, int robot, const Pose2& p) {
-  latest_[static_cast<std::size_t>(robot)] = p;
-}
+void GroundTruthRecorder::on_ground_truth(std::int64_t, int robot, const Pose2& p) { latest_[static_cast<std::size_t>(robot)] = p; }
 
 void GroundTruthRecorder::on_detection(std::int64_t step, const Detection& d) {
   detections_.push_back({step_time_s(step, steps_per_second_), d});
@@ -46,8 +44,9 @@ void write_tum(const std::string& path, const std::vector<TimedPose>& trajectory
 void write_detections_csv(const std::string& path, const std::vector<TimedDetection>& detections, const std::vector<std::string>& names) {
   std::string out = csv::line({"time_s", "observer", "target", "range_m", "bearing_rad"});
   for (const auto& d : detections) {
-    out += csv::line({csv::fixed(d.t_s, 3), names[static_cast<std::size_t>(d.detection.observer)], names[static_cast<std::size_t>(d.detection.target)],
-                      csv::fixed(d.detection.measurement.range_m, 6), csv::fixed(d.detection.measurement.bearing_rad, 6)});
+    out += csv::line({csv::fixed(d.t_s, 3), names[static_cast<std::size_t>(d.detection.observer)],
+                      names[static_cast<std::size_t>(d.detection.target)], csv::fixed(d.detection.measurement.range_m, 6),
+                      csv::fixed(d.detection.measurement.bearing_rad, 6)});
   }
   write_file(path, out);
 }

@@ -15,7 +15,6 @@
 namespace cmcl::sim {
 namespace {
 
-
 /// Counts the detections of every (observer, target) pair.
 class DetectionCounter final : public EventSink {
  public:

@@ -1,6 +1,8 @@
 #include "cmcl/sim/simulation.hpp"
 
 #include "cmcl/core/input_error.hpp"
+#include "cmcl/scenarios/scenario_io.hpp"
+#include "cmcl/sim/event_log.hpp"
 #include "cmcl/robots/path_follower.hpp"
 #include "cmcl/world/box2d_geometry.hpp"
 #include "cmcl/world/geometry.hpp"
@@ -9,9 +11,39 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <numbers>
 
 namespace cmcl::sim {
+
+namespace {
+
+std::string gigabytes(double bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f", bytes / 1e9);
+  return text;
+}
+
+}  // namespace
+
+void check_event_log_size(const scenarios::Scenario& scenario) {
+  if (const double bytes = event_log_bytes(scenario); bytes > static_cast<double>(kMaxEventLogBytes)) {
+    throw InputError(scenario.file, "duration_s",
+                     "the event log of this run would take up to " + gigabytes(bytes) +
+                         " GB, above the 4.3 GB (4 GiB) an event log may hold: shorten duration_s, or use fewer robots, beams or "
+                         "lidar.rate_hz");
+  }
+}
+
+void check_particles(const scenarios::Scenario& scenario, int particles) {
+  if (const double all = static_cast<double>(particles) * static_cast<double>(scenario.robots.size());
+      all > scenarios::kMaxParticlesInAllFilters) {
+    throw InputError(scenario.file, "particles",
+                     std::to_string(particles) + " particles for each of " + std::to_string(scenario.robots.size()) +
+                         " robots need about " + gigabytes(150.0 * all) + " GB; at most 2e7 particles over all the filters of a run");
+  }
+}
 
 SimWorld::SimWorld(scenarios::Scenario scenario)
     : SimWorld(scenario, std::make_shared<const world::Map>(world::load_map(scenario.map_path))) {}
@@ -110,6 +142,11 @@ void SimWorld::place_clutter() {
   }
   // Centres in the free space inflated by the largest box's half diagonal, so every box fits.
   const world::Traversability& fits = space(clutter.size_max_m * std::sqrt(0.5));
+  if (fits.passable_cells().empty()) {
+    throw InputError(scenario_.file, "world.clutter.size_max_m",
+                     "no free cell of the map is " + std::to_string(clutter.size_max_m * std::sqrt(0.5)) +
+                         " m from every wall: no box of this size fits (lower size_max_m)");
+  }
   Rng rng = Rng::stream(scenario_.seed, "world/clutter");
   std::vector<std::pair<Eigen::Vector2d, double>> placed;  // centre, half diagonal
   for (int attempt = 0; attempt < 200 * clutter.count && static_cast<int>(placed.size()) < clutter.count; ++attempt) {

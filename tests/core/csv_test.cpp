@@ -19,8 +19,8 @@ TEST(Csv, FieldsAreQuotedOnlyWhenTheyMustBe) {
 }
 
 TEST(Csv, WhatIsWrittenReadsBackAsItWas) {
-  const std::vector<std::vector<std::string>> rows = {
-      {"scenario", "value"}, {"a,b", "1"}, {"\"quoted\"", ""}, {"multi\nline", "x"}, {"", ""}, {" lead", "trail "}};
+  const std::vector<std::vector<std::string>> rows = {{"scenario", "value"}, {"a,b", "1"}, {"\"quoted\"", ""},
+                                                      {"multi\nline", "x"},  {"", ""},     {" lead", "trail "}};
   std::string text;
   for (const auto& r : rows) text += line(r);
   const auto records = parse(text, "t.csv");

@@ -45,7 +45,6 @@ PointSet2 select_rows(const PointSet2& points, const IndexList& rows) {
   return out;
 }
 
-
 bool is_partition(IndexList a, const IndexList& b, const IndexList& whole) {
   a.insert(a.end(), b.begin(), b.end());
   std::sort(a.begin(), a.end());

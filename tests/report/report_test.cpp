@@ -89,7 +89,7 @@ TEST(Bootstrap, ResamplingClustersWidensTheIntervalOfCorrelatedUnits) {
 /// A scored robot's row at a budget: `messages` of `bytes` each with `elements` elements, each
 /// compressed in 2 ms and fused in 1 ms.
 eval::EvaluationResult row(const char* method, const char* budget, int repeat, bool success, std::size_t messages, std::size_t bytes,
-                     double elements) {
+                           double elements) {
   eval::EvaluationResult r;
   r.task.scenario = "s";
   r.task.environment = "env1";
@@ -161,7 +161,7 @@ TEST(ResourceReport, SweepTablesCostAndFiguresPerPoint) {
 
 /// A delocalized robot's row of a team run of `robots` robots over a network of `bandwidth` bit/s.
 eval::EvaluationResult team_row(const char* method, const char* bandwidth, int repeat, const char* robot, std::size_t robots, bool success,
-                          double load_bps) {
+                                double load_bps) {
   eval::EvaluationResult r = row(method, "8", repeat, success, 1, 100, 8);
   r.task.scenario = "team" + std::to_string(robots);
   r.task.point = {{"channel.bandwidth_bps", bandwidth}};

@@ -13,7 +13,6 @@
 namespace cmcl::robots {
 namespace {
 
-
 /// A 6 x 4 m room of thin two-sided segments, and a pillar, built from segments we can intersect exactly.
 struct SegmentWorld {
   std::vector<world::Segment> segments{{{0, 0}, {6, 0}}, {{6, 0}, {6, 4}},     {{6, 4}, {0, 4}},

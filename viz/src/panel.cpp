@@ -13,16 +13,16 @@ using namespace style;
 struct PanelGeometry {
   int left = 16;  ///< the panel's text starts this far right of the map
   int top = 14;
-  int title_gap = 4;        ///< below the title
-  int header_gap = 8;       ///< below the time and method
-  int table_gap = 6;        ///< below the robot table
-  int legend_gap = 14;      ///< above the legend
-  int robot_swatch = 6;     ///< centre of a robot's colour square in its row: right of `left`, below the row's top
+  int title_gap = 4;                     ///< below the title
+  int header_gap = 8;                    ///< below the time and method
+  int table_gap = 6;                     ///< below the robot table
+  int legend_gap = 14;                   ///< above the legend
+  int robot_swatch = 6;                  ///< centre of a robot's colour square in its row: right of `left`, below the row's top
   int table_columns[3] = {22, 92, 182};  ///< name, position error (or x, y), heading error
-  int legend_picture = 4;   ///< left end of a legend entry's picture, from `left`
-  int legend_text = 44;     ///< a legend entry's text, from `left`
-  int picture_width = 32;   ///< of a legend entry's picture
-  int picture_middle = 6;   ///< the picture's middle line, below the entry's top
+  int legend_picture = 4;                ///< left end of a legend entry's picture, from `left`
+  int legend_text = 44;                  ///< a legend entry's text, from `left`
+  int picture_width = 32;                ///< of a legend entry's picture
+  int picture_middle = 6;                ///< the picture's middle line, below the entry's top
 };
 constexpr PanelGeometry kPanel;
 
@@ -67,7 +67,8 @@ struct PanelWriter {
     for (std::size_t i = 0; i < run.robots.size(); ++i) {
       const RobotView& r = run.robots[i];
       const int swatch = x0 + kPanel.robot_swatch;
-      scene.add(render::Markers{{layout.at_px(swatch, y + kPanel.robot_swatch)}, render::MarkerShape::kSquare, robot_color(i), 12, true, 1});
+      scene.add(
+          render::Markers{{layout.at_px(swatch, y + kPanel.robot_swatch)}, render::MarkerShape::kSquare, robot_color(i), 12, true, 1});
       scene.hud.push_back({std::string(r.name), c1, y, kText, 0.5, 1});
       if (r.estimate) {
         const double position = std::hypot(r.estimate->x - r.map_T_robot.x, r.estimate->y - r.map_T_robot.y);

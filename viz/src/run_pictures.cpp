@@ -22,11 +22,10 @@ using render::Vec2;
 using namespace style;
 using style::vec;
 
-constexpr int kBeamStride = 8;                            ///< every 8th LiDAR beam is drawn
-constexpr double kFlightS = 1.0;                          ///< a message is drawn on its way at least this long
-constexpr double kEstimateBreakM = 1.0;                   ///< the estimate line breaks at jumps longer than this between samples
-constexpr double kMapMarginM = 0.5;                       ///< shown around the known part of the map
-
+constexpr int kBeamStride = 8;           ///< every 8th LiDAR beam is drawn
+constexpr double kFlightS = 1.0;         ///< a message is drawn on its way at least this long
+constexpr double kEstimateBreakM = 1.0;  ///< the estimate line breaks at jumps longer than this between samples
+constexpr double kMapMarginM = 0.5;      ///< shown around the known part of the map
 
 Vec2 vec(const Pose2& p) { return {p.x, p.y}; }
 std::vector<Vec2> vecs(std::span<const Eigen::Vector2d> points) {

@@ -174,7 +174,9 @@ RayCaster::RayCaster(b2World& world) : world_(&world) {
     p.fixture->GetShape()->ComputeAABB(&box, p.fixture->GetBody()->GetTransform(), p.child);
     statics_.CreateProxy(box, &p);
   }
-  statics_.RebuildBottomUp();
+  // A world without walls (every wall removed, a map with no occupied cell) has an empty tree,
+  // which Box2D cannot rebuild; its rays hit only the moving bodies.
+  if (!proxies_.empty()) statics_.RebuildBottomUp();
 }
 
 namespace {

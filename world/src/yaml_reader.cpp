@@ -97,6 +97,20 @@ YamlNode YamlNode::load_string(const std::string& text, const std::string& file)
   return node;
 }
 
+YAML::Node YamlNode::load_value(const std::string& text, const std::string& file, const std::string& key) {
+  try {
+    check_structure(text, file);
+    return YAML::Load(text);
+  } catch (const InputError& e) {
+    // The structure check names a line of the file; a value has none.
+    std::string problem = e.what();
+    problem = problem.substr(problem.rfind(": ") + 2);
+    throw InputError(file, key, "the value '" + text + "': " + problem);
+  } catch (const YAML::Exception& e) {
+    throw InputError(file, key, "the value '" + text + "' is not YAML: " + e.msg);
+  }
+}
+
 std::string YamlNode::describe() const {
   if (!node_ || node_.IsNull()) return "nothing";
   if (node_.IsScalar()) return "'" + node_.Scalar() + "'";

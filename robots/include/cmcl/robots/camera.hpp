@@ -28,9 +28,8 @@ bool can_see(const world::RayCaster& rays, const b2Body* observer, const b2Body*
              const Pose2& map_T_target, const CameraConfig& config);
 
 /// A noisy detection when the target can be seen, else nothing (no random numbers drawn then).
-std::optional<RangeBearing> detect(const world::RayCaster& rays, const b2Body* observer, const b2Body* target,
-                                   const Pose2& map_T_observer, const Pose2& map_T_target,
-                                   const CameraConfig& config, Rng& rng);
+std::optional<RangeBearing> detect(const world::RayCaster& rays, const b2Body* observer, const b2Body* target, const Pose2& map_T_observer,
+                                   const Pose2& map_T_target, const CameraConfig& config, Rng& rng);
 
 /// Whether a detection of a visible robot is kept: always at miss_probability 0 (no draw), else
 /// unless one draw from `faults` falls below it.

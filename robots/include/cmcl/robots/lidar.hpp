@@ -46,7 +46,7 @@ bool in_sector(const AngleSector& sector, double angle_rad);
 /// other robots are seen. Hits get Gaussian range noise (sigma noise_m + noise_rel * range,
 /// clamped to [0, range_max]) from `rng`; the faults draw from `faults` only when one has a
 /// probability above 0, so the noise of the other beams stays as without them.
-Scan simulate_scan(const world::RayCaster& rays, const b2Body* own_body, const Pose2& map_T_robot, const LidarConfig& config,
-                   Rng& rng, Rng& faults);
+Scan simulate_scan(const world::RayCaster& rays, const b2Body* own_body, const Pose2& map_T_robot, const LidarConfig& config, Rng& rng,
+                   Rng& faults);
 
 }  // namespace cmcl::robots

@@ -79,8 +79,8 @@ struct LidarConfig {
   double fov_rad = 6.283185307179586;  ///< 360 deg; the paper's real robot saw 300 deg
   double range_max_m = 12.0;
   int rate_hz = 6;
-  double noise_m = 0.01;                     ///< range noise standard deviation
-  double noise_rel = 0.0;                    ///< plus this fraction of the range
+  double noise_m = 0.01;   ///< range noise standard deviation
+  double noise_rel = 0.0;  ///< plus this fraction of the range
   LidarFaults faults;
 };
 

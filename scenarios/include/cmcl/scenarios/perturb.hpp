@@ -16,7 +16,7 @@ struct PerturbProfile {
   std::string name;
   ClutterSpec clutter;               ///< its count is the most boxes; fewer where the free space holds fewer
   double wall_offset_sigma_m = 0.0;  ///< on cmcl-world maps only
-  double lidar_noise_rel = 0.0;  ///< range-proportional noise, beside the faults
+  double lidar_noise_rel = 0.0;      ///< range-proportional noise, beside the faults
   robots::LidarFaults lidar_faults;
   robots::CameraFaults camera_faults;
   robots::OdometryFaults odometry_faults;

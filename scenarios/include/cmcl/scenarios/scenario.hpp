@@ -53,7 +53,7 @@ inline constexpr int kSampleRateHz = 10;
 
 struct RobotSpec {
   std::string name;
-  Pose2 start;           ///< map frame; theta in rad
+  Pose2 start;                         ///< map frame; theta in rad
   std::vector<Eigen::Vector2d> goals;  ///< visited in order, m
   robots::BodyConfig body;
   robots::DriveConfig drive;

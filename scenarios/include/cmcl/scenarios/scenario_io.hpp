@@ -62,6 +62,11 @@ std::uint64_t scenario_fingerprint(const Scenario& scenario);
 /// 2000 on env3 and 10000 on every other map.
 int particle_count(const Scenario& scenario);
 
+/// Particles over all the filters of one run at most: about 150 bytes each in the filters and
+/// their exchanges, so 3 GB (docs/reliability.md, "Limits"). The reader holds a scenario's own
+/// `particles` to it, a run any count it is given.
+inline constexpr double kMaxParticlesInAllFilters = 2e7;
+
 /// Degrees in a `_deg` key to the radians stored in the structs: deg * pi / 180 in double.
 double degrees_to_radians(double degrees);
 

@@ -4,6 +4,7 @@
 /// replayed, so a replay never stops half way.
 
 #include "cmcl/core/output_file.hpp"
+#include "cmcl/scenarios/scenario.hpp"
 #include "cmcl/sim/events.hpp"
 
 #include <cstdint>
@@ -22,6 +23,13 @@ struct LogHeader {
   std::vector<std::string> robot_names;
   std::vector<std::uint32_t> beams;  ///< LiDAR beams of every robot, as its scans must have
 };
+
+/// The most bytes an event log may hold: a replay reads it into memory.
+inline constexpr std::uintmax_t kMaxEventLogBytes = std::uintmax_t{4} << 30;
+
+/// An upper bound on the bytes of the event log of `scenario`: ground truth and odometry of every
+/// robot each step, every scan, at most one detection per camera frame and robot, the step ends.
+double event_log_bytes(const scenarios::Scenario& scenario);
 
 /// CRC-32 (IEEE 802.3, reflected, as zlib's crc32) of `bytes`.
 std::uint32_t crc32(std::string_view bytes);

@@ -129,8 +129,8 @@ class LocalizationRunner : public EventSink {
   GroundTruthRecorder truth_;
   std::vector<double> delocalized_at_s_;
   std::vector<Pose2> odometry_;
-  std::vector<localization::ExchangeConfig> exchange_configs_;         ///< per observer
-  std::map<std::pair<int, int>, Pose2> last_sent_from_;  ///< (observer, target): observer odometry at the last send
+  std::vector<localization::ExchangeConfig> exchange_configs_;  ///< per observer
+  std::map<std::pair<int, int>, Pose2> last_sent_from_;         ///< (observer, target): observer odometry at the last send
   std::vector<Branch> branches_;
   std::vector<std::vector<localization::ParticleFilter*>> distinct_;  ///< per robot, the filters of all branches once each
 };

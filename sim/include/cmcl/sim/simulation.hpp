@@ -61,6 +61,13 @@ class SimWorld {
   mutable std::map<double, std::unique_ptr<world::Traversability>> spaces_;
 };
 
+/// Refuse up front what a run of `scenario` would not finish within the project's limits
+/// (docs/reliability.md, "Limits"): a simulated run whose event log could exceed
+/// kMaxEventLogBytes; filters of `particles` each, more than kMaxParticlesInAllFilters over the
+/// robots. Each throws cmcl::InputError naming the scenario file, the key and the estimate.
+void check_event_log_size(const scenarios::Scenario& scenario);
+void check_particles(const scenarios::Scenario& scenario, int particles);
+
 /// One run's mutable state. Random streams: "<robot>/lidar", "<robot>/camera",
 /// "<robot>/odometry", derived from the scenario seed (or the override).
 class Simulation {

@@ -1,4 +1,4 @@
-# expect: duration_s: expected a number > 0, got 0
+# expect: duration_s: expected a duration in (0, 3600] s, got 0
 format: cmcl-scenario
 version: 1
 environment: env1

@@ -1,4 +1,4 @@
-# expect: world.wall_offset_sigma_m: expected a number >= 0, got -0.1
+# expect: world.wall_offset_sigma_m: expected a standard deviation in [0, 1] m, got -0.1
 format: cmcl-scenario
 version: 1
 environment: env1

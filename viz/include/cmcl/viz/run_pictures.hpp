@@ -65,14 +65,14 @@ struct PictureLayout {
 /// One robot as a picture shows it. Views into the run's state; nothing is owned or copied.
 struct RobotView {
   std::string_view name;
-  Pose2 map_T_robot;                       ///< true pose
+  Pose2 map_T_robot;                                     ///< true pose
   const robots::BodyConfig* body = nullptr;              ///< footprint size
   std::span<const Eigen::Vector2d> path_m;               ///< planned path
   std::span<const sim::TimedPose> truth;                 ///< ground truth so far (or the whole run)
   std::span<const sim::TimedPose> estimates;             ///< estimates so far; empty without a filter
-  std::optional<Pose2> estimate;           ///< current estimate, for the HUD errors
+  std::optional<Pose2> estimate;                         ///< current estimate, for the HUD errors
   const robots::Scan* scan = nullptr;                    ///< latest scan, or null
-  Pose2 map_T_scan;                        ///< true pose when `scan` was taken
+  Pose2 map_T_scan;                                      ///< true pose when `scan` was taken
   const localization::ParticleSet* particles = nullptr;  ///< or null
   const robots::CameraConfig* camera = nullptr;          ///< null when the camera is disabled
 };
@@ -199,9 +199,9 @@ class RunPictures final : public sim::EventSink {
   cv::Mat image_;
 
   sim::GroundTruthRecorder truth_;
-  std::vector<Pose2> pose_;       ///< latest true pose per robot
-  std::vector<robots::Scan> scan_;              ///< latest scan per robot
-  std::vector<Pose2> scan_pose_;  ///< true pose at that scan
+  std::vector<Pose2> pose_;         ///< latest true pose per robot
+  std::vector<robots::Scan> scan_;  ///< latest scan per robot
+  std::vector<Pose2> scan_pose_;    ///< true pose at that scan
   std::vector<bool> has_scan_;
   std::vector<double> walker_s_m_;         ///< each walker's arc length, advanced as sim::Simulation does
   std::vector<DetectionMark> detections_;  ///< every detection so far

@@ -5,6 +5,7 @@
 #include "cmcl/world/occupancy_grid.hpp"
 
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 namespace cmcl::world {
@@ -44,10 +45,12 @@ struct Path {
 std::optional<Path> plan_path(const Traversability& space, const Eigen::Vector2d& from_m, const Eigen::Vector2d& to_m);
 
 /// Uniform sample of a passable position: a passable cell uniformly, then a uniform point in it.
-/// `uniform01` is any callable returning doubles in [0, 1).
+/// `uniform01` is any callable returning doubles in [0, 1). Throws std::invalid_argument when no
+/// cell is passable.
 template <class Uniform01>
 Eigen::Vector2d sample_passable(const Traversability& space, Uniform01&& uniform01) {
   const auto& cells = space.passable_cells();
+  if (cells.empty()) throw std::invalid_argument("sample_passable: no passable cell");
   const auto k = std::min(cells.size() - 1, static_cast<std::size_t>(uniform01() * static_cast<double>(cells.size())));
   const CellIndex c = space.grid().cell_of_index(cells[k]);
   const double res = space.grid().resolution_m;

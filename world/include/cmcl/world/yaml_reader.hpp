@@ -26,6 +26,9 @@ class YamlNode {
   static YamlNode load_file(const std::string& path);
   /// Parses YAML text; `file` names it in errors.
   static YamlNode load_string(const std::string& text, const std::string& file);
+  /// One YAML value (a scalar, a list, a map), as `--set` gives it, under the same limits (no
+  /// anchors or aliases); throws InputError naming `file` and `key`.
+  static YAML::Node load_value(const std::string& text, const std::string& file, const std::string& key);
 
   const std::string& file() const { return *file_; }
   const std::string& key() const { return key_; }
