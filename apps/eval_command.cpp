@@ -97,6 +97,9 @@ int run_eval(const std::vector<std::string>& argv) {
   command->add_option("--shard", shard, "run only the I-th of N disjoint parts (1 <= I <= N)")->type_name("I/N")->check(shard_check());
   command->add_option("--set", sets, "a setting for every evaluation (repeatable)")->type_name("KEY=VALUE");
   command->add_option("--sweep", sweeps, "evaluate at each value (repeatable: every combination)")->type_name("KEY=V1,V2,...");
+  command->add_option("--max-evaluations", spec.max_evaluations, "refuse to plan more evaluations than this (default 100000)")
+      ->type_name("N")
+      ->check(CLI::PositiveNumber);
   return command.run(argv, [&] {
     spec.methods = parse_methods(methods);
     spec.output_dir = dir.string();

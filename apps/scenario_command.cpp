@@ -14,6 +14,7 @@
 #include "cmcl/world/planner.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -177,9 +178,13 @@ int generate(const std::vector<std::string>& argv) {
       throw cmcl::InputError(std::to_string(config.min_modes), "--min-modes", "a tracking observer holds one mode: give --observer global");
     }
     if (!start_box.empty()) {
+      std::string given;
+      for (const double v : start_box) given += (given.empty() ? "" : ",") + std::to_string(v);
+      // CLI11 reads 1e309 as infinity.
+      if (!std::all_of(start_box.begin(), start_box.end(), [](double v) { return std::abs(v) <= 1e5; })) {
+        throw cmcl::InputError(given, "--start-box", "expected coordinates within +-1e5 m");
+      }
       if (!(start_box[0] < start_box[2] && start_box[1] < start_box[3])) {
-        std::string given;
-        for (const double v : start_box) given += (given.empty() ? "" : ",") + std::to_string(v);
         throw cmcl::InputError(given, "--start-box", "expected XMIN < XMAX and YMIN < YMAX");
       }
       config.start_box = std::array<double, 4>{start_box[0], start_box[1], start_box[2], start_box[3]};

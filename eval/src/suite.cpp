@@ -105,6 +105,16 @@ void parallel_for(std::size_t n, int jobs, const std::function<void(std::size_t)
 std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::function<void(const SuiteProgress&)>& progress) {
   // Every scenario is read at every point before anything is written.
   const auto files = suite_files(spec.suite, spec.paper_suite_dir);
+  // Planned evaluations at most (quick and shards plan fewer): refused before reading the scenarios.
+  const double planned = static_cast<double>(spec.points.size()) * static_cast<double>(files.size()) *
+                         static_cast<double>(spec.methods.size()) * (spec.quick ? 1.0 : spec.repeats) / spec.shard_count;
+  if (planned > static_cast<double>(spec.max_evaluations)) {
+    throw cmcl::InputError("--set/--sweep", "",
+                           std::to_string(spec.points.size()) + " points x " + std::to_string(files.size()) + " scenarios x " +
+                               std::to_string(spec.methods.size()) + " methods x " + std::to_string(spec.quick ? 1 : spec.repeats) +
+                               " repeats plan about " + std::to_string(static_cast<long long>(planned)) + " evaluations, more than " +
+                               std::to_string(spec.max_evaluations) + " (--max-evaluations raises the limit)");
+  }
   const auto tasks = make_tasks(files, spec.methods, spec.repeats, spec.quick, spec.shard_index, spec.shard_count, spec.points);
   const fs::path dir = spec.output_dir;
   fs::create_directories(dir);

@@ -13,6 +13,7 @@ namespace cmcl::eval {
 namespace {
 
 constexpr int kMaxBudget = 1 << 20;
+constexpr double kMaxSweepPoints = 100000;
 
 bool is_exchange_key(const std::string& key) { return key == "budget" || key == "reciprocal_alpha"; }
 
@@ -98,6 +99,14 @@ std::vector<SweepPoint> sweep_points(const std::vector<Setting>& sets, const std
   };
   for (const auto& s : sets) add_key(s.key);
   for (const auto& sweep : sweeps) add_key(sweep.front().key);
+  // Every combination is planned in memory: refuse a grid beyond any evaluation's reach first.
+  double combinations = 1.0;
+  for (const auto& sweep : sweeps) combinations *= static_cast<double>(sweep.size());
+  if (combinations > kMaxSweepPoints) {
+    throw cmcl::InputError("--sweep", "",
+                           "the sweeps make " + std::to_string(static_cast<long long>(combinations)) +
+                               " points, more than 100000: sweep fewer values or keys");
+  }
   std::vector<SweepPoint> points{sets};
   for (const auto& sweep : sweeps) {
     std::vector<SweepPoint> next;

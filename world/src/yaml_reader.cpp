@@ -103,8 +103,8 @@ YAML::Node YamlNode::load_value(const std::string& text, const std::string& file
     return YAML::Load(text);
   } catch (const InputError& e) {
     // The structure check names a line of the file; a value has none.
-    std::string problem = e.what();
-    problem = problem.substr(problem.rfind(": ") + 2);
+    const std::string what = e.what();
+    const std::string problem = what.substr(what.find(": ", file.size()) + 2);
     throw InputError(file, key, "the value '" + text + "': " + problem);
   } catch (const YAML::Exception& e) {
     throw InputError(file, key, "the value '" + text + "' is not YAML: " + e.msg);

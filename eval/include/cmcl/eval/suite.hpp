@@ -24,6 +24,8 @@ struct SuiteSpec {
   int shard_index = 0;                           ///< this part of ...
   int shard_count = 1;                           ///< ... so many disjoint parts
   std::string revision;                          ///< recorded in every row
+  /// The most evaluations a run plans: more are refused before any scenario is read, with the count.
+  std::size_t max_evaluations = 100000;
 };
 
 struct SuiteProgress {
