@@ -9,11 +9,7 @@ namespace cmcl::apps {
 
 std::string group_usage(const CommandGroup& group) {
   std::string names;
-  std::size_t width = 0;
-  for (const Subcommand& sub : group.subcommands) {
-    names += (names.empty() ? "" : "|") + std::string(sub.name);
-    width = std::max(width, sub.name.size());
-  }
+  for (const Subcommand& sub : group.subcommands) names += (names.empty() ? "" : "|") + std::string(sub.name);
   std::string text = "usage: " + std::string(group.path) + " <" + names + "> ...\n\n";
   for (const Subcommand& sub : group.subcommands) text += "  " + std::string(sub.synopsis) + "\n";
   return text + (group.note.empty() ? "" : "\n" + std::string(group.note));

@@ -39,7 +39,7 @@ std::vector<Record> parse(std::string_view text, const std::string& file, bool c
   std::size_t i = 0;
   int line_number = 1;
   const auto at_line_end = [&](std::size_t k) {
-    return k == text.size() || text[k] == '\n' || (text[k] == '\r' && k + 1 < text.size() && text[k + 1] == '\n');
+    return k == text.size() || text[k] == '\n' || (text[k] == '\r' && (k + 1 == text.size() || text[k + 1] == '\n'));
   };
   const auto skip_line_end = [&] {
     if (i < text.size() && text[i] == '\r') ++i;

@@ -3,14 +3,11 @@
 #include "cmcl/report/tables.hpp"
 #include "cmcl/report/published.hpp"
 #include "cmcl/report/statistics.hpp"
-#include "cmcl/core/output_file.hpp"
 #include "cmcl/render/plot.hpp"
-#include "cmcl/render/video.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
 #include <map>
 #include <set>
 

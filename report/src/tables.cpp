@@ -1,20 +1,11 @@
 #include "cmcl/report/tables.hpp"
 #include "cmcl/report/published.hpp"
-#include "cmcl/eval/results_table.hpp"
-#include "cmcl/report/teams.hpp"
-#include "cmcl/report/resources.hpp"
-#include "cmcl/core/output_file.hpp"
-#include "cmcl/eval/run_files.hpp"
-#include "cmcl/core/input_error.hpp"
 #include "cmcl/core/random.hpp"
 
 #include "cmcl/render/plot.hpp"
-#include "cmcl/render/video.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 #include <stdexcept>

@@ -2,13 +2,10 @@
 
 #include "cmcl/report/tables.hpp"
 #include "cmcl/report/statistics.hpp"
-#include "cmcl/core/output_file.hpp"
 #include "cmcl/render/plot.hpp"
-#include "cmcl/render/video.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <functional>
 #include <map>
 

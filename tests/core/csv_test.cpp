@@ -39,6 +39,8 @@ TEST(Csv, ReadsCrlfSkipsEmptyLinesAndCommentsWhenAsked) {
   EXPECT_EQ(records[1].line, 4);
   // Without comments a '#' line is a record.
   EXPECT_EQ(parse("# note\n", "t.csv").front().fields, (std::vector<std::string>{"# note"}));
+  // A last line ending in CR alone.
+  EXPECT_EQ(parse("a,b\r", "t.csv").front().fields, (std::vector<std::string>{"a", "b"}));
   // A trailing comma is an empty last field.
   EXPECT_EQ(parse("1,2,\n", "t.csv").front().fields, (std::vector<std::string>{"1", "2", ""}));
 }
