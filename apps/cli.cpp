@@ -37,8 +37,9 @@ Command::Command(std::string usage, std::string description) : usage_(std::move(
   app_.get_formatter()->label("REQUIRED", "(required)");
 }
 
-CLI::Option* Command::add_output_dir(std::filesystem::path& dir) {
+CLI::Option* Command::add_output_dir(std::filesystem::path& dir, bool body_creates_it) {
   output_dir_ = &dir;
+  body_creates_output_dir_ = body_creates_it;
   return app_.add_option("-o,--output", dir, "output folder")->type_name("DIR")->required();
 }
 
@@ -53,7 +54,7 @@ int Command::run(const std::vector<std::string>& argv, const std::function<int()
     } catch (const CLI::ParseError& e) {
       throw UsageError(e.what());
     }
-    if (output_dir_) {
+    if (output_dir_ && !body_creates_output_dir_) {
       std::error_code error;
       std::filesystem::create_directories(*output_dir_, error);
       if (error || !std::filesystem::is_directory(*output_dir_)) {

@@ -31,8 +31,9 @@ class Command {
   CLI::App& app() { return app_; }
 
   /// -o/--output DIR, required; `run` creates the folder before the body (an InputError, exit 2,
-  /// when it cannot).
-  CLI::Option* add_output_dir(std::filesystem::path& dir);
+  /// when it cannot), unless `body_creates_it`: a command that checks its whole input before it
+  /// writes (`cmcl eval`) creates it then, so a refused command leaves no folder behind.
+  CLI::Option* add_output_dir(std::filesystem::path& dir, bool body_creates_it = false);
 
   /// Parses `argv` and runs `body`. --help prints the help and gives 0; a usage error prints
   /// "error: ...", the usage and a pointer to --help and gives 2; an input error prints its one
@@ -43,6 +44,7 @@ class Command {
   std::string usage_;
   CLI::App app_;
   std::filesystem::path* output_dir_ = nullptr;
+  bool body_creates_output_dir_ = false;
 };
 
 /// A non-negative integer seed (CLI11 alone would wrap "-3" around to 2^64 - 3).

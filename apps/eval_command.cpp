@@ -86,7 +86,7 @@ int run_eval(const std::vector<std::string>& argv) {
   std::string methods = "all", shard = "1/1";
   std::vector<std::string> sets, sweeps;
   command->add_option("--suite", spec.suite, "paper, a folder or an index.yaml")->type_name("S")->required();
-  command.add_output_dir(dir);
+  command.add_output_dir(dir, true);  // run_suite creates it once every point and scenario has been read
   command->add_option("--methods", methods, "all (default) or e.g. mcl,compresspp")->type_name("LIST");
   command->add_option("--repeats", spec.repeats, "repeats per scenario and method (default 5)")->type_name("R")->check(CLI::Range(1, 1000));
   command->add_option("--jobs", spec.jobs, "parallel workers (default: the number of cores)")->type_name("J")->check(CLI::Range(1, 256));

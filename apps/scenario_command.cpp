@@ -240,7 +240,8 @@ int perturb(const std::vector<std::string>& argv) {
     const std::filesystem::path root = src == "paper"                          ? std::filesystem::path(CMCL_PAPER_SUITE_DIR)
                                        : std::filesystem::is_regular_file(src) ? std::filesystem::path(src).parent_path()
                                                                                : std::filesystem::path(src);
-    std::vector<std::string> listed;
+    // Every copy is made before the first is written: a bad source leaves DST as it was.
+    std::vector<std::pair<std::filesystem::path, scenarios::Scenario>> copies;
     for (const auto& file : files) {
       scenarios::LoadedScenario loaded = scenarios::load_scenario_and_map(file);
       scenarios::Scenario s = scenarios::perturbed(loaded.scenario, profile, loaded.map.grid);
@@ -255,7 +256,10 @@ int perturb(const std::vector<std::string>& argv) {
           if (s.world.clutter.count == 0) throw;
         }
       }
-      const std::filesystem::path relative = std::filesystem::relative(file, root);
+      copies.emplace_back(std::filesystem::relative(file, root), std::move(s));
+    }
+    std::vector<std::string> listed;
+    for (auto& [relative, s] : copies) {
       const std::filesystem::path out = dir / relative;
       std::filesystem::create_directories(out.parent_path());
       // A map given by path is written relative to the copy's folder.

@@ -1,17 +1,61 @@
 #include "cmcl/core/output_file.hpp"
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdint>
 #include <cstring>
-#include <fcntl.h>
-#include <sys/stat.h>
 #include <string>
-#include <unistd.h>
 
 namespace cmcl {
 namespace {
 
 constexpr std::size_t kBufferBytes = 1 << 16;
+
+/// The temporaries being written, so that a process ended by SIGTERM, SIGINT or SIGHUP removes
+/// them before it dies (docs/reliability.md): their names, one slot each, set and cleared atomically.
+constexpr std::size_t kSlots = 512;
+std::atomic<const char*> g_temporaries[kSlots];
+
+extern "C" void remove_temporaries_and_die(int signal) {
+  for (auto& slot : g_temporaries) {
+    if (const char* name = slot.load()) ::unlink(name);  // async-signal-safe
+  }
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
+/// Installs the handler once, for the signals whose action is still the default.
+void install_cleanup_handler() {
+  static const bool installed = [] {
+    for (const int s : {SIGTERM, SIGINT, SIGHUP}) {
+      struct sigaction current {};
+      if (::sigaction(s, nullptr, &current) == 0 && current.sa_handler == SIG_DFL) std::signal(s, remove_temporaries_and_die);
+    }
+    return true;
+  }();
+  (void)installed;
+}
+
+/// The slot now holding `name`, or kSlots when every slot is taken (the file is then only
+/// removed by its owner, or by the next cmcl eval in its folder).
+std::size_t hold(const char* name) {
+  install_cleanup_handler();
+  for (std::size_t i = 0; i < kSlots; ++i) {
+    const char* empty = nullptr;
+    if (g_temporaries[i].compare_exchange_strong(empty, name)) return i;
+  }
+  return kSlots;
+}
+
+void release(std::size_t slot) {
+  if (slot < kSlots) g_temporaries[slot].store(nullptr);
+}
 
 std::string os_reason(int error) { return std::strerror(error); }
 
@@ -34,8 +78,12 @@ OutputFile::OutputFile(std::filesystem::path path, Durability durability) : path
     return;
   }
   temporary_ = temporary_beside(path_, this);
+  slot_ = hold(temporary_.c_str());
   fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw WriteError(path_, os_reason(errno));
+  if (fd_ < 0) {
+    release(slot_);
+    throw WriteError(path_, os_reason(errno));
+  }
   buffer_.reserve(kBufferBytes);
 }
 
@@ -44,6 +92,7 @@ OutputFile::~OutputFile() {
     ::close(fd_);
     if (!temporary_.empty()) ::unlink(temporary_.c_str());
   }
+  release(slot_);
 }
 
 void OutputFile::write(std::string_view bytes) {
@@ -86,6 +135,8 @@ void OutputFile::commit() {
     ::unlink(temporary_.c_str());
     throw WriteError(path_, os_reason(error));
   }
+  release(slot_);
+  slot_ = kSlots;
 }
 
 void write_file(const std::filesystem::path& path, std::string_view bytes, Durability durability) {

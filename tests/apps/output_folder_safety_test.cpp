@@ -31,7 +31,7 @@ TEST(OutputFolderSafety, EvaluationsThatWouldOverwriteEachOtherAreRefused) {
   const auto same_name = run_cmcl("eval --suite " + two + " --methods mcl --repeats 1 --set name=x -o " + out.file("a"));
   EXPECT_EQ(same_name.exit_code, 2);
   EXPECT_NE(same_name.err.find("is also the name of"), std::string::npos) << same_name.err;
-  EXPECT_FALSE(std::filesystem::exists(out.path() / "a" / "evaluations"));
+  EXPECT_FALSE(std::filesystem::exists(out.path() / "a"));  // a refused evaluation leaves no folder
   // An index that lists a file twice.
   std::ofstream(out.file("index.yaml")) << "scenarios:\n  - " << kSuite << "/minimal_env3.yaml\n  - " << kSuite << "/./minimal_env3.yaml\n";
   const auto twice = run_cmcl("eval --suite " + out.file("index.yaml") + " --methods mcl --repeats 1 -o " + out.file("b"));
@@ -96,6 +96,21 @@ TEST(OutputFolderSafety, LinksInTheOutputFolderAreNeverWrittenThrough) {
     EXPECT_NE(r.err.find("symbolic link"), std::string::npos) << r.err;
   }
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(elsewhere), std::filesystem::directory_iterator{}), 1);
+}
+
+// A run ended by SIGTERM while it writes its event log leaves no hidden temporary behind.
+TEST(OutputFolderSafety, ASignalLeavesNoTemporaries) {
+  testing::TempDir out;
+  const std::string dir = out.file("run");
+  const std::string script = std::string(CMCL_BINARY) + " run " + CMCL_SOURCE_DIR + "/scenarios/demo.yaml --method naive -o " + dir +
+                             " >/dev/null 2>&1 & p=$!; for i in $(seq 100); do ls -a " + dir +
+                             " 2>/dev/null | grep -q partial && break; sleep 0.05; done; kill -TERM $p; wait $p; echo $? > " +
+                             out.file("status");
+  ASSERT_EQ(std::system(("sh -c '" + script + "'").c_str()), 0);
+  EXPECT_EQ(testing::file_bytes(out.file("status")), "143\n");  // ended by the signal, as before
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    EXPECT_EQ(entry.path().filename().string().find(".partial-"), std::string::npos) << entry.path();
+  }
 }
 
 }  // namespace

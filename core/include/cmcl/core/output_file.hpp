@@ -48,6 +48,7 @@ class OutputFile {
   std::filesystem::path temporary_;
   Durability durability_;
   int fd_ = -1;
+  std::size_t slot_ = static_cast<std::size_t>(-1);  ///< where the temporary's name is held for a signal's cleanup
   std::string buffer_;
 };
 
