@@ -111,10 +111,12 @@ int generate(const std::vector<std::string>& argv) {
   command->add_option("--min-detections", config.min_detections, "keep candidates where A detects B at least K times (default 3)")
       ->type_name("K")
       ->check(CLI::PositiveNumber);
-  command->add_option("--min-path", config.min_path_m, "each of A's legs at least M metres (default 6)")
+  command
+      ->add_option("--min-path", config.min_path_m,
+                   "each of A's legs at least M metres where 40 tries find one, else the longest found if at least M/2 (default 6)")
       ->type_name("M")
       ->check(CLI::PositiveNumber);
-  command->add_option("--b-min-path", config.b_min_path_m, "each of B's legs at least M metres (default 3)")
+  command->add_option("--b-min-path", config.b_min_path_m, "each of B's legs likewise (default 3)")
       ->type_name("M")
       ->check(CLI::PositiveNumber);
   command
