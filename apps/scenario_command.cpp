@@ -50,11 +50,7 @@ int check(const std::vector<std::string>& argv) {
   return command.run(argv, [&] {
     const scenarios::LoadedScenario loaded = scenarios::load_scenario_and_map(file);
     const scenarios::Scenario& s = loaded.scenario;
-    // What a run refuses, and the world as a run builds it: clutter, walls, bodies, the ray caster.
-    sim::check_event_log_size(s);
-    sim::check_particles(s, scenarios::particle_count(s));
-    const sim::SimWorld world(s);
-    const sim::Simulation simulation(world, s.seed);
+    sim::check_runnable(s);  // what a run refuses, this refuses
     std::cout << s.file << ": scenario '" << s.name << "' on " << s.environment << ", seed " << s.seed << ", " << s.duration_s << " s at "
               << s.steps_per_second << " steps/s, " << scenarios::particle_count(s) << " particles, " << s.robots.size()
               << (s.robots.size() == 1 ? " robot\n" : " robots\n");

@@ -179,9 +179,13 @@ std::vector<EvaluationResult> parse_results_csv(const std::string& text, const s
   return out;
 }
 
-void write_results_csv(std::vector<EvaluationResult> results, const std::string& dir) {
+void sort_results(std::vector<EvaluationResult>& results) {
   std::sort(results.begin(), results.end(),
             [](const auto& x, const auto& y) { return x.task.key() + x.summary.robot < y.task.key() + y.summary.robot; });
+}
+
+void write_results_csv(std::vector<EvaluationResult> results, const std::string& dir) {
+  sort_results(results);
   // One set of setting columns: the points of one evaluation share their keys.
   const std::vector<std::string> keys = results.empty() ? std::vector<std::string>{} : setting_keys(results.front().task.point);
   std::string csv = results_csv_header(keys) + "\n";

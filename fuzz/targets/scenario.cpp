@@ -13,10 +13,7 @@ bool scenario_input(Bytes bytes) {
   try {
     const scenarios::Scenario scenario = scenarios::load_scenario_string(text, "fuzz.yaml", CMCL_SOURCE_DIR "/tests/data/scenarios/valid");
     // Then built as a run builds it: what the reader lets through must not break the simulator.
-    sim::check_event_log_size(scenario);
-    sim::check_particles(scenario, scenarios::particle_count(scenario));
-    const sim::SimWorld world(scenario);
-    const sim::Simulation simulation(world, scenario.seed);
+    sim::check_runnable(scenario);
     return true;
   } catch (const InputError&) {
     return false;

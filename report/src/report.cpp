@@ -58,8 +58,7 @@ const Output kOutputs[] = {
 std::span<const Output> outputs() { return kOutputs; }
 
 std::vector<std::string> write_report(Results results, const std::string& dir) {
-  std::sort(results.begin(), results.end(),
-            [](const auto& x, const auto& y) { return x.task.key() + x.summary.robot < y.task.key() + y.summary.robot; });
+  eval::sort_results(results);
   std::vector<std::string> written;
   for (const Output& output : kOutputs) {
     if (!output.wanted(results)) continue;

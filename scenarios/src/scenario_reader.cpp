@@ -15,6 +15,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
@@ -413,11 +414,9 @@ LoadedScenario read_scenario(const YamlNode& root, const std::string& file, cons
     if (at) at->fail(problem);
     throw InputError(file, "steps_per_second", problem);
   }
-  if (const double all = static_cast<double>(particle_count(s)) * static_cast<double>(s.robots.size()); all > kMaxParticlesInAllFilters) {
+  if (const std::string problem = particles_problem(particle_count(s), s.robots.size()); !problem.empty()) {
     const auto particles = root.find("particles");
-    (particles ? *particles : root)
-        .fail(std::to_string(particle_count(s)) + " particles for each of " + std::to_string(s.robots.size()) + " robots need about " +
-              number_text(std::round(150.0 * all / 1e8) / 10) + " GB; at most 2e7 particles over all the filters of a run");
+    (particles ? *particles : root).fail(problem);
   }
   // Below 1 bit/s a message would stay on the link for longer than any run.
   if (const double b = s.channel.bandwidth_bps; b != 0.0 && b < 1.0) {
@@ -510,6 +509,15 @@ Scenario load_scenario(const std::string& path) { return load_scenario_and_map(p
 
 Scenario load_scenario_string(const std::string& text, const std::string& file, const std::string& base_dir) {
   return read_scenario(YamlNode::load_string(text, file), file, base_dir).scenario;
+}
+
+std::string particles_problem(int particles, std::size_t robots) {
+  const double all = static_cast<double>(particles) * static_cast<double>(robots);
+  if (all <= kMaxParticlesInAllFilters) return "";
+  char gigabytes[32];
+  std::snprintf(gigabytes, sizeof gigabytes, "%.1f", 150.0 * all / 1e9);
+  return std::to_string(particles) + " particles for each of " + std::to_string(robots) + " robots need about " + gigabytes +
+         " GB; at most 2e7 particles over all the filters of a run";
 }
 
 int particle_count(const Scenario& scenario) {

@@ -37,12 +37,16 @@ void check_event_log_size(const scenarios::Scenario& scenario) {
 }
 
 void check_particles(const scenarios::Scenario& scenario, int particles) {
-  if (const double all = static_cast<double>(particles) * static_cast<double>(scenario.robots.size());
-      all > scenarios::kMaxParticlesInAllFilters) {
-    throw InputError(scenario.file, "particles",
-                     std::to_string(particles) + " particles for each of " + std::to_string(scenario.robots.size()) +
-                         " robots need about " + gigabytes(150.0 * all) + " GB; at most 2e7 particles over all the filters of a run");
+  if (const std::string problem = scenarios::particles_problem(particles, scenario.robots.size()); !problem.empty()) {
+    throw InputError(scenario.file, "particles", problem);
   }
+}
+
+void check_runnable(const scenarios::Scenario& scenario) {
+  check_event_log_size(scenario);
+  check_particles(scenario, scenarios::particle_count(scenario));
+  const SimWorld world(scenario);
+  const Simulation simulation(world, scenario.seed);
 }
 
 SimWorld::SimWorld(scenarios::Scenario scenario)

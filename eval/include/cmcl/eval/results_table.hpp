@@ -48,6 +48,9 @@ std::vector<std::string> setting_keys(const SweepPoint& point);
 /// throws cmcl::InputError "file:line: column: problem" on a bad row.
 std::vector<EvaluationResult> parse_results_csv(const std::string& text, const std::string& file);
 
+/// Sorts results as results.csv holds them: by evaluation key, then robot.
+void sort_results(std::vector<EvaluationResult>& results);
+
 /// Writes `dir`/results.csv: the results sorted by evaluation and robot, with the settings'
 /// columns; throws cmcl::InputError when the results have different settings keys.
 void write_results_csv(std::vector<EvaluationResult> results, const std::string& dir);

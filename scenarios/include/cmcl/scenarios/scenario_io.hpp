@@ -66,6 +66,8 @@ int particle_count(const Scenario& scenario);
 /// their exchanges, so 3 GB (docs/reliability.md, "Limits"). The reader holds a scenario's own
 /// `particles` to it, a run any count it is given.
 inline constexpr double kMaxParticlesInAllFilters = 2e7;
+/// What is wrong with `particles` per filter on `robots` robots, or "" within the limit.
+std::string particles_problem(int particles, std::size_t robots);
 
 /// Degrees in a `_deg` key to the radians stored in the structs: deg * pi / 180 in double.
 double degrees_to_radians(double degrees);

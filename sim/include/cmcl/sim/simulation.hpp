@@ -68,6 +68,11 @@ class SimWorld {
 void check_event_log_size(const scenarios::Scenario& scenario);
 void check_particles(const scenarios::Scenario& scenario, int particles);
 
+/// Both checks at the scenario's own particle count, then its world and physics built as a run
+/// builds them (clutter, walls, bodies, ray caster): what `cmcl scenario check` and the scenario
+/// fuzz target ask of a scenario. Throws cmcl::InputError.
+void check_runnable(const scenarios::Scenario& scenario);
+
 /// One run's mutable state. Random streams: "<robot>/lidar", "<robot>/camera",
 /// "<robot>/odometry", derived from the scenario seed (or the override).
 class Simulation {
