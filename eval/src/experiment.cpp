@@ -73,7 +73,7 @@ std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, co
   // differ in the exchange only share it.
   struct Read {
     std::string name, environment;
-    std::uint64_t fingerprint = 0;
+    std::uint64_t fingerprint = 0, definition = 0;
   };
   std::map<std::pair<std::string, std::string>, Read> read;
   std::vector<EvaluationTask> shard;
@@ -91,7 +91,7 @@ std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, co
                                         : s.environment == "env1" || s.environment == "env2" || s.environment == "env3"
                                             ? s.environment
                                             : scenarios::to_name(fs::path(s.map_path).stem().string());
-        it->second = {s.name, environment, scenarios::scenario_fingerprint(s)};
+        it->second = {s.name, environment, scenarios::scenario_fingerprint(s), scenarios::definition_fingerprint(s)};
       }
       const Read& s = it->second;
       if (const auto [named, fresh_name] = file_named.try_emplace(s.name, file); !fresh_name) {
@@ -105,7 +105,7 @@ std::vector<EvaluationTask> make_tasks(const std::vector<std::string>& files, co
       for (const auto method : methods) {
         for (int r = 0; r < r_count; ++r) {
           if (static_cast<int>((unit + static_cast<std::size_t>(r)) % static_cast<std::size_t>(shard_count)) == shard_index) {
-            shard.push_back({file, s.name, s.environment, method, r, point, s.fingerprint});
+            shard.push_back({file, s.name, s.environment, method, r, point, s.fingerprint, s.definition});
           }
         }
       }

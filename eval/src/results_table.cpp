@@ -3,6 +3,7 @@
 #include "cmcl/core/csv.hpp"
 #include "cmcl/core/input_error.hpp"
 #include "cmcl/core/output_file.hpp"
+#include "cmcl/scenarios/scenario_io.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -17,6 +18,12 @@ namespace cmcl::eval {
 namespace {
 
 using Value = SummaryField::Value;
+
+std::uint64_t parse_fingerprint(const std::string& text) {
+  if (text.size() != 16 || text.find_first_not_of("0123456789abcdef") != std::string::npos)
+    throw std::invalid_argument("expected 16 lower-case hex digits");
+  return std::stoull(text, nullptr, 16);
+}
 
 // The evaluation's own columns: how to read each from a result and set it from CSV text.
 #define CMCL_TASK_COLUMN(name, expression, assignment, varies)                                                                          \
@@ -35,6 +42,8 @@ const ResultColumn kTaskColumns[] = {
           r.task.method = *method;
         },
         false),
+    CMCL_TASK_COLUMN("scenario_fingerprint", scenarios::fingerprint_text(r.task.definition), r.task.definition = parse_fingerprint(t),
+                     false),
     CMCL_TASK_COLUMN("repeat", std::to_string(r.task.repeat), r.task.repeat = std::stoi(t), false),
     CMCL_TASK_COLUMN("robot", r.summary.robot, r.summary.robot = t, false),
     CMCL_TASK_COLUMN("seed", std::to_string(r.seed), r.seed = std::stoull(t), false),
@@ -63,7 +72,8 @@ constexpr std::string_view kFirstColumns[] = {"scenario",
                                               "bytes_total",
                                               "wall_s",
                                               "revision",
-                                              "within_per_second"};
+                                              "within_per_second",
+                                              "scenario_fingerprint"};
 
 std::vector<ResultColumn> make_columns() {
   std::vector<ResultColumn> columns;
@@ -200,7 +210,8 @@ void write_results_csv(std::vector<EvaluationResult> results, const std::string&
   write_file(std::filesystem::path(dir) / "results.csv", csv);
 }
 
-std::vector<EvaluationResult> read_evaluation_file(const std::string& path, const std::string& key) {
+std::vector<EvaluationResult> read_evaluation_file(const std::string& path, const std::string& key,
+                                                   std::optional<std::uint64_t> definition) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw cmcl::InputError(path, "", "cannot read the evaluation file");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -216,6 +227,11 @@ std::vector<EvaluationResult> read_evaluation_file(const std::string& path, cons
     const int line = static_cast<int>(i) + 2;
     if (!key.empty() && rows[i].task.key() != key) {
       throw cmcl::InputError(path, line, "", "a row of evaluation " + rows[i].task.key() + ", expected " + key);
+    }
+    if (definition && rows[i].task.definition != *definition) {
+      throw cmcl::InputError(path, line, "scenario_fingerprint",
+                             "a row of scenario " + scenarios::fingerprint_text(rows[i].task.definition) + ", expected " +
+                                 scenarios::fingerprint_text(*definition) + ": the scenario has changed since");
     }
     if (!robots.insert(rows[i].summary.robot).second)
       throw cmcl::InputError(path, line, "robot", "robot " + rows[i].summary.robot + " twice");

@@ -4,6 +4,7 @@
 #include "cmcl/eval/run_files.hpp"
 #include "cmcl/core/input_error.hpp"
 #include "cmcl/core/output_file.hpp"
+#include "cmcl/scenarios/scenario_io.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -50,6 +51,26 @@ void make_real_folder(const fs::path& dir) {
   fs::create_directories(dir);
   if (!fs::is_directory(fs::symlink_status(dir))) throw cmcl::InputError(dir.string(), "-o", "is not a folder");
 }
+
+/// Results of one scenario at one point must come from one definition of it: the scenario of each
+/// (point, name) seen, with where its results were read.
+class OneDefinition {
+ public:
+  /// Throws cmcl::InputError when `r` was evaluated on another scenario of its name than a result seen before.
+  void check(const EvaluationResult& r, const std::string& where) {
+    const std::string label = point_label(r.task.point);
+    const std::string scenario = r.task.scenario + (label.empty() ? "" : " at " + label);
+    const auto [it, fresh] = seen_.try_emplace(scenario, r.task.definition, where);
+    if (fresh || it->second.first == r.task.definition) return;
+    throw cmcl::InputError(where, "scenario_fingerprint",
+                           "evaluation " + r.task.key() + " is of scenario " + scenarios::fingerprint_text(r.task.definition) + ", but " +
+                               it->second.second + " holds results of another scenario named " + scenario + " (" +
+                               scenarios::fingerprint_text(it->second.first) + "): results of different scenarios are not merged");
+  }
+
+ private:
+  std::map<std::string, std::pair<std::uint64_t, std::string>> seen_;
+};
 
 }  // namespace
 
@@ -132,7 +153,7 @@ std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::functi
       continue;
     }
     try {
-      read_evaluation_file(result_file(t).string(), t.key());
+      read_evaluation_file(result_file(t).string(), t.key(), t.definition);
     } catch (const cmcl::InputError& e) {
       redone.push_back(e.what());
       todo.push_back(t);
@@ -143,9 +164,8 @@ std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::functi
 
   // The sensor data of each scenario as simulated, recorded once.
   const auto log_of = [&](const EvaluationTask& t) {
-    char fingerprint[17];
-    std::snprintf(fingerprint, sizeof fingerprint, "%016llx", static_cast<unsigned long long>(t.fingerprint));
-    return (dir / "logs" / (fs::path(t.scenario_file).stem().string() + "-" + fingerprint + ".log")).string();
+    return (dir / "logs" / (fs::path(t.scenario_file).stem().string() + "-" + scenarios::fingerprint_text(t.fingerprint) + ".log"))
+        .string();
   };
   std::vector<EvaluationTask> needed;
   std::set<std::string> logs;
@@ -174,7 +194,7 @@ std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::functi
   // results.csv covers the tasks of this run (a shard covers its part only).
   std::vector<EvaluationResult> results;
   for (const auto& t : tasks) {
-    auto rows = read_evaluation_file(result_file(t).string(), t.key());
+    auto rows = read_evaluation_file(result_file(t).string(), t.key(), t.definition);
     results.insert(results.end(), rows.begin(), rows.end());
   }
   write_results_csv(results, dir.string());
@@ -190,8 +210,10 @@ std::vector<EvaluationResult> stored_results(const std::string& dir) {
   }
   std::sort(files.begin(), files.end());
   std::vector<EvaluationResult> all;
+  OneDefinition definitions;
   for (const auto& f : files) {
     auto rows = read_evaluation_file(f.string(), f.stem().string());
+    for (const auto& r : rows) definitions.check(r, f.string());
     all.insert(all.end(), rows.begin(), rows.end());
   }
   return all;
@@ -206,10 +228,12 @@ std::vector<EvaluationResult> merge_suites(const std::vector<std::string>& input
   std::map<std::string, std::string> source_of;
   std::map<std::string, std::string> by_task;
   std::set<fs::path> seen;
+  OneDefinition definitions;
   for (const auto& in : inputs) {
     std::error_code ignored;
     if (!seen.insert(fs::weakly_canonical(in, ignored)).second) throw cmcl::InputError(in, "", "given twice");
     for (auto& r : stored_results(in)) {
+      definitions.check(r, in);
       const std::string key = r.task.key();
       const auto [it, fresh] = source_of.try_emplace(key, in);
       if (!fresh && it->second != in) {

@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -157,6 +158,16 @@ std::string write_scenario(const Scenario& s) {
 
 void save_scenario(const Scenario& scenario, const std::string& path) { write_file(path, write_scenario(scenario)); }
 
+namespace {
+
+std::uint64_t fnv1a(const std::string& text) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (const char c : text) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  return hash;
+}
+
+}  // namespace
+
 std::uint64_t scenario_fingerprint(const Scenario& scenario) {
   Scenario simulated = scenario;
   simulated.name.clear();
@@ -165,9 +176,15 @@ std::uint64_t scenario_fingerprint(const Scenario& scenario) {
   simulated.channel = {};
   simulated.observation = {};
   simulated.exchange = {};
-  std::uint64_t hash = 14695981039346656037ull;
-  for (const char c : write_scenario(simulated)) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-  return hash;
+  return fnv1a(write_scenario(simulated));
+}
+
+std::uint64_t definition_fingerprint(const Scenario& scenario) { return fnv1a(write_scenario(scenario)); }
+
+std::string fingerprint_text(std::uint64_t fingerprint) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(fingerprint));
+  return text;
 }
 
 }  // namespace cmcl::scenarios

@@ -122,6 +122,29 @@ TEST(EvalCommand, BrokenFilesAreRedoneOrRefusedAndNothingIsDoubled) {
   EXPECT_FALSE(std::filesystem::exists(mcl));
 }
 
+TEST(EvalCommand, ResultsOfTwoScenariosOfOneNameNeverMix) {
+  testing::TempDir suite, edited, first, second, scratch;
+  const std::string source = std::string(CMCL_SOURCE_DIR) + "/scenarios/suites/paper/env3/env3_01.yaml";
+  std::filesystem::copy_file(source, suite.path() / "env3_01.yaml");
+  std::filesystem::copy_file(source, edited.path() / "env3_01.yaml");
+  std::ofstream(edited.path() / "env3_01.yaml", std::ios::app) << "particles: 700\n";  // another scenario of the same name
+  const std::string common = " --repeats 1 --jobs 1 -o ";
+  ASSERT_EQ(run_cmcl("eval --suite " + suite.path().string() + " --methods mcl" + common + first.path().string()).exit_code, 0);
+  ASSERT_EQ(run_cmcl("eval --suite " + edited.path().string() + " --methods thinning" + common + second.path().string()).exit_code, 0);
+
+  // Disjoint keys, different scenarios: refused, and nothing written.
+  const auto merged = run_cmcl("eval merge " + first.path().string() + " " + second.path().string() + " -o " + scratch.path().string());
+  EXPECT_EQ(merged.exit_code, 2);
+  EXPECT_NE(merged.err.find("results of another scenario named env3_01"), std::string::npos) << merged.err;
+  EXPECT_FALSE(std::filesystem::exists(scratch.path() / "results.csv"));
+
+  // The scenario edited after its evaluation: its result is done again, not kept.
+  const auto resumed = run_cmcl("eval --suite " + edited.path().string() + " --methods mcl" + common + first.path().string());
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("the scenario has changed since"), std::string::npos) << resumed.err;
+  EXPECT_NE(resumed.err.find("0 already done"), std::string::npos) << resumed.err;
+}
+
 TEST(EvalCommand, KilledThenResumedGivesTheSameResults) {
   testing::TempDir suite, whole, killed;
   std::filesystem::copy_file(std::string(CMCL_SOURCE_DIR) + "/scenarios/suites/paper/env3/env3_01.yaml", suite.path() / "env3_01.yaml");

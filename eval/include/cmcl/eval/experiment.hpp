@@ -23,6 +23,9 @@ struct EvaluationTask {
   int repeat = 0;
   SweepPoint point;               ///< its --set and --sweep settings
   std::uint64_t fingerprint = 0;  ///< of its scenario at the point: the event log it replays
+  /// Of the whole scenario at the point (scenarios::definition_fingerprint): results carry it, so
+  /// that results of two scenarios of one name never mix.
+  std::uint64_t definition = 0;
   /// Unique name, also the file name of its result: scenario__method__rK, after the point's
   /// label and "__" when it has one.
   std::string key() const;

@@ -5,6 +5,8 @@
 
 #include "cmcl/eval/experiment.hpp"
 
+#include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -56,7 +58,9 @@ void sort_results(std::vector<EvaluationResult>& results);
 void write_results_csv(std::vector<EvaluationResult> results, const std::string& dir);
 
 /// The rows of one evaluation file, checked: this version's header (and setting columns), at least one row, every row
-/// of the task `key` (when given), no robot twice. Throws cmcl::InputError naming the file.
-std::vector<EvaluationResult> read_evaluation_file(const std::string& path, const std::string& key = "");
+/// of the task `key` and of the scenario `definition` (EvaluationTask::definition; each when given), no robot
+/// twice. Throws cmcl::InputError naming the file.
+std::vector<EvaluationResult> read_evaluation_file(const std::string& path, const std::string& key = "",
+                                                   std::optional<std::uint64_t> definition = std::nullopt);
 
 }  // namespace cmcl::eval

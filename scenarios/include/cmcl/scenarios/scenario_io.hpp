@@ -58,6 +58,14 @@ void save_scenario(const Scenario& scenario, const std::string& path);
 /// (docs/event-log.md), so a log is never replayed against another scenario.
 std::uint64_t scenario_fingerprint(const Scenario& scenario);
 
+/// A 64-bit FNV-1a hash of the whole scenario, `write_scenario` of it: results are keyed by it
+/// beside the scenario's name (docs/metrics.md, "Results"), so results of two different scenarios
+/// of one name, or of a scenario edited since, never mix. The map file's content is not in it.
+std::uint64_t definition_fingerprint(const Scenario& scenario);
+
+/// A fingerprint as results and file names write it: 16 lower-case hex digits.
+std::string fingerprint_text(std::uint64_t fingerprint);
+
 /// Particles per filter: `particles`, or when it is 0 the paper's count for the environment,
 /// 2000 on env3 and 10000 on every other map.
 int particle_count(const Scenario& scenario);
