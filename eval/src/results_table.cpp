@@ -239,4 +239,15 @@ std::vector<EvaluationResult> read_evaluation_file(const std::string& path, cons
   return rows;
 }
 
+void ScenarioDefinitions::check(const EvaluationResult& r, const std::string& where) {
+  const std::string label = point_label(r.task.point);
+  const std::string scenario = r.task.scenario + (label.empty() ? "" : " at " + label);
+  const auto [it, fresh] = seen_.try_emplace(scenario, r.task.definition, where);
+  if (fresh || it->second.first == r.task.definition) return;
+  throw cmcl::InputError(where, "scenario_fingerprint",
+                         "evaluation " + r.task.key() + " is of scenario " + scenarios::fingerprint_text(r.task.definition) + ", but " +
+                             it->second.second + " holds results of another scenario named " + scenario + " (" +
+                             scenarios::fingerprint_text(it->second.first) + "): results of different scenarios are not merged");
+}
+
 }  // namespace cmcl::eval

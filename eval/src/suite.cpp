@@ -52,26 +52,6 @@ void make_real_folder(const fs::path& dir) {
   if (!fs::is_directory(fs::symlink_status(dir))) throw cmcl::InputError(dir.string(), "-o", "is not a folder");
 }
 
-/// Results of one scenario at one point must come from one definition of it: the scenario of each
-/// (point, name) seen, with where its results were read.
-class OneDefinition {
- public:
-  /// Throws cmcl::InputError when `r` was evaluated on another scenario of its name than a result seen before.
-  void check(const EvaluationResult& r, const std::string& where) {
-    const std::string label = point_label(r.task.point);
-    const std::string scenario = r.task.scenario + (label.empty() ? "" : " at " + label);
-    const auto [it, fresh] = seen_.try_emplace(scenario, r.task.definition, where);
-    if (fresh || it->second.first == r.task.definition) return;
-    throw cmcl::InputError(where, "scenario_fingerprint",
-                           "evaluation " + r.task.key() + " is of scenario " + scenarios::fingerprint_text(r.task.definition) + ", but " +
-                               it->second.second + " holds results of another scenario named " + scenario + " (" +
-                               scenarios::fingerprint_text(it->second.first) + "): results of different scenarios are not merged");
-  }
-
- private:
-  std::map<std::string, std::pair<std::uint64_t, std::string>> seen_;
-};
-
 }  // namespace
 
 SuiteLock::SuiteLock(const std::filesystem::path& dir) : path_(dir / ".lock") {
@@ -210,7 +190,7 @@ std::vector<EvaluationResult> stored_results(const std::string& dir) {
   }
   std::sort(files.begin(), files.end());
   std::vector<EvaluationResult> all;
-  OneDefinition definitions;
+  ScenarioDefinitions definitions;
   for (const auto& f : files) {
     auto rows = read_evaluation_file(f.string(), f.stem().string());
     for (const auto& r : rows) definitions.check(r, f.string());
@@ -228,7 +208,7 @@ std::vector<EvaluationResult> merge_suites(const std::vector<std::string>& input
   std::map<std::string, std::string> source_of;
   std::map<std::string, std::string> by_task;
   std::set<fs::path> seen;
-  OneDefinition definitions;
+  ScenarioDefinitions definitions;
   for (const auto& in : inputs) {
     std::error_code ignored;
     if (!seen.insert(fs::weakly_canonical(in, ignored)).second) throw cmcl::InputError(in, "", "given twice");

@@ -92,6 +92,8 @@ Results read_results(const std::string& dir) {
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   Results results = eval::parse_results_csv(text, path);
   if (results.empty()) throw InputError(path, "", "no results rows");
+  eval::ScenarioDefinitions definitions;
+  for (const auto& r : results) definitions.check(r, path);
   return results;
 }
 

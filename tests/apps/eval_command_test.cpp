@@ -137,6 +137,12 @@ TEST(EvalCommand, ResultsOfTwoScenariosOfOneNameNeverMix) {
   EXPECT_EQ(merged.exit_code, 2);
   EXPECT_NE(merged.err.find("results of another scenario named env3_01"), std::string::npos) << merged.err;
   EXPECT_FALSE(std::filesystem::exists(scratch.path() / "results.csv"));
+  // Nor are the two tables pasted into one drawn as one report.
+  const std::string other = testing::file_bytes(second.path() / "results.csv");
+  std::ofstream(scratch.path() / "results.csv") << testing::file_bytes(first.path() / "results.csv") << other.substr(other.find('\n') + 1);
+  const auto report = run_cmcl("report " + scratch.path().string());
+  EXPECT_EQ(report.exit_code, 2);
+  EXPECT_NE(report.err.find("results of another scenario named env3_01"), std::string::npos) << report.err;
 
   // The scenario edited after its evaluation: its result is done again, not kept.
   const auto resumed = run_cmcl("eval --suite " + edited.path().string() + " --methods mcl" + common + first.path().string());

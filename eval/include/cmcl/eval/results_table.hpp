@@ -6,6 +6,7 @@
 #include "cmcl/eval/experiment.hpp"
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -62,5 +63,17 @@ void write_results_csv(std::vector<EvaluationResult> results, const std::string&
 /// twice. Throws cmcl::InputError naming the file.
 std::vector<EvaluationResult> read_evaluation_file(const std::string& path, const std::string& key = "",
                                                    std::optional<std::uint64_t> definition = std::nullopt);
+
+/// Results of one scenario at one point come from one definition of it (EvaluationTask::definition):
+/// remembers the scenario of each (point, name) seen, and where its results were read.
+class ScenarioDefinitions {
+ public:
+  /// Throws cmcl::InputError naming `where` when `r` was evaluated on another scenario of its name
+  /// than a result seen before.
+  void check(const EvaluationResult& r, const std::string& where);
+
+ private:
+  std::map<std::string, std::pair<std::uint64_t, std::string>> seen_;
+};
 
 }  // namespace cmcl::eval
