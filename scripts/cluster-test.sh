@@ -37,14 +37,14 @@ started=$SECONDS
 
 # --- packages ---------------------------------------------------------------------------------
 missing=0
-for c in slurmctld slurmd munged sbatch; do
+for c in slurmctld slurmd munged sbatch ss; do
   command -v "$c" >/dev/null || missing=1
 done
 if ((missing)); then
   say "installing slurm-wlm and munge"
   timeout 300 apt-get update -qq
   DEBIAN_FRONTEND=noninteractive timeout 600 apt-get install -y -qq --no-install-recommends \
-    slurm-wlm munge >/dev/null
+    slurm-wlm munge iproute2 >/dev/null
 fi
 
 # --- temporary cluster ------------------------------------------------------------------------
@@ -189,6 +189,8 @@ ClusterName=cmcltest
 SlurmctldHost=$host(127.0.0.1)
 SlurmctldPort=$SLURMCTLD_PORT
 SlurmdPort=$SLURMD_PORT
+# Both daemons bind to their own address, 127.0.0.1, not to every interface.
+CommunicationParameters=NoCtldInAddrAny,NoInAddrAny
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
@@ -228,6 +230,14 @@ slurmd_pid=$!
 node_idle() { [[ $(timeout 10 sinfo -h -n "$host" -o %t) == idle ]]; }
 wait_for "slurmd (node $host idle in sinfo)" "$slurmd_pid" node_idle
 say "cluster up in $((SECONDS - cluster_started)) s: node $host, $cpus CPUs, $mem MB"
+step="checking the daemons listen on loopback only"
+for port in "$SLURMCTLD_PORT" "$SLURMD_PORT"; do
+  listening=$(ss -Hltn "sport = :$port" | awk '{ print $4 }')
+  [[ -n $listening ]] || die "nothing listens on port $port"
+  if grep -v -E '^127\.0\.0\.1:' <<<"$listening" | grep -q .; then
+    die "port $port is open beyond loopback: $(paste -sd' ' <<<"$listening")"
+  fi
+done
 
 # --- the job array ----------------------------------------------------------------------------
 step="running the job array"
