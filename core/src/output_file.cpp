@@ -42,21 +42,6 @@ void install_cleanup_handler() {
   (void)installed;
 }
 
-/// The slot now holding `name`, or kSlots when every slot is taken (the file is then only
-/// removed by its owner, or by the next cmcl eval in its folder).
-std::size_t hold(const char* name) {
-  install_cleanup_handler();
-  for (std::size_t i = 0; i < kSlots; ++i) {
-    const char* empty = nullptr;
-    if (g_temporaries[i].compare_exchange_strong(empty, name)) return i;
-  }
-  return kSlots;
-}
-
-void release(std::size_t slot) {
-  if (slot < kSlots) g_temporaries[slot].store(nullptr);
-}
-
 std::string os_reason(int error) { return std::strerror(error); }
 
 /// A hidden name beside `path`, unique to this process and file object.
@@ -66,6 +51,21 @@ std::filesystem::path temporary_beside(const std::filesystem::path& path, const 
 }
 
 }  // namespace
+
+RemovedOnSignal::RemovedOnSignal(std::filesystem::path path) : name_(path.string()), slot_(kSlots) {
+  install_cleanup_handler();
+  for (std::size_t i = 0; i < kSlots; ++i) {
+    const char* empty = nullptr;
+    if (g_temporaries[i].compare_exchange_strong(empty, name_.c_str())) {
+      slot_ = i;
+      return;
+    }
+  }
+}
+
+RemovedOnSignal::~RemovedOnSignal() {
+  if (slot_ < kSlots) g_temporaries[slot_].store(nullptr);
+}
 
 OutputFile::OutputFile(std::filesystem::path path, Durability durability) : path_(std::move(path)), durability_(durability) {
   if (path_.filename().empty()) throw WriteError(path_, "not a file name");
@@ -78,12 +78,9 @@ OutputFile::OutputFile(std::filesystem::path path, Durability durability) : path
     return;
   }
   temporary_ = temporary_beside(path_, this);
-  slot_ = hold(temporary_.c_str());
+  guard_ = std::make_unique<RemovedOnSignal>(temporary_);
   fd_ = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd_ < 0) {
-    release(slot_);
-    throw WriteError(path_, os_reason(errno));
-  }
+  if (fd_ < 0) throw WriteError(path_, os_reason(errno));
   buffer_.reserve(kBufferBytes);
 }
 
@@ -92,7 +89,6 @@ OutputFile::~OutputFile() {
     ::close(fd_);
     if (!temporary_.empty()) ::unlink(temporary_.c_str());
   }
-  release(slot_);
 }
 
 void OutputFile::write(std::string_view bytes) {
@@ -135,8 +131,7 @@ void OutputFile::commit() {
     ::unlink(temporary_.c_str());
     throw WriteError(path_, os_reason(error));
   }
-  release(slot_);
-  slot_ = kSlots;
+  guard_.reset();
 }
 
 void write_file(const std::filesystem::path& path, std::string_view bytes, Durability durability) {

@@ -65,6 +65,7 @@ std::string VideoWriter::open(const std::string& path, double fps, cv::Size fram
   // MPEG-4 part 2 in an MP4 container first, Motion-JPEG in AVI (OpenCV's own encoder) second.
   // Both are written under a hidden name and renamed into place by close().
   const std::string mp4 = with_extension(path, ".mp4");
+  partial_guard_ = std::make_unique<RemovedOnSignal>(partial_name(mp4));
   if (encoder_->open(partial_name(mp4), media::Codec::kMp4v, fps, encoded_size_)) {
     path_ = mp4;
     return path_;
@@ -72,10 +73,12 @@ std::string VideoWriter::open(const std::string& path, double fps, cv::Size fram
   const std::string avi = with_extension(path, ".avi");
   std::cerr << "VideoWriter: cannot encode MP4 ('mp4v') to " << mp4 << ", the codec is probably missing; writing Motion-JPEG to " << avi
             << " instead\n";
+  partial_guard_ = std::make_unique<RemovedOnSignal>(partial_name(avi));
   if (encoder_->open(partial_name(avi), media::Codec::kMotionJpeg, fps, encoded_size_)) {
     path_ = avi;
     return path_;
   }
+  partial_guard_.reset();
   throw std::runtime_error("VideoWriter: cannot open " + mp4 + " (mp4v) nor " + avi + " (MJPG) for writing");
 }
 
@@ -109,9 +112,11 @@ void VideoWriter::close() {
   const auto bytes = std::filesystem::file_size(partial, error);
   if (error || bytes == 0) {
     std::filesystem::remove(partial, error);
+    partial_guard_.reset();
     throw WriteError(path_, error ? error.message() : "the encoder wrote nothing (is the disk full?)");
   }
   std::filesystem::rename(partial, path_, error);
+  partial_guard_.reset();
   if (error) throw WriteError(path_, error.message());
 }
 
@@ -121,6 +126,7 @@ VideoWriter::~VideoWriter() {
   encoder_->release();
   std::error_code ignored;
   std::filesystem::remove(partial_name(path_), ignored);
+  partial_guard_.reset();
 }
 
 }  // namespace cmcl::render

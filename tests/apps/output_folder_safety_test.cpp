@@ -98,19 +98,26 @@ TEST(OutputFolderSafety, LinksInTheOutputFolderAreNeverWrittenThrough) {
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(elsewhere), std::filesystem::directory_iterator{}), 1);
 }
 
-// A run ended by SIGTERM while it writes its event log leaves no hidden temporary behind.
-TEST(OutputFolderSafety, ASignalLeavesNoTemporaries) {
+/// Runs `cmcl ARGS -o DIR`, ends it by SIGTERM once a hidden file whose name holds `marker` appears
+/// in DIR, and expects it to die of the signal without leaving a hidden temporary behind.
+void expect_no_temporaries_after_sigterm(const std::string& args, const std::string& marker) {
   testing::TempDir out;
   const std::string dir = out.file("run");
-  const std::string script = std::string(CMCL_BINARY) + " run " + CMCL_SOURCE_DIR + "/scenarios/demo.yaml --method naive -o " + dir +
-                             " >/dev/null 2>&1 & p=$!; for i in $(seq 100); do ls -a " + dir +
-                             " 2>/dev/null | grep -q partial && break; sleep 0.05; done; kill -TERM $p; wait $p; echo $? > " +
-                             out.file("status");
+  const std::string script = std::string(CMCL_BINARY) + " " + args + " -o " + dir +
+                             " >/dev/null 2>&1 & p=$!; for i in $(seq 400); do ls -a " + dir + " 2>/dev/null | grep -q " + marker +
+                             " && break; sleep 0.05; done; kill -TERM $p; wait $p; echo $? > " + out.file("status");
   ASSERT_EQ(std::system(("sh -c '" + script + "'").c_str()), 0);
   EXPECT_EQ(testing::file_bytes(out.file("status")), "143\n");  // ended by the signal, as before
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
-    EXPECT_EQ(entry.path().filename().string().find(".partial-"), std::string::npos) << entry.path();
+    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
   }
+}
+
+// A run ended by SIGTERM while it writes its event log, or its video, leaves no hidden temporary behind.
+TEST(OutputFolderSafety, ASignalLeavesNoTemporaries) {
+  const std::string demo = std::string(CMCL_SOURCE_DIR) + "/scenarios/demo.yaml";
+  expect_no_temporaries_after_sigterm("run " + demo + " --method naive", "partial-");
+  expect_no_temporaries_after_sigterm("run " + demo + " --method mcl --video", "partial.mp4");
 }
 
 }  // namespace

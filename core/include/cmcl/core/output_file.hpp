@@ -5,7 +5,9 @@
 /// never a part; a failed write leaves nothing under the final name. A path that exists and is
 /// not a regular file (a device such as /dev/stdout, a pipe) is written in place.
 
+#include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -24,6 +26,22 @@ class WriteError : public std::runtime_error {
 enum class Durability {
   kSynced,  ///< fsync before the rename: results, logs, anything a resume trusts
   kAtomic,  ///< rename only: pictures and other outputs that are cheap to redo
+};
+
+/// While it lives, `path` is removed when the process is ended by SIGTERM, SIGINT or SIGHUP (a
+/// handler installed at the first use, for signals whose action is still the default): the guard
+/// of a temporary that must not outlive its writer (docs/reliability.md). Up to 512 at once; more
+/// are left for their owner, or the next cmcl eval in their folder, to remove.
+class RemovedOnSignal {
+ public:
+  explicit RemovedOnSignal(std::filesystem::path path);
+  ~RemovedOnSignal();
+  RemovedOnSignal(const RemovedOnSignal&) = delete;
+  RemovedOnSignal& operator=(const RemovedOnSignal&) = delete;
+
+ private:
+  std::string name_;  ///< its bytes are what the handler reads
+  std::size_t slot_;
 };
 
 /// A file written in pieces that appears under `path` only at commit(); destroyed without a
@@ -48,7 +66,7 @@ class OutputFile {
   std::filesystem::path temporary_;
   Durability durability_;
   int fd_ = -1;
-  std::size_t slot_ = static_cast<std::size_t>(-1);  ///< where the temporary's name is held for a signal's cleanup
+  std::unique_ptr<RemovedOnSignal> guard_;  ///< of the temporary, until it is renamed or removed
   std::string buffer_;
 };
 

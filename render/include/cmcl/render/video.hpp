@@ -2,6 +2,8 @@
 /// PNG frames and video files through OpenCV (imgcodecs, videoio) in the media plugin
 /// (cmcl/render/media.hpp).
 
+#include "cmcl/core/output_file.hpp"
+
 #include <opencv2/core.hpp>
 
 #include <memory>
@@ -55,6 +57,7 @@ class VideoWriter {
  private:
   std::unique_ptr<media::VideoEncoder> encoder_;  ///< made at the first open
   std::string path_;
+  std::unique_ptr<RemovedOnSignal> partial_guard_;  ///< of the hidden file being encoded
   cv::Size frame_size_;
   cv::Size encoded_size_;
   int frames_ = 0;
