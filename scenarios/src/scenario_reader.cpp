@@ -515,9 +515,9 @@ std::string particles_problem(int particles, std::size_t robots) {
   const double all = static_cast<double>(particles) * static_cast<double>(robots);
   if (all <= kMaxParticlesInAllFilters) return "";
   char gigabytes[32];
-  std::snprintf(gigabytes, sizeof gigabytes, "%.1f", 150.0 * all / 1e9);
+  std::snprintf(gigabytes, sizeof gigabytes, "%.1f", kBytesPerParticle * all / 1e9);
   return std::to_string(particles) + " particles for each of " + std::to_string(robots) + " robots need about " + gigabytes +
-         " GB; at most 2e7 particles over all the filters of a run";
+         " GB; at most 1.5e7 particles over all the filters of a run";
 }
 
 int particle_count(const Scenario& scenario) {

@@ -70,10 +70,11 @@ std::string fingerprint_text(std::uint64_t fingerprint);
 /// 2000 on env3 and 10000 on every other map.
 int particle_count(const Scenario& scenario);
 
-/// Particles over all the filters of one run at most: about 150 bytes each in the filters and
-/// their exchanges, so 3 GB (docs/reliability.md, "Limits"). The reader holds a scenario's own
-/// `particles` to it, a run any count it is given.
-inline constexpr double kMaxParticlesInAllFilters = 2e7;
+/// Particles over all the filters of one run at most: about 230 bytes each in the filters and
+/// their exchanges (measured, docs/reliability.md, "Limits"), so 3.5 GB. The reader holds a
+/// scenario's own `particles` to it, a run any count it is given.
+inline constexpr double kBytesPerParticle = 230;
+inline constexpr double kMaxParticlesInAllFilters = 1.5e7;
 /// What is wrong with `particles` per filter on `robots` robots, or "" within the limit.
 std::string particles_problem(int particles, std::size_t robots);
 

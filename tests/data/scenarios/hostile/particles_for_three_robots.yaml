@@ -1,4 +1,4 @@
-# expect: particles: 10000000 particles for each of 3 robots need about 4.5 GB
+# expect: particles: 10000000 particles for each of 3 robots need about 6.9 GB
 format: cmcl-scenario
 version: 1
 environment: env3
