@@ -8,18 +8,10 @@
 #include <stdexcept>
 
 namespace cmcl::localization {
-namespace {
-
-std::uint32_t quantize_squared(double d_m) {
-  return static_cast<std::uint32_t>(std::lround(d_m * d_m / BeamEndModel::kSquaredDistanceUnit_m2));
-}
-
-}  // namespace
-
 BeamEndModel::BeamEndModel(const LocalizationMap& map, const BeamEndModelConfig& config)
-    : map_(&map), config_(config), sum_(fastest_beam_sum_kernel()) {
+    : map_(&map), config_(config), unit_m2_(squared_distance_unit_m2(config.max_distance_m)), sum_(fastest_beam_sum_kernel()) {
   if (!(config.max_distance_m > 0.0 && config.max_distance_m <= kMaxDistance_m)) {
-    throw std::invalid_argument("BeamEndModel: max_distance_m must be in (0, 2.5] m");
+    throw std::invalid_argument("BeamEndModel: max_distance_m must be in (0, 25] m");
   }
   if (!(config.z_rand == 0.0 || (config.z_rand >= kMinOutlierWeight && config.z_rand < 1.0))) {
     throw std::invalid_argument("BeamEndModel: z_rand must be 0 or in [0.002, 1)");
@@ -29,7 +21,7 @@ BeamEndModel::BeamEndModel(const LocalizationMap& map, const BeamEndModelConfig&
   const double two_sigma2 = 2.0 * config.sigma_m * config.sigma_m;
   const auto cell_value = [&](double d) -> std::uint32_t {
     d = std::min(d, config.max_distance_m);
-    if (config.z_rand == 0.0) return quantize_squared(d);
+    if (config.z_rand == 0.0) return static_cast<std::uint32_t>(std::lround(d * d / unit_m2_));
     const double likelihood = (1.0 - config.z_rand) * std::exp(-d * d / two_sigma2) + config.z_rand;
     return static_cast<std::uint32_t>(std::lround(-std::log(likelihood) / kLogUnit));
   };
@@ -62,8 +54,7 @@ void BeamEndModel::weigh(ParticleSet& particles, const Endpoints& endpoints, std
   const BeamSumInput in{endpoints.x.data(), endpoints.y.data(), endpoints.size(), cell_values_.data(), g.width, g.height, off_map_value_};
   const float inv_res = static_cast<float>(1.0 / g.resolution_m);
   const auto beams = static_cast<double>(endpoints.size());
-  const double scale =
-      config_.z_rand == 0.0 ? -kSquaredDistanceUnit_m2 / (2.0 * config_.sigma_m * config_.sigma_m * beams) : -kLogUnit / beams;
+  const double scale = config_.z_rand == 0.0 ? -unit_m2_ / (2.0 * config_.sigma_m * config_.sigma_m * beams) : -kLogUnit / beams;
   constexpr std::size_t kBlock = 256;
   std::array<float, kBlock> cos_theta, sin_theta;
   for (std::size_t block = begin; block < end; block += kBlock) {

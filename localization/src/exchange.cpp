@@ -1,7 +1,11 @@
 #include "cmcl/localization/exchange.hpp"
 #include "cmcl/core/pose.hpp"
+#include "cmcl/localization/kernel_thinning.hpp"
 
+#include <limits>
 #include <stdexcept>
+#include <string>
+#include <type_traits>
 
 #include <cmath>
 #include <numbers>
@@ -20,6 +24,12 @@ void ExchangeConfig::set_size(int k) {
   Methods::for_each([&]<class M>(std::type_identity<M>) {
     if constexpr (requires(typename M::Config & c) { M::set_size(c, k); }) M::set_size(of<M>(), k);
   });
+}
+
+void ExchangeConfig::set_original(const OriginalBehaviours& b) {
+  original = b;
+  of<KMeans>().original = b.kmeans_clustering;
+  of<Prorok>().original = b.prorok;
 }
 
 void detection_hypotheses(const ParticleSet& observer, double range_m, double bearing_rad, std::vector<Eigen::Vector2d>& out) {
@@ -82,16 +92,90 @@ ExchangeMessage compress_reply(MethodId method, const ParticleSet& own, double r
   return msg;
 }
 
+bool is_point_method(MethodId method) {
+  return !method.is_mcl() && method.visit([]<class M>(std::type_identity<M>) { return std::is_base_of_v<PointSampleMethod, M>; });
+}
+
+double assumed_variance_m2(const ExchangeMessage& message, const ExchangeConfig& config) {
+  if (config.original.detections && is_point_method(message.method())) return original_assumed_variance_m2(message.range_m);
+  return config.noise.isotropic_variance_m2(message.range_m);
+}
+
+namespace {
+
+/// The points of a point method's payload.
+const PointPayload& points_of(const ExchangeMessage& message) {
+  return std::visit(
+      []<class M>(const MethodPayload<M>& p) -> const PointPayload& {
+        if constexpr (std::is_base_of_v<PointSampleMethod, M>) {
+          return p.value;
+        } else {
+          throw std::invalid_argument("a stale variance on a message of " + std::string(M::kInfo.name) + ", not a point method");
+        }
+      },
+      message.payload);
+}
+
+/// The original's point fusion with the stale variance v_x as the kernel's (docs/original.md, B1).
+std::vector<double> stale_variance_likelihood(const ExchangeMessage& message, const ParticleSet& receiver) {
+  const PointPayload& payload = points_of(message);
+  const double vx = (*message.stale_variance_m2)[0];
+  if (vx <= 0.0 || payload.points.empty()) return std::vector<double>(receiver.size(), 0.0);  // exp(-d^2 / 0)
+  PointSet2 q(static_cast<Eigen::Index>(payload.points.size()), 2), p(static_cast<Eigen::Index>(receiver.size()), 2);
+  for (std::size_t j = 0; j < payload.points.size(); ++j)
+    q.row(static_cast<Eigen::Index>(j)) = payload.points[j].cast<double>().transpose();
+  p.col(0) = Eigen::Map<const Eigen::VectorXd>(receiver.x.data(), static_cast<Eigen::Index>(receiver.size()));
+  p.col(1) = Eigen::Map<const Eigen::VectorXd>(receiver.y.data(), static_cast<Eigen::Index>(receiver.size()));
+  return gaussian_kernel_means(p, q, 2.0 * vx);
+}
+
+/// The original's reciprocal copy: a uniformly chosen point, spread on the map axes by the stale variance.
+std::optional<Eigen::Vector2d> stale_variance_proposal(const ExchangeMessage& message, Rng& rng) {
+  const PointPayload& payload = points_of(message);
+  if (payload.points.empty()) return std::nullopt;
+  const double vx = (*message.stale_variance_m2)[0], vy = (*message.stale_variance_m2)[1];
+  const Eigen::Vector2d d = payload.points[rng.uniform_index(payload.points.size())].cast<double>();
+  const double nx = rng.normal(), ny = rng.normal();
+  return d + Eigen::Vector2d(std::sqrt(std::abs(vx * std::cos(vy))) * nx, std::sqrt(std::abs(vx * std::sin(vy))) * ny);
+}
+
+/// The original's factors where `config` asks for them (docs/original.md); nothing for the
+/// paper's, and a vector of NaN where the original's would poison the weights.
+std::optional<std::vector<double>> original_likelihood(const ExchangeMessage& message, const ParticleSet& receiver,
+                                                       const ExchangeConfig& config) {
+  if (message.stale_variance_m2) return stale_variance_likelihood(message, receiver);
+  if (const auto* p = std::get_if<MethodPayload<KMeans>>(&message.payload); p && config.of<KMeans>().original) {
+    auto factor = original_kmeans_likelihood(p->value, receiver);
+    return factor ? *factor : std::vector<double>(receiver.size(), std::numeric_limits<double>::quiet_NaN());
+  }
+  if (const auto* p = std::get_if<MethodPayload<Prorok>>(&message.payload); p && config.of<Prorok>().original) {
+    return prorok_original_likelihood(p->value, receiver);
+  }
+  return std::nullopt;
+}
+
+/// Whether the original adds no epsilon to this message's factors (its K-means and Prorok).
+bool original_without_epsilon(const ExchangeMessage& message, const ExchangeConfig& config) {
+  return (std::holds_alternative<MethodPayload<KMeans>>(message.payload) && config.of<KMeans>().original) ||
+         (std::holds_alternative<MethodPayload<Prorok>>(message.payload) && config.of<Prorok>().original);
+}
+
+}  // namespace
+
 std::vector<double> message_likelihood(const ExchangeMessage& message, const ParticleSet& receiver, const ExchangeConfig& config) {
-  const double var = config.noise.isotropic_variance_m2(message.range_m);
+  if (auto factor = original_likelihood(message, receiver, config)) return std::move(*factor);
+  const double var = assumed_variance_m2(message, config);
   return std::visit([&]<class M>(const MethodPayload<M>& p) { return M::likelihood(p.value, receiver, var); }, message.payload);
 }
 
 std::optional<Eigen::Vector2d> sample_proposal(const ExchangeMessage& message, const ExchangeConfig& config, Rng& rng) {
-  const double var = config.noise.isotropic_variance_m2(message.range_m);
+  // The original's K-means sends its variances with the detection noise in them.
+  const bool noise_sent = std::holds_alternative<MethodPayload<KMeans>>(message.payload) && config.of<KMeans>().original;
+  const double var = noise_sent ? 0.0 : assumed_variance_m2(message, config);
   return std::visit(
       [&]<class M>(const MethodPayload<M>& p) -> std::optional<Eigen::Vector2d> {
         if (!M::proposes(config.of<M>())) return std::nullopt;
+        if (message.stale_variance_m2) return stale_variance_proposal(message, rng);
         return M::sample_proposal(p.value, var, rng);
       },
       message.payload);
@@ -115,7 +199,15 @@ void fuse_belief(const ExchangeMessage& message, ParticleFilter& receiver, const
   } else {
     factor = message_likelihood(message, particles, config);
   }
-  for (std::size_t i = 0; i < particles.size(); ++i) particles.weight[i] *= factor[i] + config.epsilon;
+  const double epsilon = original_without_epsilon(message, config) ? 0.0 : config.epsilon;
+  double total = 0.0;
+  for (std::size_t i = 0; i < particles.size(); ++i) total += particles.weight[i] *= factor[i] + epsilon;
+  if (!(total > 0.0) || !std::isfinite(total)) {
+    // Only the original's fusions, without epsilon, get here: its weights turn NaN, its statistics
+    // too, and it recovers by a uniform re-initialisation (docs/original.md).
+    receiver.init_global();
+    return;
+  }
   receiver.resample_now();
   const bool proposes = std::visit([&]<class M>(const MethodPayload<M>&) { return M::proposes(config.of<M>()); }, message.payload);
   if (!proposes) return;
@@ -123,6 +215,8 @@ void fuse_belief(const ExchangeMessage& message, ParticleFilter& receiver, const
   // of the sender's proposal with a uniform heading (for a reply, placed so that it sees the
   // sample where it detected the sender).
   Rng& rng = receiver.rng();
+  // The original's K-means gives its samples the weight 1 / N in integer arithmetic: 0.
+  const bool weightless = config.original.kmeans_reciprocal && message.method() == MethodId::of<KMeans>();
   for (std::size_t i = 0; i < particles.size(); ++i) {
     if (rng.uniform01() >= config.reciprocal_alpha) continue;
     const auto p = sample_proposal(message, config, rng);
@@ -130,6 +224,7 @@ void fuse_belief(const ExchangeMessage& message, ParticleFilter& receiver, const
     const double theta = rng.uniform(-std::numbers::pi, std::numbers::pi);
     const Eigen::Vector2d at = message.reply ? Eigen::Vector2d(p->x() - r * std::cos(theta + phi), p->y() - r * std::sin(theta + phi)) : *p;
     particles.set(i, {at.x(), at.y(), theta});
+    if (weightless) particles.weight[i] = 0.0;
   }
 }
 

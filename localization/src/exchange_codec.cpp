@@ -3,6 +3,7 @@
 #include "cmcl/localization/detection_noise.hpp"
 
 #include <array>
+#include <cmath>
 #include <string>
 
 namespace cmcl::localization {
@@ -11,8 +12,11 @@ namespace {
 constexpr std::uint8_t kMagic[2] = {'C', 'X'};
 constexpr std::size_t kHeaderBytes = 28;
 constexpr std::uint32_t kMaxElements = 1u << 22;
-/// The high bit of the method byte marks a reply; codec tags stay below it.
+/// The high bit of the method byte marks a reply, the next one a message that carries the
+/// original's stale variance (two float32 after the count); codec tags stay below both.
 constexpr std::uint8_t kReplyBit = 0x80;
+constexpr std::uint8_t kStaleVarianceBit = 0x40;
+constexpr std::size_t kStaleVarianceBytes = 8;
 
 /// The registry row whose wire tag is `tag`; nothing when no method has it.
 std::optional<std::size_t> row_of_tag(std::uint8_t tag) {
@@ -44,17 +48,18 @@ std::vector<std::uint8_t> encode_message(const ExchangeMessage& m) {
   std::visit(
       [&]<class M>(const MethodPayload<M>& p) {
         const std::size_t count = M::size(p.value);
-        w.bytes.reserve(kMessageOverheadBytes + count * M::kInfo.element_floats * 4);
+        w.bytes.reserve(kMessageOverheadBytes + kStaleVarianceBytes + count * M::kInfo.element_floats * 4);
         w.u8(kMagic[0]);
         w.u8(kMagic[1]);
         w.u8(kMessageVersion);
-        w.u8(static_cast<std::uint8_t>(M::kInfo.codec_tag | (m.reply ? kReplyBit : 0u)));
+        w.u8(static_cast<std::uint8_t>(M::kInfo.codec_tag | (m.reply ? kReplyBit : 0u) | (m.stale_variance_m2 ? kStaleVarianceBit : 0u)));
         w.u16(m.sender);
         w.u16(m.receiver);
         w.f64(m.time_s);
         w.f32(m.range_m);
         w.f32(m.bearing_rad);
         w.u32(static_cast<std::uint32_t>(count));
+        if (m.stale_variance_m2) w.f32((*m.stale_variance_m2)[0]), w.f32((*m.stale_variance_m2)[1]);
         M::encode(p.value, w);
       },
       m.payload);
@@ -76,7 +81,8 @@ ExchangeMessage decode_message(std::span<const std::uint8_t> bytes) {
   r.u8(), r.u8(), r.u8();
   const std::uint8_t tag = r.u8();
   m.reply = (tag & kReplyBit) != 0;
-  const auto row = row_of_tag(static_cast<std::uint8_t>(tag & ~kReplyBit));
+  const bool stale_variance = (tag & kStaleVarianceBit) != 0;
+  const auto row = row_of_tag(static_cast<std::uint8_t>(tag & ~(kReplyBit | kStaleVarianceBit)));
   require_valid(row.has_value(), "unknown method");
   m.sender = r.u16();
   m.receiver = r.u16();
@@ -86,8 +92,14 @@ ExchangeMessage decode_message(std::span<const std::uint8_t> bytes) {
   require_valid(valid_detection(m.range_m, m.bearing_rad), "detection range not in [1 mm, 10 km] or bearing beyond +-4 pi");
   const std::uint32_t count = r.u32();
   require_valid(count <= kMaxElements, "implausible element count");
-  require_valid(bytes.size() == kHeaderBytes + 4 + static_cast<std::size_t>(count) * Methods::kInfo[*row].element_floats * 4,
+  require_valid(bytes.size() == kHeaderBytes + (stale_variance ? kStaleVarianceBytes : 0) + 4 +
+                                    static_cast<std::size_t>(count) * Methods::kInfo[*row].element_floats * 4,
                 "length does not match the element count");
+  if (stale_variance) {
+    const float vx = r.f32(), vy = r.f32();
+    require_valid(std::isfinite(vx) && std::isfinite(vy) && vx >= 0.0f && vy >= 0.0f, "invalid stale variance");
+    m.stale_variance_m2 = std::array<float, 2>{vx, vy};
+  }
   m.payload = Methods::visit(*row, [&]<class M>(std::type_identity<M>) -> MessagePayload { return MethodPayload<M>{M::decode(r, count)}; });
   return m;
 }

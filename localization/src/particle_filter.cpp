@@ -18,6 +18,19 @@ void ParticleFilter::init_global() {
     particles.set(i, {p.x(), p.y(), rng_.uniform(-std::numbers::pi, std::numbers::pi)});
   }
   particles.reset_weights();
+  initialised();
+}
+
+void ParticleFilter::initialised() {
+  const double n = static_cast<double>(particles_.size());
+  double mx = 0.0, my = 0.0, sxx = 0.0, syy = 0.0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) mx += particles_.x[i], my += particles_.y[i];
+  mx /= n, my /= n;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    sxx += (particles_.x[i] - mx) * (particles_.x[i] - mx);
+    syy += (particles_.y[i] - my) * (particles_.y[i] - my);
+  }
+  stale_variance_ = {sxx / n, syy / n};
 }
 
 Pose2 ParticleFilter::draw_around(const Pose2& mean, const std::array<double, 3>& sigma) {
@@ -31,6 +44,7 @@ void ParticleFilter::init_tracking(const Pose2& mean, const std::array<double, 3
   ParticleSet& particles = changed();
   for (std::size_t i = 0; i < particles.size(); ++i) particles.set(i, draw_around(mean, sigma));
   particles.reset_weights();
+  initialised();
 }
 
 void ParticleFilter::init_hypotheses(const std::vector<Pose2>& means, const std::vector<double>& weights,
@@ -48,6 +62,7 @@ void ParticleFilter::init_hypotheses(const std::vector<Pose2>& means, const std:
     particles.set(i, draw_around(means[k], sigma));
   }
   particles.reset_weights();
+  initialised();
 }
 
 bool ParticleFilter::on_odometry(const Pose2& odom_T_robot) {
@@ -77,6 +92,7 @@ void ParticleFilter::predict(const Pose2& u) {
       const Eigen::Vector2d p = map_->sample_free(rng_);
       particles_.set(i, {p.x(), p.y(), rng_.uniform(-std::numbers::pi, std::numbers::pi)});
       particles_.weight[i] = w;
+      stale_variance_ = {0.0, 0.0};
     }
   }
   predicted_since_correction_ = true;

@@ -24,7 +24,8 @@ std::optional<RangeBearing> detect(const world::RayCaster& rays, const b2Body* o
                                    const Pose2& map_T_target, const CameraConfig& config, Rng& rng) {
   if (!can_see(rays, observer, target, map_T_observer, map_T_target, config)) return std::nullopt;
   const RangeBearing truth = relative_range_bearing(map_T_observer, map_T_target);
-  const double range = truth.range_m + config.noise.sigma_range_rel * truth.range_m * rng.normal();
+  const double error = config.noise.sigma_range_rel * truth.range_m * rng.normal();
+  const double range = truth.range_m + (config.half_normal_range ? std::abs(error) : error);
   const double bearing = wrap_angle(truth.bearing_rad + config.noise.sigma_bearing_rad * rng.normal());
   return RangeBearing{std::max(range, 0.0), bearing};
 }

@@ -199,6 +199,14 @@ class Reader {
   void block(Owner& owner) {
     const auto node = child(Block::kKey, Presence::kOptional);
     if (!node) return;
+    if constexpr (requires { Block::set_all(owner); }) {
+      // A block of switches may be the one word that turns them all on.
+      if (node->is_scalar()) {
+        if (node->as_string() != Block::kAll) node->fail(std::string("expected a map of switches or '") + Block::kAll + "'");
+        Block::set_all(owner);
+        return;
+      }
+    }
     Reader inner(*node, keys_of<Block, Owner>());
     Block::fields(inner, owner);
     inner.check_keys();

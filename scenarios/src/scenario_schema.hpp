@@ -277,6 +277,26 @@ struct WorldBlock {
   }
 };
 
+/// The original implementation's behaviours (docs/original.md): a map of switches, or `all`;
+/// left out when every switch is off.
+struct OriginalBlock {
+  static constexpr const char* kKey = "original";
+  /// The word that switches every behaviour on at once.
+  static constexpr const char* kAll = "all";
+  template <class V, class S>
+  static void fields(V& v, S& scenario) {
+    for (const auto& [name, member] : localization::kOriginalSwitches) v.flag(name.data(), scenario.original.*member);
+  }
+  template <class S>
+  static void set_all(S& scenario) {
+    scenario.original = localization::OriginalBehaviours::all();
+  }
+  template <class S>
+  static bool at_default(const S& scenario) {
+    return scenario.original == localization::OriginalBehaviours{};
+  }
+};
+
 struct ScenarioFields {
   template <class V, class S>
   static void fields(V& v, S& s) {
@@ -293,6 +313,7 @@ struct ScenarioFields {
     v.template block<ObservationBlock>(s);
     v.template block<ExchangeBlock>(s);
     v.template block<WorldBlock>(s);
+    v.template block<OriginalBlock>(s);
     v.template list<RobotFields>("robots", s.robots, 1, "one robot");
   }
 };

@@ -176,6 +176,7 @@ std::uint64_t scenario_fingerprint(const Scenario& scenario) {
   simulated.channel = {};
   simulated.observation = {};
   simulated.exchange = {};
+  simulated.original = {.detections = scenario.original.detections};  // the one the camera simulates
   return fnv1a(write_scenario(simulated));
 }
 

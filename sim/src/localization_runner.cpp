@@ -31,14 +31,24 @@ LocalizationRunner::LocalizationRunner(const scenarios::Scenario& scenario, cons
       config_(config),
       truth_(scenario.robots.size(), scenario.steps_per_second, config.sample_rate_hz),
       delocalized_at_s_(scenario.robots.size(), -1.0),
-      odometry_(scenario.robots.size()) {
+      odometry_(scenario.robots.size()),
+      odometry_origin_(scenario.robots.size()) {
   if (config.methods.empty()) throw std::invalid_argument("LocalizationRunner: no method");
   std::vector<FilterPtr> filters;
   for (const auto& spec : scenario.robots) {
     exchange_configs_.push_back(config.exchange);
     exchange_configs_.back().noise = spec.camera.noise;
-    auto filter = std::make_shared<localization::ParticleFilter>(map, config.filter, Rng::stream(seed, spec.name + "/filter"));
-    if (spec.filter_init == scenarios::FilterInit::kGlobal) {
+    exchange_configs_.back().set_original(scenario.original);
+    localization::FilterConfig filter_config = config.filter;
+    if (scenario.original.sensor_model) {
+      // The original's sensor model, sharper for the observer than for the robot it delocalizes (docs/original.md).
+      const bool receiver = spec.filter_init == scenarios::FilterInit::kDelocalized;
+      filter_config.beam.sigma_m = receiver ? localization::kOriginalReceiverSigmaM : localization::kOriginalObserverSigmaM;
+      filter_config.beam.max_distance_m = localization::kOriginalMaxDistanceM;
+    }
+    auto filter = std::make_shared<localization::ParticleFilter>(map, filter_config, Rng::stream(seed, spec.name + "/filter"));
+    // The original starts every filter uniform, the observer's too (docs/original.md, "Filter starts").
+    if (spec.filter_init == scenarios::FilterInit::kGlobal || scenario.original.filter_starts) {
       filter->init_global();
     } else if (spec.filter_init == scenarios::FilterInit::kHypotheses) {
       std::vector<Pose2> means;
@@ -113,6 +123,7 @@ void LocalizationRunner::on_ground_truth(std::int64_t step, int robot, const Pos
 
 void LocalizationRunner::on_odometry(std::int64_t, int robot, const Pose2& p) {
   odometry_[index(robot)] = p;
+  if (!odometry_origin_[index(robot)]) odometry_origin_[index(robot)] = p;
   timed_for_each_filter(robot, [&](localization::ParticleFilter& f) {
     f.on_odometry(p);
     return false;
@@ -129,17 +140,23 @@ void LocalizationRunner::on_detection(std::int64_t step, const Detection& d) {
   const double t = step_time_s(step, scenario_.steps_per_second);
   // Paper Sec. V-C: the detected robot is delocalized at its first detection.
   const auto target = index(d.target);
-  if (scenario_.robots[target].filter_init == scenarios::FilterInit::kDelocalized && delocalized_at_s_[target] < 0.0) {
+  // The original's receiver runs from t = 0 instead (docs/original.md, "Filter starts").
+  if (scenario_.robots[target].filter_init == scenarios::FilterInit::kDelocalized && delocalized_at_s_[target] < 0.0 &&
+      !scenario_.original.filter_starts) {
     delocalized_at_s_[target] = t;
     for_each_filter(d.target, [](localization::ParticleFilter& f) { f.init_global(); });
   }
   // Gate (paper Sec. III-B): the first detection of a robot always sends; later ones only after
   // the observer has moved gate_distance_m or turned gate_angle_rad since its last message to it.
+  // The original measures from the odometry origin instead, gating the first detection too.
   const auto key = std::pair{d.observer, d.target};
   const Pose2& now = odometry_[index(d.observer)];
+  const bool original = scenario_.original.exchange_gate;
+  if (original && !last_sent_from_.contains(key)) last_sent_from_[key] = odometry_origin_[index(d.observer)].value_or(now);
   if (const auto it = last_sent_from_.find(key); it != last_sent_from_.end()) {
     const Pose2 moved = relative_motion(it->second, now);
-    if (std::hypot(moved.x, moved.y) < config_.gate_distance_m && std::abs(moved.theta) < config_.gate_angle_rad) return;
+    const double angle = original ? localization::kOriginalGateAngleRad : config_.gate_angle_rad;
+    if (std::hypot(moved.x, moved.y) < config_.gate_distance_m && std::abs(moved.theta) < angle) return;
   }
   last_sent_from_[key] = now;
   for (Branch& branch : branches_) exchange(branch, t, d);
@@ -184,6 +201,11 @@ void LocalizationRunner::send(Branch& branch, double t, const Detection& d, bool
   auto message =
       compress(branch.method, sender.particles(), d.measurement.range_m, d.measurement.bearing_rad, static_cast<std::uint16_t>(from),
                static_cast<std::uint16_t>(to), t, exchange_config(d.observer), branch.exchange_rngs[index(from)]);
+  // The original's point methods send the sender's stale set variance beside the points (docs/original.md, B1).
+  if (scenario_.original.point_fusion && localization::is_point_method(branch.method)) {
+    const auto& v = sender.stale_variance();
+    message.stale_variance_m2 = std::array<float, 2>{static_cast<float>(v[0]), static_cast<float>(v[1])};
+  }
   auto bytes = localization::encode_message(message);
   const double compress_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   ExchangeRecord record;

@@ -228,7 +228,14 @@ Simulation::Simulation(const SimWorld& world, std::uint64_t seed) : world_(world
         Rng::stream(seed, spec.name + "/camera"),
         Rng::stream(seed, spec.name + "/camera/faults"),
         &spec,
+        spec.camera,
     });
+    if (scenario.original.detections) {
+      // The original's detection noise (docs/original.md, B6): positive range errors, sigma 0.05 r and 0.05 rad.
+      robots::CameraConfig& camera = robots_.back().camera;
+      camera.noise = {.sigma_range_rel = 0.05, .sigma_bearing_rad = 0.05};
+      camera.half_normal_range = true;
+    }
   }
   last_step_ = static_cast<std::int64_t>(std::llround(scenario.duration_s * scenario.steps_per_second));
 }
@@ -301,7 +308,7 @@ void Simulation::emit(EventSink& sink) {
   }
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     auto& observer = robots_[i];
-    const robots::CameraConfig& camera = observer.spec->camera;
+    const robots::CameraConfig& camera = observer.camera;
     if (!observer.spec->camera_enabled || step_ % (rate / camera.rate_hz) != 0) continue;
     for (std::size_t j = 0; j < robots_.size(); ++j) {
       if (j == i) continue;

@@ -94,10 +94,15 @@ TEST(BeamEndModel, RobustFormIsTheGeometricMeanOfGaussianAndUniformMixtures) {
   EXPECT_THROW(BeamEndModel(map, {0.5, 2.0, 1, 1.0}), std::invalid_argument);
 }
 
-TEST(BeamEndModel, ClipAboveTheSixteenBitRangeIsRefused) {
+TEST(BeamEndModel, ClipsBeyondTwoAndAHalfMetresTakeACoarserUnit) {
   const LocalizationMap map = flat_map();
   EXPECT_NO_THROW(BeamEndModel(map, {0.5, BeamEndModel::kMaxDistance_m, 1}));
-  EXPECT_THROW(BeamEndModel(map, {0.5, 2.6, 1}), std::invalid_argument);
+  EXPECT_THROW(BeamEndModel(map, {0.5, 25.1, 1}), std::invalid_argument);
+  EXPECT_EQ(BeamEndModel::squared_distance_unit_m2(2.0), BeamEndModel::kSquaredDistanceUnit_m2);
+  EXPECT_EQ(BeamEndModel::squared_distance_unit_m2(20.0), 400.0 / 65535.0);
+  // The original's clip of 20 m: an off-map beam costs (20 / sigma)^2 / 2 exactly, as 20^2 is a
+  // whole number of units.
+  EXPECT_NEAR(BeamEndModel(map, {5.0, 20.0, 1}).log_factor({1.05, 1.05, 0.0}, {{100.0f}, {0.0f}}), -400.0 / (2 * 25.0), 1e-9);
 }
 
 /// Every version this CPU runs gives the portable version's sum: particles on, beside and far off

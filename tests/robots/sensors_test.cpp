@@ -239,6 +239,26 @@ TEST(Camera, NoiseIsZeroMeanWithRangeDependentSpread) {
   EXPECT_NEAR(std::sqrt(sb2 / n), 0.03, 4 * 0.03 / std::sqrt(2.0 * n));
 }
 
+TEST(Camera, TheOriginalsRangeErrorIsHalfNormal) {
+  // r + |N(0, (0.05 r)^2)| (docs/original.md, B6): never short, mean excess 0.05 r sqrt(2 / pi).
+  CameraScene s;
+  const RobotBody target(s.w.physics, BodyConfig{}, {2.8, 2.6, 0.0});
+  CameraConfig config;
+  config.half_normal_range = true;
+  const auto truth = relative_range_bearing(s.observer.pose(), target.pose());
+  Rng rng(6);
+  const int n = 4000;
+  double sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const auto m = detect(*s.w.rays, s.observer.body(), target.body(), s.observer.pose(), target.pose(), config, rng);
+    ASSERT_TRUE(m);
+    ASSERT_GE(m->range_m, truth.range_m);
+    sum += m->range_m - truth.range_m;
+  }
+  const double sigma_r = 0.05 * truth.range_m;
+  EXPECT_NEAR(sum / n, sigma_r * std::sqrt(2.0 / std::numbers::pi), 4 * sigma_r * std::sqrt(1.0 - 2.0 / std::numbers::pi) / std::sqrt(n));
+}
+
 TEST(Camera, MissesAndPhantomsAtTheirRates) {
   CameraConfig config;
   config.faults.miss_probability = 0.3;

@@ -423,6 +423,34 @@ TEST(ScenarioIo, SettingsAreReadAsIfWrittenInTheFile) {
   }
 }
 
+TEST(ScenarioIo, TheOriginalsBehavioursAreSwitchesOrAll) {
+  const std::string file = (std::filesystem::path(CMCL_SOURCE_DIR) / "scenarios/suites/paper/env1/env1_00.yaml").string();
+  const Scenario plain = load_scenario(file);
+  EXPECT_EQ(plain.original, localization::OriginalBehaviours{});
+  EXPECT_EQ(write_scenario(plain).find("original"), std::string::npos);  // left out when off
+  const Scenario all = load_scenario(file, {{"original", "all"}});
+  EXPECT_EQ(all.original, localization::OriginalBehaviours::all());
+  const Scenario one = load_scenario(file, {{"original.point_fusion", "true"}});
+  EXPECT_TRUE(one.original.point_fusion);
+  EXPECT_FALSE(one.original.detections);
+  for (const Scenario& s : {all, one}) EXPECT_EQ(load_scenario_string(write_scenario(s), file, "").original, s.original);
+  // Only the detections change what the simulator senses, so only they change the event log.
+  EXPECT_EQ(scenario_fingerprint(one), scenario_fingerprint(plain));
+  EXPECT_NE(scenario_fingerprint(load_scenario(file, {{"original.detections", "true"}})), scenario_fingerprint(plain));
+  EXPECT_NE(definition_fingerprint(one), definition_fingerprint(plain));
+  for (const auto& [setting, says] :
+       std::vector<std::pair<Setting, std::string>>{{{"original", "some"}, "original: expected a map of switches or 'all'"},
+                                                    {{"original.stale", "true"}, "original.stale: unknown key"},
+                                                    {{"original.point_fusion", "2"}, "original.point_fusion: expected"}}) {
+    try {
+      load_scenario(file, {setting});
+      ADD_FAILURE() << setting.key << "=" << setting.value << " was accepted";
+    } catch (const cmcl::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(ScenarioIo, ParticleCountFollowsThePaper) {
   Scenario s;
   const std::pair<const char*, int> cases[] = {{"env1", 10000}, {"env2", 10000}, {"env3", 2000}, {"maps/office.yaml", 10000}};

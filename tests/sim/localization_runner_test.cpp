@@ -148,6 +148,66 @@ TEST(LocalizationRunner, MutualExchangesHaveTheDetectedRobotReply) {
   EXPECT_EQ(mutual_prorok.size(), observer_prorok.size());
 }
 
+TEST(LocalizationRunner, TheOriginalsFilterStartsAndStaleVariances) {
+  // Two robots on Env1, A tracking and B delocalized at its first detection, as the paper's.
+  auto scenario = testing::two_robots_env1(4, 20.0);
+  const SimWorld world(scenario);
+  const auto map = make_localization_map(world.map().grid);
+  RunnerConfig config;
+  config.filter.particles = 1000;
+  config.methods = {localization::MethodId::of<localization::Thinning>(), localization::MethodId::of<localization::KMeans>()};
+  const auto spread = [](const localization::ParticleFilter& f) { return localization::belief_shape(f.particles()).spread_m; };
+  {
+    LocalizationRunner paper(scenario, map, config, 4);
+    EXPECT_LT(spread(paper.filter(0)), 0.5);  // A tracks
+    Simulation(world, 4).run(paper);
+    EXPECT_GE(paper.delocalized_at_s(1), 0.0);
+    for (const auto& e : paper.exchanges(0)) EXPECT_FALSE(e.message.stale_variance_m2);
+  }
+  scenario.original.filter_starts = true;
+  scenario.original.point_fusion = true;
+  scenario.original.sensor_model = true;
+  LocalizationRunner original(scenario, map, config, 4);
+  // The original's sensor model: sharper for the observer than for the robot it delocalizes, clipped at 20 m.
+  EXPECT_EQ(original.filter(0).config().beam.sigma_m, 0.15);
+  EXPECT_EQ(original.filter(1).config().beam.sigma_m, 0.3);
+  EXPECT_EQ(original.filter(1).config().beam.max_distance_m, 20.0);
+  EXPECT_GT(spread(original.filter(0)), 3.0);  // A starts uniform
+  const auto initial = original.filter(0).stale_variance();
+  Simulation(world, 4).run(original);
+  EXPECT_LT(original.delocalized_at_s(1), 0.0);  // B runs from t = 0: never re-initialised
+  ASSERT_FALSE(original.exchanges(0).empty());
+  // Thinning's messages carry A's stale variance: its uniform start's until a prediction redraws a
+  // particle, then 0; K-means' carry none.
+  for (const auto& e : original.exchanges(0)) {
+    ASSERT_TRUE(e.message.stale_variance_m2);
+    const float v = (*e.message.stale_variance_m2)[0];
+    EXPECT_TRUE(v == 0.0f || v == static_cast<float>(initial[0])) << v;
+  }
+  EXPECT_EQ((*original.exchanges(0).back().message.stale_variance_m2)[0], 0.0f);
+  for (const auto& e : original.exchanges(1)) EXPECT_FALSE(e.message.stale_variance_m2);
+}
+
+TEST(LocalizationRunner, TheOriginalsGateHoldsBackTheFirstDetectionToo) {
+  auto scenario = testing::two_robots_env1(4, 30.0);
+  const SimWorld world(scenario);
+  const auto map = make_localization_map(world.map().grid);
+  RunnerConfig config;
+  config.filter.particles = 500;
+  config.methods = {localization::MethodId::of<localization::Thinning>()};
+  LocalizationRunner paper(scenario, map, config, 4);
+  Simulation(world, 4).run(paper);
+  scenario.original.exchange_gate = true;
+  LocalizationRunner original(scenario, map, config, 4);
+  Simulation(world, 4).run(original);
+  ASSERT_FALSE(paper.exchanges().empty());
+  const double first_detection = paper.detections().front().t_s;
+  EXPECT_EQ(paper.exchanges().front().sent_s, first_detection);  // the paper's gate lets the first through
+  ASSERT_FALSE(original.exchanges().empty());
+  EXPECT_GT(original.exchanges().front().sent_s, first_detection);  // the original waits for 1 m of motion
+  EXPECT_LE(original.exchanges().size(), paper.exchanges().size() + 1);
+}
+
 TEST(LocalizationRunner, MethodsSideBySideShareFiltersUntilTheirFirstMessage) {
   // A tracks and never receives; B is delocalized by A's detection and receives from A.
   const auto scenario = testing::two_robots_env1(5, 30.0);

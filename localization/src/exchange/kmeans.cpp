@@ -235,7 +235,65 @@ GaussianMixturePayload kmeans_clusters(std::span<const Eigen::Vector2d> points, 
 }
 
 GaussianMixturePayload KMeans::compress(const CompressInput& input, const Config& config, Rng& rng) {
+  if (config.original) return original_kmeans_clusters(input.hypotheses, config.k, config.iterations, input.range_m, rng);
   return kmeans_clusters(input.hypotheses, config.k, config.iterations, rng);
+}
+
+GaussianMixturePayload original_kmeans_clusters(std::span<const Eigen::Vector2d> points, int k, int iterations, double range_m, Rng& rng) {
+  GaussianMixturePayload out;
+  if (points.empty() || k < 1) return out;
+  const std::size_t kc = static_cast<std::size_t>(k);
+  std::vector<Eigen::Vector2d> centres(kc);
+  for (auto& c : centres) c = points[rng.uniform_index(points.size())];
+  std::vector<bool> empty(kc, false);  // a centre of 0/0: no point is ever nearer to it
+  std::vector<std::size_t> label(points.size());
+  std::vector<std::size_t> count(kc);
+  const auto assign_and_average = [&] {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t c = 0; c < kc; ++c) {
+        const double d = (points[i] - centres[c]).squaredNorm();
+        if (!empty[c] && d < best) best = d, label[i] = c;
+      }
+    }
+    std::vector<Eigen::Vector2d> sum(kc, Eigen::Vector2d::Zero());
+    std::fill(count.begin(), count.end(), 0);
+    for (std::size_t i = 0; i < points.size(); ++i) sum[label[i]] += points[i], ++count[label[i]];
+    for (std::size_t c = 0; c < kc; ++c) {
+      if (count[c] == 0) empty[c] = true;
+      if (!empty[c]) centres[c] = sum[c] / static_cast<double>(count[c]);
+    }
+  };
+  for (int it = 0; it < iterations; ++it) assign_and_average();
+  assign_and_average();
+  std::vector<Eigen::Vector2d> var(kc, Eigen::Vector2d::Zero());
+  for (std::size_t i = 0; i < points.size(); ++i) var[label[i]] += (points[i] - centres[label[i]]).cwiseAbs2();
+  for (std::size_t c = 0; c < kc; ++c) {
+    if (empty[c]) {
+      out.clusters.push_back({Eigen::Vector2f::Zero(), Eigen::Vector3f::Zero(), 0.0f});
+      continue;
+    }
+    const Eigen::Vector2d v = var[c] / static_cast<double>(count[c]);
+    out.clusters.push_back({centres[c].cast<float>(),
+                            Eigen::Vector3f(static_cast<float>(v.x() + 0.0995 * range_m), 0.0f, static_cast<float>(v.y() + 0.00998 * range_m)),
+                            static_cast<float>(static_cast<double>(count[c]) / static_cast<double>(points.size()))});
+  }
+  return out;
+}
+
+std::optional<std::vector<double>> original_kmeans_likelihood(const GaussianMixturePayload& payload, const ParticleSet& receiver) {
+  for (const auto& c : payload.clusters) {
+    if (c.weight == 0.0f) return std::nullopt;
+  }
+  std::vector<double> factor(receiver.size(), 0.0);
+  for (const auto& c : payload.clusters) {
+    const double sxx = c.covariance_m2.x(), syy = c.covariance_m2.z();
+    for (std::size_t i = 0; i < receiver.size(); ++i) {
+      const double dx = receiver.x[i] - c.mean_m.x(), dy = receiver.y[i] - c.mean_m.y();
+      factor[i] += c.weight * std::exp(-0.5 * (dx * dx / sxx + dy * dy / syy));
+    }
+  }
+  return factor;
 }
 
 namespace {

@@ -15,7 +15,7 @@ Eigen::Vector2d polar_from(const Eigen::Vector3f& centroid, const Eigen::Vector2
 }
 
 ProrokPayload prorok_clusters(const ParticleSet& observer, std::span<const Eigen::Vector2d> hypotheses, int k, double range_var_m2,
-                              double bearing_var_rad2) {
+                              double bearing_var_rad2, bool wrap_deviations) {
   // Every cluster is a range of one index order, its indices ascending; a split partitions its
   // range stably. The buffers are kept by the thread (fresh ones cost more in page faults).
   struct Cluster {
@@ -123,7 +123,7 @@ ProrokPayload prorok_clusters(const ParticleSet& observer, std::span<const Eigen
     for (std::size_t j = 0; j < c.size(); ++j) {
       const double wi = observer.weight[c[j]];
       vr += wi * (polar[j].x() - mr) * (polar[j].x() - mr);
-      const double db = wrap_angle(polar[j].y() - mb);
+      const double db = wrap_deviations ? wrap_angle(polar[j].y() - mb) : polar[j].y() - mb;
       vb += wi * db * db;
     }
     pc.mean = Eigen::Vector2f(static_cast<float>(mr), static_cast<float>(mb));
@@ -134,8 +134,22 @@ ProrokPayload prorok_clusters(const ParticleSet& observer, std::span<const Eigen
 }
 
 ProrokPayload Prorok::compress(const CompressInput& input, const Config& config, Rng&) {
+  if (config.original) return prorok_clusters(input.resampled, input.hypotheses, config.k, 0.1 * input.range_m, 0.1, false);
   return prorok_clusters(input.resampled, input.hypotheses, config.k, input.noise.range_variance_m2(input.range_m),
                          input.noise.bearing_variance_rad2());
+}
+
+std::vector<double> prorok_original_likelihood(const ProrokPayload& payload, const ParticleSet& receiver) {
+  std::vector<double> factor(receiver.size(), 0.0);
+  for (std::size_t i = 0; i < receiver.size(); ++i) {
+    for (const auto& c : payload.clusters) {
+      if (c.weight < 0.01f) continue;
+      const Eigen::Vector2d polar = polar_from(c.centroid, {receiver.x[i], receiver.y[i]});
+      const double dr = polar.x() - c.mean.x(), db = polar.y() - c.mean.y();
+      factor[i] += c.weight * std::exp(-0.5 * (dr * dr / c.variance.x() + db * db / c.variance.y()));
+    }
+  }
+  return factor;
 }
 
 std::vector<double> Prorok::likelihood(const Payload& payload, const ParticleSet& receiver, double) {

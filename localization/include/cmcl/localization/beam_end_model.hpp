@@ -7,6 +7,7 @@
 #include "cmcl/localization/localization_map.hpp"
 #include "cmcl/localization/particles.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -24,7 +25,7 @@ struct RangeScan {
 
 struct BeamEndModelConfig {
   double sigma_m = 0.5;         ///< sigma_obs (Table II)
-  double max_distance_m = 2.0;  ///< distances are clipped here (at most 2.5 m); off-map endpoints count as this
+  double max_distance_m = 2.0;  ///< distances are clipped here (at most 25 m); off-map endpoints count as this
   int beam_stride = 1;          ///< use every k-th beam (1: all)
   /// Weight of a uniform outlier term beside the Gaussian (likelihood-field z_rand, z_hit = 1 -
   /// z_rand): 0 is the paper's model; else in [kMinOutlierWeight, 1).
@@ -55,10 +56,15 @@ class BeamEndModel {
 
   /// Squared clipped distances are stored in units of this many m^2, as 16-bit integers, so the
   /// sum over beams is exact in any order (identical in every vector version) and Env2's field
-  /// (640 x 640 cells) takes 0.8 MB.
+  /// (640 x 640 cells) takes 0.8 MB; a clip beyond 2.5 m takes the coarser unit clip^2 / 65535
+  /// (docs/models.md).
   static constexpr double kSquaredDistanceUnit_m2 = 1e-4;
-  /// The largest clip whose square fits 16 bits in those units.
-  static constexpr double kMaxDistance_m = 2.5;
+  /// The largest clip: the original's 20 m fits with a unit of 0.0061 m^2.
+  static constexpr double kMaxDistance_m = 25.0;
+  /// The unit of the stored squares for a clip of `max_distance_m`.
+  static double squared_distance_unit_m2(double max_distance_m) {
+    return std::max(kSquaredDistanceUnit_m2, max_distance_m * max_distance_m / 65535.0);
+  }
   /// The robust model's per-beam -log likelihood is stored in these units.
   static constexpr double kLogUnit = 1e-4;
 
@@ -71,7 +77,8 @@ class BeamEndModel {
   /// units of kLogUnit (robust), and one cell of padding.
   std::vector<std::uint16_t> cell_values_;
   std::uint32_t off_map_value_ = 0;
-  BeamSumKernel sum_;  ///< the fastest version this CPU runs (BM_Correction_10000x667)
+  double unit_m2_ = kSquaredDistanceUnit_m2;  ///< of the stored squares
+  BeamSumKernel sum_;                         ///< the fastest version this CPU runs (BM_Correction_10000x667)
 };
 
 }  // namespace cmcl::localization

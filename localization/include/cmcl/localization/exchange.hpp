@@ -4,6 +4,7 @@
 /// reciprocal-samples.
 
 #include "cmcl/localization/exchange_message.hpp"
+#include "cmcl/localization/original.hpp"
 #include "cmcl/localization/particle_filter.hpp"
 
 #include <vector>
@@ -15,6 +16,7 @@ struct ExchangeConfig {
   double epsilon = 1e-9;           ///< added to every fused factor
   DetectionNoise noise;            ///< of the observer's camera
   Methods::Configs methods;        ///< each method's parameters, with the paper's defaults
+  OriginalBehaviours original;     ///< the authors' implementation's behaviours (all off: the paper's equations)
 
   template <class M>
   typename M::Config& of() {
@@ -26,6 +28,8 @@ struct ExchangeConfig {
   }
   /// Sets the `--k` size of every method that has one (points, clusters, leaves, components).
   void set_size(int k);
+  /// Takes on the original's behaviours `b`, the methods' own switches included.
+  void set_original(const OriginalBehaviours& b);
 };
 
 /// Hypotheses of the detected robot's position, one per observer particle:
@@ -44,7 +48,17 @@ ExchangeMessage compress_belief(MethodId method, const ParticleSet& observer, do
 ExchangeMessage compress_reply(MethodId method, const ParticleSet& own, double range_m, double bearing_rad, std::uint16_t sender,
                                std::uint16_t receiver, double time_s, const ExchangeConfig& config, Rng& rng);
 
-/// Receiver side: p(x_B | M) for every receiver particle position (without epsilon).
+/// Whether `method` sends points fused by a kernel: thinning, naive and Compress++.
+bool is_point_method(MethodId method);
+
+/// The detection noise variance the receiver assumes for `message`, m^2: the camera's, isotropic
+/// (docs/exchange-methods.md), or with OriginalBehaviours::detections the original's 0.1 r for
+/// the point methods.
+double assumed_variance_m2(const ExchangeMessage& message, const ExchangeConfig& config);
+
+/// Receiver side: p(x_B | M) for every receiver particle position (without epsilon). A message
+/// with a stale variance (OriginalBehaviours::point_fusion) is fused as the original does: the
+/// mean of exp(-|x - d_j|^2 / (2 v_x)) over its points, 0 everywhere when v_x is 0.
 std::vector<double> message_likelihood(const ExchangeMessage& message, const ParticleSet& receiver, const ExchangeConfig& config);
 
 /// One position from the method's proposal for reciprocal sampling; nothing when it has none.
@@ -55,7 +69,9 @@ MessageGeometry message_geometry(const ExchangeMessage& message);
 
 /// Receiver side, the whole step: w *= p(x | M) + epsilon, normalise, resample, then reciprocal
 /// sampling (each particle replaced with probability alpha by a proposal sample, uniform heading,
-/// weight 1/N) where the method proposes. Uses the filter's own random stream. For a reply, p is
+/// weight 1/N; weight 0 for K-means with OriginalBehaviours::kmeans_reciprocal) where the method
+/// proposes. A stale variance (v_x, v_y) spreads a proposal point by sqrt|v_x cos v_y| in x and
+/// sqrt|v_x sin v_y| in y, as the original does. Uses the filter's own random stream. For a reply, p is
 /// taken at each particle's T(d; x), where it puts the sender, and a proposal sample s becomes the
 /// particle s - r (cos(theta + phi), sin(theta + phi)) with a uniform heading theta.
 void fuse_belief(const ExchangeMessage& message, ParticleFilter& receiver, const ExchangeConfig& config);

@@ -4,7 +4,9 @@
 
 #include "cmcl/localization/exchange/registry.hpp"
 
+#include <array>
 #include <cstdint>
+#include <optional>
 
 namespace cmcl::localization {
 
@@ -20,6 +22,10 @@ struct ExchangeMessage {
   /// position, and the detection is the receiver's of the sender. Otherwise the payload is the
   /// observer's (the sender's) belief of the receiver's position.
   bool reply = false;
+  /// The original implementation's variance field (docs/original.md, B1; docs/messages.md): the
+  /// sender's stale particle-set variances x, y, m^2, which its point methods fuse with. Sent only
+  /// with OriginalBehaviours::point_fusion.
+  std::optional<std::array<float, 2>> stale_variance_m2;
   MessagePayload payload;
 
   /// The method that made the payload.

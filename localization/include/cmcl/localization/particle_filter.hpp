@@ -66,12 +66,18 @@ class ParticleFilter {
   const FilterConfig& config() const { return config_; }
   Rng& rng() { return rng_; }
   std::size_t corrections() const { return corrections_; }
+  /// What the original implementation's set statistics return (docs/original.md, B1): the x and
+  /// y variances of the particles as last initialised, and 0 once a prediction redrew any
+  /// particle (its statistics then describe that one particle alone).
+  const std::array<double, 2>& stale_variance() const { return stale_variance_; }
 
  private:
   /// A pose drawn around `mean` with the given standard deviations (x, y, theta in that order).
   Pose2 draw_around(const Pose2& mean, const std::array<double, 3>& sigma);
 
   void weigh(const BeamEndModel::Endpoints& endpoints);
+  /// Records the new set's variances as the stale ones; called by every init.
+  void initialised();
   /// The particles, about to change: the cached estimate is dropped.
   ParticleSet& changed() {
     estimate_.reset();
@@ -88,6 +94,7 @@ class ParticleFilter {
   std::optional<Pose2> last_odometry_;
   bool predicted_since_correction_ = false;
   std::size_t corrections_ = 0;
+  std::array<double, 2> stale_variance_{0.0, 0.0};
   mutable std::optional<PoseEstimate> estimate_;  ///< of the particles as they are, once asked for
 };
 

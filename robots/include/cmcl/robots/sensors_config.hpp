@@ -92,6 +92,8 @@ struct CameraConfig {
   int rate_hz = 5;
   localization::DetectionNoise noise;  ///< sigma_r = 0.05 r, sigma_bearing = 0.03 rad; fusion models the same
   CameraFaults faults;
+  /// The range error's magnitude only, |N(0, sigma_r^2)|: the original's always-positive error (docs/original.md, B6).
+  bool half_normal_range = false;
 };
 
 /// Odometry integrated from the body's true motion, scaled by its faults, with noise proportional

@@ -3,6 +3,7 @@
 /// duration and the seed (docs/scenario-format.md). Plain data; `load_scenario` fills it.
 
 #include "cmcl/core/pose.hpp"
+#include "cmcl/localization/original.hpp"
 #include "cmcl/robots/sensors_config.hpp"
 
 #include <Eigen/Core>
@@ -142,6 +143,8 @@ struct Scenario {
   ObservationSpec observation;
   ExchangePolicySpec exchange;
   WorldSpec world;
+  /// The authors' implementation's behaviours (docs/original.md); all off: the paper's equations.
+  localization::OriginalBehaviours original;
   std::vector<RobotSpec> robots;
 };
 

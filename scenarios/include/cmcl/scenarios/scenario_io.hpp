@@ -54,7 +54,8 @@ std::string write_scenario(const Scenario& scenario);
 void save_scenario(const Scenario& scenario, const std::string& path);
 
 /// A 64-bit FNV-1a hash of what the simulator's output depends on: `write_scenario` of the
-/// scenario without its name, group, particle count, channel, observation model and exchange policy. Event logs carry it
+/// scenario without its name, group, particle count, channel, observation model, exchange policy
+/// and the original's behaviours other than its detections. Event logs carry it
 /// (docs/event-log.md), so a log is never replayed against another scenario.
 std::uint64_t scenario_fingerprint(const Scenario& scenario);
 

@@ -108,6 +108,7 @@ class Simulation {
     Rng camera_rng;
     Rng camera_faults_rng;
     const scenarios::RobotSpec* spec;
+    robots::CameraConfig camera;  ///< as simulated: the spec's, with the original's noise where the scenario asks (docs/original.md)
   };
   void emit(EventSink& sink);
 

@@ -45,6 +45,17 @@ struct GaussianMixtureMethod {
   static Payload decode(ByteReader& reader, std::size_t count);
 };
 
+/// The original's K-means (docs/original.md, B2): k centres drawn uniformly from the points
+/// (duplicates possible), `iterations` Lloyd iterations with ties to the first centre; a cluster
+/// left empty stays empty (its mean is 0/0 there) and is sent as a component of weight 0; the
+/// covariance is the members' x and y variances plus 0.0995 r and 0.00998 r, xy 0.
+GaussianMixturePayload original_kmeans_clusters(std::span<const Eigen::Vector2d> points, int k, int iterations, double range_m, Rng& rng);
+
+/// The original's K-means fusion: sum_k W_k exp(-(dx^2 / S_xx + dy^2 / S_yy) / 2), without the
+/// Gaussian's norm; nothing when a component is empty (weight 0), which the receiver takes as the
+/// original's NaN and re-initialises.
+std::optional<std::vector<double>> original_kmeans_likelihood(const GaussianMixturePayload& payload, const ParticleSet& receiver);
+
 struct KMeans : GaussianMixtureMethod {
   static constexpr MethodInfo kInfo{.name = "kmeans",
                                     .summary = "K-means clusters as Gaussians (mean, covariance, weight)",
@@ -54,7 +65,8 @@ struct KMeans : GaussianMixtureMethod {
                                     .size_meaning = "clusters (default 8)"};
   struct Config {
     int k = 8;           ///< clusters (paper K = 8)
-    int iterations = 5;  ///< Lloyd iterations
+    int iterations = 5;     ///< Lloyd iterations
+    bool original = false;  ///< cluster as the original does (OriginalBehaviours::kmeans_clustering)
   };
   static Payload compress(const CompressInput& input, const Config& config, Rng& rng);
   static void set_size(Config& config, int k) { config.k = k; }

@@ -19,9 +19,15 @@ struct ProrokPayload {
 };
 
 /// The clusters of `observer` (weighted), with its hypotheses and the detection variances
-/// `range_var_m2` and `bearing_var_rad2` added to each cluster's polar variances.
+/// `range_var_m2` and `bearing_var_rad2` added to each cluster's polar variances. The bearing
+/// deviations are wrapped in the variance unless `wrap_deviations` is false (the original's).
 ProrokPayload prorok_clusters(const ParticleSet& observer, std::span<const Eigen::Vector2d> hypotheses, int k, double range_var_m2,
-                              double bearing_var_rad2);
+                              double bearing_var_rad2, bool wrap_deviations = true);
+
+/// The original's fusion (docs/original.md, "Prorok"): sum over the clusters of weight at least
+/// 0.01 of W_k exp(-((rho - mu_rho)^2 / S_rho + (beta - mu_beta)^2 / S_beta) / 2), the bearing
+/// difference unwrapped, without the Gaussian's norm.
+std::vector<double> prorok_original_likelihood(const ProrokPayload& payload, const ParticleSet& receiver);
 
 /// Range and bearing of `p` seen from the pose `centroid` (x, y, theta).
 Eigen::Vector2d polar_from(const Eigen::Vector3f& centroid, const Eigen::Vector2d& p);
@@ -36,7 +42,8 @@ struct Prorok {
                                     .replies = false};
   using Payload = ProrokPayload;
   struct Config {
-    int k = 8;  ///< clusters (paper K = 8)
+    int k = 8;              ///< clusters (paper K = 8)
+    bool original = false;  ///< the original's noise 0.1 r m^2, 0.1 rad^2 and unwrapped deviations (OriginalBehaviours::prorok)
   };
   static Payload compress(const CompressInput& input, const Config& config, Rng& rng);
   /// sum_k W_k N((rho, beta)(x; C_k); mu_k, Sigma_k), bearing differences wrapped; the detection

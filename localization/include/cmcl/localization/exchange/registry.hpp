@@ -63,11 +63,11 @@ using Methods = MethodList<
     Gmm>;
 // clang-format on
 
-/// Every method's wire tag is its own and in [1, 127] (docs/messages.md: byte 3 of a message, plus
-/// 128 for a reply), so that a message's tag names one method.
+/// Every method's wire tag is its own and in [1, 63] (docs/messages.md: byte 3 of a message, plus
+/// 128 for a reply and 64 for a stale variance), so that a message's tag names one method.
 consteval bool wire_tags_are_unique(std::span<const MethodInfo> rows) {
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    if (rows[i].codec_tag == 0 || rows[i].codec_tag >= 128) return false;
+    if (rows[i].codec_tag == 0 || rows[i].codec_tag >= 64) return false;
     for (std::size_t j = i + 1; j < rows.size(); ++j) {
       if (rows[i].codec_tag == rows[j].codec_tag) return false;
     }
