@@ -165,44 +165,75 @@ std::string success_table_markdown(const std::vector<eval::EvaluationResult>& re
   return out;
 }
 
-std::string paired_comparisons_markdown(const std::vector<eval::EvaluationResult>& results) {
-  const Aggregate a = aggregate(results);
-  // Success per method and unit: (scenario, repeat, robot), the scenario first.
-  std::map<std::string, std::map<std::pair<std::string, std::string>, bool>> success;
+namespace {
+
+/// Success per unit, (scenario, repeat/robot), of one method's results.
+using UnitSuccess = std::map<std::pair<std::string, std::string>, bool>;
+
+/// Success per method and unit.
+std::map<std::string, UnitSuccess> success_by_method(const std::vector<eval::EvaluationResult>& results) {
+  std::map<std::string, UnitSuccess> success;
   for (const auto& r : results) {
     success[std::string(r.task.method.name())][{r.task.scenario, std::to_string(r.task.repeat) + "/" + r.summary.robot}] =
         r.summary.metrics.success;
   }
-  struct Comparison {
-    std::string first, second;
-    std::size_t units = 0;
-    int first_only = 0, second_only = 0;
-    Interval bootstrap{NAN, NAN}, by_scenario{NAN, NAN};
-    double p = 1.0;
-  };
+  return success;
+}
+
+/// Two sets of success compared on the units both hold.
+struct Comparison {
+  std::string first, second;
+  std::size_t units = 0;
+  int first_only = 0, second_only = 0;
+  Interval bootstrap{NAN, NAN}, by_scenario{NAN, NAN};
+  double p = 1.0;
+  double difference_points() const { return 100.0 * (first_only - second_only) / static_cast<double>(units); }
+};
+
+Comparison compare(std::string first_name, std::string second_name, const UnitSuccess& first, const UnitSuccess& second,
+                   const std::string& seed_name) {
+  Comparison c{std::move(first_name), std::move(second_name)};
+  std::vector<int> differences;
+  std::map<std::string, std::vector<int>> of_scenario;
+  for (const auto& [unit, a] : first) {
+    const auto other = second.find(unit);
+    if (other == second.end()) continue;
+    differences.push_back(static_cast<int>(a) - static_cast<int>(other->second));
+    of_scenario[unit.first].push_back(differences.back());
+    c.first_only += differences.back() > 0;
+    c.second_only += differences.back() < 0;
+  }
+  c.units = differences.size();
+  if (c.units == 0) return c;
+  const std::uint64_t seed = derive_seed(0, "bootstrap/" + seed_name);
+  c.bootstrap = bootstrap_mean_interval(differences, seed);
+  std::vector<std::vector<int>> clusters;
+  for (auto& [scenario, d] : of_scenario) clusters.push_back(std::move(d));
+  c.by_scenario = cluster_bootstrap_mean_interval(clusters, seed);
+  c.p = mcnemar_exact_p(c.first_only, c.second_only);
+  return c;
+}
+
+/// The difference, its two intervals, the discordant units and both p of a comparison, as table cells.
+std::string comparison_cells(const Comparison& c, double holm) {
+  return format_number("%+.1f", c.difference_points()) + " | " + format_number("[%+.1f, ", 100.0 * c.bootstrap.lo) +
+         format_number("%+.1f]", 100.0 * c.bootstrap.hi) + " | " + format_number("[%+.1f, ", 100.0 * c.by_scenario.lo) +
+         format_number("%+.1f]", 100.0 * c.by_scenario.hi) + " | " + std::to_string(c.first_only) + " | " + std::to_string(c.second_only) +
+         " | " + format_number("%.3g", c.p) + " | " + format_number("%.3g", holm);
+}
+
+}  // namespace
+
+std::string paired_comparisons_markdown(const std::vector<eval::EvaluationResult>& results) {
+  const Aggregate a = aggregate(results);
+  const auto success = success_by_method(results);
   std::vector<Comparison> comparisons;
   for (std::size_t i = 0; i < a.methods.size(); ++i) {
     for (std::size_t j = i + 1; j < a.methods.size(); ++j) {
-      Comparison c{a.methods[i], a.methods[j]};
-      std::vector<int> differences;
-      std::map<std::string, std::vector<int>> of_scenario;
-      for (const auto& [unit, first] : success[c.first]) {
-        const auto other = success[c.second].find(unit);
-        if (other == success[c.second].end()) continue;
-        differences.push_back(static_cast<int>(first) - static_cast<int>(other->second));
-        of_scenario[unit.first].push_back(differences.back());
-        c.first_only += differences.back() > 0;
-        c.second_only += differences.back() < 0;
-      }
-      c.units = differences.size();
-      if (c.units == 0) continue;
-      const std::uint64_t seed = derive_seed(0, "bootstrap/" + c.first + "/" + c.second);
-      c.bootstrap = bootstrap_mean_interval(differences, seed);
-      std::vector<std::vector<int>> clusters;
-      for (auto& [scenario, d] : of_scenario) clusters.push_back(std::move(d));
-      c.by_scenario = cluster_bootstrap_mean_interval(clusters, seed);
-      c.p = mcnemar_exact_p(c.first_only, c.second_only);
-      comparisons.push_back(std::move(c));
+      const auto& first = a.methods[i];
+      const auto& second = a.methods[j];
+      Comparison c = compare(first, second, success.at(first), success.at(second), first + "/" + second);
+      if (c.units > 0) comparisons.push_back(std::move(c));
     }
   }
   std::vector<double> p;
@@ -219,13 +250,44 @@ std::string paired_comparisons_markdown(const std::vector<eval::EvaluationResult
       "first only | second only | p | p (Holm) | verdict |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < comparisons.size(); ++k) {
     const Comparison& c = comparisons[k];
-    const double difference = 100.0 * (c.first_only - c.second_only) / static_cast<double>(c.units);
-    const std::string verdict = holm[k] >= 0.05 ? "no difference shown" : (difference > 0 ? c.first : c.second) + " better";
-    out += "| " + c.first + " | " + c.second + " | " + std::to_string(c.units) + " | " + format_number("%+.1f", difference) + " | " +
-           format_number("[%+.1f, ", 100.0 * c.bootstrap.lo) + format_number("%+.1f]", 100.0 * c.bootstrap.hi) + " | " +
-           format_number("[%+.1f, ", 100.0 * c.by_scenario.lo) + format_number("%+.1f]", 100.0 * c.by_scenario.hi) + " | " +
-           std::to_string(c.first_only) + " | " + std::to_string(c.second_only) + " | " + format_number("%.3g", c.p) + " | " +
-           format_number("%.3g", holm[k]) + " | " + verdict + " |\n";
+    const std::string verdict = holm[k] >= 0.05 ? "no difference shown" : (c.difference_points() > 0 ? c.first : c.second) + " better";
+    out += "| " + c.first + " | " + c.second + " | " + std::to_string(c.units) + " | " + comparison_cells(c, holm[k]) + " | " + verdict +
+           " |\n";
+  }
+  return out;
+}
+
+std::string against_markdown(const std::vector<eval::EvaluationResult>& results, const std::vector<eval::EvaluationResult>& reference,
+                             const std::string& reference_name) {
+  const auto ours = success_by_method(results), theirs = success_by_method(reference);
+  std::vector<Comparison> comparisons;
+  for (const auto& method : methods_of(results)) {
+    const auto other = theirs.find(method);
+    if (other == theirs.end()) continue;
+    Comparison c = compare(method, method, ours.at(method), other->second, "against/" + method);
+    if (c.units > 0) comparisons.push_back(std::move(c));
+  }
+  std::vector<double> p;
+  for (const auto& c : comparisons) p.push_back(c.p);
+  const std::vector<double> holm = holm_adjust(p);
+  std::string out =
+      "## Against " + reference_name +
+      "\n\nEvery method against itself in the reference, on the (scenario, repeat, robot) units both hold: the success rates "
+      "with their Wilson 95 % intervals, the difference (this folder minus the reference, points) with its 95 % bootstrap interval "
+      "over the units and over whole scenarios, the discordant units, the exact McNemar p and the p adjusted by Holm's method over "
+      "the " +
+      std::to_string(comparisons.size()) +
+      " methods.\n\n| method | units | this | reference | difference | 95 % interval | scenarios resampled | this only | reference "
+      "only | p | p (Holm) |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t k = 0; k < comparisons.size(); ++k) {
+    const Comparison& c = comparisons[k];
+    int here = 0, there = 0;
+    for (const auto& [unit, success] : ours.at(c.first)) {
+      if (const auto it = theirs.at(c.first).find(unit); it != theirs.at(c.first).end()) here += success, there += it->second;
+    }
+    const int units = static_cast<int>(c.units);
+    out += "| " + c.first + " | " + std::to_string(c.units) + " | " + rate_text(here, units) + " | " + rate_text(there, units) + " | " +
+           comparison_cells(c, holm[k]) + " |\n";
   }
   return out;
 }

@@ -114,6 +114,25 @@ std::string read(const std::filesystem::path& file) {
   return s.str();
 }
 
+TEST(AgainstReport, EachMethodAgainstItselfOnTheSharedUnits) {
+  // Thinning succeeds in 8 of 10 repeats here and in 2 of them in the reference; K-means alike in
+  // both; the reference's one unit more (repeat 10) is left out.
+  std::vector<eval::EvaluationResult> here, reference;
+  for (int r = 0; r < 10; ++r) {
+    here.push_back(row("thinning", "8", r, r < 8, 1, 100, 8));
+    reference.push_back(row("thinning", "8", r, r < 2, 1, 100, 8));
+    here.push_back(row("kmeans", "8", r, r % 2 == 0, 1, 100, 8));
+    reference.push_back(row("kmeans", "8", r, r % 2 == 0, 1, 100, 8));
+  }
+  reference.push_back(row("thinning", "8", 10, true, 1, 100, 8));
+  const std::string table = against_markdown(here, reference, "REF");
+  EXPECT_NE(table.find("## Against REF"), std::string::npos) << table;
+  // 6 units discordant one way: McNemar p = 2 / 2^6, Holm over the two methods doubles it.
+  EXPECT_NE(table.find("| thinning | 10 | 80.0% [49-94] | 20.0% [6-51] | +60.0 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| 6 | 0 | 0.0313 | 0.0625 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| kmeans | 10 | 50.0% [24-76] | 50.0% [24-76] | +0.0 |"), std::string::npos) << table;
+}
+
 TEST(ResourceReport, SweepTablesCostAndFiguresPerPoint) {
   const std::vector<eval::EvaluationResult> results = {
       row("thinning", "8", 0, true, 2, 96, 8),      row("thinning", "8", 1, false, 2, 96, 8),    row("thinning", "64", 0, true, 4, 544, 64),

@@ -32,6 +32,10 @@ std::string success_table_markdown(const std::vector<eval::EvaluationResult>& re
 /// Markdown: every pair of methods compared on the units both ran, with the exact McNemar test
 /// (Holm-adjusted over the pairs) and a seeded bootstrap interval of the difference.
 std::string paired_comparisons_markdown(const std::vector<eval::EvaluationResult>& results);
+/// Markdown: every method of `results` against the same method of `reference` (another output
+/// folder: a setting changed) on the units both hold, paired as above, Holm-adjusted over the methods.
+std::string against_markdown(const std::vector<eval::EvaluationResult>& results, const std::vector<eval::EvaluationResult>& reference,
+                             const std::string& reference_name);
 /// Markdown: bytes per message per method beside the paper's figures.
 std::string bandwidth_markdown(const std::vector<eval::EvaluationResult>& results);
 /// Fig. 7: success rate per environment and method (success_rate.png).
