@@ -30,6 +30,7 @@ void ExchangeConfig::set_original(const OriginalBehaviours& b) {
   original = b;
   of<KMeans>().original = b.kmeans_clustering;
   of<Prorok>().original = b.prorok;
+  of<Fox>().original = b.det;
 }
 
 void detection_hypotheses(const ParticleSet& observer, double range_m, double bearing_rad, std::vector<Eigen::Vector2d>& out) {
@@ -208,7 +209,12 @@ void fuse_belief(const ExchangeMessage& message, ParticleFilter& receiver, const
     receiver.init_global();
     return;
   }
-  receiver.resample_now();
+  // The original's DET fusion resamples as a correction does: only when N_eff is low.
+  if (std::holds_alternative<MethodPayload<Fox>>(message.payload) && config.of<Fox>().original) {
+    receiver.normalize_and_maybe_resample();
+  } else {
+    receiver.resample_now();
+  }
   const bool proposes = std::visit([&]<class M>(const MethodPayload<M>&) { return M::proposes(config.of<M>()); }, message.payload);
   if (!proposes) return;
   // Reciprocal sampling (Prorok et al.): with probability alpha a particle is replaced by a sample

@@ -233,3 +233,42 @@ TEST(OriginalProrok, TheOriginalsNoiseAndUnwrappedBearings) {
 
 }  // namespace
 }  // namespace cmcl::localization
+
+namespace cmcl::localization {
+namespace {
+
+TEST(OriginalDet, LeavesOfFiveHundredToAThousandPointsAndAGatedResampling) {
+  Rng rng(12);
+  std::vector<Eigen::Vector2d> points(2000);
+  for (auto& p : points) p = {rng.normal(), 0.5 * rng.normal()};
+  const CompressInput input{ParticleSet(2000), points, 2.0, 0.0, DetectionNoise{}};
+  const auto tree = Fox::compress(input, {.original = true}, rng);
+  ASSERT_GE(tree.leaves.size(), 2u);
+  ASSERT_LE(tree.leaves.size(), 4u);
+  for (const auto& leaf : tree.leaves) {
+    const std::size_t inside = std::count_if(points.begin(), points.end(), [&](const Eigen::Vector2d& p) {
+      return p.x() >= leaf.min_m.x() && p.x() <= leaf.max_m.x() && p.y() >= leaf.min_m.y() && p.y() <= leaf.max_m.y();
+    });
+    EXPECT_GE(inside, 500u);
+    EXPECT_LE(inside, 1000u);
+  }
+  // One leaf over half the square: N_eff stays above N / 2, so the original does not resample.
+  OpenSquare square;
+  ExchangeMessage msg;
+  msg.range_m = 2.0f;
+  msg.payload = MethodPayload<Fox>{{{{Eigen::Vector2f(-5.0f, -5.0f), Eigen::Vector2f(5.0f, 0.0f), 0.02f}}}};
+  for (const bool original : {false, true}) {
+    ExchangeConfig config;
+    OriginalBehaviours b;
+    b.det = original;
+    config.set_original(b);
+    ParticleFilter receiver = square.filter(4000, 13);
+    fuse_belief(msg, receiver, config);
+    const auto& w = receiver.particles().weight;
+    const bool equal = std::all_of(w.begin(), w.end(), [&](double v) { return v == w.front(); });
+    EXPECT_EQ(equal, !original) << original;
+  }
+}
+
+}  // namespace
+}  // namespace cmcl::localization

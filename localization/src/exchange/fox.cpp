@@ -137,7 +137,7 @@ std::size_t partition_node(const Node& node, int axis, double at, SortedLists& l
 
 }  // namespace
 
-DetPayload build_density_tree(std::span<const Eigen::Vector2d> points, int max_leaves, int min_leaf) {
+DetPayload build_density_tree(std::span<const Eigen::Vector2d> points, int max_leaves, int min_leaf, std::size_t max_leaf_points) {
   DetPayload out;
   if (points.empty()) return out;
   Node root;
@@ -166,7 +166,8 @@ DetPayload build_density_tree(std::span<const Eigen::Vector2d> points, int max_l
   while (static_cast<int>(leaves.size()) < max_leaves) {
     std::size_t best = leaves.size();
     for (std::size_t i = 0; i < leaves.size(); ++i) {
-      if (leaves[i].axis >= 0 && (best == leaves.size() || leaves[i].gain > leaves[best].gain)) best = i;
+      if (leaves[i].axis < 0 || (max_leaf_points > 0 && leaves[i].size() <= max_leaf_points)) continue;
+      if (best == leaves.size() || leaves[i].gain > leaves[best].gain) best = i;
     }
     if (best == leaves.size()) break;
     const Node parent = leaves[best];
@@ -204,6 +205,8 @@ double leaf_mass(const DetLeaf& l) {
 }  // namespace
 
 DetPayload Fox::compress(const CompressInput& input, const Config& config, Rng&) {
+  // The original's mlpack tree: split a node of more than 1000 points, leaving 500 each side, no pruning.
+  if (config.original) return build_density_tree(input.hypotheses, std::numeric_limits<int>::max(), 500, 1000);
   return build_density_tree(input.hypotheses, config.max_leaves, config.min_leaf);
 }
 

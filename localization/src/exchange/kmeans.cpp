@@ -274,9 +274,10 @@ GaussianMixturePayload original_kmeans_clusters(std::span<const Eigen::Vector2d>
       continue;
     }
     const Eigen::Vector2d v = var[c] / static_cast<double>(count[c]);
-    out.clusters.push_back({centres[c].cast<float>(),
-                            Eigen::Vector3f(static_cast<float>(v.x() + 0.0995 * range_m), 0.0f, static_cast<float>(v.y() + 0.00998 * range_m)),
-                            static_cast<float>(static_cast<double>(count[c]) / static_cast<double>(points.size()))});
+    out.clusters.push_back(
+        {centres[c].cast<float>(),
+         Eigen::Vector3f(static_cast<float>(v.x() + 0.0995 * range_m), 0.0f, static_cast<float>(v.y() + 0.00998 * range_m)),
+         static_cast<float>(static_cast<double>(count[c]) / static_cast<double>(points.size()))});
   }
   return out;
 }

@@ -41,14 +41,18 @@ struct OriginalBehaviours {
   /// robot, distances clipped at 20 m instead of 2 m, off-map beams at 20 m (docs/original.md,
   /// "Sensor model").
   bool sensor_model = false;
+  /// Fox et al.'s tree as the original grows it: leaves of 500 to 1000 points without a limit on
+  /// their number, and the receiver resamples after the fusion only when N_eff < N / 2
+  /// (docs/original.md, "DET").
+  bool det = false;
 
   bool operator==(const OriginalBehaviours&) const = default;
   /// Every switch on: the original implementation as far as it is emulated.
-  static OriginalBehaviours all() { return {true, true, true, true, true, true, true, true}; }
+  static OriginalBehaviours all() { return {true, true, true, true, true, true, true, true, true}; }
 };
 
 /// The switches by name, in the order of the scenario's `original` block.
-inline constexpr std::array<std::pair<std::string_view, bool OriginalBehaviours::*>, 8> kOriginalSwitches{{
+inline constexpr std::array<std::pair<std::string_view, bool OriginalBehaviours::*>, 9> kOriginalSwitches{{
     {"point_fusion", &OriginalBehaviours::point_fusion},
     {"kmeans_reciprocal", &OriginalBehaviours::kmeans_reciprocal},
     {"filter_starts", &OriginalBehaviours::filter_starts},
@@ -57,6 +61,7 @@ inline constexpr std::array<std::pair<std::string_view, bool OriginalBehaviours:
     {"kmeans_clustering", &OriginalBehaviours::kmeans_clustering},
     {"prorok", &OriginalBehaviours::prorok},
     {"sensor_model", &OriginalBehaviours::sensor_model},
+    {"det", &OriginalBehaviours::det},
 }};
 
 /// The original's sensor model for an observer (its robot A) and for a robot delocalized by a

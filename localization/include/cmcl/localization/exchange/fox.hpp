@@ -18,8 +18,9 @@ struct DetPayload {
 };
 
 /// Leaves of a DET over equal-weight `points`: each leaf is a box of the root bounding box's
-/// partition and its density n_leaf / (N V_leaf). A split must leave `min_leaf` points each side.
-DetPayload build_density_tree(std::span<const Eigen::Vector2d> points, int max_leaves, int min_leaf);
+/// partition and its density n_leaf / (N V_leaf). A split must leave `min_leaf` points each side;
+/// a leaf of at most `max_leaf_points` points (when not 0) is not split.
+DetPayload build_density_tree(std::span<const Eigen::Vector2d> points, int max_leaves, int min_leaf, std::size_t max_leaf_points = 0);
 
 /// Density of the tree at `p` (the first leaf containing it; 0 outside the root box), 1/m^2.
 double tree_density(const DetPayload& tree, const Eigen::Vector2d& p);
@@ -36,6 +37,9 @@ struct Fox {
     int max_leaves = 20;      ///< paper Sec. V-E
     int min_leaf = 50;        ///< hypotheses per leaf at least
     bool reciprocal = false;  ///< Fox et al. has no reciprocal step (paper parity)
+    /// The original's tree: leaves of 500 to 1000 points, as many as that makes
+    /// (OriginalBehaviours::det); its receiver resamples only when N_eff is low.
+    bool original = false;
   };
   static Payload compress(const CompressInput& input, const Config& config, Rng& rng);
   static std::vector<double> likelihood(const Payload& payload, const ParticleSet& receiver, double noise_variance_m2);

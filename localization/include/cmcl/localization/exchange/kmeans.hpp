@@ -64,7 +64,7 @@ struct KMeans : GaussianMixtureMethod {
                                     .element = "Gaussians",
                                     .size_meaning = "clusters (default 8)"};
   struct Config {
-    int k = 8;           ///< clusters (paper K = 8)
+    int k = 8;              ///< clusters (paper K = 8)
     int iterations = 5;     ///< Lloyd iterations
     bool original = false;  ///< cluster as the original does (OriginalBehaviours::kmeans_clustering)
   };
