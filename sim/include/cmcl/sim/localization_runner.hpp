@@ -129,7 +129,7 @@ class LocalizationRunner : public EventSink {
   GroundTruthRecorder truth_;
   std::vector<double> delocalized_at_s_;
   std::vector<Pose2> odometry_;
-  std::vector<std::optional<Pose2>> odometry_origin_;  ///< each robot's first odometry pose
+  std::vector<std::optional<Pose2>> odometry_origin_;           ///< each robot's first odometry pose
   std::vector<localization::ExchangeConfig> exchange_configs_;  ///< per observer
   std::map<std::pair<int, int>, Pose2> last_sent_from_;         ///< (observer, target): observer odometry at the last send
   std::vector<Branch> branches_;
