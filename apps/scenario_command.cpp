@@ -54,6 +54,11 @@ int check(const std::vector<std::string>& argv) {
     std::cout << s.file << ": scenario '" << s.name << "' on " << s.environment << ", seed " << s.seed << ", " << s.duration_s << " s at "
               << s.steps_per_second << " steps/s, " << scenarios::particle_count(s) << " particles, " << s.robots.size()
               << (s.robots.size() == 1 ? " robot\n" : " robots\n");
+    std::string original;
+    for (const auto& [name, member] : localization::kOriginalSwitches) {
+      if (s.original.*member) original += (original.empty() ? "" : ", ") + std::string(name);
+    }
+    if (!original.empty()) std::cout << "  the original implementation's behaviours (docs/original.md): " << original << "\n";
     std::map<double, world::Traversability> spaces;
     for (const scenarios::RobotSpec& robot : s.robots) {
       const double clearance = robot.drive.clearance_m;
