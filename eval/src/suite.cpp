@@ -123,7 +123,7 @@ std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::functi
   make_real_folder(dir / "evaluations");
   make_real_folder(dir / "logs");
   for (const auto& d : {dir, dir / "evaluations", dir / "logs"}) remove_partial_files(d);  // the report's too
-  const auto result_file = [&](const EvaluationTask& t) { return dir / "evaluations" / (t.key() + ".csv"); };
+  const auto result_file = [&](const EvaluationTask& t) { return dir / "evaluations" / (t.file_stem() + ".csv"); };
   // A file that does not check (cut, edited, of another version or task) is done again.
   std::vector<EvaluationTask> todo;
   std::vector<std::string> redone;
@@ -192,8 +192,13 @@ std::vector<EvaluationResult> stored_results(const std::string& dir) {
   std::vector<EvaluationResult> all;
   ScenarioDefinitions definitions;
   for (const auto& f : files) {
-    auto rows = read_evaluation_file(f.string(), f.stem().string());
-    for (const auto& r : rows) definitions.check(r, f.string());
+    auto rows = read_evaluation_file(f.string());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      if (rows[i].task.file_stem() != f.stem().string()) {
+        throw cmcl::InputError(f.string(), static_cast<int>(i) + 2, "", "a row of evaluation " + rows[i].task.key() + ", not of this file");
+      }
+      definitions.check(rows[i], f.string());
+    }
     all.insert(all.end(), rows.begin(), rows.end());
   }
   return all;
@@ -227,7 +232,7 @@ std::vector<EvaluationResult> merge_suites(const std::vector<std::string>& input
   }
   // Written only once every input has been read: a refused merge leaves the output as it was.
   make_real_folder(dir / "evaluations");
-  for (const auto& [key, text] : by_task) write_file(dir / "evaluations" / (key + ".csv"), text);
+  for (const auto& [key, text] : by_task) write_file(dir / "evaluations" / (evaluation_file_stem(key) + ".csv"), text);
   write_results_csv(all, dir.string());
   return all;
 }

@@ -151,6 +151,31 @@ TEST(EvalCommand, ResultsOfTwoScenariosOfOneNameNeverMix) {
   EXPECT_NE(resumed.err.find("0 already done"), std::string::npos) << resumed.err;
 }
 
+TEST(EvalCommand, APointOfManySettingsFitsAFileName) {
+  // Nine settings make a label beyond the 255 bytes of a file name: the result file takes a
+  // shortened name, and a resume and a merge find it again.
+  testing::TempDir suite, out, merged;
+  std::filesystem::copy_file(std::string(CMCL_SOURCE_DIR) + "/scenarios/suites/paper/env3/env3_01.yaml", suite.path() / "env3_01.yaml");
+  std::string settings;
+  for (const char* key : {"point_fusion", "kmeans_reciprocal", "filter_starts", "detections", "exchange_gate", "kmeans_clustering",
+                          "prorok", "sensor_model", "det"}) {
+    settings += std::string(" --set original.") + key + "=false";
+  }
+  const std::string command =
+      "eval --suite " + suite.path().string() + " --methods mcl --repeats 1" + settings + " -o " + out.path().string();
+  const auto first = run_cmcl(command);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  for (const auto& e : std::filesystem::directory_iterator(out.path() / "evaluations")) {
+    EXPECT_LE(e.path().filename().string().size(), 210u) << e.path();
+  }
+  const auto again = run_cmcl(command);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find("1 already done"), std::string::npos) << again.err;
+  const auto m = run_cmcl("eval merge " + out.path().string() + " -o " + merged.path().string());
+  ASSERT_EQ(m.exit_code, 0) << m.err;
+  EXPECT_EQ(results_without_wall_time(merged.path() / "results.csv"), results_without_wall_time(out.path() / "results.csv"));
+}
+
 TEST(EvalCommand, KilledThenResumedGivesTheSameResults) {
   testing::TempDir suite, whole, killed;
   std::filesystem::copy_file(std::string(CMCL_SOURCE_DIR) + "/scenarios/suites/paper/env3/env3_01.yaml", suite.path() / "env3_01.yaml");

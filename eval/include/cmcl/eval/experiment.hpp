@@ -29,7 +29,13 @@ struct EvaluationTask {
   /// Unique name, also the file name of its result: scenario__method__rK, after the point's
   /// label and "__" when it has one.
   std::string key() const;
+  /// The name of its result file without ".csv": the key, or where the key is longer than a file
+  /// name may be (a point of many settings) its first 180 bytes, '~' and the key's 64-bit hash.
+  std::string file_stem() const;
 };
+
+/// EvaluationTask::file_stem of a key.
+std::string evaluation_file_stem(const std::string& key);
 
 /// The result of one evaluated robot: every robot delocalized or sent a message (robot B in the
 /// paper's scenarios).
