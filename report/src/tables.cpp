@@ -21,6 +21,7 @@ struct Cell {
   double ate_head_sum = 0.0;
   std::size_t messages = 0;
   std::size_t bytes = 0;
+  std::map<std::string, std::vector<int>> success_by_scenario;  ///< its runs' successes, per scenario
   double success_rate() const { return runs ? static_cast<double>(successes) / runs : NAN; }
 };
 
@@ -41,6 +42,7 @@ Aggregate aggregate(const std::vector<eval::EvaluationResult>& results) {
     ++c.runs;
     c.messages += r.summary.exchanges;
     c.bytes += r.summary.bytes_total;
+    c.success_by_scenario[r.task.scenario].push_back(r.summary.metrics.success ? 1 : 0);
     if (r.summary.metrics.success) {
       ++c.successes;
       c.convergence_sum += r.summary.metrics.convergence_s.value_or(0.0);
@@ -113,8 +115,9 @@ std::vector<std::string> points_of(const std::vector<eval::EvaluationResult>& re
 std::string success_table_markdown(const std::vector<eval::EvaluationResult>& results) {
   const Aggregate a = aggregate(results);
   std::string out =
-      "## Success rate (mean convergence time after t0, s)\n\nOurs with its Wilson 95 % interval, then the paper's Table III in "
-      "brackets.\n\n| method |";
+      "## Success rate (mean convergence time after t0, s)\n\nOurs with its Wilson 95 % interval, the 95 % bootstrap interval "
+      "resampling whole scenarios in braces (a scenario's repeats share its sensor data, so they are not independent; 2000 "
+      "resamplings, seeded), then the paper's Table III in brackets.\n\n| method |";
   for (const auto& e : a.environments) out += " " + e + " |";
   out += " average |\n|---|";
   for (std::size_t i = 0; i <= a.environments.size(); ++i) out += "---|";
@@ -130,7 +133,11 @@ std::string success_table_markdown(const std::vector<eval::EvaluationResult>& re
         continue;
       }
       const Cell& c = it->second;
-      out += " " + rate_text(c.successes, c.runs);
+      std::vector<std::vector<int>> clusters;
+      for (const auto& [scenario, successes] : c.success_by_scenario) clusters.push_back(successes);
+      const Interval by_scenario = cluster_bootstrap_mean_interval(clusters, derive_seed(0, "bootstrap/cell/" + m + "/" + e));
+      out += " " + rate_text(c.successes, c.runs) + format_number(" {%.0f-", 100.0 * by_scenario.lo) +
+             format_number("%.0f}", 100.0 * by_scenario.hi);
       if (c.successes) out += format_number(" (%.1f)", c.convergence_sum / c.successes);
       out += " [" + std::to_string(c.runs) + " runs]";
       if (const auto paper = paper_success(method_named(m), e)) {
