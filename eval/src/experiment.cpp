@@ -27,9 +27,7 @@ std::string evaluation_file_stem(const std::string& key) {
   // 255 bytes is the usual limit of a file name; ".csv" and the writer's temporary name come on top.
   constexpr std::size_t kMaxStem = 200, kKept = 180;
   if (key.size() <= kMaxStem) return key;
-  std::uint64_t hash = 14695981039346656037ull;
-  for (const char c : key) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-  return key.substr(0, kKept) + "~" + scenarios::fingerprint_text(hash);
+  return key.substr(0, kKept) + "~" + scenarios::fingerprint_text(scenarios::fnv1a(key));
 }
 
 std::string EvaluationTask::file_stem() const { return evaluation_file_stem(key()); }

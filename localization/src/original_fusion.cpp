@@ -1,7 +1,5 @@
 #include "cmcl/localization/original_fusion.hpp"
 
-#include "cmcl/localization/kernel_thinning.hpp"
-
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -28,13 +26,8 @@ const PointPayload& points_of(const ExchangeMessage& message) {
 std::vector<double> stale_variance_likelihood(const ExchangeMessage& message, const ParticleSet& receiver) {
   const PointPayload& payload = points_of(message);
   const double vx = (*message.stale_variance_m2)[0];
-  if (vx <= 0.0 || payload.points.empty()) return std::vector<double>(receiver.size(), 0.0);  // exp(-d^2 / 0)
-  PointSet2 q(static_cast<Eigen::Index>(payload.points.size()), 2), p(static_cast<Eigen::Index>(receiver.size()), 2);
-  for (std::size_t j = 0; j < payload.points.size(); ++j)
-    q.row(static_cast<Eigen::Index>(j)) = payload.points[j].cast<double>().transpose();
-  p.col(0) = Eigen::Map<const Eigen::VectorXd>(receiver.x.data(), static_cast<Eigen::Index>(receiver.size()));
-  p.col(1) = Eigen::Map<const Eigen::VectorXd>(receiver.y.data(), static_cast<Eigen::Index>(receiver.size()));
-  return gaussian_kernel_means(p, q, 2.0 * vx);
+  if (vx <= 0.0) return std::vector<double>(receiver.size(), 0.0);  // exp(-d^2 / 0)
+  return PointSampleMethod::kernel_means(payload, receiver, vx);
 }
 
 }  // namespace

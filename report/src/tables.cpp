@@ -191,6 +191,7 @@ std::map<std::string, UnitSuccess> success_by_method(const std::vector<eval::Eva
 struct Comparison {
   std::string first, second;
   std::size_t units = 0;
+  int first_successes = 0, second_successes = 0;  ///< on the shared units
   int first_only = 0, second_only = 0;
   Interval bootstrap{NAN, NAN}, by_scenario{NAN, NAN};
   double p = 1.0;
@@ -205,6 +206,7 @@ Comparison compare(std::string first_name, std::string second_name, const UnitSu
   for (const auto& [unit, a] : first) {
     const auto other = second.find(unit);
     if (other == second.end()) continue;
+    c.first_successes += a, c.second_successes += other->second;
     differences.push_back(static_cast<int>(a) - static_cast<int>(other->second));
     of_scenario[unit.first].push_back(differences.back());
     c.first_only += differences.back() > 0;
@@ -288,13 +290,9 @@ std::string against_markdown(const std::vector<eval::EvaluationResult>& results,
       "only | p | p (Holm) |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < comparisons.size(); ++k) {
     const Comparison& c = comparisons[k];
-    int here = 0, there = 0;
-    for (const auto& [unit, success] : ours.at(c.first)) {
-      if (const auto it = theirs.at(c.first).find(unit); it != theirs.at(c.first).end()) here += success, there += it->second;
-    }
     const int units = static_cast<int>(c.units);
-    out += "| " + c.first + " | " + std::to_string(c.units) + " | " + rate_text(here, units) + " | " + rate_text(there, units) + " | " +
-           comparison_cells(c, holm[k]) + " |\n";
+    out += "| " + c.first + " | " + std::to_string(c.units) + " | " + rate_text(c.first_successes, units) + " | " +
+           rate_text(c.second_successes, units) + " | " + comparison_cells(c, holm[k]) + " |\n";
   }
   return out;
 }

@@ -158,15 +158,11 @@ std::string write_scenario(const Scenario& s) {
 
 void save_scenario(const Scenario& scenario, const std::string& path) { write_file(path, write_scenario(scenario)); }
 
-namespace {
-
-std::uint64_t fnv1a(const std::string& text) {
+std::uint64_t fnv1a(std::string_view text) {
   std::uint64_t hash = 14695981039346656037ull;
   for (const char c : text) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
   return hash;
 }
-
-}  // namespace
 
 std::uint64_t scenario_fingerprint(const Scenario& scenario) {
   Scenario simulated = scenario;

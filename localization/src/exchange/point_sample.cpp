@@ -14,7 +14,7 @@ PointPayload PointSampleMethod::select(std::span<const Eigen::Vector2d> hypothes
   return p;
 }
 
-std::vector<double> PointSampleMethod::likelihood(const Payload& payload, const ParticleSet& receiver, double noise_variance_m2) {
+std::vector<double> PointSampleMethod::kernel_means(const Payload& payload, const ParticleSet& receiver, double variance_m2) {
   const std::size_t n = receiver.size();
   if (payload.points.empty()) return std::vector<double>(n, 0.0);
   PointSet2 q(static_cast<Eigen::Index>(payload.points.size()), 2);
@@ -24,8 +24,12 @@ std::vector<double> PointSampleMethod::likelihood(const Payload& payload, const 
   PointSet2 p(static_cast<Eigen::Index>(n), 2);
   p.col(0) = Eigen::Map<const Eigen::VectorXd>(receiver.x.data(), static_cast<Eigen::Index>(n));
   p.col(1) = Eigen::Map<const Eigen::VectorXd>(receiver.y.data(), static_cast<Eigen::Index>(n));
-  // The kernel exp(-|x - d|^2 / (2 sigma^2)) averaged over the points, times the Gaussian's norm.
-  std::vector<double> factor = gaussian_kernel_means(p, q, 2.0 * noise_variance_m2);
+  return gaussian_kernel_means(p, q, 2.0 * variance_m2);
+}
+
+std::vector<double> PointSampleMethod::likelihood(const Payload& payload, const ParticleSet& receiver, double noise_variance_m2) {
+  std::vector<double> factor = kernel_means(payload, receiver, noise_variance_m2);
+  if (payload.points.empty()) return factor;
   const double norm = 1.0 / (2.0 * std::numbers::pi * noise_variance_m2);
   for (double& f : factor) f *= norm;
   return factor;

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace cmcl::scenarios {
@@ -63,6 +64,9 @@ std::uint64_t scenario_fingerprint(const Scenario& scenario);
 /// beside the scenario's name (docs/metrics.md, "Results"), so results of two different scenarios
 /// of one name, or of a scenario edited since, never mix. The map file's content is not in it.
 std::uint64_t definition_fingerprint(const Scenario& scenario);
+
+/// The 64-bit FNV-1a hash of `text`, the hash of every fingerprint.
+std::uint64_t fnv1a(std::string_view text);
 
 /// A fingerprint as results and file names write it: 16 lower-case hex digits.
 std::string fingerprint_text(std::uint64_t fingerprint);

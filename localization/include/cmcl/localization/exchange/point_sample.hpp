@@ -17,6 +17,10 @@ struct PointSampleMethod {
   /// The hypotheses at `indices`, in that order.
   static Payload select(std::span<const Eigen::Vector2d> hypotheses, std::span<const std::size_t> indices);
 
+  /// The mean over the points of exp(-|x_i - d_j|^2 / (2 variance)) for every receiver particle
+  /// i; without the Gaussian's norm, 0 everywhere for no points.
+  static std::vector<double> kernel_means(const Payload& payload, const ParticleSet& receiver, double variance_m2);
+  /// kernel_means times the Gaussian's norm 1 / (2 pi sigma^2), the detection noise's variance.
   static std::vector<double> likelihood(const Payload& payload, const ParticleSet& receiver, double noise_variance_m2);
   template <class Config>
   static bool proposes(const Config&) {
