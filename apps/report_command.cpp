@@ -21,12 +21,13 @@ int report_command(const std::vector<std::string>& argv) {
                    "scenarios), paired on the units both hold")
       ->type_name("REF");
   return command.run(argv, [&] {
+    // Both folders are read before anything is written: a bad REF leaves DIR as it was.
     const auto results = report::read_results(dir);
+    const auto reference = against.empty() ? report::Results{} : report::read_results(against);
     for (const auto& file : report::write_report(results, dir)) std::cout << file << "\n";
     if (!against.empty()) {
       const auto file = std::filesystem::path(dir) / "against.md";
-      write_file(file,
-                 "# " + dir + " against " + against + "\n\n" + report::against_markdown(results, report::read_results(against), against));
+      write_file(file, "# " + dir + " against " + against + "\n\n" + report::against_markdown(results, reference, against));
       std::cout << file.string() << "\n";
     }
     return 0;

@@ -132,6 +132,15 @@ TEST(EvalCommand, ResultsOfTwoScenariosOfOneNameNeverMix) {
   ASSERT_EQ(run_cmcl("eval --suite " + suite.path().string() + " --methods mcl" + common + first.path().string()).exit_code, 0);
   ASSERT_EQ(run_cmcl("eval --suite " + edited.path().string() + " --methods thinning" + common + second.path().string()).exit_code, 0);
 
+  // Against a folder that is no output: refused before anything of the report is rewritten.
+  std::filesystem::remove(first.path() / "table.md");
+  const auto against = run_cmcl("report " + first.path().string() + " --against " + scratch.path().string());
+  EXPECT_EQ(against.exit_code, 2);
+  EXPECT_NE(against.err.find("cannot read the results"), std::string::npos) << against.err;
+  EXPECT_FALSE(std::filesystem::exists(first.path() / "table.md"));
+  EXPECT_FALSE(std::filesystem::exists(first.path() / "against.md"));
+  ASSERT_EQ(run_cmcl("report " + first.path().string()).exit_code, 0);
+
   // Disjoint keys, different scenarios: refused, and nothing written.
   const auto merged = run_cmcl("eval merge " + first.path().string() + " " + second.path().string() + " -o " + scratch.path().string());
   EXPECT_EQ(merged.exit_code, 2);
