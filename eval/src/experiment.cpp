@@ -1,4 +1,5 @@
 #include "cmcl/eval/experiment.hpp"
+#include "cmcl/eval/run_files.hpp"
 
 #include "cmcl/scenarios/scenario_io.hpp"
 #include "cmcl/scenarios/suite_index.hpp"
@@ -151,7 +152,7 @@ void record_log(const std::string& scenario_file, const std::string& log_path) {
 }
 
 std::vector<std::vector<EvaluationResult>> evaluate_unit(const std::vector<EvaluationTask>& unit, const std::string& log_path,
-                                                         const std::string& revision, int threads) {
+                                                         const std::string& revision, int threads, std::vector<std::string>* exchanges) {
   if (unit.empty()) return {};
   const EvaluationTask& first = unit.front();
   RunSpec spec;
@@ -176,6 +177,7 @@ std::vector<std::vector<EvaluationResult>> evaluate_unit(const std::vector<Evalu
       if (!scored(outcomes[m].robots[i], run.scenario().robots[i])) continue;
       out[m].push_back({unit[m], outcomes[m].seed, outcomes[m].robots[i], outcomes[m].wall_s, revision});
     }
+    if (exchanges) exchanges->push_back(exchanges_csv(outcomes[m].exchanges, run.scenario().robots, unit[m].method));
   }
   return out;
 }

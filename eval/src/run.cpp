@@ -92,6 +92,12 @@ const SummaryField kSummaryFields[] = {
     CMCL_FIELD("network_dropped", network_dropped, parse_count),
     CMCL_FIELD("network_load_bps", network_load_bps, parse_double),
     CMCL_FIELD("queue_delay_max_s", queue_delay_max_s, parse_optional),
+    CMCL_FIELD("sender_truth_mass", sender_truth_mass, parse_optional),
+    CMCL_FIELD("message_truth_mass", message_truth_mass, parse_optional),
+    CMCL_FIELD("message_mmd", message_mmd, parse_optional),
+    CMCL_FIELD("receiver_truth_mass_after", receiver_truth_mass_after, parse_optional),
+    CMCL_FIELD("receiver_truth_mass_1s", receiver_truth_mass_1s, parse_optional),
+    CMCL_FIELD("messages_skipped", messages_skipped, parse_count),
     CMCL_TIMING("compress_ms_median", compress_ms_median, parse_optional),
     CMCL_TIMING("compress_ms_total", compress_ms_total, parse_double),
     CMCL_TIMING("fuse_ms_median", fuse_ms_median, parse_optional),
@@ -108,6 +114,16 @@ class LastStep final : public sim::EventSink {
  public:
   void on_step_end(std::int64_t step) override { last = step; }
   std::int64_t last = 0;
+};
+
+/// The mean of the values added; nothing of none.
+struct Mean {
+  double total = 0.0;
+  std::size_t count = 0;
+  void add(std::optional<double> v) {
+    if (v) total += *v, ++count;
+  }
+  std::optional<double> value() const { return count ? std::optional(total / static_cast<double>(count)) : std::nullopt; }
 };
 
 /// Median and total of wall times; no median of none.
@@ -171,15 +187,22 @@ RobotSummary summarize_robot(const sim::LocalizationRunner& runner, const scenar
   s.metrics = compute_metrics(samples, first.value_or(0.0));
   std::vector<double> compress_ms, fuse_ms;
   std::size_t elements = 0;
+  Mean sender_mass, message_mass, mmd, after, after_1s;
   for (const auto& e : runner.exchanges(method)) {
     if (e.receiver == robot && e.delivered_s) {
       if (s.exchanges == 0) s.first_sender_modes = e.sender_shape.modes;
       ++s.exchanges, s.bytes_total += e.bytes, elements += e.message.size();
       compress_ms.push_back(e.compress_ms), fuse_ms.push_back(e.fuse_ms);
+      const sim::MessageFidelity& f = e.fidelity;
+      sender_mass.add(f.sender_truth_mass), message_mass.add(f.message_truth_mass), mmd.add(f.message_mmd);
+      after.add(f.receiver_after), after_1s.add(f.receiver_after_1s);
+      s.messages_skipped += f.fused == false;
     }
     if (e.sender == robot) ++s.exchanges_sent, s.bytes_sent += e.bytes;
   }
   if (s.exchanges) s.elements_per_message = static_cast<double>(elements) / static_cast<double>(s.exchanges);
+  s.sender_truth_mass = sender_mass.value(), s.message_truth_mass = message_mass.value(), s.message_mmd = mmd.value();
+  s.receiver_truth_mass_after = after.value(), s.receiver_truth_mass_1s = after_1s.value();
   std::tie(s.compress_ms_median, s.compress_ms_total) = median_and_total(compress_ms);
   std::tie(s.fuse_ms_median, s.fuse_ms_total) = median_and_total(fuse_ms);
   std::tie(s.update_ms_median, s.update_ms_total) = median_and_total(runner.update_ms(robot, method));

@@ -28,22 +28,34 @@ std::string belief_csv(const sim::ExchangeRecord& e, const std::vector<scenarios
   return out;
 }
 
-std::string exchanges_csv(const Run& run, const RunOutcome& outcome) {
-  const auto& robots = run.scenario().robots;
-  std::string out = csv::line({"time_s", "sender", "receiver", "method", "bytes", "delivered_s", "compress_ms", "fuse_ms", "sender_n_eff",
-                               "sender_modes", "sender_spread_m", "transmit_start_s", "fate"});
-  for (const auto& e : outcome.exchanges) {
+}  // namespace
+
+std::vector<std::string> exchanges_columns() {
+  return {"time_s",           "sender",          "receiver",       "method",           "bytes",
+          "delivered_s",      "compress_ms",     "fuse_ms",        "sender_n_eff",     "sender_modes",
+          "sender_spread_m",  "transmit_start_s", "fate",          "elements",         "sender_truth_mass",
+          "message_truth_mass", "message_mmd",   "fused",          "receiver_truth_mass_before", "receiver_truth_mass_after",
+          "receiver_truth_mass_1s"};
+}
+
+std::string exchanges_csv(const std::vector<sim::ExchangeRecord>& exchanges, const std::vector<scenarios::RobotSpec>& robots,
+                          localization::MethodId method) {
+  const auto optional = [](const std::optional<double>& v) { return v ? csv::fixed(*v, 6) : std::string(); };
+  std::string out = csv::line(exchanges_columns());
+  for (const auto& e : exchanges) {
     const std::string delivered = e.delivered_s ? std::to_string(*e.delivered_s) : std::string(sim::fate_name(e.fate));
+    const sim::MessageFidelity& f = e.fidelity;
     out += csv::line({csv::fixed(e.sent_s, 3), robots[static_cast<std::size_t>(e.sender)].name,
-                      robots[static_cast<std::size_t>(e.receiver)].name, std::string(outcome.method.name()), std::to_string(e.bytes),
-                      delivered, csv::fixed(e.compress_ms, 3), csv::fixed(e.fuse_ms, 3), csv::fixed(e.sender_shape.n_eff, 1),
+                      robots[static_cast<std::size_t>(e.receiver)].name, std::string(method.name()), std::to_string(e.bytes), delivered,
+                      csv::fixed(e.compress_ms, 3), csv::fixed(e.fuse_ms, 3), csv::fixed(e.sender_shape.n_eff, 1),
                       std::to_string(e.sender_shape.modes), csv::fixed(e.sender_shape.spread_m, 3), csv::fixed(e.transmit_start_s, 3),
-                      sim::fate_name(e.fate)});
+                      sim::fate_name(e.fate), std::to_string(e.message.size()), csv::fixed(f.sender_truth_mass, 6),
+                      csv::fixed(f.message_truth_mass, 6), csv::fixed(f.message_mmd, 6),
+                      f.fused ? std::string(*f.fused ? "1" : "0") : std::string(), optional(f.receiver_before),
+                      optional(f.receiver_after), optional(f.receiver_after_1s)});
   }
   return out;
 }
-
-}  // namespace
 
 nlohmann::ordered_json network_json(const NetworkSummary& n) {
   const auto optional = [](const std::optional<double>& v) { return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr); };
@@ -109,7 +121,7 @@ void write_run_folder(const std::filesystem::path& dir, const Run& run, const Ru
     if (run.runner()) sim::write_tum((dir / (robots[i].name + "_est.tum")).string(), outcome.estimates[i]);
   }
   if (run.runner()) {
-    write_file(dir / "exchanges.csv", exchanges_csv(run, outcome));
+    write_file(dir / "exchanges.csv", exchanges_csv(outcome.exchanges, robots, outcome.method));
     for (std::size_t k = 0; k < outcome.exchanges.size(); ++k) {
       const auto& e = outcome.exchanges[k];
       if (!e.sender_belief) continue;

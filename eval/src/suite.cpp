@@ -2,6 +2,7 @@
 #include "cmcl/eval/results_table.hpp"
 
 #include "cmcl/eval/run_files.hpp"
+#include "cmcl/core/csv.hpp"
 #include "cmcl/core/input_error.hpp"
 #include "cmcl/core/output_file.hpp"
 #include "cmcl/scenarios/scenario_io.hpp"
@@ -24,6 +25,7 @@
 #include <mutex>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 namespace cmcl::eval {
 namespace fs = std::filesystem;
@@ -50,6 +52,46 @@ void make_real_folder(const fs::path& dir) {
   }
   fs::create_directories(dir);
   if (!fs::is_directory(fs::symlink_status(dir))) throw cmcl::InputError(dir.string(), "-o", "is not a folder");
+}
+
+/// The messages of an evaluation (the exchanges.csv of its run) in the output folder `dir`.
+fs::path exchanges_file(const fs::path& dir, const EvaluationTask& t) { return dir / "exchanges" / (t.file_stem() + ".csv"); }
+
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw cmcl::InputError(file.string(), "", "cannot be read");
+  return text.str();
+}
+
+/// DIR/exchanges.csv: every message of the evaluations `tasks` (those with a messages file), in
+/// key order, after the evaluation's scenario, repeat and setting values (its method is the message's).
+void write_exchanges_table(const fs::path& dir, std::vector<EvaluationTask> tasks) {
+  std::sort(tasks.begin(), tasks.end(), [](const auto& a, const auto& b) { return a.key() < b.key(); });
+  const std::vector<std::string> keys = tasks.empty() ? std::vector<std::string>{} : setting_keys(tasks.front().point);
+  std::vector<std::string> header{"scenario", "repeat"};
+  header.insert(header.end(), keys.begin(), keys.end());
+  const auto columns = exchanges_columns();
+  header.insert(header.end(), columns.begin(), columns.end());
+  std::string out = csv::line(header);
+  for (const auto& t : tasks) {
+    const fs::path file = exchanges_file(dir, t);
+    if (!fs::exists(file)) continue;
+    std::vector<std::string> prefix{t.scenario, std::to_string(t.repeat)};
+    for (const auto& s : t.point) prefix.push_back(s.value);
+    bool first = true;
+    for (const auto& [line, fields] : csv::parse(read_text(file), file.string())) {
+      if (std::exchange(first, false)) {
+        if (fields != columns) throw cmcl::InputError(file.string(), line, "", "expected the exchanges.csv header of this version");
+        continue;
+      }
+      std::vector<std::string> row = prefix;
+      row.insert(row.end(), fields.begin(), fields.end());
+      out += csv::line(row);
+    }
+  }
+  write_file(dir / "exchanges.csv", out);
 }
 
 }  // namespace
@@ -122,13 +164,19 @@ std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::functi
   const SuiteLock lock(dir);
   make_real_folder(dir / "evaluations");
   make_real_folder(dir / "logs");
-  for (const auto& d : {dir, dir / "evaluations", dir / "logs"}) remove_partial_files(d);  // the report's too
+  make_real_folder(dir / "exchanges");
+  for (const auto& d : {dir, dir / "evaluations", dir / "logs", dir / "exchanges"}) remove_partial_files(d);  // the report's too
   const auto result_file = [&](const EvaluationTask& t) { return dir / "evaluations" / (t.file_stem() + ".csv"); };
   // A file that does not check (cut, edited, of another version or task) is done again.
   std::vector<EvaluationTask> todo;
   std::vector<std::string> redone;
   for (const auto& t : tasks) {
     if (!fs::exists(result_file(t))) {
+      todo.push_back(t);
+      continue;
+    }
+    if (!fs::exists(exchanges_file(dir, t))) {
+      redone.push_back(result_file(t).string() + ": its messages (" + exchanges_file(dir, t).string() + ") are missing");
       todo.push_back(t);
       continue;
     }
@@ -159,8 +207,10 @@ std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::functi
   std::mutex progress_mutex;
   parallel_for(units.size(), spec.jobs, [&](std::size_t i) {
     const auto& unit = units[i];
-    const auto results = evaluate_unit(unit, log_of(unit.front()), spec.revision, spec.threads);
+    std::vector<std::string> messages;
+    const auto results = evaluate_unit(unit, log_of(unit.front()), spec.revision, spec.threads, &messages);
     for (std::size_t m = 0; m < unit.size(); ++m) {
+      write_file(exchanges_file(dir, unit[m]), messages[m]);  // before the result, which marks the task done
       std::string text = results_csv_header(setting_keys(unit[m].point)) + "\n";
       for (const auto& r : results[m]) text += results_csv_row(r) + "\n";
       write_file(result_file(unit[m]), text);  // atomic and synced: a resume finds complete results or none
@@ -178,6 +228,7 @@ std::vector<EvaluationResult> run_suite(const SuiteSpec& spec, const std::functi
     results.insert(results.end(), rows.begin(), rows.end());
   }
   write_results_csv(results, dir.string());
+  write_exchanges_table(dir, tasks);
   return results;
 }
 
@@ -231,9 +282,22 @@ std::vector<EvaluationResult> merge_suites(const std::vector<std::string>& input
     }
   }
   // Written only once every input has been read: a refused merge leaves the output as it was.
+  std::map<std::string, std::string> messages_of;
+  std::vector<EvaluationTask> tasks;
+  for (const auto& r : all) {
+    const auto [it, fresh] = messages_of.try_emplace(r.task.key());
+    if (!fresh) continue;
+    tasks.push_back(r.task);
+    if (const fs::path f = exchanges_file(source_of.at(r.task.key()), r.task); fs::exists(f)) it->second = read_text(f);
+  }
   make_real_folder(dir / "evaluations");
+  make_real_folder(dir / "exchanges");
   for (const auto& [key, text] : by_task) write_file(dir / "evaluations" / (evaluation_file_stem(key) + ".csv"), text);
+  for (const auto& t : tasks) {
+    if (const auto& text = messages_of.at(t.key()); !text.empty()) write_file(exchanges_file(dir, t), text);
+  }
   write_results_csv(all, dir.string());
+  write_exchanges_table(dir, tasks);
   return all;
 }
 

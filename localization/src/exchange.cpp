@@ -1,7 +1,9 @@
 #include "cmcl/localization/exchange.hpp"
 #include "cmcl/core/pose.hpp"
+#include "cmcl/localization/estimate.hpp"
 #include "cmcl/localization/original_fusion.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -55,7 +57,7 @@ namespace {
 /// bearing) from each particle, and compresses those with `method`.
 ExchangeMessage compress_positions(MethodId method, const ParticleSet& particles, double hypothesis_range_m, double hypothesis_bearing_rad,
                                    double range_m, double bearing_rad, std::uint16_t sender, std::uint16_t receiver, double time_s,
-                                   const ExchangeConfig& config, Rng& rng) {
+                                   const ExchangeConfig& config, Rng& rng, std::vector<Eigen::Vector2d>* hypotheses_out) {
   ExchangeMessage msg;
   msg.sender = sender;
   msg.receiver = receiver;
@@ -74,21 +76,24 @@ ExchangeMessage compress_positions(MethodId method, const ParticleSet& particles
   const CompressInput input{resampled, hypotheses, range_m, bearing_rad, config.noise};
   msg.payload = method.visit(
       [&]<class M>(std::type_identity<M>) -> MessagePayload { return MethodPayload<M>{M::compress(input, config.of<M>(), rng)}; });
+  if (hypotheses_out) *hypotheses_out = hypotheses;
   return msg;
 }
 
 }  // namespace
 
 ExchangeMessage compress_belief(MethodId method, const ParticleSet& observer, double range_m, double bearing_rad, std::uint16_t sender,
-                                std::uint16_t receiver, double time_s, const ExchangeConfig& config, Rng& rng) {
-  return compress_positions(method, observer, range_m, bearing_rad, range_m, bearing_rad, sender, receiver, time_s, config, rng);
+                                std::uint16_t receiver, double time_s, const ExchangeConfig& config, Rng& rng,
+                                std::vector<Eigen::Vector2d>* hypotheses) {
+  return compress_positions(method, observer, range_m, bearing_rad, range_m, bearing_rad, sender, receiver, time_s, config, rng, hypotheses);
 }
 
 ExchangeMessage compress_reply(MethodId method, const ParticleSet& own, double range_m, double bearing_rad, std::uint16_t sender,
-                               std::uint16_t receiver, double time_s, const ExchangeConfig& config, Rng& rng) {
+                               std::uint16_t receiver, double time_s, const ExchangeConfig& config, Rng& rng,
+                               std::vector<Eigen::Vector2d>* hypotheses) {
   if (!method.info() || !method.info()->replies) throw std::invalid_argument("compress_reply: the method cannot reply");
   // The hypotheses are the particles' own positions.
-  ExchangeMessage msg = compress_positions(method, own, 0.0, 0.0, range_m, bearing_rad, sender, receiver, time_s, config, rng);
+  ExchangeMessage msg = compress_positions(method, own, 0.0, 0.0, range_m, bearing_rad, sender, receiver, time_s, config, rng, hypotheses);
   msg.reply = true;
   return msg;
 }
@@ -125,43 +130,72 @@ MessageGeometry message_geometry(const ExchangeMessage& message) {
   return std::visit([]<class M>(const MethodPayload<M>& p) { return M::geometry(p.value); }, message.payload);
 }
 
-void fuse_belief(const ExchangeMessage& message, ParticleFilter& receiver, const ExchangeConfig& config) {
+namespace {
+
+/// p(x | M) where each receiver particle puts the position the message is about: the particle
+/// itself, or for a reply T(d; x), where its detection puts the sender.
+std::vector<double> message_factor(const ExchangeMessage& message, const ParticleSet& particles, const ExchangeConfig& config) {
+  if (!message.reply) return message_likelihood(message, particles, config);
+  ParticleSet sender_at = particles;
+  std::vector<Eigen::Vector2d> at;
+  detection_hypotheses(particles, message.range_m, message.bearing_rad, at);
+  for (std::size_t i = 0; i < at.size(); ++i) sender_at.x[i] = at[i].x(), sender_at.y[i] = at[i].y();
+  return message_likelihood(message, sender_at, config);
+}
+
+/// The gated rule's test (kGatedConfidentSpreadM, kGatedMinDensityRatio): whether a confident
+/// receiver finds the message implausible.
+bool implausible(const ExchangeMessage& message, const ParticleSet& particles, const std::vector<double>& factor,
+                 const ExchangeConfig& config) {
+  if (belief_shape(particles).spread_m > kGatedConfidentSpreadM) return false;
+  double expected = 0.0, total = 0.0;
+  for (std::size_t i = 0; i < particles.size(); ++i) expected += particles.weight[i] * factor[i], total += particles.weight[i];
+  const MessageGeometry g = message_geometry(message);
+  ParticleSet at(g.points.size());
+  for (std::size_t k = 0; k < g.points.size(); ++k) at.set(k, {g.points[k].x(), g.points[k].y(), 0.0});
+  const std::vector<double> peaks = message_likelihood(message, at, config);
+  const double peak = peaks.empty() ? 0.0 : *std::max_element(peaks.begin(), peaks.end());
+  return total > 0.0 && expected / total < kGatedMinDensityRatio * peak;
+}
+
+}  // namespace
+
+bool fuse_belief(const ExchangeMessage& message, ParticleFilter& receiver, const ExchangeConfig& config) {
   ParticleSet& particles = receiver.particles_mut();
   const double r = message.range_m, phi = message.bearing_rad;
-  std::vector<double> factor;
-  if (message.reply) {
-    // The sender's position density where each particle's detection puts the sender.
-    ParticleSet sender_at = particles;
-    std::vector<Eigen::Vector2d> at;
-    detection_hypotheses(particles, r, phi, at);
-    for (std::size_t i = 0; i < at.size(); ++i) sender_at.x[i] = at[i].x(), sender_at.y[i] = at[i].y();
-    factor = message_likelihood(message, sender_at, config);
+  if (config.fusion == FusionRule::kProposalOnly) {
+    particles.normalize();
   } else {
-    factor = message_likelihood(message, particles, config);
-  }
-  const double epsilon = original_without_epsilon(message, config) ? 0.0 : config.epsilon;
-  double total = 0.0;
-  for (std::size_t i = 0; i < particles.size(); ++i) total += particles.weight[i] *= factor[i] + epsilon;
-  if (!(total > 0.0) || !std::isfinite(total)) {
-    // Only the original's fusions, without epsilon, get here: its weights turn NaN, its statistics
-    // too, and it recovers by a uniform re-initialisation (docs/original.md).
-    receiver.init_global();
-    return;
-  }
-  // The original's DET fusion resamples as a correction does: only when N_eff is low.
-  if (std::holds_alternative<MethodPayload<Fox>>(message.payload) && config.of<Fox>().original) {
-    receiver.normalize_and_maybe_resample();
-  } else {
-    receiver.resample_now();
+    const std::vector<double> factor = message_factor(message, particles, config);
+    if (config.fusion == FusionRule::kGated && implausible(message, particles, factor, config)) return false;
+    const double epsilon = original_without_epsilon(message, config) ? 0.0 : config.epsilon;
+    const bool tempered = config.fusion == FusionRule::kTempered;
+    double total = 0.0;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      total += particles.weight[i] *= tempered ? std::pow(factor[i] + epsilon, config.fusion_beta) : factor[i] + epsilon;
+    }
+    if (!(total > 0.0) || !std::isfinite(total)) {
+      // Only the original's fusions, without epsilon, get here: its weights turn NaN, its statistics
+      // too, and it recovers by a uniform re-initialisation (docs/original.md).
+      receiver.init_global();
+      return true;
+    }
+    // The original's DET fusion resamples as a correction does: only when N_eff is low.
+    if (std::holds_alternative<MethodPayload<Fox>>(message.payload) && config.of<Fox>().original) {
+      receiver.normalize_and_maybe_resample();
+    } else {
+      receiver.resample_now();
+    }
   }
   const bool proposes = std::visit([&]<class M>(const MethodPayload<M>&) { return M::proposes(config.of<M>()); }, message.payload);
-  if (!proposes) return;
+  if (!proposes) return true;
   // Reciprocal sampling (Prorok et al.): with probability alpha a particle is replaced by a sample
   // of the sender's proposal with a uniform heading (for a reply, placed so that it sees the
-  // sample where it detected the sender).
+  // sample where it detected the sender), weight 1 / N.
   Rng& rng = receiver.rng();
   // The original's K-means gives its samples the weight 1 / N in integer arithmetic: 0.
   const bool weightless = config.original.kmeans_reciprocal && message.method() == MethodId::of<KMeans>();
+  const double share = 1.0 / static_cast<double>(particles.size());
   for (std::size_t i = 0; i < particles.size(); ++i) {
     if (rng.uniform01() >= config.reciprocal_alpha) continue;
     const auto p = sample_proposal(message, config, rng);
@@ -170,7 +204,11 @@ void fuse_belief(const ExchangeMessage& message, ParticleFilter& receiver, const
     const Eigen::Vector2d at = message.reply ? Eigen::Vector2d(p->x() - r * std::cos(theta + phi), p->y() - r * std::sin(theta + phi)) : *p;
     particles.set(i, {at.x(), at.y(), theta});
     if (weightless) particles.weight[i] = 0.0;
+    // Resampled weights are 1 / N already; without the resampling the sample takes that share.
+    else if (config.fusion == FusionRule::kProposalOnly) particles.weight[i] = share;
   }
+  if (config.fusion == FusionRule::kProposalOnly) particles.normalize();
+  return true;
 }
 
 }  // namespace cmcl::localization

@@ -120,7 +120,7 @@ class Reader {
     if (value.size() < min) node->fail(std::string("expected at least ") + what + " [x, y]");
   }
   template <class Enum, std::size_t N>
-  void choice(const char* key, Enum& value, const std::array<std::pair<const char*, Enum>, N>& names) {
+  void choice(const char* key, Enum& value, const std::array<std::pair<const char*, Enum>, N>& names, Presence = Presence::kOptional) {
     const auto node = child(key, Presence::kOptional);
     if (!node) return;
     const std::string given = node->as_string();
@@ -433,6 +433,10 @@ LoadedScenario read_scenario(const YamlNode& root, const std::string& file, cons
   if (const double z = s.observation.z_rand; z != 0.0 && (z < localization::kMinOutlierWeight || z >= 1.0)) {
     root["observation"]["z_rand"].fail("expected 0 or a number in [0.002, 1), got " + number_text(z));
   }
+  // The tempered rule's exponent comes with it, and only with it.
+  const bool tempered = s.exchange.fusion == localization::FusionRule::kTempered;
+  if (tempered && s.exchange.fusion_beta == 0.0) root["exchange"]["fusion"].fail("tempered needs fusion_beta, in (0, 1]");
+  if (!tempered && s.exchange.fusion_beta != 0.0) root["exchange"]["fusion_beta"].fail("fusion_beta is the exponent of fusion: tempered only");
   if (s.world.clutter.size_min_m > s.world.clutter.size_max_m) {
     const std::string problem =
         number_text(s.world.clutter.size_min_m) + " m is above size_max_m (" + number_text(s.world.clutter.size_max_m) + " m)";

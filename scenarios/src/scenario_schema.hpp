@@ -61,6 +61,7 @@ inline constexpr Range kAny{-kInf, false, kInf, "a number"};
 inline constexpr Range kPositive{0.0, true, kInf, "a number > 0"};
 inline constexpr Range kNonNegative{0.0, false, kInf, "a number >= 0"};
 inline constexpr Range kProbability{0.0, false, 1.0, "a number in [0, 1]"};
+inline constexpr Range kFusionExponent{0.0, true, 1.0, "a number in (0, 1]"};
 /// The outlier weight of the robust observation model: 0 (off) or in [0.002, 1), checked by the reader.
 inline constexpr Range kOutlierWeight{0.0, false, 1.0, "0 or a number in [0.002, 1)"};
 /// A systematic scale error: the measured increment is (1 + e) times the true one.
@@ -88,6 +89,13 @@ inline constexpr int kMaxClutter = 1000;
 inline constexpr std::array<std::pair<const char*, ExchangeDirection>, 2> kExchangeDirections{{
     {"observer", ExchangeDirection::kObserver},
     {"mutual", ExchangeDirection::kMutual},
+}};
+
+inline constexpr std::array<std::pair<const char*, localization::FusionRule>, 4> kFusionRules{{
+    {"product", localization::FusionRule::kProduct},
+    {"proposal_only", localization::FusionRule::kProposalOnly},
+    {"tempered", localization::FusionRule::kTempered},
+    {"gated", localization::FusionRule::kGated},
 }};
 
 inline constexpr std::array<std::pair<const char*, FilterInit>, 4> kFilterNames{{
@@ -228,6 +236,10 @@ struct ExchangeBlock {
   static void fields(V& v, S& scenario) {
     v.choice("direction", scenario.exchange.direction, kExchangeDirections);
     v.number("max_sender_spread_m", scenario.exchange.max_sender_spread_m, kNonNegative, Presence::kOptional);
+    // Written only when set, so that scenarios written before these keys keep their fingerprints.
+    v.integer("max_messages", scenario.exchange.max_messages, 0, 1000000, Presence::kOmittedAtDefault);
+    v.choice("fusion", scenario.exchange.fusion, kFusionRules, Presence::kOmittedAtDefault);
+    v.number("fusion_beta", scenario.exchange.fusion_beta, kFusionExponent, Presence::kOmittedAtDefault);
   }
   template <class S>
   static bool at_default(const S& scenario) {

@@ -69,7 +69,9 @@ class Writer {
     number_rows(rows_of(value));
   }
   template <class Enum, std::size_t N>
-  void choice(const char* key, Enum value, const std::array<std::pair<const char*, Enum>, N>& names) {
+  void choice(const char* key, Enum value, const std::array<std::pair<const char*, Enum>, N>& names,
+              Presence presence = Presence::kOptional) {
+    if (presence == Presence::kOmittedAtDefault && value == Enum{}) return;
     for (const auto& [name, v] : names) {
       if (v == value) out_ << YAML::Key << key << YAML::Value << name;
     }

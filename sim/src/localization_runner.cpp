@@ -1,6 +1,7 @@
 #include "cmcl/sim/localization_runner.hpp"
 
 #include "cmcl/localization/exchange_codec.hpp"
+#include "cmcl/localization/fidelity.hpp"
 #include "cmcl/world/distance_field.hpp"
 
 #include <algorithm>
@@ -29,6 +30,7 @@ LocalizationRunner::LocalizationRunner(const scenarios::Scenario& scenario, cons
                                        const RunnerConfig& config, std::uint64_t seed)
     : scenario_(scenario),
       config_(config),
+      seed_(seed),
       truth_(scenario.robots.size(), scenario.steps_per_second, config.sample_rate_hz),
       delocalized_at_s_(scenario.robots.size(), -1.0),
       odometry_(scenario.robots.size()),
@@ -39,6 +41,8 @@ LocalizationRunner::LocalizationRunner(const scenarios::Scenario& scenario, cons
     exchange_configs_.push_back(config.exchange);
     exchange_configs_.back().noise = spec.camera.noise;
     exchange_configs_.back().set_original(scenario.original);
+    exchange_configs_.back().fusion = scenario.exchange.fusion;
+    if (scenario.exchange.fusion == localization::FusionRule::kTempered) exchange_configs_.back().fusion_beta = scenario.exchange.fusion_beta;
     localization::FilterConfig filter_config = config.filter;
     if (scenario.original.sensor_model) {
       // The original's sensor model, sharper for the observer than for the robot it delocalizes (docs/original.md).
@@ -194,13 +198,16 @@ void LocalizationRunner::send(Branch& branch, double t, const Detection& d, bool
   // The exchange policy: a robot too unsure of itself does not send.
   std::optional<localization::BeliefShape> shape;
   if (!willing(sender, &shape)) return;
+  const int limit = scenario_.exchange.max_messages;
+  if (int& sent = branch.sent[{from, to}]; limit > 0 && sent++ >= limit) return;
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
   const auto compress = reply ? localization::compress_reply : localization::compress_belief;
   // The detection noise is that of the observer's camera, whichever way the message goes.
+  thread_local std::vector<Eigen::Vector2d> hypotheses;
   auto message =
       compress(branch.method, sender.particles(), d.measurement.range_m, d.measurement.bearing_rad, static_cast<std::uint16_t>(from),
-               static_cast<std::uint16_t>(to), t, exchange_config(d.observer), branch.exchange_rngs[index(from)]);
+               static_cast<std::uint16_t>(to), t, exchange_config(d.observer), branch.exchange_rngs[index(from)], &hypotheses);
   // The original's point methods send the sender's stale set variance beside the points (docs/original.md, B1).
   if (scenario_.original.point_fusion && localization::is_point_method(branch.method)) {
     const auto& v = sender.stale_variance();
@@ -217,6 +224,7 @@ void LocalizationRunner::send(Branch& branch, double t, const Detection& d, bool
   record.message = std::move(message);
   // Compression works on a copy: the sender's particles are those the policy looked at.
   record.sender_shape = shape ? *shape : localization::belief_shape(sender.particles());
+  record.fidelity = fidelity(record.message, hypotheses, truth_.latest(reply ? from : to).translation(), branch.exchanges.size());
   if (config_.keep_sender_beliefs) record.sender_belief = sender.particles();
   const Transmission sent = branch.channel.send(t, from, to, branch.exchanges.size(), std::move(bytes));
   record.delivered_s = sent.delivered_s;
@@ -232,17 +240,43 @@ void LocalizationRunner::deliver(Branch& branch, double now_s) {
     const auto message = localization::decode_message(packet.bytes);
     // The detection noise of the observer's camera: the sender's, or for a reply the receiver's.
     const int observer = message.reply ? message.receiver : message.sender;
-    localization::fuse_belief(message, own_filter(branch, packet.receiver), exchange_config(observer));
+    const Pose2& truth = truth_.latest(packet.receiver);
+    MessageFidelity& fidelity = branch.exchanges[packet.id].fidelity;
+    fidelity.receiver_before = localization::pose_mass_near(branch.filters[index(packet.receiver)]->particles(), truth);
+    localization::ParticleFilter& receiver = own_filter(branch, packet.receiver);
+    fidelity.fused = localization::fuse_belief(message, receiver, exchange_config(observer));
     const double fuse_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    fidelity.receiver_after = localization::pose_mass_near(receiver.particles(), truth);
+    branch.pending_after_1s.push_back({packet.id, packet.deliver_s + 1.0});
     auto& first = branch.first_message_s[index(packet.receiver)];
     if (!first) first = packet.deliver_s;
     branch.exchanges[packet.id].fuse_ms = fuse_ms;
   }
 }
 
+void LocalizationRunner::measure_after_1s(Branch& branch, double now_s) {
+  std::erase_if(branch.pending_after_1s, [&](const std::pair<std::size_t, double>& due) {
+    if (now_s < due.second - 1e-9) return false;
+    ExchangeRecord& e = branch.exchanges[due.first];
+    e.fidelity.receiver_after_1s = localization::pose_mass_near(branch.filters[index(e.receiver)]->particles(), truth_.latest(e.receiver));
+    return true;
+  });
+}
+
+MessageFidelity LocalizationRunner::fidelity(const localization::ExchangeMessage& message, const std::vector<Eigen::Vector2d>& hypotheses,
+                                             const Eigen::Vector2d& truth, std::size_t index) const {
+  const localization::MessageGeometry density = localization::message_density(message);
+  MessageFidelity f;
+  f.sender_truth_mass = localization::hypotheses_mass_within(hypotheses, truth, localization::kTruthRadiusM);
+  f.message_truth_mass = localization::density_mass_within(density, truth, localization::kTruthRadiusM);
+  Rng rng = Rng::stream(seed_, "fidelity", index);
+  f.message_mmd = localization::message_mmd(density, hypotheses, config_.exchange.of<localization::CompressPP>().lambda2, rng);
+  return f;
+}
+
 void LocalizationRunner::on_step_end(std::int64_t step) {
   const double t = step_time_s(step, scenario_.steps_per_second);
-  for (Branch& branch : branches_) deliver(branch, t);
+  for (Branch& branch : branches_) deliver(branch, t), measure_after_1s(branch, t);
   truth_.on_step_end(step);
   if (step % truth_.sample_period_steps() != 0) return;
   for (std::size_t i = 0; i < scenario_.robots.size(); ++i) {

@@ -196,6 +196,18 @@ MessageGeometry Prorok::geometry(const Payload& payload) {
   return g;
 }
 
+MessageGeometry Prorok::density(const Payload& payload) {
+  MessageGeometry g = geometry(payload);
+  for (const auto& c : payload.clusters) {
+    const double a = c.centroid.z() + c.mean.y();
+    const Eigen::Vector2d u(std::cos(a), std::sin(a)), v(-u.y(), u.x());
+    const double rho = c.mean.x();
+    g.gaussians.push_back({c.centroid.head<2>().cast<double>() + rho * u,
+                           double(c.variance.x()) * u * u.transpose() + rho * rho * double(c.variance.y()) * v * v.transpose()});
+  }
+  return g;
+}
+
 void Prorok::encode(const Payload& payload, ByteWriter& w) {
   for (const auto& c : payload.clusters) {
     w.f32(c.centroid.x()), w.f32(c.centroid.y()), w.f32(c.centroid.z()), w.f32(c.weight);

@@ -75,8 +75,10 @@ void record_log(const std::string& scenario_file, const std::string& log_path);
 /// the methods share each filter until their first difference (docs/determinism.md). One list of
 /// results per task; each equals what evaluating the task alone gives, but wall_s, which is the
 /// unit's. Results are byte-identical whatever runs beside it and whatever the thread count.
+/// With `exchanges`, each task's messages too, as the exchanges.csv of a run folder.
 std::vector<std::vector<EvaluationResult>> evaluate_unit(const std::vector<EvaluationTask>& unit, const std::string& log_path,
-                                                         const std::string& revision, int threads = 1);
+                                                         const std::string& revision, int threads = 1,
+                                                         std::vector<std::string>* exchanges = nullptr);
 /// One task alone: evaluate_unit of a unit of one.
 std::vector<EvaluationResult> evaluate(const EvaluationTask& task, const std::string& log_path, const std::string& revision,
                                        int threads = 1);

@@ -74,6 +74,10 @@ struct RobotSummary {
   std::size_t network_dropped = 0;
   double network_load_bps = 0.0;
   std::optional<double> queue_delay_max_s;
+  /// Fidelity (docs/metrics.md, "Fidelity"), each the mean over the messages the robot received
+  /// (sim::MessageFidelity); nothing without one. And the messages the gated fusion skipped.
+  std::optional<double> sender_truth_mass, message_truth_mass, message_mmd, receiver_truth_mass_after, receiver_truth_mass_1s;
+  std::size_t messages_skipped = 0;
   /// Wall time inside the loop, ms, median and total (not deterministic: `timing` fields): per
   /// message the robot received, its compression and encoding on the sender and its decoding and
   /// fusion here; per update of its filter (a correction and the predictions before it).

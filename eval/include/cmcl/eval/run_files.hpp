@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace cmcl::eval {
 
@@ -24,6 +25,12 @@ nlohmann::ordered_json metrics_json(const Run& run, const RunOutcome& outcome, c
 
 /// sim.json: scenario, seed, sim and wall time, real-time factor, detections, revision.
 nlohmann::ordered_json sim_json(const Run& run, const RunOutcome& outcome, const std::string& revision);
+
+/// The columns of exchanges.csv (docs/cli.md), one row per message.
+std::vector<std::string> exchanges_columns();
+/// exchanges.csv of one method's messages: the header, then a row per message.
+std::string exchanges_csv(const std::vector<sim::ExchangeRecord>& exchanges, const std::vector<scenarios::RobotSpec>& robots,
+                          localization::MethodId method);
 
 /// Writes the run's files into `dir` (which exists), each atomically; throws cmcl::WriteError
 /// naming a file that cannot be written.

@@ -4,6 +4,7 @@
 /// reciprocal-samples.
 
 #include "cmcl/localization/exchange_message.hpp"
+#include "cmcl/localization/fusion_rule.hpp"
 #include "cmcl/localization/original.hpp"
 #include "cmcl/localization/particle_filter.hpp"
 
@@ -13,6 +14,8 @@ namespace cmcl::localization {
 
 struct ExchangeConfig {
   double reciprocal_alpha = 0.06;  ///< reciprocal sampling ratio (Table II)
+  FusionRule fusion = FusionRule::kProduct;
+  double fusion_beta = 1.0;        ///< FusionRule::kTempered's exponent, in (0, 1]
   double epsilon = 1e-9;           ///< added to every fused factor
   DetectionNoise noise;            ///< of the observer's camera
   Methods::Configs methods;        ///< each method's parameters, with the paper's defaults
@@ -39,14 +42,16 @@ std::vector<Eigen::Vector2d> detection_hypotheses(const ParticleSet& observer, d
 void detection_hypotheses(const ParticleSet& observer, double range_m, double bearing_rad, std::vector<Eigen::Vector2d>& out);
 
 /// Observer side: resamples a copy of `observer` (low variance) and compresses the hypotheses
-/// with `method` (not MCL).
+/// with `method` (not MCL); the hypotheses it compressed into `hypotheses` when given.
 ExchangeMessage compress_belief(MethodId method, const ParticleSet& observer, double range_m, double bearing_rad, std::uint16_t sender,
-                                std::uint16_t receiver, double time_s, const ExchangeConfig& config, Rng& rng);
+                                std::uint16_t receiver, double time_s, const ExchangeConfig& config, Rng& rng,
+                                std::vector<Eigen::Vector2d>* hypotheses = nullptr);
 /// Detected robot's side of a mutual exchange: its own resampled positions compressed with
 /// `method` (one whose MethodInfo::replies), for the observer, with the observer's detection
 /// (range, bearing: of the sender in the receiver's frame) in the header.
 ExchangeMessage compress_reply(MethodId method, const ParticleSet& own, double range_m, double bearing_rad, std::uint16_t sender,
-                               std::uint16_t receiver, double time_s, const ExchangeConfig& config, Rng& rng);
+                               std::uint16_t receiver, double time_s, const ExchangeConfig& config, Rng& rng,
+                               std::vector<Eigen::Vector2d>* hypotheses = nullptr);
 
 /// Whether `method` sends points fused by a kernel: thinning, naive and Compress++.
 bool is_point_method(MethodId method);
@@ -67,13 +72,14 @@ std::optional<Eigen::Vector2d> sample_proposal(const ExchangeMessage& message, c
 /// The message as geometry: weighted representatives (weights sum to 1), boxes or Gaussians.
 MessageGeometry message_geometry(const ExchangeMessage& message);
 
-/// Receiver side, the whole step: w *= p(x | M) + epsilon, normalise, resample, then reciprocal
+/// Receiver side, the whole step, by the configured FusionRule; for the product: w *= p(x | M) + epsilon, normalise, resample, then reciprocal
 /// sampling (each particle replaced with probability alpha by a proposal sample, uniform heading,
 /// weight 1/N; weight 0 for K-means with OriginalBehaviours::kmeans_reciprocal) where the method
 /// proposes. A stale variance (v_x, v_y) spreads a proposal point by sqrt|v_x cos v_y| in x and
 /// sqrt|v_x sin v_y| in y, as the original does. Uses the filter's own random stream. For a reply, p is
 /// taken at each particle's T(d; x), where it puts the sender, and a proposal sample s becomes the
-/// particle s - r (cos(theta + phi), sin(theta + phi)) with a uniform heading theta.
-void fuse_belief(const ExchangeMessage& message, ParticleFilter& receiver, const ExchangeConfig& config);
+/// particle s - r (cos(theta + phi), sin(theta + phi)) with a uniform heading theta. Returns false
+/// when the gated rule skipped the message (the receiver unchanged).
+bool fuse_belief(const ExchangeMessage& message, ParticleFilter& receiver, const ExchangeConfig& config);
 
 }  // namespace cmcl::localization

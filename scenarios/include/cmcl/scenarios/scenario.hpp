@@ -3,6 +3,7 @@
 /// duration and the seed (docs/scenario-format.md). Plain data; `load_scenario` fills it.
 
 #include "cmcl/core/pose.hpp"
+#include "cmcl/localization/fusion_rule.hpp"
 #include "cmcl/localization/original.hpp"
 #include "cmcl/robots/sensors_config.hpp"
 
@@ -97,6 +98,13 @@ struct ExchangePolicySpec {
   /// root of the trace of its particles' xy covariance) is at most this, m: a belief too spread
   /// to help is kept to itself.
   double max_sender_spread_m = 0.0;
+  /// 0: no limit (the paper). Else each robot sends each other robot at most this many messages
+  /// (a reply counts for the robot that replies).
+  int max_messages = 0;
+  /// How receivers fuse (docs/exchange-methods.md, "Fusion rules"); the tempered rule's exponent
+  /// in (0, 1], given with it and only with it.
+  localization::FusionRule fusion = localization::FusionRule::kProduct;
+  double fusion_beta = 0.0;
   bool operator==(const ExchangePolicySpec&) const = default;
 };
 

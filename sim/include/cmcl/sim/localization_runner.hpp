@@ -34,6 +34,19 @@ struct RunnerConfig {
   bool keep_sender_beliefs = false;       ///< keep a copy of the sender's particles with every message
 };
 
+/// What the simulator's truth says of one message (docs/metrics.md, "Fidelity"), with the
+/// position that the message is about: the receiver's, or for a reply the sender's own.
+struct MessageFidelity {
+  double sender_truth_mass = 0.0;   ///< share of the sender's hypotheses within kTruthRadiusM of it
+  double message_truth_mass = 0.0;  ///< the message's density within kTruthRadiusM of it
+  double message_mmd = 0.0;         ///< between the message and the sender's hypotheses
+  /// The receiver's particle mass near its true pose (localization::pose_mass_near) just before
+  /// the fusion, just after it, and 1 s after it; nothing for a message never delivered, or before
+  /// the run's end.
+  std::optional<double> receiver_before, receiver_after, receiver_after_1s;
+  std::optional<bool> fused;  ///< delivered: whether the fusion rule took it (the gated rule may skip it)
+};
+
 /// One message of a run, as exchanges.csv reports it.
 struct ExchangeRecord {
   double sent_s = 0.0;
@@ -47,6 +60,7 @@ struct ExchangeRecord {
   double fuse_ms = 0.0;
   localization::ExchangeMessage message;   ///< what was sent, for pictures
   localization::BeliefShape sender_shape;  ///< of the sender's particles it was compressed from
+  MessageFidelity fidelity;
   /// The sender's particles the message was compressed from (RunnerConfig::keep_sender_beliefs).
   std::optional<localization::ParticleSet> sender_belief;
 };
@@ -101,6 +115,9 @@ class LocalizationRunner : public EventSink {
     std::vector<std::vector<TimedPose>> estimates;
     std::vector<std::vector<double>> update_ms;
     std::vector<double> predict_ms;  ///< of the predictions since the robot's last correction
+    std::map<std::pair<int, int>, int> sent;  ///< (sender, receiver): messages sent, for max_messages
+    /// Messages delivered less than 1 s ago: (index in `exchanges`, when the receiver's mass is due).
+    std::vector<std::pair<std::size_t, double>> pending_after_1s;
   };
 
   static std::size_t index(int robot) { return static_cast<std::size_t>(robot); }
@@ -112,6 +129,12 @@ class LocalizationRunner : public EventSink {
   /// the shape it looked at into `shape`.
   bool willing(const localization::ParticleFilter& sender, std::optional<localization::BeliefShape>* shape = nullptr) const;
   void deliver(Branch& branch, double now_s);
+  /// What the truth says of `message`, compressed from `hypotheses`, about the position `truth`;
+  /// the MMD's draws from the stream "fidelity" of the run seed, index `index`.
+  MessageFidelity fidelity(const localization::ExchangeMessage& message, const std::vector<Eigen::Vector2d>& hypotheses,
+                           const Eigen::Vector2d& truth, std::size_t index) const;
+  /// The receiver's mass near its true pose for the messages delivered 1 s before `now_s`.
+  void measure_after_1s(Branch& branch, double now_s);
   /// The filter of `robot` that `branch` alone will change: a copy when other methods share it.
   localization::ParticleFilter& own_filter(Branch& branch, int robot);
   /// Calls `f` once for every distinct filter of `robot`.
@@ -126,6 +149,7 @@ class LocalizationRunner : public EventSink {
 
   const scenarios::Scenario& scenario_;
   RunnerConfig config_;
+  std::uint64_t seed_;
   GroundTruthRecorder truth_;
   std::vector<double> delocalized_at_s_;
   std::vector<Pose2> odometry_;

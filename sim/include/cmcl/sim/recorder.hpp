@@ -34,6 +34,8 @@ class GroundTruthRecorder final : public EventSink {
 
   const std::vector<TimedPose>& trajectory(int robot) const { return trajectories_[static_cast<std::size_t>(robot)]; }
   const std::vector<TimedDetection>& detections() const { return detections_; }
+  /// The robot's true pose of the step so far (every step's, not only the samples').
+  const Pose2& latest(int robot) const { return latest_[static_cast<std::size_t>(robot)]; }
   /// Steps between two samples.
   int sample_period_steps() const { return period_; }
 

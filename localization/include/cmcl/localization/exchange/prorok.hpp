@@ -56,6 +56,10 @@ struct Prorok {
   /// A cluster chosen by weight, then (rho, beta) from its polar Gaussian.
   static std::optional<Eigen::Vector2d> sample_proposal(const Payload& payload, double noise_variance_m2, Rng& rng);
   static MessageGeometry geometry(const Payload& payload);
+  /// Each cluster's polar Gaussian linearised at its mean into a Cartesian one, for the fidelity
+  /// measures (localization/fidelity.hpp): mean C + mu_rho u, covariance
+  /// S_rho u u' + mu_rho^2 S_beta v v', u the unit vector of the mean bearing, v u turned 90 degrees.
+  static MessageGeometry density(const Payload& payload);
   static std::size_t size(const Payload& payload) { return payload.clusters.size(); }
   static void encode(const Payload& payload, ByteWriter& writer);
   static Payload decode(ByteReader& reader, std::size_t count);
