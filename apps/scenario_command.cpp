@@ -127,9 +127,40 @@ int generate(const std::vector<std::string>& argv) {
       ->check(CLI::NonNegativeNumber);
   command->add_option("--goals", config.goals, "goals per robot (default 1)")->type_name("K")->check(CLI::Range(1, 20));
   std::string observer = "tracking";
-  command->add_option("--observer", observer, "how A's filter starts: tracking (default) or global")
+  command
+      ->add_option(
+          "--observer", observer,
+          "how A's filter starts: tracking (default), global, or minority: its true pose at --true-mode-weight and "
+          "--decoys false ones, seeing B from its start before its first correction (docs/scenario-format.md, \"Minority observers\")")
       ->type_name("F")
-      ->check(CLI::IsMember({"tracking", "global"}));
+      ->check(CLI::IsMember({"tracking", "global", "minority"}));
+  std::optional<double> true_mode_weight;
+  std::optional<int> decoys;
+  std::optional<std::string> decoy_layout;
+  command
+      ->add_option("--true-mode-weight", true_mode_weight,
+                   "minority: the prior weight of A's true pose; kept when A's weight within 1 m of it at its first detection of B is "
+                   "within 25 % (+0.01) of W")
+      ->type_name("W")
+      ->check(CLI::Range(0.01, 0.95));
+  command->add_option("--decoys", decoys, "minority: false poses of A sharing the rest of its prior (default 3)")
+      ->type_name("M")
+      ->check(CLI::Range(1, sim::kMaxDecoys));
+  command
+      ->add_option("--decoy-layout", decoy_layout,
+                   "minority: random (anywhere free, default), ring (3-5 m about A) or twins (pairs 1 m apart); every decoy at least 3 m "
+                   "from A and from the others")
+      ->type_name("L")
+      ->check(CLI::IsMember({"random", "ring", "twins"}));
+  command
+      ->add_option("--duration", config.duration_s,
+                   "each scenario lasts S seconds (default: 1.5 times its longest tour at cruise speed, plus 20 s); candidates are "
+                   "still checked over their whole tours")
+      ->type_name("S")
+      ->check(CLI::Range(1.0, 36000.0));
+  command->add_option("--max-messages", config.max_messages, "write exchange: {max_messages: K}: each robot sends each other at most K")
+      ->type_name("K")
+      ->check(CLI::Range(1, 1000000));
   command
       ->add_option("--min-modes", config.min_modes,
                    "keep candidates where A's belief has at least K modes, 5 % of its weight within 1 m of A, when it first sees B (needs "
@@ -160,6 +191,17 @@ int generate(const std::vector<std::string>& argv) {
       ->check(name_check());
   return command.run(argv, [&] {
     config.observer_filter = observer == "global" ? scenarios::FilterInit::kGlobal : scenarios::FilterInit::kTracking;
+    if (observer == "minority") {
+      if (!true_mode_weight) throw cmcl::InputError("minority", "--observer", "give --true-mode-weight W");
+      if (config.robots > 0) throw cmcl::InputError("minority", "--observer", "not available for teams");
+      if (config.min_modes > 0) throw cmcl::InputError(std::to_string(config.min_modes), "--min-modes", "not with --observer minority");
+      config.minority = sim::MinorityObserver{*true_mode_weight, decoys.value_or(3),
+                                              decoy_layout == "ring"    ? sim::DecoyLayout::kRing
+                                              : decoy_layout == "twins" ? sim::DecoyLayout::kTwins
+                                                                        : sim::DecoyLayout::kRandom};
+    } else if (true_mode_weight || decoys || decoy_layout) {
+      throw cmcl::InputError(observer, "--observer", "--true-mode-weight, --decoys and --decoy-layout are for --observer minority");
+    }
     if (config.robots == 0 && (delocalized || min_pairs)) {
       throw cmcl::InputError(delocalized ? std::to_string(*delocalized) : std::to_string(*min_pairs),
                              delocalized ? "--delocalized" : "--min-pairs", "a team option: give --robots N");

@@ -56,15 +56,22 @@ double gaussian_disc_probability(const Eigen::Vector2d& mean, const Eigen::Matri
     return phi((-ab + root) / aa) - phi((-ab - root) / aa);
   };
   if (l11 < 1e-12) return chord(c);
-  constexpr int kCells = 512;
-  constexpr double kHalfWidth = 8.0, dz = 2.0 * kHalfWidth / kCells;
-  double total = 0.0, norm = 0.0;
-  for (int k = 0; k < kCells; ++k) {
-    const double z = -kHalfWidth + (k + 0.5) * dz, w = std::exp(-0.5 * z * z);
-    total += w * chord(c + b * z);
-    norm += w;
+  // The chord exists for z2 where the line's distance to the centre, n.c + (n.b) z2 with n the
+  // unit normal of a, is at most r; over that interval z2 = m + h sin t removes the square-root
+  // ends, and a midpoint rule in t is then accurate.
+  const Eigen::Vector2d n = Eigen::Vector2d(-a.y(), a.x()) / a.norm();
+  const double nc = n.dot(c), nb = n.dot(b);
+  const double lo = std::max(-8.0, (-radius_m - nc) / nb), hi = std::min(8.0, (radius_m - nc) / nb);
+  if (lo >= hi) return 0.0;
+  const double m = 0.5 * (lo + hi), h = 0.5 * (hi - lo);
+  constexpr int kNodes = 256;
+  const double dt = std::numbers::pi / kNodes;
+  double total = 0.0;
+  for (int k = 0; k < kNodes; ++k) {
+    const double t = -0.5 * std::numbers::pi + (k + 0.5) * dt, z = m + h * std::sin(t);
+    total += std::exp(-0.5 * z * z) * chord(c + b * z) * h * std::cos(t) * dt;
   }
-  return total / norm;
+  return total / std::sqrt(2.0 * std::numbers::pi);
 }
 
 namespace {
@@ -96,11 +103,18 @@ double density_mass_within(const MessageGeometry& density, const Eigen::Vector2d
       mass += density.weights[k] * gaussian_disc_probability(g.mean_m, g.covariance_m2, truth, radius_m);
     }
   } else if (!density.boxes.empty()) {
-    for (std::size_t k = 0; k < density.boxes.size(); ++k) mass += density.weights[k] * box_share_in_disc(density.boxes[k], truth, radius_m);
+    for (std::size_t k = 0; k < density.boxes.size(); ++k)
+      mass += density.weights[k] * box_share_in_disc(density.boxes[k], truth, radius_m);
   } else {
+    // Equal weights (the point methods) by the count, so that naive's mass is the sender's to the bit.
+    const bool equal = std::all_of(density.weights.begin(), density.weights.end(), [&](double w) { return w == density.weights.front(); });
+    std::size_t inside = 0;
     for (std::size_t k = 0; k < density.points.size(); ++k) {
-      if ((density.points[k] - truth).norm() <= radius_m) mass += density.weights[k];
+      if ((density.points[k] - truth).norm() > radius_m) continue;
+      ++inside;
+      mass += density.weights[k];
     }
+    if (equal && !density.points.empty()) mass = static_cast<double>(inside) / static_cast<double>(density.points.size());
   }
   return mass;
 }
@@ -110,10 +124,10 @@ namespace {
 /// One side of an MMD: weighted elements of one kind (points are Gaussians of zero covariance).
 struct Side {
   std::vector<Eigen::Vector2d> means;
-  std::vector<Eigen::Matrix2d> covariances;   ///< Gaussians only
-  std::vector<MessageGeometry::Box> boxes;    ///< boxes only
-  std::vector<double> weights;                ///< sum to 1
-  bool drawn = false;                         ///< equal-weight draws: its own term is a U-statistic
+  std::vector<Eigen::Matrix2d> covariances;  ///< Gaussians only
+  std::vector<MessageGeometry::Box> boxes;   ///< boxes only
+  std::vector<double> weights;               ///< sum to 1
+  bool drawn = false;                        ///< equal-weight draws: its own term is a U-statistic
   bool points() const { return covariances.empty() && boxes.empty(); }
   std::size_t size() const { return weights.size(); }
 };
@@ -141,8 +155,8 @@ Side drawn(const Side& s, Rng& rng) {
   out.drawn = true;
   for (std::size_t k = 0; k < kExactMmdElements; ++k) {
     const double u = rng.uniform01() * total;
-    const auto i = std::min(static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), u) - cumulative.begin()),
-                            s.size() - 1);
+    const auto i =
+        std::min(static_cast<std::size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), u) - cumulative.begin()), s.size() - 1);
     out.means.push_back(s.means[i]);
     if (!s.covariances.empty()) out.covariances.push_back(s.covariances[i]);
     if (!s.boxes.empty()) out.boxes.push_back(s.boxes[i]);
@@ -165,7 +179,9 @@ double interval_kernel(double a0, double a1, double b0, double b1, double lambda
     return 0.5 * lambda * sqrt_pi * (std::erf((hi - y) / lambda) - std::erf((lo - y) / lambda)) / (hi - lo);
   }
   // F'' = k: F(u) = (lambda sqrt(pi) / 2) u erf(u / lambda) + (lambda^2 / 2) exp(-u^2 / lambda^2).
-  const auto f = [&](double u) { return 0.5 * lambda * sqrt_pi * u * std::erf(u / lambda) + 0.5 * lambda * lambda * std::exp(-u * u / (lambda * lambda)); };
+  const auto f = [&](double u) {
+    return 0.5 * lambda * sqrt_pi * u * std::erf(u / lambda) + 0.5 * lambda * lambda * std::exp(-u * u / (lambda * lambda));
+  };
   return (f(a1 - b0) - f(a0 - b0) - f(a1 - b1) + f(a0 - b1)) / (wa * wb);
 }
 

@@ -130,14 +130,14 @@ struct Generation {
   const localization::LocalizationMap* filter_map;  ///< for GeneratorConfig::min_modes
 };
 
-/// A start seen from a random point of `path` (the first 80 % of it): inside the observer's camera
-/// view (80 % of its field of view), at a range in [b_min_range_m, b_max_range_m] and at least
-/// b_path_gap_m from the path, so that it does not block it; in the region of `region_of`. Nothing
-/// when the point drawn is not free, in another region or behind a wall.
-std::optional<Eigen::Vector2d> start_in_view(const Generation& g, const world::Path& path, const Eigen::Vector2d& region_of, Rng& rng) {
+/// A start seen from the pose (at, heading): inside the observer's camera view (80 % of its field
+/// of view), at a range in [b_min_range_m, b_max_range_m] and at least b_path_gap_m from `path`,
+/// so that it does not block it; in the region of `region_of`. Nothing when the point drawn is not
+/// free, in another region or behind a wall.
+std::optional<Eigen::Vector2d> start_seen_from(const Generation& g, const Eigen::Vector2d& at, double heading, const world::Path& path,
+                                               const Eigen::Vector2d& region_of, Rng& rng) {
   const GeneratorConfig& config = g.config;
   const scenarios::RobotSpec defaults;
-  const auto [at, heading] = along(path.waypoints_m, rng.uniform(0.0, 0.8 * path.length_m));
   const double half_fov = 0.5 * defaults.camera.fov_rad * 0.8;
   const double range = rng.uniform(config.b_min_range_m, config.b_max_range_m);
   const double bearing = heading + rng.uniform(-half_fov, half_fov);
@@ -148,6 +148,12 @@ std::optional<Eigen::Vector2d> start_in_view(const Generation& g, const world::P
     return std::nullopt;
   }
   return start;
+}
+
+/// A start seen from a random point of `path` (the first 80 % of it), as start_seen_from.
+std::optional<Eigen::Vector2d> start_in_view(const Generation& g, const world::Path& path, const Eigen::Vector2d& region_of, Rng& rng) {
+  const auto [at, heading] = along(path.waypoints_m, rng.uniform(0.0, 0.8 * path.length_m));
+  return start_seen_from(g, at, heading, path, region_of, rng);
 }
 
 using Reject = std::function<void(const char* why)>;
@@ -238,6 +244,116 @@ std::optional<scenarios::Scenario> pair_candidate(const Generation& g, const std
 
 constexpr int kPlacementDraws = 50;
 
+/// The decoys of a minority observer at `truth` (MinorityObserver::layout), each with a random
+/// heading; nothing when the draws find no such places.
+std::optional<std::vector<Pose2>> place_decoys(const Generation& g, const MinorityObserver& m, const Pose2& truth, Rng& rng) {
+  std::vector<Pose2> decoys;
+  const auto far_enough = [&](const Eigen::Vector2d& p, std::size_t twin_of) {
+    if ((p - truth.translation()).norm() < kDecoySeparationM) return false;
+    for (std::size_t k = 0; k < decoys.size(); ++k) {
+      if (k != twin_of && (p - decoys[k].translation()).norm() < kDecoySeparationM) return false;
+    }
+    return g.space.passable(p);
+  };
+  const auto heading = [&] { return rounded(rng.uniform(-M_PI, M_PI), 1e-4); };
+  const double phase = rng.uniform(-M_PI, M_PI);
+  for (int k = 0; k < m.decoys; ++k) {
+    std::optional<Pose2> placed;
+    for (int draw = 0; draw < kPlacementDraws && !placed; ++draw) {
+      Eigen::Vector2d p;
+      std::size_t twin_of = decoys.size();
+      if (m.layout == DecoyLayout::kRing) {
+        const double a = phase + 2.0 * M_PI * k / m.decoys, radius = kDecoySeparationM + rng.uniform(0.0, 2.0);
+        p = truth.translation() + radius * Eigen::Vector2d(std::cos(a), std::sin(a));
+      } else if (m.layout == DecoyLayout::kTwins && k % 2 == 1) {
+        const double a = rng.uniform(-M_PI, M_PI);
+        twin_of = decoys.size() - 1;
+        p = decoys.back().translation() + kTwinGapM * Eigen::Vector2d(std::cos(a), std::sin(a));
+      } else {
+        p = world::sample_passable(g.space, [&] { return rng.uniform01(); });
+      }
+      p = rounded(p);
+      if (far_enough(p, twin_of)) placed = Pose2{p.x(), p.y(), twin_of < decoys.size() ? decoys[twin_of].theta : heading()};
+    }
+    if (!placed) return std::nullopt;
+    decoys.push_back(*placed);
+  }
+  return decoys;
+}
+
+/// The paper's pair with a minority observer (GeneratorConfig::minority): A sees B from its start,
+/// before its first correction; A's prior is its true pose at the weight given and the decoys.
+std::optional<scenarios::Scenario> minority_candidate(const Generation& g, const std::string& name, int index, Rng& rng,
+                                                      const Reject& reject) {
+  const GeneratorConfig& config = g.config;
+  const MinorityObserver& m = *config.minority;
+  const auto a_start = first_start(g, rng, reject);
+  if (!a_start) return std::nullopt;
+  std::vector<Eigen::Vector2d> a_goals, b_goals;
+  const auto a_leg = random_tour(g.space, *a_start, config.min_path_m, config.goals, rng, a_goals);
+  if (!a_leg) {
+    reject("no tour for A");
+    return std::nullopt;
+  }
+  const Pose2 a_pose{a_start->x(), a_start->y(), heading_along(*a_leg)};
+  const auto b_start = start_seen_from(g, *a_start, a_pose.theta, *a_leg, *a_start, rng);
+  if (!b_start) {
+    reject("no place for B in A's view from its start");
+    return std::nullopt;
+  }
+  const auto b_leg = random_tour(g.space, *b_start, config.b_min_path_m, config.goals, rng, b_goals);
+  if (!b_leg) {
+    reject("no tour for B");
+    return std::nullopt;
+  }
+  const auto decoys = place_decoys(g, m, a_pose, rng);
+  if (!decoys) {
+    reject("no place for the decoys");
+    return std::nullopt;
+  }
+  // Each decoy puts B where A's detection seen from it points: free and away from B, so that B's
+  // own LiDAR can tell the places apart.
+  const Eigen::Vector2d offset = *b_start - *a_start;
+  const double range = offset.norm(), bearing = std::atan2(offset.y(), offset.x()) - a_pose.theta;
+  for (const Pose2& d : *decoys) {
+    const Eigen::Vector2d implied = d.translation() + range * Eigen::Vector2d(std::cos(d.theta + bearing), std::sin(d.theta + bearing));
+    if (!g.space.passable(implied) || (implied - *b_start).norm() < kDecoyImpliedGapM) {
+      reject("a decoy putting B in a wall or near B");
+      return std::nullopt;
+    }
+  }
+
+  scenarios::Scenario s = scenario_frame(g, name, index, std::max(a_leg->length_m, b_leg->length_m));
+  scenarios::RobotSpec a, b;
+  a.name = "A";
+  a.start = a_pose;
+  a.goals = a_goals;
+  a.filter_init = scenarios::FilterInit::kHypotheses;
+  a.prior.push_back({a_pose, m.true_mode_weight});
+  for (const Pose2& d : *decoys) a.prior.push_back({d, (1.0 - m.true_mode_weight) / m.decoys});
+  b.name = "B";
+  b.start = {b_start->x(), b_start->y(), rounded(rng.uniform(-M_PI, M_PI), 1e-4)};
+  b.goals = b_goals;
+  b.filter_init = scenarios::FilterInit::kDelocalized;
+  b.camera_enabled = false;
+  s.robots = {a, b};
+
+  const SimWorld world(s, g.map);
+  Simulation sim(world, s.seed);
+  DetectionCounter counter;
+  sim.run(counter);
+  if (counter.count(0, 1) < config.min_detections || !sim.follower(0).done() || !sim.follower(1).done()) {
+    reject("too few detections, or a robot not arriving");
+    return std::nullopt;
+  }
+  const auto seen = observer_at_first_detection(world, *g.filter_map);
+  if (!seen || std::abs(seen->weight_near_truth - m.true_mode_weight) > kMinorityTolerance * m.true_mode_weight + 0.01) {
+    reject("A's true mode not at the weight given when it first sees B");
+    return std::nullopt;
+  }
+  return s;
+}
+
 /// A team (GeneratorConfig::robots): A as in the pair; every further robot starts in the view of a
 /// robot placed before it, drawn at random, and drives its own tour. Every camera is on, every
 /// robot keeps right, the last `delocalized` robots are delocalized at their first detection.
@@ -327,7 +443,7 @@ std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& confi
   const world::Traversability space(map->grid, scenarios::RobotSpec{}.drive.clearance_m);
   if (space.passable_cells().empty()) throw std::runtime_error(map_path + ": no free space with the robots' clearance");
   std::optional<localization::LocalizationMap> filter_map;
-  if (config.min_modes > 0) filter_map.emplace(make_localization_map(map->grid));
+  if (config.min_modes > 0 || config.minority) filter_map.emplace(make_localization_map(map->grid));
   b2World statics(b2Vec2(0, 0));
   world::add_static_geometry(statics, *map);
   const Generation g{config, map_path, map, space, statics, filter_map ? &*filter_map : nullptr};
@@ -343,7 +459,9 @@ std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& confi
     const Reject reject = [&](const char* why) { ++rejected[why]; };
     std::optional<scenarios::Scenario> kept;
     for (int attempt = 0; attempt < config.max_attempts && !kept; ++attempt) {
-      kept = config.robots == 0 ? pair_candidate(g, name, index, rng, reject) : team_candidate(g, name, index, rng, reject);
+      kept = config.robots > 0 ? team_candidate(g, name, index, rng, reject)
+             : config.minority ? minority_candidate(g, name, index, rng, reject)
+                               : pair_candidate(g, name, index, rng, reject);
     }
     if (!kept) {
       std::string why;
@@ -351,6 +469,8 @@ std::vector<scenarios::Scenario> generate_scenarios(const GeneratorConfig& confi
       throw std::runtime_error("no scenario found in " + std::to_string(config.max_attempts) + " candidates on " + map_path +
                                " (turned down: " + why + ")");
     }
+    kept->exchange.max_messages = config.max_messages;
+    if (config.duration_s > 0.0) kept->duration_s = config.duration_s;
     out.push_back(std::move(*kept));
     if (progress) progress(index + 1, config.count);
   }

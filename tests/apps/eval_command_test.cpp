@@ -16,9 +16,11 @@ namespace {
 
 using testing::run_cmcl;
 
-/// Whether a results column is a wall time (wall_s and the in-loop timings), the only columns
-/// that may differ between runs.
-bool is_timing_column(const std::string& name) { return name == "wall_s" || name.ends_with("_ms_median") || name.ends_with("_ms_total"); }
+/// Whether a results or exchanges column is a wall time (wall_s and the in-loop timings), the only
+/// columns that may differ between runs.
+bool is_timing_column(const std::string& name) {
+  return name == "wall_s" || name.ends_with("_ms_median") || name.ends_with("_ms_total") || name == "compress_ms" || name == "fuse_ms";
+}
 
 /// results.csv without its wall-time columns.
 std::string results_without_wall_time(const std::filesystem::path& file) {
@@ -70,6 +72,7 @@ TEST(EvalCommand, ShardsMergedEqualASingleRunAndRunsResume) {
   EXPECT_EQ(std::count(expected.begin(), expected.end(), '\n'), 5);  // header and 2 methods x 2 repeats
   EXPECT_EQ(results_without_wall_time(merged.path() / "results.csv"), expected);
   EXPECT_NE(results_without_wall_time(one.path() / "results.csv"), expected);
+  EXPECT_EQ(results_without_wall_time(merged.path() / "exchanges.csv"), results_without_wall_time(whole.path() / "exchanges.csv"));
   // Run again: everything is done already and the results stay.
   const auto again = run_cmcl(common + "-o " + whole.path().string());
   ASSERT_EQ(again.exit_code, 0);
@@ -120,6 +123,53 @@ TEST(EvalCommand, BrokenFilesAreRedoneOrRefusedAndNothingIsDoubled) {
   EXPECT_EQ(corrupt.exit_code, 2);
   EXPECT_NE(corrupt.err.find("checksum mismatch"), std::string::npos) << corrupt.err;
   EXPECT_FALSE(std::filesystem::exists(mcl));
+}
+
+TEST(EvalCommand, EveryMessageOfEveryEvaluationIsInExchangesCsv) {
+  testing::TempDir suite, out;
+  std::filesystem::copy_file(std::string(CMCL_SOURCE_DIR) + "/scenarios/suites/paper/env3/env3_01.yaml", suite.path() / "env3_01.yaml");
+  const std::string command = "eval --suite " + suite.path().string() +
+                              " --methods mcl,thinning,naive --repeats 2 --set exchange.fusion=gated --set particles=500 -o " +
+                              out.path().string();
+  const auto r = run_cmcl(command);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = [](const std::filesystem::path& file) {
+    std::istringstream in(testing::file_bytes(file));
+    std::vector<std::vector<std::string>> out;
+    for (std::string line; std::getline(in, line);) {
+      out.emplace_back();
+      std::stringstream s(line);
+      for (std::string f; std::getline(s, f, ',');) out.back().push_back(f);
+    }
+    return out;
+  };
+  const auto column = [](const std::vector<std::string>& header, const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const auto results = rows(out.path() / "results.csv");
+  const auto messages = rows(out.path() / "exchanges.csv");
+  ASSERT_GT(messages.size(), 1u);
+  const auto& h = messages[0];
+  ASSERT_EQ(std::vector<std::string>(h.begin(), h.begin() + 4),
+            (std::vector<std::string>{"scenario", "repeat", "exchange.fusion", "particles"}));
+  std::size_t received = 0;
+  for (std::size_t i = 1; i < results.size(); ++i) received += std::stoul(results[i][column(results[0], "exchanges")]);
+  EXPECT_EQ(messages.size() - 1, received);  // every message of env3_01 reaches B
+  for (std::size_t i = 1; i < messages.size(); ++i) {
+    EXPECT_EQ(messages[i][0], "env3_01");
+    EXPECT_EQ(messages[i][2], "gated");
+    if (messages[i][column(h, "method")] == "naive") {
+      EXPECT_EQ(messages[i][column(h, "message_truth_mass")], messages[i][column(h, "sender_truth_mass")]);
+    }
+  }
+  // An evaluation whose messages file is missing is done again, and the table is as before.
+  const std::string before = results_without_wall_time(out.path() / "exchanges.csv");
+  std::filesystem::remove(out.path() / "exchanges" / "exchange.fusion=gated+particles=500__env3_01__thinning__r1.csv");
+  const auto again = run_cmcl(command);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find("are missing"), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("5 already done"), std::string::npos) << again.err;
+  EXPECT_EQ(results_without_wall_time(out.path() / "exchanges.csv"), before);
 }
 
 TEST(EvalCommand, ResultsOfTwoScenariosOfOneNameNeverMix) {

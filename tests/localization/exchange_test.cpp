@@ -2,6 +2,7 @@
 // exchange_methods_test.cpp.
 
 #include "cmcl/localization/exchange.hpp"
+#include "cmcl/localization/estimate.hpp"
 #include "cmcl/localization/exchange_codec.hpp"
 
 #include <gtest/gtest.h>
@@ -438,6 +439,87 @@ TEST(Exchange, FuseReweightsResamplesAndReciprocalSamples) {
   int near = 0;
   for (double v : f) near += v > 1e-3 * max_f;
   EXPECT_GT(near, 19000);
+}
+
+/// A filter on an open 10 m x 10 m map.
+ParticleFilter open_filter(int particles, std::uint64_t seed) {
+  static const LocalizationMap map(GridGeometry{100, 100, 0.1, {-5, -5}}, std::vector<float>(10000, 1.0f),
+                                   std::vector<std::uint8_t>(10000, 1));
+  FilterConfig fc;
+  fc.particles = particles;
+  return ParticleFilter(map, fc, Rng(seed));
+}
+
+ExchangeMessage points_message(std::vector<Eigen::Vector2f> points) {
+  ExchangeMessage msg;
+  msg.range_m = 2.0f;
+  msg.payload = MethodPayload<Thinning>{{std::move(points)}};
+  return msg;
+}
+
+TEST(FusionRules, TemperedWithBetaOneIsTheProduct) {
+  ParticleFilter product = open_filter(5000, 31);
+  product.init_global();
+  ParticleFilter tempered = product;
+  const auto msg = points_message({{1.0f, 1.0f}, {1.2f, 0.8f}});
+  ExchangeConfig config;
+  ASSERT_TRUE(fuse_belief(msg, product, config));
+  config.fusion = FusionRule::kTempered;
+  config.fusion_beta = 1.0;
+  ASSERT_TRUE(fuse_belief(msg, tempered, config));
+  EXPECT_EQ(product.particles().x, tempered.particles().x);
+  EXPECT_EQ(product.particles().weight, tempered.particles().weight);
+}
+
+TEST(FusionRules, TemperingFlattensTheFactor) {
+  // Reweighting by p^beta: with beta = 0.5 the resampled set is wider than with the product.
+  const auto spread_after = [](FusionRule rule, double beta) {
+    ParticleFilter f = open_filter(20000, 33);
+    f.init_global();
+    ExchangeConfig config;
+    config.fusion = rule, config.fusion_beta = beta, config.reciprocal_alpha = 0.0;
+    fuse_belief(points_message({{0.0f, 0.0f}}), f, config);
+    return belief_shape(f.particles()).spread_m;
+  };
+  EXPECT_GT(spread_after(FusionRule::kTempered, 0.5), 1.3 * spread_after(FusionRule::kProduct, 1.0));
+}
+
+TEST(FusionRules, ProposalOnlyReplacesAlphaOfTheParticlesAndReweightsNone) {
+  ParticleFilter f = open_filter(50000, 35);
+  f.init_global();
+  const ParticleSet before = f.particles();
+  ExchangeConfig config;
+  config.fusion = FusionRule::kProposalOnly;
+  ASSERT_TRUE(fuse_belief(points_message({{100.0f, 100.0f}}), f, config));
+  int replaced = 0, kept = 0;
+  for (std::size_t i = 0; i < before.size(); ++i) {
+    if (f.particles().x[i] > 50.0) {
+      ++replaced;
+    } else {
+      kept += f.particles().x[i] == before.x[i] && f.particles().y[i] == before.y[i];
+    }
+    ASSERT_NEAR(f.particles().weight[i], 1.0 / 50000, 1e-15);
+  }
+  EXPECT_EQ(replaced + kept, 50000);
+  EXPECT_NEAR(replaced / 50000.0, 0.06, 4 * std::sqrt(0.06 * 0.94 / 50000));
+}
+
+TEST(FusionRules, GatedSkipsOnlyWhatAConfidentReceiverFindsImplausible) {
+  ExchangeConfig config;
+  config.fusion = FusionRule::kGated;
+  ParticleFilter confident = open_filter(5000, 37);
+  confident.init_tracking({0, 0, 0}, {0.1, 0.1, 0.05});
+  const ParticleSet before = confident.particles();
+  // 3 m away with sigma(2 m) about 0.12 m: far beyond the 99 % ellipse.
+  EXPECT_FALSE(fuse_belief(points_message({{3.0f, 0.0f}}), confident, config));
+  EXPECT_EQ(confident.particles().x, before.x);
+  // A message that agrees with it, or one of whose modes does, is fused.
+  EXPECT_TRUE(fuse_belief(points_message({{0.1f, 0.0f}}), confident, config));
+  EXPECT_TRUE(fuse_belief(points_message({{3.0f, 0.0f}, {0.05f, 0.0f}}), confident, config));
+  // An unsure receiver fuses whatever it gets.
+  ParticleFilter unsure = open_filter(5000, 39);
+  unsure.init_global();
+  EXPECT_TRUE(fuse_belief(points_message({{3.0f, 0.0f}}), unsure, config));
 }
 
 TEST(Exchange, ReciprocalFractionIsAlpha) {

@@ -1,6 +1,9 @@
 #include "cmcl/sim/scenario_generator.hpp"
 
 #include "cmcl/scenarios/scenario_io.hpp"
+#include "cmcl/sim/localization_runner.hpp"
+#include "cmcl/sim/simulation.hpp"
+#include "cmcl/world/map.hpp"
 
 #include <gtest/gtest.h>
 
@@ -78,6 +81,53 @@ TEST(ScenarioGenerator, TeamsHaveEveryCameraOnTheirLastRobotsDelocalizedAndStart
   config.robots = 4;
   config.delocalized = 4;
   EXPECT_THROW(generate_scenarios(config), std::invalid_argument);
+}
+
+TEST(ScenarioGenerator, MinorityObserversHoldTheirTrueModeAtTheWeightGivenWhenTheySend) {
+  GeneratorConfig config;
+  config.environment = "env1";
+  config.count = 4;
+  config.seed = 3;
+  config.max_messages = 1;
+  config.duration_s = 8.0;
+  const auto map = world::load_map(world::resolve_map_path("env1"));
+  const auto filter_map = make_localization_map(map.grid);
+  for (const auto layout : {DecoyLayout::kRandom, DecoyLayout::kRing, DecoyLayout::kTwins}) {
+    config.minority = MinorityObserver{0.2, 4, layout};
+    for (const auto& s : generate_scenarios(config)) {
+      const auto& a = s.robots[0];
+      ASSERT_EQ(a.filter_init, scenarios::FilterInit::kHypotheses);
+      ASSERT_EQ(a.prior.size(), 5u);
+      EXPECT_EQ(a.prior[0].pose.translation(), a.start.translation());
+      EXPECT_EQ(a.prior[0].pose.theta, a.start.theta);
+      EXPECT_EQ(a.prior[0].weight, 0.2);
+      for (std::size_t i = 1; i < a.prior.size(); ++i) {
+        EXPECT_DOUBLE_EQ(a.prior[i].weight, 0.2);
+        EXPECT_GE((a.prior[i].pose.translation() - a.start.translation()).norm(), kDecoySeparationM);
+        for (std::size_t j = 1; j < i; ++j) {
+          const double gap = (a.prior[i].pose.translation() - a.prior[j].pose.translation()).norm();
+          const bool twins = layout == DecoyLayout::kTwins && i % 2 == 0 && j == i - 1;
+          if (twins)
+            EXPECT_NEAR(gap, kTwinGapM, 2e-3);
+          else
+            EXPECT_GE(gap, kDecoySeparationM);
+        }
+      }
+      EXPECT_EQ(s.exchange.max_messages, 1);
+      EXPECT_EQ(s.duration_s, 8.0);
+      // One message, sent at once, before A's LiDAR has weighed its prior: A's hypotheses put B
+      // within 0.5 m of its truth about as often as the true mode's weight.
+      RunnerConfig rc;
+      rc.filter.particles = 2000;
+      rc.methods = {localization::MethodId::of<localization::Thinning>()};
+      LocalizationRunner runner(s, filter_map, rc, s.seed);
+      const SimWorld world(s, std::make_shared<const world::Map>(map));
+      Simulation(world, s.seed).run(runner);
+      ASSERT_EQ(runner.exchanges().size(), 1u) << s.name;
+      EXPECT_LT(runner.exchanges()[0].sent_s, 0.5);
+      EXPECT_NEAR(runner.exchanges()[0].fidelity.sender_truth_mass, 0.2, 0.1) << s.name;
+    }
+  }
 }
 
 }  // namespace

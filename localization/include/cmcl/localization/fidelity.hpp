@@ -35,7 +35,7 @@ double hypotheses_mass_within(std::span<const Eigen::Vector2d> hypotheses, const
 
 /// The integral of `density` over the disc of `radius_m` about `truth`: point weights inside it,
 /// each box's mass times the share of its area inside, each Gaussian's probability inside
-/// (exact along one axis, a 512-point rule along the other).
+/// (exact along one axis, a 256-point rule along the other).
 double density_mass_within(const MessageGeometry& density, const Eigen::Vector2d& truth, double radius_m);
 
 /// Probability that N(mean, covariance) (positive semi-definite) lies within `radius_m` of `centre`.

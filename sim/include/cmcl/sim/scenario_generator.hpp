@@ -21,6 +21,28 @@ constexpr int kMaxTeamRobots = 16;
 constexpr double kStartSpacingM = 1.0;
 constexpr double kTeamPassOffsetM = 0.3;
 
+/// Where a minority observer's decoys are (docs/scenario-format.md, "Minority observers"):
+/// anywhere in the free space, on a ring about A, or in pairs 1 m apart.
+enum class DecoyLayout { kRandom, kRing, kTwins };
+
+/// A minority observer: A starts `hypotheses` with its true pose at weight true_mode_weight and
+/// `decoys` false poses sharing the rest, and sees B from its start, before its LiDAR first
+/// corrects its belief. Kept only if A's weight within 1 m of its true position at its first
+/// detection of B is within kMinorityTolerance of the weight given.
+struct MinorityObserver {
+  double true_mode_weight = 0.1;
+  int decoys = 3;
+  DecoyLayout layout = DecoyLayout::kRandom;
+};
+/// Decoys at least this far from A's true pose and from each other (a twin 1 m from its pair);
+/// the positions they imply for B free and at least kDecoyImpliedGapM from B.
+constexpr double kDecoySeparationM = 3.0;
+constexpr double kTwinGapM = 1.0;
+constexpr double kDecoyImpliedGapM = 2.0;
+constexpr int kMaxDecoys = 12;
+/// |kept weight - given weight| <= kMinorityTolerance * given weight + 0.01.
+constexpr double kMinorityTolerance = 0.25;
+
 struct GeneratorConfig {
   std::string environment = "env1";  ///< env1, env2, env3 or a map path
   std::string name_prefix;           ///< scenario names are prefix_NN (default: the map's file stem)
@@ -49,6 +71,11 @@ struct GeneratorConfig {
   int robots = 0;
   int delocalized = 1;  ///< team: the last robots, delocalized at their first detection; the rest track
   int min_pairs = 1;
+  std::optional<MinorityObserver> minority;  ///< the pair with a minority observer (observer_filter is then ignored)
+  int max_messages = 0;                      ///< written as exchange.max_messages (0: no limit)
+  /// Seconds each kept scenario lasts (0: 1.5 times its longest tour at cruise speed, plus 20 s).
+  /// Candidates are checked over the full tours; a shorter run may end before the goals.
+  double duration_s = 0.0;
 };
 
 /// Generates `count` scenarios; throws std::runtime_error when a scenario cannot be found in
