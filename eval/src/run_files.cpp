@@ -31,10 +31,26 @@ std::string belief_csv(const sim::ExchangeRecord& e, const std::vector<scenarios
 }  // namespace
 
 std::vector<std::string> exchanges_columns() {
-  return {"time_s",           "sender",          "receiver",       "method",           "bytes",
-          "delivered_s",      "compress_ms",     "fuse_ms",        "sender_n_eff",     "sender_modes",
-          "sender_spread_m",  "transmit_start_s", "fate",          "elements",         "sender_truth_mass",
-          "message_truth_mass", "message_mmd",   "fused",          "receiver_truth_mass_before", "receiver_truth_mass_after",
+  return {"time_s",
+          "sender",
+          "receiver",
+          "method",
+          "bytes",
+          "delivered_s",
+          "compress_ms",
+          "fuse_ms",
+          "sender_n_eff",
+          "sender_modes",
+          "sender_spread_m",
+          "transmit_start_s",
+          "fate",
+          "elements",
+          "sender_truth_mass",
+          "message_truth_mass",
+          "message_mmd",
+          "fused",
+          "receiver_truth_mass_before",
+          "receiver_truth_mass_after",
           "receiver_truth_mass_1s"};
 }
 
@@ -45,14 +61,27 @@ std::string exchanges_csv(const std::vector<sim::ExchangeRecord>& exchanges, con
   for (const auto& e : exchanges) {
     const std::string delivered = e.delivered_s ? std::to_string(*e.delivered_s) : std::string(sim::fate_name(e.fate));
     const sim::MessageFidelity& f = e.fidelity;
-    out += csv::line({csv::fixed(e.sent_s, 3), robots[static_cast<std::size_t>(e.sender)].name,
-                      robots[static_cast<std::size_t>(e.receiver)].name, std::string(method.name()), std::to_string(e.bytes), delivered,
-                      csv::fixed(e.compress_ms, 3), csv::fixed(e.fuse_ms, 3), csv::fixed(e.sender_shape.n_eff, 1),
-                      std::to_string(e.sender_shape.modes), csv::fixed(e.sender_shape.spread_m, 3), csv::fixed(e.transmit_start_s, 3),
-                      sim::fate_name(e.fate), std::to_string(e.message.size()), csv::fixed(f.sender_truth_mass, 6),
-                      csv::fixed(f.message_truth_mass, 6), csv::fixed(f.message_mmd, 6),
-                      f.fused ? std::string(*f.fused ? "1" : "0") : std::string(), optional(f.receiver_before),
-                      optional(f.receiver_after), optional(f.receiver_after_1s)});
+    out += csv::line({csv::fixed(e.sent_s, 3),
+                      robots[static_cast<std::size_t>(e.sender)].name,
+                      robots[static_cast<std::size_t>(e.receiver)].name,
+                      std::string(method.name()),
+                      std::to_string(e.bytes),
+                      delivered,
+                      csv::fixed(e.compress_ms, 3),
+                      csv::fixed(e.fuse_ms, 3),
+                      csv::fixed(e.sender_shape.n_eff, 1),
+                      std::to_string(e.sender_shape.modes),
+                      csv::fixed(e.sender_shape.spread_m, 3),
+                      csv::fixed(e.transmit_start_s, 3),
+                      sim::fate_name(e.fate),
+                      std::to_string(e.message.size()),
+                      csv::fixed(f.sender_truth_mass, 6),
+                      csv::fixed(f.message_truth_mass, 6),
+                      csv::fixed(f.message_mmd, 6),
+                      f.fused ? std::string(*f.fused ? "1" : "0") : std::string(),
+                      optional(f.receiver_before),
+                      optional(f.receiver_after),
+                      optional(f.receiver_after_1s)});
   }
   return out;
 }

@@ -85,7 +85,8 @@ ExchangeMessage compress_positions(MethodId method, const ParticleSet& particles
 ExchangeMessage compress_belief(MethodId method, const ParticleSet& observer, double range_m, double bearing_rad, std::uint16_t sender,
                                 std::uint16_t receiver, double time_s, const ExchangeConfig& config, Rng& rng,
                                 std::vector<Eigen::Vector2d>* hypotheses) {
-  return compress_positions(method, observer, range_m, bearing_rad, range_m, bearing_rad, sender, receiver, time_s, config, rng, hypotheses);
+  return compress_positions(method, observer, range_m, bearing_rad, range_m, bearing_rad, sender, receiver, time_s, config, rng,
+                            hypotheses);
 }
 
 ExchangeMessage compress_reply(MethodId method, const ParticleSet& own, double range_m, double bearing_rad, std::uint16_t sender,
@@ -205,7 +206,8 @@ bool fuse_belief(const ExchangeMessage& message, ParticleFilter& receiver, const
     particles.set(i, {at.x(), at.y(), theta});
     if (weightless) particles.weight[i] = 0.0;
     // Resampled weights are 1 / N already; without the resampling the sample takes that share.
-    else if (config.fusion == FusionRule::kProposalOnly) particles.weight[i] = share;
+    else if (config.fusion == FusionRule::kProposalOnly)
+      particles.weight[i] = share;
   }
   if (config.fusion == FusionRule::kProposalOnly) particles.normalize();
   return true;

@@ -436,7 +436,8 @@ LoadedScenario read_scenario(const YamlNode& root, const std::string& file, cons
   // The tempered rule's exponent comes with it, and only with it.
   const bool tempered = s.exchange.fusion == localization::FusionRule::kTempered;
   if (tempered && s.exchange.fusion_beta == 0.0) root["exchange"]["fusion"].fail("tempered needs fusion_beta, in (0, 1]");
-  if (!tempered && s.exchange.fusion_beta != 0.0) root["exchange"]["fusion_beta"].fail("fusion_beta is the exponent of fusion: tempered only");
+  if (!tempered && s.exchange.fusion_beta != 0.0)
+    root["exchange"]["fusion_beta"].fail("fusion_beta is the exponent of fusion: tempered only");
   if (s.world.clutter.size_min_m > s.world.clutter.size_max_m) {
     const std::string problem =
         number_text(s.world.clutter.size_min_m) + " m is above size_max_m (" + number_text(s.world.clutter.size_max_m) + " m)";

@@ -42,7 +42,8 @@ LocalizationRunner::LocalizationRunner(const scenarios::Scenario& scenario, cons
     exchange_configs_.back().noise = spec.camera.noise;
     exchange_configs_.back().set_original(scenario.original);
     exchange_configs_.back().fusion = scenario.exchange.fusion;
-    if (scenario.exchange.fusion == localization::FusionRule::kTempered) exchange_configs_.back().fusion_beta = scenario.exchange.fusion_beta;
+    if (scenario.exchange.fusion == localization::FusionRule::kTempered)
+      exchange_configs_.back().fusion_beta = scenario.exchange.fusion_beta;
     localization::FilterConfig filter_config = config.filter;
     if (scenario.original.sensor_model) {
       // The original's sensor model, sharper for the observer than for the robot it delocalizes (docs/original.md).

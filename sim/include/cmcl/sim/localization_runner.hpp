@@ -114,7 +114,7 @@ class LocalizationRunner : public EventSink {
     std::vector<std::optional<double>> first_message_s;
     std::vector<std::vector<TimedPose>> estimates;
     std::vector<std::vector<double>> update_ms;
-    std::vector<double> predict_ms;  ///< of the predictions since the robot's last correction
+    std::vector<double> predict_ms;           ///< of the predictions since the robot's last correction
     std::map<std::pair<int, int>, int> sent;  ///< (sender, receiver): messages sent, for max_messages
     /// Messages delivered less than 1 s ago: (index in `exchanges`, when the receiver's mass is due).
     std::vector<std::pair<std::size_t, double>> pending_after_1s;
