@@ -1,4 +1,5 @@
 #include "cmcl/report/report.hpp"
+#include "cmcl/report/fidelity.hpp"
 #include "cmcl/report/resources.hpp"
 #include "cmcl/report/tables.hpp"
 #include "cmcl/report/teams.hpp"
@@ -24,6 +25,7 @@ bool one_point(const Results& results) {
 }
 bool several_points(const Results& results) { return points_of(results).size() > 1; }
 bool teams(const Results& results) { return !results.empty() && has_teams(results); }
+bool fidelity(const Results& results) { return has_fidelity(results); }
 bool teams_swept(const Results& results) { return teams(results) && swept_key_file_name(results).has_value(); }
 
 const Output kOutputs[] = {
@@ -45,6 +47,12 @@ const Output kOutputs[] = {
      [](const Results& r) -> Content { return pareto_figure(r); }},
     {"cost.png", "success against compression plus fusion time per message", always,
      [](const Results& r) -> Content { return cost_figure(r); }},
+    {"fidelity.md", "the messages' truth mass and MMD per method, the thinning law, Compress++ against each method paired", fidelity,
+     [](const Results& r) -> Content { return "# Fidelity of the messages\n\n" + fidelity_markdown(r); }},
+    {"fidelity.png", "the messages' truth mass per method against the swept setting; thinning against 1 - (1 - w)^K", fidelity,
+     [](const Results& r) -> Content { return fidelity_figure(r); }},
+    {"fidelity_success.png", "success and the receiver's mass near its truth 1 s after the message, against the swept setting", fidelity,
+     [](const Results& r) -> Content { return fidelity_success_figure(r); }},
     {"team.md", "teams: robot and team success and the network's load per team size, point and method", teams,
      [](const Results& r) -> Content { return "# Teams\n\n" + team_markdown(r); }},
     {"team_size.png", "teams: team success and network load against the team size", teams,

@@ -47,15 +47,18 @@ Interval bootstrap_mean_interval(std::span<const int> differences, std::uint64_t
   return cluster_bootstrap_mean_interval(singletons, seed, resamples);
 }
 
-Interval cluster_bootstrap_mean_interval(std::span<const std::vector<int>> clusters, std::uint64_t seed, int resamples) {
+namespace {
+
+template <class T>
+Interval cluster_bootstrap(std::span<const std::vector<T>> clusters, std::uint64_t seed, int resamples) {
   const std::size_t n = clusters.size();
   if (n == 0 || resamples <= 0) return {NAN, NAN};
-  std::vector<long> sums;
-  for (const auto& c : clusters) sums.push_back(std::accumulate(c.begin(), c.end(), 0L));
+  std::vector<T> sums;
+  for (const auto& c : clusters) sums.push_back(std::accumulate(c.begin(), c.end(), T{0}));
   Rng rng(seed);
   std::vector<double> means;
   for (int k = 0; k < resamples; ++k) {
-    long sum = 0;
+    T sum = 0;
     std::size_t units = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t pick = std::min(n - 1, static_cast<std::size_t>(rng.uniform01() * static_cast<double>(n)));
@@ -69,6 +72,16 @@ Interval cluster_bootstrap_mean_interval(std::span<const std::vector<int>> clust
     return means[std::min(means.size() - 1, static_cast<std::size_t>(q * static_cast<double>(means.size())))];
   };
   return {at(0.025), at(0.975)};
+}
+
+}  // namespace
+
+Interval cluster_bootstrap_mean_interval(std::span<const std::vector<int>> clusters, std::uint64_t seed, int resamples) {
+  return cluster_bootstrap(clusters, seed, resamples);
+}
+
+Interval cluster_bootstrap_mean_interval(std::span<const std::vector<double>> clusters, std::uint64_t seed, int resamples) {
+  return cluster_bootstrap(clusters, seed, resamples);
 }
 
 }  // namespace cmcl::report

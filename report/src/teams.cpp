@@ -56,8 +56,8 @@ std::map<CellKey, TeamCell> team_cells(const std::vector<eval::EvaluationResult>
   return cells;
 }
 
-/// The one setting whose value differs between the points, when there is one and its values are
-/// numbers: its key and its value at each point's label.
+}  // namespace
+
 std::optional<std::pair<std::string, std::map<std::string, double>>> swept_setting(const std::vector<eval::EvaluationResult>& results) {
   std::optional<std::size_t> varying;
   for (const auto& r : results) {
@@ -79,6 +79,8 @@ std::optional<std::pair<std::string, std::map<std::string, double>>> swept_setti
   }
   return std::pair{results.front().task.point[*varying].key, values};
 }
+
+namespace {
 
 /// Team success (Wilson 95 % bars) or mean network load against `x_of` of each cell, one line per
 /// method.

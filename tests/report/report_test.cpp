@@ -1,3 +1,4 @@
+#include "cmcl/report/fidelity.hpp"
 #include "cmcl/report/tables.hpp"
 #include "cmcl/report/report.hpp"
 #include "cmcl/eval/results_table.hpp"
@@ -83,7 +84,13 @@ TEST(Bootstrap, ResamplingClustersWidensTheIntervalOfCorrelatedUnits) {
   EXPECT_LT(clustered.lo, 0.3);
   EXPECT_GT(clustered.hi, 0.3);
   EXPECT_NEAR((clustered.hi - clustered.lo) / (units.hi - units.lo), std::sqrt(10.0), 1.0);
-  EXPECT_TRUE(std::isnan(cluster_bootstrap_mean_interval({}, 3).lo));
+  EXPECT_TRUE(std::isnan(cluster_bootstrap_mean_interval(std::span<const std::vector<int>>(), 3).lo));
+  // Real-valued units give the same interval as the integers they equal.
+  std::vector<std::vector<double>> real_blocks;
+  for (const auto& b : blocks) real_blocks.emplace_back(b.begin(), b.end());
+  const Interval real = cluster_bootstrap_mean_interval(real_blocks, 3);
+  EXPECT_EQ(real.lo, clustered.lo);
+  EXPECT_EQ(real.hi, clustered.hi);
 }
 
 /// A scored robot's row at a budget: `messages` of `bytes` each with `elements` elements, each
@@ -131,6 +138,37 @@ TEST(AgainstReport, EachMethodAgainstItselfOnTheSharedUnits) {
   EXPECT_NE(table.find("| thinning | 10 | 80.0% [49-94] | 20.0% [6-51] | +60.0 |"), std::string::npos) << table;
   EXPECT_NE(table.find("| 6 | 0 | 0.0313 | 0.0625 |"), std::string::npos) << table;
   EXPECT_NE(table.find("| kmeans | 10 | 50.0% [24-76] | 50.0% [24-76] | +0.0 |"), std::string::npos) << table;
+}
+
+TEST(FidelityReport, TruthMassThinningLawAndPairedDifferences) {
+  // Thinning keeps the truth in 3 of 4 single messages (w = 0.5, K = 2: expected 3 of 4);
+  // Compress++ keeps 0.1 more mass than thinning on every unit and succeeds once more.
+  std::vector<eval::EvaluationResult> results;
+  for (int r = 0; r < 4; ++r) {
+    for (const char* m : {"thinning", "compresspp", "mcl"}) {
+      auto x = row(m, "2", r, std::string(m) == "compresspp" || r == 0, std::string(m) == "mcl" ? 0 : 1, 100, 2);
+      x.task.scenario = "s" + std::to_string(r);
+      x.task.environment = "w50";
+      if (std::string(m) != "mcl") {
+        x.summary.sender_truth_mass = 0.5;
+        x.summary.message_truth_mass = std::string(m) == "thinning" ? (r < 3 ? 0.5 : 0.0) : (r < 3 ? 0.6 : 0.1);
+        x.summary.message_mmd = 0.2;
+        x.summary.receiver_truth_mass_1s = 0.3;
+      }
+      results.push_back(x);
+    }
+  }
+  ASSERT_TRUE(has_fidelity(results));
+  const std::string md = fidelity_markdown(results);
+  EXPECT_NE(md.find("| thinning | 0.375 of 0.500, MMD 0.200 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| compresspp | 0.475 of 0.500, MMD 0.200 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| w50 | budget=2 | 4 | 3 | 3.0 ["), std::string::npos) << md;
+  EXPECT_NE(md.find("| budget=2 | thinning | 4 | 0.1000 [0.1000, 0.1000] | 0.0000 [0.0000, 0.0000] | 75.0 ["), std::string::npos) << md;
+  EXPECT_FALSE(fidelity_figure(results).empty());
+  EXPECT_FALSE(fidelity_success_figure(results).empty());
+  results.erase(std::remove_if(results.begin(), results.end(), [](const auto& r) { return r.summary.message_truth_mass.has_value(); }),
+                results.end());
+  EXPECT_FALSE(has_fidelity(results));
 }
 
 TEST(ResourceReport, SweepTablesCostAndFiguresPerPoint) {

@@ -72,12 +72,15 @@ std::optional<Eigen::Vector2d> sample_proposal(const ExchangeMessage& message, c
 /// The message as geometry: weighted representatives (weights sum to 1), boxes or Gaussians.
 MessageGeometry message_geometry(const ExchangeMessage& message);
 
-/// Receiver side, the whole step, by the configured FusionRule; for the product: w *= p(x | M) + epsilon, normalise, resample, then
-/// reciprocal sampling (each particle replaced with probability alpha by a proposal sample, uniform heading, weight 1/N; weight 0 for
-/// K-means with OriginalBehaviours::kmeans_reciprocal) where the method proposes. A stale variance (v_x, v_y) spreads a proposal point by
-/// sqrt|v_x cos v_y| in x and sqrt|v_x sin v_y| in y, as the original does. Uses the filter's own random stream. For a reply, p is taken at
-/// each particle's T(d; x), where it puts the sender, and a proposal sample s becomes the particle s - r (cos(theta + phi), sin(theta +
-/// phi)) with a uniform heading theta. Returns false when the gated rule skipped the message (the receiver unchanged).
+/// Receiver side, the whole step, by config.fusion (docs/exchange-methods.md, "Fusion rules").
+/// The product: w *= p(x | M) + epsilon, normalise, resample, then reciprocal sampling (each
+/// particle replaced with probability alpha by a proposal sample, uniform heading, weight 1/N;
+/// weight 0 for K-means with OriginalBehaviours::kmeans_reciprocal) where the method proposes.
+/// A stale variance (v_x, v_y) spreads a proposal point by sqrt|v_x cos v_y| in x and
+/// sqrt|v_x sin v_y| in y, as the original does. Uses the filter's own random stream. For a
+/// reply, p is taken at each particle's T(d; x), where it puts the sender, and a proposal sample s
+/// becomes the particle s - r (cos(theta + phi), sin(theta + phi)) with a uniform heading theta.
+/// Returns false when the gated rule skipped the message (the receiver unchanged).
 bool fuse_belief(const ExchangeMessage& message, ParticleFilter& receiver, const ExchangeConfig& config);
 
 }  // namespace cmcl::localization

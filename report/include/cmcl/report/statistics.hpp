@@ -33,5 +33,7 @@ Interval bootstrap_mean_interval(std::span<const int> differences, std::uint64_t
 /// data) with replacement: the mean of a resample is its units' sum over its units' count. With
 /// one unit per cluster it gives bootstrap_mean_interval's interval, draw for draw.
 Interval cluster_bootstrap_mean_interval(std::span<const std::vector<int>> clusters, std::uint64_t seed, int resamples = 2000);
+/// The same for real-valued units (e.g. paired differences of a message's truth mass).
+Interval cluster_bootstrap_mean_interval(std::span<const std::vector<double>> clusters, std::uint64_t seed, int resamples = 2000);
 
 }  // namespace cmcl::report

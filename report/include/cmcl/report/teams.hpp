@@ -7,6 +7,7 @@
 
 #include <opencv2/core.hpp>
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,10 @@ std::string team_markdown(const std::vector<eval::EvaluationResult>& results);
 
 /// Team success and network load against the team size, side by side (team_size.png).
 cv::Mat team_size_figure(const std::vector<eval::EvaluationResult>& results);
+/// The one setting whose value differs between the points, when there is one and its values are
+/// numbers: its key and its value at each point's label.
+std::optional<std::pair<std::string, std::map<std::string, double>>> swept_setting(const std::vector<eval::EvaluationResult>& results);
+
 /// With several sweep points that differ in one numeric setting: "team_<key>.png", the key's
 /// characters other than letters and digits as '_'; nothing otherwise.
 std::optional<std::string> swept_key_file_name(const std::vector<eval::EvaluationResult>& results);

@@ -1,0 +1,31 @@
+format: cmcl-scenario
+version: 1
+name: w05_env1_05
+group: w05
+environment: env1
+seed: 2530006614
+duration_s: 15
+steps_per_second: 60
+exchange: {direction: observer, max_sender_spread_m: 0, max_messages: 1}
+robots:
+  - name: A
+    start: [3.0660000000000003, -7.571, 2.2988]
+    goals: [[-6.2860000000000005, 2.765]]
+    filter: hypotheses
+    tracking_sigma: [0.1, 0.1, 0.05]
+    prior: [[3.0660000000000003, -7.571, 2.2988, 0.05], [3.763, 5.8580000000000005, -0.8116, 0.31666666666666665], [9.163, -0.731, -2.2074000000000003, 0.31666666666666665], [6.936, 2.4250000000000003, 0.1587, 0.31666666666666665]]
+    body: {length_m: 0.32, width_m: 0.24, mass_kg: 3.3, max_speed_mps: 0.8, max_accel_mps2: 1, max_omega_radps: 2, max_alpha_radps2: 4}
+    drive: {cruise_speed_mps: 0.4, lookahead_m: 0.5, goal_tolerance_m: 0.15, heading_gain: 2, yield_distance_m: 0.9, yield_half_angle_rad: 0.8, max_wait_s: 4, clearance_m: 0.25}
+    lidar: {beams: 667, fov_deg: 360, range_max_m: 12, rate_hz: 6, noise_m: 0.01}
+    camera: {enabled: true, fov_deg: 102, range_max_m: 10, rate_hz: 5, sigma_range_rel: 0.05, sigma_bearing_rad: 0.03}
+    odometry: {alpha: [0.02, 0.02, 0.03]}
+  - name: B
+    start: [2.953, -4.345, 0.8505]
+    goals: [[4.839, -0.341]]
+    filter: delocalized
+    tracking_sigma: [0.1, 0.1, 0.05]
+    body: {length_m: 0.32, width_m: 0.24, mass_kg: 3.3, max_speed_mps: 0.8, max_accel_mps2: 1, max_omega_radps: 2, max_alpha_radps2: 4}
+    drive: {cruise_speed_mps: 0.4, lookahead_m: 0.5, goal_tolerance_m: 0.15, heading_gain: 2, yield_distance_m: 0.9, yield_half_angle_rad: 0.8, max_wait_s: 4, clearance_m: 0.25}
+    lidar: {beams: 667, fov_deg: 360, range_max_m: 12, rate_hz: 6, noise_m: 0.01}
+    camera: {enabled: false, fov_deg: 102, range_max_m: 10, rate_hz: 5, sigma_range_rel: 0.05, sigma_bearing_rad: 0.03}
+    odometry: {alpha: [0.02, 0.02, 0.03]}

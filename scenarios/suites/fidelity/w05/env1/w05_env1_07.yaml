@@ -1,0 +1,31 @@
+format: cmcl-scenario
+version: 1
+name: w05_env1_07
+group: w05
+environment: env1
+seed: 3331321273
+duration_s: 15
+steps_per_second: 60
+exchange: {direction: observer, max_sender_spread_m: 0, max_messages: 1}
+robots:
+  - name: A
+    start: [9.273, -0.619, -3.1353]
+    goals: [[-11.101, 7.471]]
+    filter: hypotheses
+    tracking_sigma: [0.1, 0.1, 0.05]
+    prior: [[9.273, -0.619, -3.1353, 0.05], [-1.456, -0.14100000000000001, 2.3708, 0.31666666666666665], [-1.595, -3.241, -1.0915000000000001, 0.31666666666666665], [7.6450000000000005, 5.636, 2.1885, 0.31666666666666665]]
+    body: {length_m: 0.32, width_m: 0.24, mass_kg: 3.3, max_speed_mps: 0.8, max_accel_mps2: 1, max_omega_radps: 2, max_alpha_radps2: 4}
+    drive: {cruise_speed_mps: 0.4, lookahead_m: 0.5, goal_tolerance_m: 0.15, heading_gain: 2, yield_distance_m: 0.9, yield_half_angle_rad: 0.8, max_wait_s: 4, clearance_m: 0.25}
+    lidar: {beams: 667, fov_deg: 360, range_max_m: 12, rate_hz: 6, noise_m: 0.01}
+    camera: {enabled: true, fov_deg: 102, range_max_m: 10, rate_hz: 5, sigma_range_rel: 0.05, sigma_bearing_rad: 0.03}
+    odometry: {alpha: [0.02, 0.02, 0.03]}
+  - name: B
+    start: [6.635, -2.298, -1.2026000000000001]
+    goals: [[-12.782, 4.5600000000000005]]
+    filter: delocalized
+    tracking_sigma: [0.1, 0.1, 0.05]
+    body: {length_m: 0.32, width_m: 0.24, mass_kg: 3.3, max_speed_mps: 0.8, max_accel_mps2: 1, max_omega_radps: 2, max_alpha_radps2: 4}
+    drive: {cruise_speed_mps: 0.4, lookahead_m: 0.5, goal_tolerance_m: 0.15, heading_gain: 2, yield_distance_m: 0.9, yield_half_angle_rad: 0.8, max_wait_s: 4, clearance_m: 0.25}
+    lidar: {beams: 667, fov_deg: 360, range_max_m: 12, rate_hz: 6, noise_m: 0.01}
+    camera: {enabled: false, fov_deg: 102, range_max_m: 10, rate_hz: 5, sigma_range_rel: 0.05, sigma_bearing_rad: 0.03}
+    odometry: {alpha: [0.02, 0.02, 0.03]}

@@ -1,0 +1,31 @@
+format: cmcl-scenario
+version: 1
+name: w20_env1_00
+group: w20
+environment: env1
+seed: 1548632402
+duration_s: 15
+steps_per_second: 60
+exchange: {direction: observer, max_sender_spread_m: 0, max_messages: 1}
+robots:
+  - name: A
+    start: [-3.693, 3.775, -2.1401]
+    goals: [[-12.998000000000001, 2.882]]
+    filter: hypotheses
+    tracking_sigma: [0.1, 0.1, 0.05]
+    prior: [[-3.693, 3.775, -2.1401, 0.2], [2.445, 4.329, -2.7008, 0.26666666666666666], [-6.303, 7.008, -0.39330000000000004, 0.26666666666666666], [-1.385, -2.066, -1.8083, 0.26666666666666666]]
+    body: {length_m: 0.32, width_m: 0.24, mass_kg: 3.3, max_speed_mps: 0.8, max_accel_mps2: 1, max_omega_radps: 2, max_alpha_radps2: 4}
+    drive: {cruise_speed_mps: 0.4, lookahead_m: 0.5, goal_tolerance_m: 0.15, heading_gain: 2, yield_distance_m: 0.9, yield_half_angle_rad: 0.8, max_wait_s: 4, clearance_m: 0.25}
+    lidar: {beams: 667, fov_deg: 360, range_max_m: 12, rate_hz: 6, noise_m: 0.01}
+    camera: {enabled: true, fov_deg: 102, range_max_m: 10, rate_hz: 5, sigma_range_rel: 0.05, sigma_bearing_rad: 0.03}
+    odometry: {alpha: [0.02, 0.02, 0.03]}
+  - name: B
+    start: [-8.141, 0.443, -0.7732]
+    goals: [[-0.9520000000000001, 5.314]]
+    filter: delocalized
+    tracking_sigma: [0.1, 0.1, 0.05]
+    body: {length_m: 0.32, width_m: 0.24, mass_kg: 3.3, max_speed_mps: 0.8, max_accel_mps2: 1, max_omega_radps: 2, max_alpha_radps2: 4}
+    drive: {cruise_speed_mps: 0.4, lookahead_m: 0.5, goal_tolerance_m: 0.15, heading_gain: 2, yield_distance_m: 0.9, yield_half_angle_rad: 0.8, max_wait_s: 4, clearance_m: 0.25}
+    lidar: {beams: 667, fov_deg: 360, range_max_m: 12, rate_hz: 6, noise_m: 0.01}
+    camera: {enabled: false, fov_deg: 102, range_max_m: 10, rate_hz: 5, sigma_range_rel: 0.05, sigma_bearing_rad: 0.03}
+    odometry: {alpha: [0.02, 0.02, 0.03]}

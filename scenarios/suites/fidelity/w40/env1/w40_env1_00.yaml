@@ -1,0 +1,31 @@
+format: cmcl-scenario
+version: 1
+name: w40_env1_00
+group: w40
+environment: env1
+seed: 304346856
+duration_s: 15
+steps_per_second: 60
+exchange: {direction: observer, max_sender_spread_m: 0, max_messages: 1}
+robots:
+  - name: A
+    start: [7.017, 6.558, -0.7215]
+    goals: [[12.407, -1.491]]
+    filter: hypotheses
+    tracking_sigma: [0.1, 0.1, 0.05]
+    prior: [[7.017, 6.558, -0.7215, 0.4], [-12.029, -1.356, 1.3519, 0.19999999999999998], [2.087, 3.708, 2.3431, 0.19999999999999998], [-2.945, 1.7530000000000001, 2.1321, 0.19999999999999998]]
+    body: {length_m: 0.32, width_m: 0.24, mass_kg: 3.3, max_speed_mps: 0.8, max_accel_mps2: 1, max_omega_radps: 2, max_alpha_radps2: 4}
+    drive: {cruise_speed_mps: 0.4, lookahead_m: 0.5, goal_tolerance_m: 0.15, heading_gain: 2, yield_distance_m: 0.9, yield_half_angle_rad: 0.8, max_wait_s: 4, clearance_m: 0.25}
+    lidar: {beams: 667, fov_deg: 360, range_max_m: 12, rate_hz: 6, noise_m: 0.01}
+    camera: {enabled: true, fov_deg: 102, range_max_m: 10, rate_hz: 5, sigma_range_rel: 0.05, sigma_bearing_rad: 0.03}
+    odometry: {alpha: [0.02, 0.02, 0.03]}
+  - name: B
+    start: [10.795, 4.017, 0.5428000000000001]
+    goals: [[-10.624, 0.529]]
+    filter: delocalized
+    tracking_sigma: [0.1, 0.1, 0.05]
+    body: {length_m: 0.32, width_m: 0.24, mass_kg: 3.3, max_speed_mps: 0.8, max_accel_mps2: 1, max_omega_radps: 2, max_alpha_radps2: 4}
+    drive: {cruise_speed_mps: 0.4, lookahead_m: 0.5, goal_tolerance_m: 0.15, heading_gain: 2, yield_distance_m: 0.9, yield_half_angle_rad: 0.8, max_wait_s: 4, clearance_m: 0.25}
+    lidar: {beams: 667, fov_deg: 360, range_max_m: 12, rate_hz: 6, noise_m: 0.01}
+    camera: {enabled: false, fov_deg: 102, range_max_m: 10, rate_hz: 5, sigma_range_rel: 0.05, sigma_bearing_rad: 0.03}
+    odometry: {alpha: [0.02, 0.02, 0.03]}
