@@ -98,29 +98,35 @@ std::string paired_markdown(const Results& results) {
     units[{eval::point_label(r.task.point), r.task.scenario, r.task.repeat, r.summary.robot}][std::string(r.task.method.name())] = &r;
   }
   struct Pairing {
-    std::string point, method;
+    std::string group, point, method;
     std::map<std::string, std::vector<double>> mass, after;  // by scenario
     std::map<std::string, std::vector<int>> success;
     int units = 0, first_only = 0, second_only = 0;
   };
-  std::map<std::pair<std::string, std::string>, Pairing> pairings;
+  // Per group and, with several groups, all of them pooled (" all" sorts first).
+  const bool several = groups_of(results).size() > 1;
+  std::map<std::tuple<std::string, std::string, std::string>, Pairing> pairings;
   for (const auto& [key, by_method] : units) {
     const auto cpp = by_method.find("compresspp");
     if (cpp == by_method.end()) continue;
     const eval::RobotSummary& c = cpp->second->summary;
+    const std::string& scenario = std::get<1>(key);
     for (const auto& [method, row] : by_method) {
       if (method == "compresspp" || method == "mcl") continue;
       const eval::RobotSummary& o = row->summary;
-      Pairing& p = pairings[{std::get<0>(key), method}];
-      p.point = std::get<0>(key), p.method = method;
-      const std::string& scenario = std::get<1>(key);
-      ++p.units;
-      if (c.message_truth_mass && o.message_truth_mass) p.mass[scenario].push_back(*c.message_truth_mass - *o.message_truth_mass);
-      if (c.receiver_truth_mass_1s && o.receiver_truth_mass_1s) {
-        p.after[scenario].push_back(*c.receiver_truth_mass_1s - *o.receiver_truth_mass_1s);
+      std::vector<std::string> groups{row->task.environment};
+      if (several) groups.insert(groups.begin(), " all");
+      for (const auto& group : groups) {
+        Pairing& p = pairings[{group, std::get<0>(key), method}];
+        p.group = group == " all" ? "all" : group, p.point = std::get<0>(key), p.method = method;
+        ++p.units;
+        if (c.message_truth_mass && o.message_truth_mass) p.mass[scenario].push_back(*c.message_truth_mass - *o.message_truth_mass);
+        if (c.receiver_truth_mass_1s && o.receiver_truth_mass_1s) {
+          p.after[scenario].push_back(*c.receiver_truth_mass_1s - *o.receiver_truth_mass_1s);
+        }
+        p.success[scenario].push_back(int(c.metrics.success) - int(o.metrics.success));
+        p.first_only += c.metrics.success && !o.metrics.success, p.second_only += !c.metrics.success && o.metrics.success;
       }
-      p.success[scenario].push_back(int(c.metrics.success) - int(o.metrics.success));
-      p.first_only += c.metrics.success && !o.metrics.success, p.second_only += !c.metrics.success && o.metrics.success;
     }
   }
   if (pairings.empty()) return "";
@@ -141,18 +147,19 @@ std::string paired_markdown(const Results& results) {
     return number(scale * total / static_cast<double>(n), format) + " " + interval_text({scale * i.lo, scale * i.hi}, format);
   };
   std::string out =
-      "## Compress++ against each method, paired\n\nOn the (point, scenario, repeat, robot) units both ran: the mean difference "
-      "(Compress++ minus the other) of the message's truth mass, of the receiver's mass within 0.3 m and 0.3 rad of its truth "
-      "1 s after the message, and of success (points), each with its 95 % bootstrap interval resampling whole scenarios (2000 "
-      "resamplings, seeded); the discordant units and the exact McNemar p of success, adjusted by Holm's method over the " +
+      "## Compress++ against each method, paired\n\nPer group (all: every group pooled) and point, on the (scenario, repeat, robot) "
+      "units both ran: the mean difference (Compress++ minus the other) of the message's truth mass, of the receiver's mass within "
+      "0.3 m and 0.3 rad of its truth 1 s after the message, and of success (points), each with its 95 % bootstrap interval "
+      "resampling whole scenarios (2000 resamplings, seeded); the discordant units and the exact McNemar p of success, adjusted by "
+      "Holm's method over the " +
       std::to_string(pairings.size()) +
-      " comparisons. An interval that excludes 0 is a difference measured; one that holds it is none shown.\n\n| point | method | "
-      "units | truth mass of the message | receiver mass 1 s after | success, points | Compress++ only | other only | p (Holm) "
-      "|\n|---|---|---|---|---|---|---|---|---|\n";
+      " comparisons. An interval that excludes 0 is a difference measured; one that holds it is none shown.\n\n| group | point | "
+      "method | units | truth mass of the message | receiver mass 1 s after | success, points | Compress++ only | other only | p "
+      "(Holm) |\n|---|---|---|---|---|---|---|---|---|---|\n";
   std::size_t k = 0;
   for (const auto& [key, p] : pairings) {
     const std::uint64_t seed = 0x5eed + k;
-    out += "| " + point_name(p.point) + " | " + p.method + " | " + std::to_string(p.units) + " | " +
+    out += "| " + p.group + " | " + point_name(p.point) + " | " + p.method + " | " + std::to_string(p.units) + " | " +
            mean_and_interval(p.mass, seed, 1.0, "%.4f") + " | " + mean_and_interval(p.after, seed, 1.0, "%.4f") + " | " +
            mean_and_interval(p.success, seed, 100.0, "%.1f") + " | " + std::to_string(p.first_only) + " | " +
            std::to_string(p.second_only) + " | " + number(holm[k], "%.3g") + " |\n";
@@ -198,16 +205,20 @@ cv::Mat draw(render::LineChart chart, bool share) {
   return render::line_chart(chart, kPanel);
 }
 
-/// One line per method of `value(cell)` against the points, in one group.
+/// One line per method of `value(cell)` against the points, in one group; without `with_mcl`
+/// single-robot MCL keeps its place (its colour) with no points, so every panel colours a method alike.
 render::LineChart method_lines(const Results& results, const std::map<Key, Cell>& cells, const Axis& axis, const std::string& group,
                                bool with_mcl, double (*value)(const Cell&), double (*lo)(const Cell&), double (*hi)(const Cell&)) {
   render::LineChart chart;
   chart.x_label = axis.label;
   chart.x_log = axis.log;
   for (const auto& method : methods_of(results)) {
-    if (!with_mcl && method == "mcl") continue;
     render::LineSeries s;
     s.name = method;
+    if (!with_mcl && method == "mcl") {
+      chart.series.push_back(std::move(s));
+      continue;
+    }
     for (const auto& point : points_of(results)) {
       const auto it = cells.find({group, point, method});
       if (it == cells.end()) continue;
@@ -215,7 +226,7 @@ render::LineChart method_lines(const Results& results, const std::map<Key, Cell>
       s.y.push_back(value(it->second));
       if (lo) s.y_lo.push_back(lo(it->second)), s.y_hi.push_back(hi(it->second));
     }
-    if (!s.x.empty()) chart.series.push_back(std::move(s));
+    chart.series.push_back(std::move(s));
   }
   return chart;
 }
