@@ -236,14 +236,15 @@ void LocalizationRunner::send(Branch& branch, double t, const Detection& d, bool
 
 void LocalizationRunner::deliver(Branch& branch, double now_s) {
   for (const Packet& packet : branch.channel.deliver(now_s)) {
+    // The truth's measures are not part of the fusion's time.
+    const Pose2& truth = truth_.latest(packet.receiver);
+    MessageFidelity& fidelity = branch.exchanges[packet.id].fidelity;
+    fidelity.receiver_before = localization::pose_mass_near(branch.filters[index(packet.receiver)]->particles(), truth);
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     const auto message = localization::decode_message(packet.bytes);
     // The detection noise of the observer's camera: the sender's, or for a reply the receiver's.
     const int observer = message.reply ? message.receiver : message.sender;
-    const Pose2& truth = truth_.latest(packet.receiver);
-    MessageFidelity& fidelity = branch.exchanges[packet.id].fidelity;
-    fidelity.receiver_before = localization::pose_mass_near(branch.filters[index(packet.receiver)]->particles(), truth);
     localization::ParticleFilter& receiver = own_filter(branch, packet.receiver);
     fidelity.fused = localization::fuse_belief(message, receiver, exchange_config(observer));
     const double fuse_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
