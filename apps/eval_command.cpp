@@ -66,14 +66,17 @@ int run_eval(const std::vector<std::string>& argv) {
       "                [--set KEY=VALUE]... [--sweep KEY=V1,V2,...]...",
       "Runs the paper's experiment: every scenario x method x repeat, the repeats using different\n"
       "localization seeds on the same recorded sensor data. Resumable: finished evaluations in\n"
-      "DIR/evaluations are kept and skipped. Writes DIR/results.csv (one row per evaluated robot) and\n"
+      "DIR/evaluations are kept and skipped. Writes DIR/results.csv (one row per evaluated robot),\n"
+      "DIR/exchanges.csv (every message of every evaluation, each scored against the truth: its\n"
+      "truth mass, the sender's, its MMD and the receiver's mass after it; docs/metrics.md) and\n"
       "the report drawn from it (`cmcl report DIR` draws it again), where the results call for each:\n" +
           report::outputs_help() +
           "--suite takes paper, a folder of scenario files or an index.yaml. `cmcl eval merge DIR... -o\n"
           "DIR` combines shards.\n\n"
           "--set and --sweep change the evaluation: KEY is budget (payload elements per message for\n"
           "every method with a size; Compress++ sends the largest power of two not above it),\n"
-          "reciprocal_alpha (0 ... 1), or a scenario key path such as particles,\n"
+          "reciprocal_alpha (0 ... 1), or a scenario key path such as particles, exchange.fusion\n"
+          "(product, proposal_only, tempered with exchange.fusion_beta, gated),\n"
           "channel.drop_probability, robots[*].lidar.beams or robots[1].camera.sigma_range_rel, read\n"
           "as if written in every scenario file. --sweep runs every combination of its values; each\n"
           "row of results.csv carries the values in columns named by the keys, and sweep.md has the\n"

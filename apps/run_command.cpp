@@ -17,7 +17,8 @@ int run_command(const std::vector<std::string>& argv) {
       "cmcl run SCENARIO --method M -o DIR [--seed S] [--particles N] [--threads T]\n"
       "                [--from-log LOG] [--frames] [--video] [--fps F] [--speed X]",
       "Runs SCENARIO with every robot's particle filter in the loop and writes DIR/<robot>_gt.tum and\n"
-      "DIR/<robot>_est.tum (TUM, 10 Hz, same timestamps), DIR/exchanges.csv, DIR/events.log and\n"
+      "DIR/<robot>_est.tum (TUM, 10 Hz, same timestamps), DIR/exchanges.csv (every message, scored\n"
+      "against the truth: docs/metrics.md, \"Fidelity\"), DIR/events.log and\n"
       "DIR/metrics.json. M is one of:\n" +
           methods_help(true) +
           "It also draws DIR/summary.png (every robot's ground truth and estimate, the detections, the\n"

@@ -100,7 +100,13 @@ TEST(ScenarioCommand, GenerateWritesTeamsAndRejectsTeamOptionsItCannotMeet) {
                                                         {"--robots 4 --min-pairs 13", "--min-pairs"},
                                                         {"--robots 4 --min-modes 2 --observer global", "--min-modes"},
                                                         {"--robots 17", "--robots"},
-                                                        {"--robots 1", "--robots"}}) {
+                                                        {"--robots 1", "--robots"},
+                                                        {"--observer minority", "--true-mode-weight"},
+                                                        {"--true-mode-weight 0.1", "--observer"},
+                                                        {"--observer minority --true-mode-weight 0.1 --robots 4", "--observer"},
+                                                        {"--observer minority --true-mode-weight 1.5", "--true-mode-weight"},
+                                                        {"--observer minority --true-mode-weight 0.1 --decoys 13", "--decoys"},
+                                                        {"--observer minority --true-mode-weight 0.1 --decoy-layout grid", "--decoy-layout"}}) {
     const auto bad = run_cmcl("scenario generate --env env1 --count 1 --seed 3 " + args + dir);
     EXPECT_EQ(bad.exit_code, 2) << args;
     EXPECT_NE(bad.err.find(key), std::string::npos) << args << ": " << bad.err;
