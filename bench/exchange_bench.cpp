@@ -1,8 +1,10 @@
 // The paper's Table IV (docs/benchmarks.md): compression (observer side) and fusion with
-// reciprocal sampling (receiver side) per method, 10000 particles, one thread.
+// reciprocal sampling (receiver side) per method, 10000 particles, one thread; and the cost of
+// scoring a message against the truth.
 
 #include "cmcl/localization/exchange.hpp"
 #include "cmcl/localization/exchange_codec.hpp"
+#include "cmcl/localization/fidelity.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -112,6 +114,24 @@ void BM_Fuse(benchmark::State& state, MethodId method, std::optional<int> size) 
   }
 }
 
+/// The fidelity measures of one message (docs/metrics.md, "Fidelity"), as the runner takes them
+/// for every message sent: on the saved belief's 10000 hypotheses, so the MMD draws 4096.
+void BM_Fidelity(benchmark::State& state, MethodId method, std::optional<int> size) {
+  const SavedBelief& a = multimodal_observer();
+  const ExchangeConfig config = config_for(size);
+  Rng rng(5);
+  std::vector<Eigen::Vector2d> hypotheses;
+  const auto message = compress_belief(method, a.particles, a.range_m, a.bearing_rad, 0, 1, 0.0, config, rng, &hypotheses);
+  const Eigen::Vector2d truth = hypotheses.front();
+  for (auto _ : state) {
+    const MessageGeometry density = message_density(message);
+    Rng draws = Rng::stream(1, "fidelity", 0);
+    benchmark::DoNotOptimize(hypotheses_mass_within(hypotheses, truth, kTruthRadiusM));
+    benchmark::DoNotOptimize(density_mass_within(density, truth, kTruthRadiusM));
+    benchmark::DoNotOptimize(message_mmd(density, hypotheses, config.of<CompressPP>().lambda2, draws));
+  }
+}
+
 }  // namespace
 
 // Every method of the registry at its defaults, and at 64 elements (the paper's budget) where it
@@ -127,6 +147,7 @@ int main(int argc, char** argv) {
       benchmark::RegisterBenchmark(("BM_Fuse/" + name).c_str(), BM_Fuse, method, size)->Unit(benchmark::kMillisecond);
       benchmark::RegisterBenchmark(("BM_CompressMultimodal/" + name).c_str(), BM_CompressMultimodal, method, size)
           ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("BM_Fidelity/" + name).c_str(), BM_Fidelity, method, size)->Unit(benchmark::kMillisecond);
     }
   }
   benchmark::RunSpecifiedBenchmarks();

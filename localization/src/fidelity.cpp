@@ -227,7 +227,7 @@ double inner(const Side& p, const Side& q, double lambda2) {
 
 /// <s, s>; for draws the U-statistic, without the pairs of a draw with itself.
 double self_inner(const Side& s, double lambda2) {
-  const double v = inner(s, s, lambda2);
+  const double v = s.points() ? gaussian_kernel_self_mean(rows_of(s.means), s.weights, lambda2) : inner(s, s, lambda2);
   if (!s.drawn) return v;
   const auto n = static_cast<double>(s.size());
   double diagonal = 0.0;

@@ -254,6 +254,27 @@ double gaussian_kernel_mean(const PointsRef& p, std::span<const double> p_weight
   return total;
 }
 
+double gaussian_kernel_self_mean(const PointsRef& p, std::span<const double> weights, double lambda2) {
+  assert(lambda2 > 0.0);
+  const auto n = static_cast<std::size_t>(p.rows());
+  assert(weights.empty() || weights.size() == n);
+  if (n == 0) return 0.0;
+  std::vector<double> xs(n), ys(n), exponents(n), row(n);
+  for (std::size_t j = 0; j < n; ++j) xs[j] = p(static_cast<Eigen::Index>(j), 0), ys[j] = p(static_cast<Eigen::Index>(j), 1);
+  const double uniform = 1.0 / static_cast<double>(n);
+  const auto w = [&](std::size_t i) { return weights.empty() ? uniform : weights[i]; };
+  // The diagonal (k = 1) once, each pair above it twice.
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t rest = n - i - 1;
+    gaussian_row(xs.data() + i + 1, ys.data() + i + 1, rest, xs[i], ys[i], -1.0 / lambda2, true, exponents.data(), row.data());
+    double sum = 0.0;
+    for (std::size_t j = 0; j < rest; ++j) sum += w(i + 1 + j) * row[j];
+    total += w(i) * (w(i) + 2.0 * sum);
+  }
+  return total;
+}
+
 double mmd(const PointsRef& p, std::span<const double> p_weights, const PointsRef& q, std::span<const double> q_weights, double lambda2) {
   // §6 MMD^2 = <P, P> + <Q, Q> - 2 <P, Q> in the RKHS, clamped at 0.
   const double pp = gaussian_kernel_mean(p, p_weights, p, p_weights, lambda2);

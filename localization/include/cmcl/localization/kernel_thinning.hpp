@@ -182,6 +182,9 @@ std::vector<double> gaussian_kernel_means(const PointsRef& p, const PointsRef& q
 double gaussian_kernel_mean(const PointsRef& p, std::span<const double> p_weights, const PointsRef& q, std::span<const double> q_weights,
                             double lambda2);
 
+/// gaussian_kernel_mean of (p, w) with itself, each pair computed once: half the work.
+double gaussian_kernel_self_mean(const PointsRef& p, std::span<const double> weights, double lambda2);
+
 /// §6 Maximum mean discrepancy between the weighted sets (p, w) and (q, v) under the Gaussian
 /// kernel exp(-|x - y|^2 / lambda2), lambda2 [m^2]; MMD^2 is clamped at 0 before the square root.
 /// Empty weights mean uniform 1/n.
