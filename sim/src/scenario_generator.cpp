@@ -187,6 +187,34 @@ scenarios::Scenario scenario_frame(const Generation& g, const std::string& name,
   return s;
 }
 
+/// The paper's pair: A as given, B at `b_start` with a random heading, its camera off (as in the
+/// paper, only A observes), delocalized at its first detection.
+scenarios::Scenario pair_scenario(const Generation& g, const std::string& name, int index, double longest_tour_m, scenarios::RobotSpec a,
+                                  const Eigen::Vector2d& b_start, std::vector<Eigen::Vector2d> b_goals, Rng& rng) {
+  scenarios::Scenario s = scenario_frame(g, name, index, longest_tour_m);
+  a.name = "A";
+  scenarios::RobotSpec b;
+  b.name = "B";
+  b.start = {b_start.x(), b_start.y(), rounded(rng.uniform(-M_PI, M_PI), 1e-4)};
+  b.goals = std::move(b_goals);
+  b.filter_init = scenarios::FilterInit::kDelocalized;
+  b.camera_enabled = false;
+  s.robots = {std::move(a), std::move(b)};
+  return s;
+}
+
+/// Whether the simulated run has A detect B at least min_detections times and both arrive.
+bool detects_and_arrives(const SimWorld& world, const GeneratorConfig& config, const Reject& reject) {
+  Simulation sim(world, world.scenario().seed);
+  DetectionCounter counter;
+  sim.run(counter);
+  if (counter.count(0, 1) < config.min_detections || !sim.follower(0).done() || !sim.follower(1).done()) {
+    reject("too few detections, or a robot not arriving");
+    return false;
+  }
+  return true;
+}
+
 /// The paper's pair: A observes, B (camera off) is delocalized at A's first detection of it.
 std::optional<scenarios::Scenario> pair_candidate(const Generation& g, const std::string& name, int index, Rng& rng, const Reject& reject) {
   const GeneratorConfig& config = g.config;
@@ -210,28 +238,13 @@ std::optional<scenarios::Scenario> pair_candidate(const Generation& g, const std
     return std::nullopt;
   }
 
-  scenarios::Scenario s = scenario_frame(g, name, index, std::max(a_leg->length_m, b_leg->length_m));
-  scenarios::RobotSpec a, b;
-  a.name = "A";
+  scenarios::RobotSpec a;
   a.start = {a_start->x(), a_start->y(), heading_along(*a_leg)};
   a.goals = a_goals;
   a.filter_init = config.observer_filter;
-  b.name = "B";
-  b.start = {b_start->x(), b_start->y(), rounded(rng.uniform(-M_PI, M_PI), 1e-4)};
-  b.goals = b_goals;
-  b.filter_init = scenarios::FilterInit::kDelocalized;
-  b.camera_enabled = false;  // as in the paper, only A observes
-  s.robots = {a, b};
-
-  // Keep it only if the simulated run has A detect B often enough and both arrive.
+  scenarios::Scenario s = pair_scenario(g, name, index, std::max(a_leg->length_m, b_leg->length_m), a, *b_start, b_goals, rng);
   const SimWorld world(s, g.map);
-  Simulation sim(world, s.seed);
-  DetectionCounter counter;
-  sim.run(counter);
-  if (counter.count(0, 1) < config.min_detections || !sim.follower(0).done() || !sim.follower(1).done()) {
-    reject("too few detections, or a robot not arriving");
-    return std::nullopt;
-  }
+  if (!detects_and_arrives(world, config, reject)) return std::nullopt;
   if (g.filter_map) {
     const auto seen = observer_at_first_detection(world, *g.filter_map);
     if (!seen || seen->shape.modes < config.min_modes || seen->weight_near_truth < 0.05) {
@@ -323,29 +336,15 @@ std::optional<scenarios::Scenario> minority_candidate(const Generation& g, const
     }
   }
 
-  scenarios::Scenario s = scenario_frame(g, name, index, std::max(a_leg->length_m, b_leg->length_m));
-  scenarios::RobotSpec a, b;
-  a.name = "A";
+  scenarios::RobotSpec a;
   a.start = a_pose;
   a.goals = a_goals;
   a.filter_init = scenarios::FilterInit::kHypotheses;
   a.prior.push_back({a_pose, m.true_mode_weight});
   for (const Pose2& d : *decoys) a.prior.push_back({d, (1.0 - m.true_mode_weight) / m.decoys});
-  b.name = "B";
-  b.start = {b_start->x(), b_start->y(), rounded(rng.uniform(-M_PI, M_PI), 1e-4)};
-  b.goals = b_goals;
-  b.filter_init = scenarios::FilterInit::kDelocalized;
-  b.camera_enabled = false;
-  s.robots = {a, b};
-
+  scenarios::Scenario s = pair_scenario(g, name, index, std::max(a_leg->length_m, b_leg->length_m), a, *b_start, b_goals, rng);
   const SimWorld world(s, g.map);
-  Simulation sim(world, s.seed);
-  DetectionCounter counter;
-  sim.run(counter);
-  if (counter.count(0, 1) < config.min_detections || !sim.follower(0).done() || !sim.follower(1).done()) {
-    reject("too few detections, or a robot not arriving");
-    return std::nullopt;
-  }
+  if (!detects_and_arrives(world, config, reject)) return std::nullopt;
   const auto seen = observer_at_first_detection(world, *g.filter_map);
   if (!seen || std::abs(seen->weight_near_truth - m.true_mode_weight) > kMinorityTolerance * m.true_mode_weight + 0.01) {
     reject("A's true mode not at the weight given when it first sees B");
