@@ -451,6 +451,26 @@ TEST(ScenarioIo, TheOriginalsBehavioursAreSwitchesOrAll) {
   }
 }
 
+TEST(ScenarioIo, FusionRulesAndTheMessageLimitAreWrittenOnlyWhenSet) {
+  const std::string file = (std::filesystem::path(CMCL_SOURCE_DIR) / "scenarios/suites/paper/env1/env1_00.yaml").string();
+  const Scenario plain = load_scenario(file);
+  const std::string text = write_scenario(plain);
+  for (const char* key : {"fusion", "max_messages"}) EXPECT_EQ(text.find(key), std::string::npos) << key;
+  const Scenario tempered =
+      load_scenario(file, {{"exchange.fusion", "tempered"}, {"exchange.fusion_beta", "0.25"}, {"exchange.max_messages", "2"}});
+  EXPECT_EQ(tempered.exchange.fusion, localization::FusionRule::kTempered);
+  EXPECT_EQ(tempered.exchange.fusion_beta, 0.25);
+  EXPECT_EQ(tempered.exchange.max_messages, 2);
+  const Scenario again = load_scenario_string(write_scenario(tempered), file, "");
+  EXPECT_EQ(again.exchange, tempered.exchange);
+  // They change what the filters do, never what the simulator senses.
+  EXPECT_EQ(scenario_fingerprint(tempered), scenario_fingerprint(plain));
+  EXPECT_NE(definition_fingerprint(tempered), definition_fingerprint(plain));
+  for (const char* rule : {"proposal_only", "gated"}) {
+    EXPECT_NE(write_scenario(load_scenario(file, {{"exchange.fusion", rule}})).find(std::string("fusion: ") + rule), std::string::npos);
+  }
+}
+
 TEST(ScenarioIo, ParticleCountFollowsThePaper) {
   Scenario s;
   const std::pair<const char*, int> cases[] = {{"env1", 10000}, {"env2", 10000}, {"env3", 2000}, {"maps/office.yaml", 10000}};
