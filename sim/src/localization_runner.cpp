@@ -68,7 +68,7 @@ LocalizationRunner::LocalizationRunner(const scenarios::Scenario& scenario, cons
   }
   // Every method starts from the same filters and identical copies of the exchange streams.
   for (const auto method : config.methods) {
-    Branch b{method, filters, {}, Channel(scenario.channel, Rng::stream(seed, "channel")), {}, {}, {}, {}, {}};
+    Branch b{method, filters, {}, Channel(scenario.channel, Rng::stream(seed, "channel")), {}, {}, {}, {}, {}, {}, {}};
     for (const auto& spec : scenario.robots) b.exchange_rngs.push_back(Rng::stream(seed, spec.name + "/exchange"));
     b.first_message_s.resize(scenario.robots.size());
     b.estimates.resize(scenario.robots.size());

@@ -135,13 +135,13 @@ TEST(EvalCommand, EveryMessageOfEveryEvaluationIsInExchangesCsv) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = [](const std::filesystem::path& file) {
     std::istringstream in(testing::file_bytes(file));
-    std::vector<std::vector<std::string>> out;
+    std::vector<std::vector<std::string>> table;
     for (std::string line; std::getline(in, line);) {
-      out.emplace_back();
+      table.emplace_back();
       std::stringstream s(line);
-      for (std::string f; std::getline(s, f, ',');) out.back().push_back(f);
+      for (std::string f; std::getline(s, f, ',');) table.back().push_back(f);
     }
-    return out;
+    return table;
   };
   const auto column = [](const std::vector<std::string>& header, const std::string& name) {
     return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
