@@ -94,19 +94,19 @@ TEST(ScenarioCommand, GenerateWritesTeamsAndRejectsTeamOptionsItCannotMeet) {
   ASSERT_EQ(team.robots.size(), 4u);
   EXPECT_EQ(team.robots[1].filter_init, scenarios::FilterInit::kTracking);  // the default: the last half delocalized
   EXPECT_EQ(team.robots[2].filter_init, scenarios::FilterInit::kDelocalized);
-  for (const auto& [args, key] :
-       std::vector<std::pair<std::string, std::string>>{{"--delocalized 1", "--delocalized"},
-                                                        {"--robots 4 --delocalized 4", "--delocalized"},
-                                                        {"--robots 4 --min-pairs 13", "--min-pairs"},
-                                                        {"--robots 4 --min-modes 2 --observer global", "--min-modes"},
-                                                        {"--robots 17", "--robots"},
-                                                        {"--robots 1", "--robots"},
-                                                        {"--observer minority", "--true-mode-weight"},
-                                                        {"--true-mode-weight 0.1", "--observer"},
-                                                        {"--observer minority --true-mode-weight 0.1 --robots 4", "--observer"},
-                                                        {"--observer minority --true-mode-weight 1.5", "--true-mode-weight"},
-                                                        {"--observer minority --true-mode-weight 0.1 --decoys 13", "--decoys"},
-                                                        {"--observer minority --true-mode-weight 0.1 --decoy-layout grid", "--decoy-layout"}}) {
+  for (const auto& [args, key] : std::vector<std::pair<std::string, std::string>>{
+           {"--delocalized 1", "--delocalized"},
+           {"--robots 4 --delocalized 4", "--delocalized"},
+           {"--robots 4 --min-pairs 13", "--min-pairs"},
+           {"--robots 4 --min-modes 2 --observer global", "--min-modes"},
+           {"--robots 17", "--robots"},
+           {"--robots 1", "--robots"},
+           {"--observer minority", "--true-mode-weight"},
+           {"--true-mode-weight 0.1", "--observer"},
+           {"--observer minority --true-mode-weight 0.1 --robots 4", "--observer"},
+           {"--observer minority --true-mode-weight 1.5", "--true-mode-weight"},
+           {"--observer minority --true-mode-weight 0.1 --decoys 13", "--decoys"},
+           {"--observer minority --true-mode-weight 0.1 --decoy-layout grid", "--decoy-layout"}}) {
     const auto bad = run_cmcl("scenario generate --env env1 --count 1 --seed 3 " + args + dir);
     EXPECT_EQ(bad.exit_code, 2) << args;
     EXPECT_NE(bad.err.find(key), std::string::npos) << args << ": " << bad.err;

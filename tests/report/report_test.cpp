@@ -163,7 +163,8 @@ TEST(FidelityReport, TruthMassThinningLawAndPairedDifferences) {
   EXPECT_NE(md.find("| thinning | 0.375 of 0.500, MMD 0.200 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| compresspp | 0.475 of 0.500, MMD 0.200 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| w50 | budget=2 | 4 | 3 | 3.0 ["), std::string::npos) << md;
-  EXPECT_NE(md.find("| w50 | budget=2 | thinning | 4 | 0.1000 [0.1000, 0.1000] | 0.0000 [0.0000, 0.0000] | 75.0 ["), std::string::npos) << md;
+  EXPECT_NE(md.find("| w50 | budget=2 | thinning | 4 | 0.1000 [0.1000, 0.1000] | 0.0000 [0.0000, 0.0000] | 75.0 ["), std::string::npos)
+      << md;
   EXPECT_FALSE(fidelity_figure(results).empty());
   EXPECT_FALSE(fidelity_success_figure(results).empty());
   results.erase(std::remove_if(results.begin(), results.end(), [](const auto& r) { return r.summary.message_truth_mass.has_value(); }),
