@@ -168,19 +168,12 @@ std::string paired_markdown(const Results& results) {
   return out;
 }
 
-/// A grid of panels, `columns` per row, on a white canvas.
-cv::Mat grid(const std::vector<cv::Mat>& panels, std::size_t columns) {
-  std::vector<cv::Mat> rows;
-  for (std::size_t i = 0; i < panels.size(); i += columns) {
-    std::vector<cv::Mat> row(panels.begin() + static_cast<std::ptrdiff_t>(i),
-                             panels.begin() + static_cast<std::ptrdiff_t>(std::min(panels.size(), i + columns)));
-    while (row.size() < columns) row.push_back(cv::Mat(panels.front().size(), panels.front().type(), cv::Scalar(255, 255, 255)));
-    cv::Mat joined;
-    cv::hconcat(row, joined);
-    rows.push_back(joined);
-  }
-  cv::Mat out;
-  cv::vconcat(rows, out);
+/// Two rows of panels, one panel per group in each: `top` above `bottom`.
+cv::Mat two_rows(const std::vector<cv::Mat>& top, const std::vector<cv::Mat>& bottom) {
+  cv::Mat upper, lower, out;
+  cv::hconcat(top, upper);
+  cv::hconcat(bottom, lower);
+  cv::vconcat(upper, lower, out);
   return out;
 }
 
@@ -331,9 +324,7 @@ cv::Mat fidelity_figure(const Results& results) {
     if (!measured.x.empty()) law.series = {measured, expected};
     bottom.push_back(draw(law, true));
   }
-  std::vector<cv::Mat> panels = top;
-  panels.insert(panels.end(), bottom.begin(), bottom.end());
-  return grid(panels, top.size());
+  return two_rows(top, bottom);
 }
 
 cv::Mat fidelity_success_figure(const Results& results) {
@@ -354,9 +345,7 @@ cv::Mat fidelity_success_figure(const Results& results) {
     after.y_label = "mass within 0.3 m, 0.3 rad of its truth";
     bottom.push_back(draw(after, true));
   }
-  std::vector<cv::Mat> panels = top;
-  panels.insert(panels.end(), bottom.begin(), bottom.end());
-  return grid(panels, top.size());
+  return two_rows(top, bottom);
 }
 
 }  // namespace cmcl::report

@@ -187,6 +187,24 @@ scenarios::Scenario scenario_frame(const Generation& g, const std::string& name,
   return s;
 }
 
+/// Robot A of a pair: its start and its tour of GeneratorConfig::goals legs.
+struct ObserverTour {
+  Eigen::Vector2d start;
+  world::Path tour;
+  std::vector<Eigen::Vector2d> goals;
+};
+std::optional<ObserverTour> observer_with_tour(const Generation& g, Rng& rng, const Reject& reject) {
+  const auto start = first_start(g, rng, reject);
+  if (!start) return std::nullopt;
+  std::vector<Eigen::Vector2d> goals;
+  auto tour = random_tour(g.space, *start, g.config.min_path_m, g.config.goals, rng, goals);
+  if (!tour) {
+    reject("no tour for A");
+    return std::nullopt;
+  }
+  return ObserverTour{*start, std::move(*tour), std::move(goals)};
+}
+
 /// The paper's pair: A as given, B at `b_start` with a random heading, its camera off (as in the
 /// paper, only A observes), delocalized at its first detection.
 scenarios::Scenario pair_scenario(const Generation& g, const std::string& name, int index, double longest_tour_m, scenarios::RobotSpec a,
@@ -218,16 +236,12 @@ bool detects_and_arrives(const SimWorld& world, const GeneratorConfig& config, c
 /// The paper's pair: A observes, B (camera off) is delocalized at A's first detection of it.
 std::optional<scenarios::Scenario> pair_candidate(const Generation& g, const std::string& name, int index, Rng& rng, const Reject& reject) {
   const GeneratorConfig& config = g.config;
-  const auto a_start = first_start(g, rng, reject);
-  if (!a_start) return std::nullopt;
-  std::vector<Eigen::Vector2d> a_goals, b_goals;
-  const auto a_leg = random_tour(g.space, *a_start, config.min_path_m, config.goals, rng, a_goals);
-  if (!a_leg) {
-    reject("no tour for A");
-    return std::nullopt;
-  }
+  const auto observer = observer_with_tour(g, rng, reject);
+  if (!observer) return std::nullopt;
+  const auto& [a_start, a_leg, a_goals] = *observer;
+  std::vector<Eigen::Vector2d> b_goals;
   // Robot B: seen from a random point of A's path, inside A's field of view and range.
-  const auto b_start = start_in_view(g, *a_leg, *a_start, rng);
+  const auto b_start = start_in_view(g, a_leg, a_start, rng);
   if (!b_start) {
     reject("no place for B in A's view");  // not free, another region, behind a wall or on A's path
     return std::nullopt;
@@ -239,10 +253,10 @@ std::optional<scenarios::Scenario> pair_candidate(const Generation& g, const std
   }
 
   scenarios::RobotSpec a;
-  a.start = {a_start->x(), a_start->y(), heading_along(*a_leg)};
+  a.start = {a_start.x(), a_start.y(), heading_along(a_leg)};
   a.goals = a_goals;
   a.filter_init = config.observer_filter;
-  scenarios::Scenario s = pair_scenario(g, name, index, std::max(a_leg->length_m, b_leg->length_m), a, *b_start, b_goals, rng);
+  scenarios::Scenario s = pair_scenario(g, name, index, std::max(a_leg.length_m, b_leg->length_m), a, *b_start, b_goals, rng);
   const SimWorld world(s, g.map);
   if (!detects_and_arrives(world, config, reject)) return std::nullopt;
   if (g.filter_map) {
@@ -300,16 +314,12 @@ std::optional<scenarios::Scenario> minority_candidate(const Generation& g, const
                                                       const Reject& reject) {
   const GeneratorConfig& config = g.config;
   const MinorityObserver& m = *config.minority;
-  const auto a_start = first_start(g, rng, reject);
-  if (!a_start) return std::nullopt;
-  std::vector<Eigen::Vector2d> a_goals, b_goals;
-  const auto a_leg = random_tour(g.space, *a_start, config.min_path_m, config.goals, rng, a_goals);
-  if (!a_leg) {
-    reject("no tour for A");
-    return std::nullopt;
-  }
-  const Pose2 a_pose{a_start->x(), a_start->y(), heading_along(*a_leg)};
-  const auto b_start = start_seen_from(g, *a_start, a_pose.theta, *a_leg, *a_start, rng);
+  const auto observer = observer_with_tour(g, rng, reject);
+  if (!observer) return std::nullopt;
+  const auto& [a_start, a_leg, a_goals] = *observer;
+  std::vector<Eigen::Vector2d> b_goals;
+  const Pose2 a_pose{a_start.x(), a_start.y(), heading_along(a_leg)};
+  const auto b_start = start_seen_from(g, a_start, a_pose.theta, a_leg, a_start, rng);
   if (!b_start) {
     reject("no place for B in A's view from its start");
     return std::nullopt;
@@ -326,7 +336,7 @@ std::optional<scenarios::Scenario> minority_candidate(const Generation& g, const
   }
   // Each decoy puts B where A's detection seen from it points: free and away from B, so that B's
   // own LiDAR can tell the places apart.
-  const Eigen::Vector2d offset = *b_start - *a_start;
+  const Eigen::Vector2d offset = *b_start - a_start;
   const double range = offset.norm(), bearing = std::atan2(offset.y(), offset.x()) - a_pose.theta;
   for (const Pose2& d : *decoys) {
     const Eigen::Vector2d implied = d.translation() + range * Eigen::Vector2d(std::cos(d.theta + bearing), std::sin(d.theta + bearing));
@@ -342,7 +352,7 @@ std::optional<scenarios::Scenario> minority_candidate(const Generation& g, const
   a.filter_init = scenarios::FilterInit::kHypotheses;
   a.prior.push_back({a_pose, m.true_mode_weight});
   for (const Pose2& d : *decoys) a.prior.push_back({d, (1.0 - m.true_mode_weight) / m.decoys});
-  scenarios::Scenario s = pair_scenario(g, name, index, std::max(a_leg->length_m, b_leg->length_m), a, *b_start, b_goals, rng);
+  scenarios::Scenario s = pair_scenario(g, name, index, std::max(a_leg.length_m, b_leg->length_m), a, *b_start, b_goals, rng);
   const SimWorld world(s, g.map);
   if (!detects_and_arrives(world, config, reject)) return std::nullopt;
   const auto seen = observer_at_first_detection(world, *g.filter_map);
