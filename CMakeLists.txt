@@ -73,10 +73,15 @@ target_compile_definitions(cmcl_world PRIVATE CMCL_MAPS_DIR="${CMAKE_CURRENT_SOU
 cmcl_module(robots cmcl::world cmcl::localization box2d::box2d)
 cmcl_module(scenarios cmcl::world cmcl::robots yaml-cpp)
 cmcl_module(sim cmcl::world cmcl::robots cmcl::scenarios cmcl::localization box2d::box2d)
-cmcl_module(eval cmcl::localization cmcl::sim nlohmann_json::nlohmann_json)
+# ROS 2 bags (docs/ros.md): CDR, MCAP with zstd chunks, rosbag2 folders of MCAP or sqlite3 files.
+find_package(ZLIB REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
+cmcl_module(ros cmcl::core ZLIB::ZLIB SQLite::SQLite3 PkgConfig::ZSTD yaml-cpp)
+cmcl_module(eval cmcl::localization cmcl::sim cmcl::ros nlohmann_json::nlohmann_json)
 # The media plugin (render/include/cmcl/render/media.hpp): OSMesa, image codecs and video encoders,
 # loaded at first use from the executables' folder, so that nothing else loads them.
-find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 add_library(cmcl_media MODULE render/plugin/gl_context.cpp render/plugin/media_plugin.cpp render/src/scene.cpp)
 target_include_directories(cmcl_media PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/render/include ${CMAKE_CURRENT_SOURCE_DIR}/core/include)

@@ -14,5 +14,6 @@ int compress_command(const std::vector<std::string>& args);
 int figure_command(const std::vector<std::string>& args);
 int eval_command(const std::vector<std::string>& args);
 int report_command(const std::vector<std::string>& args);
+int export_command(const std::vector<std::string>& args);
 
 }  // namespace cmcl::apps

@@ -17,6 +17,7 @@ constexpr Subcommand kCommands[] = {
     {"scenario", "scenario check|generate|perturb  validate, generate and perturb scenario files", cmcl::apps::scenario_command},
     {"sim", "sim SCENARIO -o DIR      simulate without localization", cmcl::apps::sim_command},
     {"run", "run SCENARIO --method M -o DIR   run the filters in the loop", cmcl::apps::run_command},
+    {"export", "export bag DIR           a run folder as a ROS 2 bag (MCAP)", cmcl::apps::export_command},
     {"compress", "compress POINTS.csv --method M -o OUT.csv   compress a 2-D point set", cmcl::apps::compress_command},
     {"figure", "figure clustering -o DIR the paper's Fig. 6 experiment", cmcl::apps::figure_command},
     {"eval", "eval --suite paper -o DIR             the paper's experiment and tables (eval merge: shards)", cmcl::apps::eval_command},

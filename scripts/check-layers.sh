@@ -15,8 +15,9 @@ declare -A allowed=(
   [sim]="core localization world robots scenarios sim"
   [render]="core render"
   [viz]="core localization world robots scenarios sim render viz"
-  [eval]="core localization world robots scenarios sim eval"
-  [report]="core localization world robots scenarios sim eval render report"
+  [ros]="core ros"
+  [eval]="core localization world robots scenarios sim ros eval"
+  [report]="core localization world robots scenarios sim ros eval render report"
 )
 bad=0
 for module in "${!allowed[@]}"; do

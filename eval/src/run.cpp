@@ -2,6 +2,7 @@
 
 #include "cmcl/scenarios/scenario_io.hpp"
 #include "cmcl/core/input_error.hpp"
+#include "cmcl/world/map.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -223,7 +224,7 @@ sim::LogHeader log_header(const scenarios::Scenario& scenario, std::uint64_t see
   return h;
 }
 
-void check_log_matches(const std::string& log_path, const sim::LogHeader& log, const scenarios::Scenario& scenario) {
+void check_log_matches(const std::string& log_path, const sim::LogHeader& log, const scenarios::Scenario& scenario, bool fingerprint) {
   const sim::LogHeader expected = log_header(scenario, log.seed);
   const auto fail = [&](const std::string& problem) { throw cmcl::InputError(log_path, "event log", problem); };
   const auto list = [](const auto& items) {
@@ -239,7 +240,7 @@ void check_log_matches(const std::string& log_path, const sim::LogHeader& log, c
          std::to_string(expected.steps_per_second));
   }
   if (log.beams != expected.beams) fail("the log's LiDAR beams are " + list(log.beams) + ", the scenario's " + list(expected.beams));
-  if (log.scenario_fingerprint != expected.scenario_fingerprint) {
+  if (fingerprint && log.scenario_fingerprint != expected.scenario_fingerprint) {
     fail("the log was recorded from another scenario, or another version of this one (the scenario fingerprints differ)");
   }
 }
@@ -248,19 +249,26 @@ bool scored(const RobotSummary& summary, const scenarios::RobotSpec& spec) {
   return spec.filter_init == scenarios::FilterInit::kDelocalized || summary.received_message;
 }
 
-Run::Run(RunSpec spec) : spec_(std::move(spec)), world_(spec_.scenario) {
+Run::Run(RunSpec spec)
+    : spec_(std::move(spec)),
+      world_(spec_.scenario, spec_.map ? spec_.map : std::make_shared<const world::Map>(world::load_map(spec_.scenario.map_path))) {
   const auto& scenario = spec_.scenario;
   if (spec_.replay_log) {
+    std::shared_ptr<sim::EventLogReader> log;
     try {
-      log_.emplace(*spec_.replay_log);
+      log = std::make_shared<sim::EventLogReader>(*spec_.replay_log);
     } catch (const sim::LogError& e) {
       throw cmcl::InputError(*spec_.replay_log, "event log", e.what());
     }
-    check_log_matches(*spec_.replay_log, log_->header(), scenario);
+    check_log_matches(*spec_.replay_log, log->header(), scenario);
+    log_seed_ = log->header().seed;
+    source_ = std::move(log);
+  } else if (spec_.replay_events) {
+    source_ = spec_.replay_events;
   }
-  seed_ = spec_.seed.value_or(log_ ? log_->header().seed : scenario.seed);
+  seed_ = spec_.seed.value_or(log_seed_.value_or(scenario.seed));
   particles_ = spec_.particles.value_or(scenarios::particle_count(scenario));
-  if (!spec_.replay_log) sim::check_event_log_size(scenario);
+  if (!source_) sim::check_event_log_size(scenario);
   if (!spec_.localize) return;
   sim::check_particles(scenario, particles_);
   map_.emplace(sim::make_localization_map(world_.map().grid));
@@ -289,7 +297,7 @@ std::vector<RunOutcome> Run::execute(const std::vector<sim::EventSink*>& sinks, 
     all.push_back(&*recorder);
   }
   std::optional<sim::EventLogWriter> writer;
-  if (spec_.record_log && !log_) {
+  if (spec_.record_log && !source_) {
     writer.emplace(*spec_.record_log, log_header(scenario, seed_));
     all.push_back(&*writer);
   }
@@ -297,10 +305,10 @@ std::vector<RunOutcome> Run::execute(const std::vector<sim::EventSink*>& sinks, 
   sim::FanOut fan_out(all);
 
   double sim_time_s = 0.0;
-  if (log_) {
+  if (source_) {
     LastStep last_step;
     sim::FanOut with_clock({&fan_out, &last_step});
-    log_->replay(with_clock);
+    source_->replay(with_clock);
     sim_time_s = sim::step_time_s(last_step.last, scenario.steps_per_second);
   } else {
     sim::Simulation simulation(world_, seed_);

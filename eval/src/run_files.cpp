@@ -1,4 +1,6 @@
 #include "cmcl/eval/run_files.hpp"
+#include "cmcl/world/map.hpp"
+#include "cmcl/scenarios/scenario_io.hpp"
 #include "cmcl/core/csv.hpp"
 #include "cmcl/core/output_file.hpp"
 
@@ -149,6 +151,12 @@ void write_run_folder(const std::filesystem::path& dir, const Run& run, const Ru
     sim::write_tum((dir / (robots[i].name + "_gt.tum")).string(), outcome.ground_truth[i]);
     if (run.runner()) sim::write_tum((dir / (robots[i].name + "_est.tum")).string(), outcome.estimates[i]);
   }
+  // The scenario as run, its map by absolute path, so `cmcl export bag DIR` can replay the folder's log.
+  scenarios::Scenario as_run = run.scenario();
+  if (world::resolve_map_path(as_run.environment) == as_run.environment) {
+    as_run.environment = std::filesystem::absolute(as_run.map_path).lexically_normal().string();
+  }
+  write_file(dir / "scenario.yaml", scenarios::write_scenario(as_run), Durability::kAtomic);
   if (run.runner()) {
     write_file(dir / "exchanges.csv", exchanges_csv(outcome.exchanges, robots, outcome.method));
     for (std::size_t k = 0; k < outcome.exchanges.size(); ++k) {

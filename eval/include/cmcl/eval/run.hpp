@@ -28,12 +28,16 @@ struct RunSpec {
   /// The exchange methods, run side by side on the same events (one outcome each, equal to that
   /// of a run of the method alone). Default: single-robot MCL.
   std::vector<localization::MethodId> methods{localization::MethodId{}};
-  bool localize = true;                           ///< false: simulation only (no filters, no exchange)
-  std::optional<std::uint64_t> seed;              ///< default: the scenario's (or, replaying, the log's)
-  std::optional<int> particles;                   ///< per filter; default: the scenario's
-  localization::ExchangeConfig exchange;          ///< the methods' parameters (default: the paper's)
-  int threads = 1;                                ///< weighting threads per filter; results do not depend on it
-  std::optional<std::string> replay_log;          ///< the sensor data from this event log instead of the simulator
+  bool localize = true;                   ///< false: simulation only (no filters, no exchange)
+  std::optional<std::uint64_t> seed;      ///< default: the scenario's (or, replaying, the log's)
+  std::optional<int> particles;           ///< per filter; default: the scenario's
+  localization::ExchangeConfig exchange;  ///< the methods' parameters (default: the paper's)
+  int threads = 1;                        ///< weighting threads per filter; results do not depend on it
+  std::optional<std::string> replay_log;  ///< the sensor data from this event log instead of the simulator
+  /// ... or from these events (a bag's: eval/bag_replay.hpp), recorded from this scenario.
+  std::shared_ptr<const sim::EventSource> replay_events;
+  /// The scenario's map when it is not loaded from its file (a bag carries it).
+  std::shared_ptr<const world::Map> map;
   std::optional<std::string> record_log;          ///< write the simulated event stream here (live runs)
   int sample_rate_hz = scenarios::kSampleRateHz;  ///< ground truth and estimates, for the metrics; divides the step rate
   bool keep_sender_beliefs = false;               ///< each exchange keeps the sender's particles (beliefs/ of the run folder)
@@ -142,7 +146,8 @@ class Run {
  private:
   RunSpec spec_;
   sim::SimWorld world_;
-  std::optional<sim::EventLogReader> log_;
+  std::shared_ptr<const sim::EventSource> source_;  ///< replayed events, or null to simulate
+  std::optional<std::uint64_t> log_seed_;
   std::uint64_t seed_ = 0;
   int particles_ = 0;
   std::optional<localization::LocalizationMap> map_;
@@ -157,8 +162,10 @@ RobotSummary summarize_robot(const sim::LocalizationRunner& runner, const scenar
 sim::LogHeader log_header(const scenarios::Scenario& scenario, std::uint64_t seed);
 
 /// Throws cmcl::InputError naming `log_path` unless the log was recorded from `scenario`: the same
-/// robots, step rate and beam counts, and the same scenario fingerprint (docs/event-log.md).
-void check_log_matches(const std::string& log_path, const sim::LogHeader& log, const scenarios::Scenario& scenario);
+/// robots, step rate and beam counts, and (unless not `fingerprint`) the same scenario fingerprint
+/// (docs/event-log.md).
+void check_log_matches(const std::string& log_path, const sim::LogHeader& log, const scenarios::Scenario& scenario,
+                       bool fingerprint = true);
 
 /// Whether a robot is scored in an evaluation: delocalized by the scenario or sent a message.
 bool scored(const RobotSummary& summary, const scenarios::RobotSpec& spec);

@@ -64,7 +64,7 @@ class LogError : public std::runtime_error {
 };
 
 /// Reads a log, checks all of it, and replays its events, in order, into a sink.
-class EventLogReader {
+class EventLogReader final : public EventSource {
  public:
   /// Reads and checks the whole file (checksums, record structure, steps, values: the table of
   /// docs/event-log.md); throws LogError "PATH: byte N: problem" on the first problem.
@@ -72,7 +72,7 @@ class EventLogReader {
 
   const LogHeader& header() const { return header_; }
   /// Replays every event of the checked log.
-  void replay(EventSink& sink) const;
+  void replay(EventSink& sink) const override;
 
  private:
   void walk(EventSink* sink) const;

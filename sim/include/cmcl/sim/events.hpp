@@ -36,6 +36,13 @@ class EventSink {
   virtual void on_step_end(std::int64_t /*step*/) {}
 };
 
+/// Events that can be replayed into a sink, any number of times: a checked event log, a bag.
+class EventSource {
+ public:
+  virtual ~EventSource() = default;
+  virtual void replay(EventSink& sink) const = 0;
+};
+
 /// Forwards every event to several sinks, in order.
 class FanOut final : public EventSink {
  public:
@@ -58,6 +65,32 @@ class FanOut final : public EventSink {
 
  private:
   std::vector<EventSink*> sinks_;
+};
+
+/// Events kept in memory as they arrive, in order, and replayed as they came.
+class EventRecording final : public EventSink, public EventSource {
+ public:
+  void on_ground_truth(std::int64_t step, int robot, const Pose2& p) override { events_.push_back({Kind::kTruth, step, robot, p, {}, {}}); }
+  void on_odometry(std::int64_t step, int robot, const Pose2& p) override { events_.push_back({Kind::kOdometry, step, robot, p, {}, {}}); }
+  void on_scan(std::int64_t step, int robot, const robots::Scan& scan) override {
+    events_.push_back({Kind::kScan, step, robot, {}, scan, {}});
+  }
+  void on_detection(std::int64_t step, const Detection& d) override { events_.push_back({Kind::kDetection, step, 0, {}, {}, d}); }
+  void on_step_end(std::int64_t step) override { events_.push_back({Kind::kStepEnd, step, 0, {}, {}, {}}); }
+  void replay(EventSink& sink) const override;
+  std::size_t size() const { return events_.size(); }
+
+ private:
+  enum class Kind { kTruth, kOdometry, kScan, kDetection, kStepEnd };
+  struct Event {
+    Kind kind;
+    std::int64_t step;
+    int robot;
+    Pose2 pose;
+    robots::Scan scan;
+    Detection detection;
+  };
+  std::vector<Event> events_;
 };
 
 }  // namespace cmcl::sim

@@ -1,0 +1,417 @@
+#include "cmcl/eval/bag_replay.hpp"
+
+#include "cmcl/core/input_error.hpp"
+#include "cmcl/core/output_file.hpp"
+#include "cmcl/eval/bag_recording.hpp"
+#include "cmcl/ros/messages.hpp"
+#include "cmcl/scenarios/scenario_io.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+namespace cmcl::eval {
+namespace {
+
+/// A message's stamp more than this after the one before it on its topic is a clock jump.
+constexpr std::int64_t kMaxGapNs = std::int64_t{600} * 1000000000;
+
+const ros::StringMap* run_metadata(const ros::Bag& bag) {
+  for (const auto& [name, values] : bag.metadata) {
+    if (name == kBagRunMetadata) return &values;
+  }
+  return nullptr;
+}
+
+std::string get(const ros::StringMap& m, const std::string& key, const std::string& where) {
+  const auto it = m.find(key);
+  if (it == m.end()) throw InputError(where, key, "missing from the bag's run metadata");
+  return it->second;
+}
+
+/// A temporary folder removed with it.
+struct TemporaryFolder {
+  std::filesystem::path path;
+  TemporaryFolder() {
+    std::random_device seed;
+    path = std::filesystem::temp_directory_path() / ("cmcl-bag-" + std::to_string(seed()) + std::to_string(seed()));
+    std::filesystem::create_directories(path);
+  }
+  ~TemporaryFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+};
+
+/// A cmcl bag: its scenario read from the run metadata, its map from the bag's attachments when
+/// it is not a bundled one, at the place the scenario's relative `environment` names.
+BagInput cmcl_bag(const ros::Bag& bag, const ros::StringMap& info) {
+  const std::string where = bag.path + ": metadata " + kBagRunMetadata;
+  BagInput in;
+  const std::string text = get(info, "scenario", where);
+  const auto map_file = info.find("map_file");
+  TemporaryFolder folder;
+  std::filesystem::path base = folder.path;
+  if (map_file != info.end()) {
+    // The map goes where `environment`, taken from `base`, points: as deep as its "..".
+    const YAML::Node yaml = YAML::Load(text);
+    const std::filesystem::path environment(yaml["environment"].as<std::string>(""));
+    for (const auto& part : environment) {
+      if (part == "..") base /= "d";
+    }
+    const std::filesystem::path map_at = (base / environment).lexically_normal();
+    for (const auto& a : bag.attachments) {
+      const auto target = a.name == map_file->second ? map_at : map_at.parent_path() / a.name;
+      std::filesystem::create_directories(target.parent_path());
+      write_file(target, a.data, Durability::kAtomic);
+    }
+  }
+  in.scenario = scenarios::load_scenario_string(text, where + " scenario", base.string());
+  in.map = std::make_shared<const world::Map>(world::load_map(in.scenario.map_path));
+  in.scenario.map_path = bag.path;
+  const auto number = [&](const std::string& key) {
+    const std::string value = get(info, key, where);
+    std::size_t used = 0;
+    std::uint64_t v = 0;
+    try {
+      v = std::stoull(value, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != value.size() || value.empty() || value[0] == '-') throw InputError(where, key, "'" + value + "', expected a count");
+    return v;
+  };
+  in.seed = number("seed");
+  if (info.count("method")) {
+    const auto method = localization::MethodId::parse(info.at("method"));
+    if (!method) throw InputError(where, "method", "unknown method '" + info.at("method") + "'");
+    in.method = *method;
+    in.particles = static_cast<int>(number("particles"));
+  }
+  return in;
+}
+
+std::vector<RobotTopics> cmcl_topics(const scenarios::Scenario& scenario) {
+  std::vector<RobotTopics> out;
+  for (const auto& r : scenario.robots) {
+    const std::string ns = "/" + r.name + "/";
+    RobotTopics t{r.name, ns + "scan", ns + "odom", ns + "ground_truth", {}};
+    if (r.camera_enabled) t.detections.push_back({ns + "detections", ""});
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+/// The decoded messages of one topic with its role.
+enum class Role { kScan, kOdometry, kTruth, kDetection };
+struct TopicRole {
+  Role role;
+  int robot = 0;
+  int target = -1;   ///< for detections without names in them
+  std::string type;  ///< set from the bag
+};
+
+std::map<std::string, TopicRole> topic_roles(const ros::Bag& bag, const std::vector<RobotTopics>& topics, const std::string& source) {
+  std::map<std::string, TopicRole> roles;
+  const auto index_of = [&](const std::string& name) {
+    for (std::size_t i = 0; i < topics.size(); ++i) {
+      if (topics[i].robot == name) return static_cast<int>(i);
+    }
+    return -1;
+  };
+  const auto add = [&](const std::string& key, const std::string& topic, TopicRole role, std::vector<std::string_view> types) {
+    const auto it = bag.topic_types.find(topic);
+    if (it == bag.topic_types.end()) {
+      std::string known;
+      for (const auto& [name, type] : bag.topic_types) known += (known.empty() ? "" : ", ") + name;
+      throw InputError(source, key, "no topic " + topic + " in " + bag.path + " (it has " + known + ")");
+    }
+    if (std::find(types.begin(), types.end(), it->second) == types.end()) {
+      std::string expected;
+      for (const auto t : types) expected += (expected.empty() ? "" : " or ") + std::string(t);
+      throw InputError(source, key, "topic " + topic + " has messages of type '" + it->second + "', expected " + expected);
+    }
+    role.type = it->second;
+    if (!roles.emplace(topic, role).second) throw InputError(source, key, "topic " + topic + " is given twice");
+  };
+  for (std::size_t i = 0; i < topics.size(); ++i) {
+    const auto& t = topics[i];
+    const int r = static_cast<int>(i);
+    const std::string key = "robots[" + std::to_string(i) + "].";
+    add(key + "scan", t.scan, {Role::kScan, r, -1, ""}, {ros::LaserScan::kType});
+    add(key + "odom", t.odom, {Role::kOdometry, r, -1, ""}, {ros::Odometry::kType, ros::PoseStamped::kType});
+    add(key + "ground_truth", t.ground_truth, {Role::kTruth, r, -1, ""}, {ros::PoseStamped::kType, ros::Odometry::kType});
+    for (const auto& d : t.detections) {
+      TopicRole role{Role::kDetection, r, -1, ""};
+      if (!d.target.empty()) {
+        role.target = index_of(d.target);
+        if (role.target < 0 || role.target == r)
+          throw InputError(source, key + "detections", "target '" + d.target + "' is not another robot of the map");
+      }
+      add(key + "detections", d.topic, role,
+          {ros::RobotDetection::kType, ros::IndexedRobotDetection::kType, ros::PoseStamped::kType, ros::PointStamped::kType});
+      if (role.target < 0 && (roles.at(d.topic).type == ros::PoseStamped::kType || roles.at(d.topic).type == ros::PointStamped::kType)) {
+        throw InputError(source, key + "detections", "topic " + d.topic + " carries no robot names: give its target");
+      }
+    }
+  }
+  return roles;
+}
+
+/// One step's events, before they are put in the simulator's order.
+struct StepEvents {
+  std::vector<std::optional<Pose2>> truth, odometry;
+  std::vector<std::vector<robots::Scan>> scans;
+  std::vector<sim::Detection> detections;
+};
+
+Pose2 pose2(const ros::Pose& p) { return {p.position.x, p.position.y, wrap_angle(ros::quaternion_yaw(p.orientation))}; }
+
+/// A float of a scan as the scenario's double when it is that double rounded (a cmcl bag's), so
+/// that the filters see the simulator's values to the bit; the float itself otherwise.
+double exact(float value, double configured) { return static_cast<float>(configured) == value ? configured : value; }
+
+robots::Scan to_scan(const ros::LaserScan& m, const robots::LidarConfig& lidar) {
+  const robots::Scan configured = robots::empty_scan(lidar);
+  robots::Scan scan;
+  scan.angle_min_rad = exact(m.angle_min, configured.angle_min_rad);
+  scan.angle_increment_rad = exact(m.angle_increment, configured.angle_increment_rad);
+  scan.range_max_m = exact(m.range_max, lidar.range_max_m);
+  scan.ranges_m.resize(m.ranges.size());
+  scan.hit.resize(m.ranges.size());
+  for (std::size_t i = 0; i < m.ranges.size(); ++i) {
+    const float r = m.ranges[i];
+    const bool hit = std::isfinite(r) && r >= m.range_min && r <= m.range_max;
+    scan.ranges_m[i] = hit ? r : static_cast<float>(scan.range_max_m);
+    scan.hit[i] = hit;
+  }
+  return scan;
+}
+
+std::shared_ptr<sim::EventRecording> to_events(const ros::Bag& bag, const scenarios::Scenario& scenario,
+                                               const std::vector<RobotTopics>& topics, const std::string& source, std::int64_t t0_ns) {
+  const auto roles = topic_roles(bag, topics, source);
+  const std::size_t n = topics.size();
+  const int sps = scenario.steps_per_second;
+  std::map<std::int64_t, StepEvents> steps;
+  std::map<std::string, std::int64_t> last_stamp;
+  for (const auto& m : bag.messages) {
+    const auto role = roles.find(m.topic);
+    if (role == roles.end()) continue;
+    const TopicRole& r = role->second;
+    const auto fail = [&](const std::string& problem) { throw InputError(m.where, m.topic, problem); };
+    try {
+      ros::Header header;
+      std::optional<Pose2> pose;
+      std::optional<robots::Scan> scan;
+      std::optional<sim::Detection> detection;
+      const auto& type = r.type;
+      if (type == ros::LaserScan::kType) {
+        const auto msg = ros::decode<ros::LaserScan>(m.data);
+        header = msg.header;
+        scan = to_scan(msg, scenario.robots[static_cast<std::size_t>(r.robot)].lidar);
+        const auto beams = static_cast<std::size_t>(scenario.robots[static_cast<std::size_t>(r.robot)].lidar.beams);
+        if (scan->ranges_m.size() != beams)
+          fail("a scan of " + std::to_string(scan->ranges_m.size()) + " beams, expected " + std::to_string(beams));
+      } else if (type == ros::Odometry::kType) {
+        const auto msg = ros::decode<ros::Odometry>(m.data);
+        header = msg.header, pose = pose2(msg.pose);
+      } else if (type == ros::PoseStamped::kType && r.role != Role::kDetection) {
+        const auto msg = ros::decode<ros::PoseStamped>(m.data);
+        header = msg.header, pose = pose2(msg.pose);
+      } else {
+        sim::Detection d;
+        d.observer = r.robot, d.target = r.target;
+        Eigen::Vector2d at;
+        if (type == ros::RobotDetection::kType) {
+          const auto msg = ros::decode<ros::RobotDetection>(m.data);
+          header = msg.header;
+          d.target = -1;
+          for (std::size_t i = 0; i < n; ++i) d.target = topics[i].robot == msg.target ? static_cast<int>(i) : d.target;
+          if (d.target < 0 || d.target == d.observer) fail("a detection of '" + msg.target + "', not another robot of the run");
+          d.measurement = {msg.range, msg.bearing};
+        } else {
+          if (type == ros::IndexedRobotDetection::kType) {
+            const auto msg = ros::decode<ros::IndexedRobotDetection>(m.data);
+            header = msg.header, at = {msg.pose.position.x, msg.pose.position.y};
+            if (msg.detected_id < 0 || msg.detected_id >= static_cast<int>(n) || msg.detected_id == d.observer) {
+              fail("detected_id " + std::to_string(msg.detected_id) + " is not another robot's index in the topic map");
+            }
+            d.target = msg.detected_id;
+          } else if (type == ros::PoseStamped::kType) {
+            const auto msg = ros::decode<ros::PoseStamped>(m.data);
+            header = msg.header, at = {msg.pose.position.x, msg.pose.position.y};
+          } else {
+            const auto msg = ros::decode<ros::PointStamped>(m.data);
+            header = msg.header, at = {msg.point.x, msg.point.y};
+          }
+          d.measurement = {at.norm(), std::atan2(at.y(), at.x())};
+        }
+        if (!(d.measurement.range_m >= 1e-3 && d.measurement.range_m <= 1e4) || !std::isfinite(d.measurement.bearing_rad)) {
+          fail("a detection at range " + std::to_string(d.measurement.range_m) + " m, expected 1 mm to 10 km");
+        }
+        detection = d;
+      }
+      if (pose && !(std::isfinite(pose->x) && std::isfinite(pose->y) && std::isfinite(pose->theta))) fail("a pose that is not finite");
+      const std::int64_t stamp = ros::to_ns(header.stamp);
+      const auto previous = last_stamp.find(m.topic);
+      if (previous != last_stamp.end() && stamp < previous->second) {
+        fail("clock jump: stamp " + std::to_string(stamp) + " ns after " + std::to_string(previous->second) + " ns on the same topic");
+      }
+      if (previous != last_stamp.end() && stamp - previous->second > kMaxGapNs) {
+        fail("clock jump: stamp " + std::to_string(stamp) + " ns, more than 600 s after the one before it");
+      }
+      last_stamp[m.topic] = stamp;
+      if (stamp < t0_ns) fail("stamp " + std::to_string(stamp) + " ns before the recording's start " + std::to_string(t0_ns) + " ns");
+      const auto step = static_cast<std::int64_t>(std::llround(static_cast<long double>(stamp - t0_ns) * sps / 1e9L));
+      auto [it, inserted] = steps.try_emplace(step);
+      if (inserted) it->second.truth.resize(n), it->second.odometry.resize(n), it->second.scans.resize(n);
+      StepEvents& e = it->second;
+      const auto i = static_cast<std::size_t>(r.robot);
+      if (r.role == Role::kTruth) e.truth[i] = pose;
+      if (r.role == Role::kOdometry) e.odometry[i] = pose;
+      if (scan) e.scans[i].push_back(std::move(*scan));
+      if (detection) e.detections.push_back(*detection);
+    } catch (const ros::CdrError& error) {
+      fail(std::string("not a ") + r.type + ": " + error.what());
+    } catch (const std::bad_alloc&) {
+      fail(std::string("not a ") + r.type + ": a size beyond memory");
+    }
+  }
+  if (steps.empty()) throw InputError(bag.path, "", "no message on the topics the run needs");
+  if (steps.rbegin()->first > std::int64_t{36000} * sps)
+    throw InputError(bag.path, "", "longer than 10 hours, the longest run cmcl replays");
+  auto events = std::make_shared<sim::EventRecording>();
+  for (std::int64_t step = 0; step <= steps.rbegin()->first; ++step) {
+    const auto it = steps.find(step);
+    if (it != steps.end()) {
+      const StepEvents& e = it->second;
+      for (std::size_t i = 0; i < n; ++i) {
+        const int robot = static_cast<int>(i);
+        if (e.truth[i]) events->on_ground_truth(step, robot, *e.truth[i]);
+        if (e.odometry[i]) events->on_odometry(step, robot, *e.odometry[i]);
+        for (const auto& scan : e.scans[i]) events->on_scan(step, robot, scan);
+      }
+      for (const auto& d : e.detections) events->on_detection(step, d);
+    }
+    events->on_step_end(step);
+  }
+  return events;
+}
+
+std::string as_text(const YAML::Node& node, const std::string& file, const std::string& key) {
+  if (!node || !node.IsScalar()) throw InputError(file, node ? node.Mark().line + 1 : 0, key, "missing, expected a topic name");
+  return node.as<std::string>();
+}
+
+/// A recording of other robots: the topic map, and a scenario made from the bag's first messages.
+BagInput recorded_bag(const ros::Bag& bag, const std::string& topics_yaml, const std::string& map_path, std::vector<RobotTopics>& topics,
+                      std::int64_t& t0_ns) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(topics_yaml);
+  } catch (const YAML::Exception& e) {
+    throw InputError(topics_yaml, e.mark.line + 1, "", e.msg);
+  }
+  const int sps = root["steps_per_second"] ? root["steps_per_second"].as<int>(60) : 60;
+  if (sps < 10 || sps > 1000 || sps % scenarios::kSampleRateHz != 0) {
+    throw InputError(topics_yaml, "steps_per_second", std::to_string(sps) + ", expected a multiple of 10 in [10, 1000]");
+  }
+  const YAML::Node robots = root["robots"];
+  if (!robots || !robots.IsSequence() || robots.size() < 1) throw InputError(topics_yaml, "robots", "missing, expected a list of robots");
+  std::vector<std::string> filters;
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const YAML::Node r = robots[i];
+    const std::string key = "robots[" + std::to_string(i) + "].";
+    RobotTopics t;
+    t.robot = as_text(r["name"], topics_yaml, key + "name");
+    t.scan = as_text(r["scan"], topics_yaml, key + "scan");
+    t.odom = as_text(r["odom"], topics_yaml, key + "odom");
+    t.ground_truth = as_text(r["ground_truth"], topics_yaml, key + "ground_truth");
+    if (r["detections"]) {
+      for (const auto& d : r["detections"]) {
+        t.detections.push_back(
+            {as_text(d["topic"], topics_yaml, key + "detections.topic"), d["target"] ? d["target"].as<std::string>() : ""});
+      }
+    }
+    const std::string filter = r["filter"] ? r["filter"].as<std::string>() : "global";
+    if (filter != "global" && filter != "tracking")
+      throw InputError(topics_yaml, key + "filter", "'" + filter + "', expected global or tracking");
+    filters.push_back(filter);
+    topics.push_back(std::move(t));
+  }
+  // The recording starts at its first message on the topics used; each robot starts where its
+  // ground truth first puts it, and its LiDAR is what its first scan says.
+  std::map<std::string, std::size_t> first;
+  for (std::size_t k = 0; k < bag.messages.size(); ++k) first.try_emplace(bag.messages[k].topic, k);
+  t0_ns = INT64_MAX;
+  std::int64_t end_ns = 0;
+  std::ostringstream yaml;
+  yaml.precision(17);
+  yaml << "format: cmcl-scenario\nversion: 1\nname: " << std::filesystem::path(bag.path).stem().string()
+       << "\nenvironment: " << std::filesystem::absolute(map_path).string() << "\nseed: 1\nsteps_per_second: " << sps << "\nrobots:\n";
+  for (std::size_t i = 0; i < topics.size(); ++i) {
+    const auto& t = topics[i];
+    for (const auto& topic : {t.scan, t.odom, t.ground_truth}) {
+      if (!first.count(topic))
+        throw InputError(topics_yaml, "robots[" + std::to_string(i) + "]", "no message on " + topic + " in " + bag.path);
+    }
+    const auto& truth = bag.messages[first.at(t.ground_truth)];
+    const auto& scan_msg = bag.messages[first.at(t.scan)];
+    Pose2 start;
+    ros::LaserScan scan;
+    try {
+      const auto type = bag.topic_types.at(t.ground_truth);
+      start = pose2(type == ros::Odometry::kType ? ros::decode<ros::Odometry>(truth.data).pose
+                                                 : ros::decode<ros::PoseStamped>(truth.data).pose);
+      scan = ros::decode<ros::LaserScan>(scan_msg.data);
+    } catch (const ros::CdrError& e) {
+      throw InputError(truth.where, t.ground_truth, e.what());
+    }
+    for (const auto& m : bag.messages)
+      t0_ns = std::min(t0_ns, m.topic == t.scan || m.topic == t.odom || m.topic == t.ground_truth ? m.time_ns : t0_ns);
+    const auto beams = scan.ranges.size();
+    const double fov = static_cast<double>(beams) * std::abs(scan.angle_increment);
+    const bool full = fov >= 2 * std::numbers::pi - 1e-3;
+    yaml << "  - name: " << t.robot << "\n    start: [" << start.x << ", " << start.y << ", " << start.theta << "]\n    goals: [["
+         << start.x << ", " << start.y << "]]\n    filter: " << filters[i] << "\n    lidar: {beams: " << beams
+         << ", fov_deg: " << (full ? 360.0 : (static_cast<double>(beams) - 1) * std::abs(scan.angle_increment) * 180 / std::numbers::pi)
+         << ", range_max_m: " << scan.range_max << ", rate_hz: " << sps
+         << "}\n    camera: {enabled: " << (t.detections.empty() ? "false" : "true") << "}\n";
+  }
+  for (const auto& m : bag.messages) end_ns = std::max(end_ns, m.time_ns);
+  yaml << "duration_s: " << std::max(1.0, static_cast<double>(end_ns - t0_ns) * 1e-9 + 1.0) << "\n";
+  BagInput in;
+  in.scenario = scenarios::load_scenario_string(yaml.str(), topics_yaml + " (the scenario made for " + bag.path + ")", "");
+  in.map = std::make_shared<const world::Map>(world::load_map(in.scenario.map_path));
+  return in;
+}
+
+}  // namespace
+
+BagInput read_bag_input(const std::string& bag_path, const std::optional<std::string>& topics_yaml,
+                        const std::optional<std::string>& map_path) {
+  const ros::Bag bag = ros::read_bag(bag_path);
+  std::vector<RobotTopics> topics;
+  std::int64_t t0_ns = 0;
+  BagInput in;
+  std::string source = bag_path;
+  if (topics_yaml) {
+    if (!map_path) throw InputError(*topics_yaml, "", "a topic map needs --map MAP.yaml, the map the filters use");
+    in = recorded_bag(bag, *topics_yaml, *map_path, topics, t0_ns);
+    source = *topics_yaml;
+  } else {
+    const ros::StringMap* info = run_metadata(bag);
+    if (!info) throw InputError(bag_path, "", "not a bag that cmcl wrote (no run metadata): give --topics TOPICS.yaml and --map MAP.yaml");
+    in = cmcl_bag(bag, *info);
+    topics = cmcl_topics(in.scenario);
+  }
+  in.events = to_events(bag, in.scenario, topics, source, t0_ns);
+  return in;
+}
+
+}  // namespace cmcl::eval
