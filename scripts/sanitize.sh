@@ -14,5 +14,5 @@ jobs="${CMCL_JOBS:-$(nproc)}"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-abort_on_error=1:detect_stack_use_after_return=1:strict_string_checks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 exclude="${CMCL_SANITIZE_EXCLUDE-KernelThinningStatistics|GlobalLocalizationConverges}"
-ctest --test-dir build-san --output-on-failure -j "$jobs" -L "^(core|localization|world|scenarios|sim|eval|report|fuzz)$" ${exclude:+-E "$exclude"}
+ctest --test-dir build-san --output-on-failure -j "$jobs" -L "^(core|localization|world|scenarios|sim|ros|eval|report|fuzz)$" ${exclude:+-E "$exclude"}
 echo "sanitize: the tests pass under AddressSanitizer and UndefinedBehaviorSanitizer"

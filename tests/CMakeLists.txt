@@ -28,6 +28,7 @@ cmcl_module_tests(world cmcl::world opencv_imgcodecs)
 cmcl_module_tests(robots cmcl::robots)
 cmcl_module_tests(scenarios cmcl::scenarios)
 cmcl_module_tests(sim cmcl::sim)
+cmcl_module_tests(ros cmcl::ros SQLite::SQLite3)
 cmcl_module_tests(eval cmcl::eval)
 cmcl_module_tests(report cmcl::report)
 cmcl_module_tests(render cmcl::render opencv_imgcodecs opencv_videoio)
@@ -39,6 +40,9 @@ cmcl_module_tests(fuzz cmcl_fuzz_targets)
 # The golden results: event logs and results of two bundled scenarios, to the bit (tests/golden/check.sh).
 add_test(NAME golden COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/golden/check.sh $<TARGET_FILE:cmcl> ${CMAKE_CURRENT_BINARY_DIR}/golden)
 set_tests_properties(golden PROPERTIES LABELS apps TIMEOUT 600)
+# Bags of unseen runs read with the MCAP project's own reader (tests/ros/reader_test.sh, docs/ros.md).
+add_test(NAME bag_reader COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros/reader_test.sh $<TARGET_FILE:cmcl> ${CMAKE_CURRENT_BINARY_DIR}/bag_reader)
+set_tests_properties(bag_reader PROPERTIES LABELS apps TIMEOUT 600)
 # The layers of docs/architecture.md, include by include (scripts/check-layers.sh).
 add_test(NAME layers COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh)
 set_tests_properties(layers PROPERTIES LABELS apps)

@@ -249,13 +249,16 @@ void BagRecorder::on_step_end(std::int64_t step) {
       if (e.delivered_s) m.delivered = ros::time_from_ns(static_cast<std::int64_t>(std::llround(*e.delivered_s * 1e9)));
       m.data = localization::encode_message(e.message);
       const localization::MessageGeometry g = localization::message_geometry(e.message);
-      for (std::size_t k = 0; k < g.points.size(); ++k) {
-        m.points.push_back(point(g.points[k])),
-            m.weights.push_back(k < g.weights.size() ? g.weights[k] : 1.0 / static_cast<double>(g.points.size()));
+      std::vector<Eigen::Vector2d> at = g.points;
+      std::vector<double> weights = g.weights;
+      if (at.empty()) {
+        for (const auto& c : g.gaussians) at.push_back(c.mean_m);
+        for (const auto& b : g.boxes) at.push_back((b.min_m + b.max_m) / 2.0), weights.push_back(b.density * (b.max_m - b.min_m).prod());
       }
-      for (const auto& c : g.gaussians) m.points.push_back(point(c.mean_m));
-      for (const auto& b : g.boxes) m.points.push_back(point((b.min_m + b.max_m) / 2.0));
-      if (g.points.empty()) m.weights = g.weights;
+      // One weight per point; equal ones where the message has none.
+      if (weights.size() != at.size()) weights.assign(at.size(), 1.0 / static_cast<double>(std::max<std::size_t>(1, at.size())));
+      for (const auto& p : at) m.points.push_back(point(p));
+      m.weights = std::move(weights);
       s.publish("/exchange", m);
     }
   }

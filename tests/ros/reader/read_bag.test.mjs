@@ -164,7 +164,8 @@ for (const dir of dirs) {
         assert.equal(m.fate, row.fate);
         assert.equal(m.data.length, Number(row.bytes));
         assert.ok(Math.abs(Number(ns(m.header.stamp)) / 1e9 - Number(row.time_s)) < 1e-3);
-        assert.equal(m.points.length, m.weights.length === 0 ? m.points.length : m.weights.length);
+        assert.equal(m.points.length, m.weights.length);
+        assert.ok(m.points.length > 0);
       });
     });
   });
