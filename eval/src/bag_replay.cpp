@@ -308,9 +308,14 @@ std::string as_text(const YAML::Node& node, const std::string& file, const std::
   return node.as<std::string>();
 }
 
-/// A recording of other robots: the topic map, and a scenario made from the bag's first messages.
-BagInput recorded_bag(const ros::Bag& bag, const std::string& topics_yaml, const std::string& map_path, std::vector<RobotTopics>& topics,
-                      std::int64_t& t0_ns) {
+/// The topic map of TOPICS.yaml (docs/ros.md, "The topic map"), its step rate and each robot's filter start.
+struct TopicMap {
+  int steps_per_second = 60;
+  std::vector<RobotTopics> robots;
+  std::vector<std::string> filters;
+};
+
+TopicMap read_topic_map(const std::string& topics_yaml) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(topics_yaml);
@@ -323,7 +328,8 @@ BagInput recorded_bag(const ros::Bag& bag, const std::string& topics_yaml, const
   }
   const YAML::Node robots = root["robots"];
   if (!robots || !robots.IsSequence() || robots.size() < 1) throw InputError(topics_yaml, "robots", "missing, expected a list of robots");
-  std::vector<std::string> filters;
+  TopicMap map;
+  map.steps_per_second = sps;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const YAML::Node r = robots[i];
     const std::string key = "robots[" + std::to_string(i) + "].";
@@ -341,11 +347,20 @@ BagInput recorded_bag(const ros::Bag& bag, const std::string& topics_yaml, const
     const std::string filter = r["filter"] ? r["filter"].as<std::string>() : "global";
     if (filter != "global" && filter != "tracking")
       throw InputError(topics_yaml, key + "filter", "'" + filter + "', expected global or tracking");
-    filters.push_back(filter);
-    topics.push_back(std::move(t));
+    map.filters.push_back(filter);
+    map.robots.push_back(std::move(t));
   }
-  // The recording starts at its first message on the topics used; each robot starts where its
-  // ground truth first puts it, and its LiDAR is what its first scan says.
+  return map;
+}
+
+/// A scenario for a recording of other robots: the recording starts at its first message on the
+/// topics used (`t0_ns`); each robot starts where its ground truth first puts it, and its LiDAR is
+/// what its first scan says.
+BagInput recorded_bag(const ros::Bag& bag, const std::string& topics_yaml, const TopicMap& map, const std::string& map_path,
+                      std::int64_t& t0_ns) {
+  const auto& topics = map.robots;
+  const auto& filters = map.filters;
+  const int sps = map.steps_per_second;
   std::map<std::string, std::size_t> first;
   for (std::size_t k = 0; k < bag.messages.size(); ++k) first.try_emplace(bag.messages[k].topic, k);
   t0_ns = INT64_MAX;
@@ -364,13 +379,17 @@ BagInput recorded_bag(const ros::Bag& bag, const std::string& topics_yaml, const
     const auto& scan_msg = bag.messages[first.at(t.scan)];
     Pose2 start;
     ros::LaserScan scan;
+    const std::string& truth_type = bag.topic_types.at(t.ground_truth);
     try {
-      const auto type = bag.topic_types.at(t.ground_truth);
-      start = pose2(type == ros::Odometry::kType ? ros::decode<ros::Odometry>(truth.data).pose
-                                                 : ros::decode<ros::PoseStamped>(truth.data).pose);
+      start = pose2(truth_type == ros::Odometry::kType ? ros::decode<ros::Odometry>(truth.data).pose
+                                                       : ros::decode<ros::PoseStamped>(truth.data).pose);
+    } catch (const ros::CdrError& e) {
+      throw InputError(truth.where, t.ground_truth, "not a " + truth_type + ": " + e.what());
+    }
+    try {
       scan = ros::decode<ros::LaserScan>(scan_msg.data);
     } catch (const ros::CdrError& e) {
-      throw InputError(truth.where, t.ground_truth, e.what());
+      throw InputError(scan_msg.where, t.scan, std::string("not a ") + std::string(ros::LaserScan::kType) + ": " + e.what());
     }
     for (const auto& m : bag.messages)
       t0_ns = std::min(t0_ns, m.topic == t.scan || m.topic == t.odom || m.topic == t.ground_truth ? m.time_ns : t0_ns);
@@ -402,7 +421,10 @@ BagInput read_bag_input(const std::string& bag_path, const std::optional<std::st
   std::string source = bag_path;
   if (topics_yaml) {
     if (!map_path) throw InputError(*topics_yaml, "", "a topic map needs --map MAP.yaml, the map the filters use");
-    in = recorded_bag(bag, *topics_yaml, *map_path, topics, t0_ns);
+    const TopicMap map = read_topic_map(*topics_yaml);
+    topic_roles(bag, map.robots, *topics_yaml);  // every topic there, of a known type, before anything is read
+    in = recorded_bag(bag, *topics_yaml, map, *map_path, t0_ns);
+    topics = map.robots;
     source = *topics_yaml;
   } else {
     const ros::StringMap* info = run_metadata(bag);

@@ -27,9 +27,11 @@ void add_mcap(Bag& bag, const std::string& file) {
     const auto schema = reader->schemas().find(channel.schema);
     bag.topic_types[channel.topic] = schema == reader->schemas().end() ? "" : schema->second.name;
   }
+  std::size_t index = 0;
   for (const auto& m : reader->messages()) {
+    // A message in a chunk is named by the chunk's record and its place in the file.
     bag.messages.push_back({reader->channels().at(m.channel).topic, static_cast<std::int64_t>(m.log_time_ns), m.data,
-                            file + ": byte " + std::to_string(m.file_offset)});
+                            file + ": byte " + std::to_string(m.file_offset) + ", message " + std::to_string(index++)});
   }
   bag.metadata.insert(bag.metadata.end(), reader->metadata().begin(), reader->metadata().end());
   bag.attachments.insert(bag.attachments.end(), reader->attachments().begin(), reader->attachments().end());
