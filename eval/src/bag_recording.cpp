@@ -55,7 +55,11 @@ struct BagRecorder::State {
   std::filesystem::path dir;
   ros::McapWriter mcap;
   std::map<std::string, std::uint16_t> schema_ids;
-  std::map<std::string, std::pair<std::uint16_t, std::string>> channels;  ///< topic -> id, type
+  struct Channel {
+    std::uint16_t id;
+    std::string type, qos;
+  };
+  std::map<std::string, Channel> channels;
   std::vector<Pose2> truth, odom;
   std::vector<std::size_t> estimates_sent;
   std::size_t exchanges_sent = 0;
@@ -77,11 +81,12 @@ struct BagRecorder::State {
     if (schema == schema_ids.end()) {
       schema = schema_ids.emplace(type, mcap.add_schema(std::string(type), "ros2msg", ros::definition(type))).first;
     }
-    channels[topic] = {mcap.add_channel(schema->second, topic, "cdr", metadata), std::string(type)};
+    const auto qos = metadata.find("offered_qos_profiles");
+    channels[topic] = {mcap.add_channel(schema->second, topic, "cdr", metadata), std::string(type), qos == metadata.end() ? "" : qos->second};
   }
   template <class M>
   void publish(const std::string& topic, const M& message) {
-    mcap.write(channels.at(topic).first, static_cast<std::uint64_t>(time_ns), ros::encode(message));
+    mcap.write(channels.at(topic).id, static_cast<std::uint64_t>(time_ns), ros::encode(message));
   }
   std::string robot(int r) const { return scenario.robots[static_cast<std::size_t>(r)].name; }
   ros::Header header(const std::string& frame) const { return {ros::time_from_ns(time_ns), frame}; }
@@ -134,6 +139,7 @@ BagRecorder::BagRecorder(const std::filesystem::path& dir, const Run& run, const
   s.add_channel("/map", ros::OccupancyGrid::kType, {{"offered_qos_profiles", kLatchedQos}});
   s.add_channel("/unmapped", ros::MarkerArray::kType, {{"offered_qos_profiles", kLatchedQos}});
   s.add_channel("/tf", ros::TFMessage::kType);
+  if (run.runner()) s.add_channel("/cmcl/tf", ros::TFMessage::kType);
   s.add_channel("/markers", ros::MarkerArray::kType);
   if (run.runner()) s.add_channel("/exchange", ros::BeliefMessage::kType);
   for (const auto& r : s.scenario.robots) {
@@ -208,7 +214,9 @@ void BagRecorder::on_step_end(std::int64_t step) {
   State& s = *state_;
   const int sps = s.scenario.steps_per_second;
   const auto* runner = s.runner();
-  ros::TFMessage tf;
+  // What a robot records (odom -> base_link) on /tf; the filters' map -> odom on /cmcl/tf, so a
+  // localizer run on the bag (AMCL, Beluga) publishes its own map -> odom beside it.
+  ros::TFMessage tf, estimated;
   for (std::size_t i = 0; i < s.scenario.robots.size(); ++i) {
     const int r = static_cast<int>(i);
     const std::string name = s.robot(r);
@@ -218,7 +226,7 @@ void BagRecorder::on_step_end(std::int64_t step) {
     const sim::TimedPose& estimate = runner->estimates(r).back();
     s.estimates_sent[i] = runner->estimates(r).size();
     const Pose2 map_T_odom = estimate.pose * s.odom[i].inverse();
-    tf.transforms.push_back({s.header("map"), name + "/odom", point(map_T_odom.translation()), ros::yaw_quaternion(map_T_odom.theta)});
+    estimated.transforms.push_back({s.header("map"), name + "/odom", point(map_T_odom.translation()), ros::yaw_quaternion(map_T_odom.theta)});
     const localization::PoseEstimate spread = runner->filter(r).estimate();
     ros::PoseWithCovarianceStamped pose{s.header("map"), pose_msg(estimate.pose), {}};
     pose.covariance[0] = spread.covariance_xy(0, 0), pose.covariance[1] = spread.covariance_xy(0, 1);
@@ -228,6 +236,7 @@ void BagRecorder::on_step_end(std::int64_t step) {
     s.publish("/" + name + "/pose", pose);
   }
   s.publish("/tf", tf);
+  if (!estimated.transforms.empty()) s.publish("/cmcl/tf", estimated);
   if (runner && step % (sps / kBagParticlesRateHz) == 0) {
     for (std::size_t i = 0; i < s.scenario.robots.size(); ++i) {
       const auto& particles = runner->filter(static_cast<int>(i)).particles();
@@ -304,7 +313,7 @@ void BagRecorder::close() {
   State& s = *state_;
   s.mcap.close();
   std::vector<ros::TopicInfo> topics;
-  for (const auto& [topic, channel] : s.channels) topics.push_back({topic, channel.second, s.mcap.channel_counts().at(channel.first)});
+  for (const auto& [topic, channel] : s.channels) topics.push_back({topic, channel.type, s.mcap.channel_counts().at(channel.id), channel.qos});
   const auto start = static_cast<std::int64_t>(s.mcap.start_ns().value_or(0));
   write_file(s.dir / "metadata.yaml", ros::rosbag2_metadata("run.mcap", topics, start, static_cast<std::int64_t>(s.mcap.end_ns())),
              Durability::kAtomic);

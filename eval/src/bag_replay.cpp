@@ -303,11 +303,6 @@ std::shared_ptr<sim::EventRecording> to_events(const ros::Bag& bag, const scenar
   return events;
 }
 
-std::string as_text(const YAML::Node& node, const std::string& file, const std::string& key) {
-  if (!node || !node.IsScalar()) throw InputError(file, node ? node.Mark().line + 1 : 0, key, "missing, expected a topic name");
-  return node.as<std::string>();
-}
-
 /// The topic map of TOPICS.yaml (docs/ros.md, "The topic map"), its step rate and each robot's filter start.
 struct TopicMap {
   int steps_per_second = 60;
@@ -322,31 +317,47 @@ TopicMap read_topic_map(const std::string& topics_yaml) {
   } catch (const YAML::Exception& e) {
     throw InputError(topics_yaml, e.mark.line + 1, "", e.msg);
   }
-  const int sps = root["steps_per_second"] ? root["steps_per_second"].as<int>(60) : 60;
-  if (sps < 10 || sps > 1000 || sps % scenarios::kSampleRateHz != 0) {
-    throw InputError(topics_yaml, "steps_per_second", std::to_string(sps) + ", expected a multiple of 10 in [10, 1000]");
+  const auto fail = [&](const YAML::Node& node, const std::string& key, const std::string& problem) -> void {
+    throw InputError(topics_yaml, node ? node.Mark().line + 1 : 0, key, problem);
+  };
+  const auto text = [&](const YAML::Node& node, const std::string& key) {
+    if (!node || !node.IsScalar()) fail(node, key, "missing, expected a topic name");
+    return node.Scalar();
+  };
+  TopicMap map;
+  if (!root.IsMap()) fail(root, "", "expected a map with steps_per_second and robots");
+  if (const YAML::Node sps = root["steps_per_second"]) {
+    int value = 0;
+    if (!sps.IsScalar() || !YAML::convert<int>::decode(sps, value) || value < 10 || value > 1000 || value % scenarios::kSampleRateHz != 0) {
+      fail(sps, "steps_per_second",
+           "'" + (sps.IsScalar() ? sps.Scalar() : std::string("...")) + "', expected a multiple of 10 in [10, 1000]");
+    }
+    map.steps_per_second = value;
   }
   const YAML::Node robots = root["robots"];
-  if (!robots || !robots.IsSequence() || robots.size() < 1) throw InputError(topics_yaml, "robots", "missing, expected a list of robots");
-  TopicMap map;
-  map.steps_per_second = sps;
+  if (!robots || !robots.IsSequence() || robots.size() < 1) fail(robots, "robots", "missing, expected a list of robots");
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const YAML::Node r = robots[i];
-    const std::string key = "robots[" + std::to_string(i) + "].";
+    const std::string key = "robots[" + std::to_string(i) + "]";
+    if (!r.IsMap()) fail(r, key, "expected a map of the robot's name and topics");
     RobotTopics t;
-    t.robot = as_text(r["name"], topics_yaml, key + "name");
-    t.scan = as_text(r["scan"], topics_yaml, key + "scan");
-    t.odom = as_text(r["odom"], topics_yaml, key + "odom");
-    t.ground_truth = as_text(r["ground_truth"], topics_yaml, key + "ground_truth");
-    if (r["detections"]) {
-      for (const auto& d : r["detections"]) {
+    t.robot = text(r["name"], key + ".name");
+    t.scan = text(r["scan"], key + ".scan");
+    t.odom = text(r["odom"], key + ".odom");
+    t.ground_truth = text(r["ground_truth"], key + ".ground_truth");
+    if (const YAML::Node detections = r["detections"]) {
+      if (!detections.IsSequence()) fail(detections, key + ".detections", "expected a list of {topic, target}");
+      for (const auto& d : detections) {
+        if (!d.IsMap()) fail(d, key + ".detections", "expected {topic: TOPIC} or {topic: TOPIC, target: ROBOT}");
         t.detections.push_back(
-            {as_text(d["topic"], topics_yaml, key + "detections.topic"), d["target"] ? d["target"].as<std::string>() : ""});
+            {text(d["topic"], key + ".detections.topic"), d["target"] ? text(d["target"], key + ".detections.target") : ""});
       }
     }
-    const std::string filter = r["filter"] ? r["filter"].as<std::string>() : "global";
-    if (filter != "global" && filter != "tracking")
-      throw InputError(topics_yaml, key + "filter", "'" + filter + "', expected global or tracking");
+    const std::string filter = r["filter"] ? text(r["filter"], key + ".filter") : "global";
+    if (filter != "global" && filter != "tracking") fail(r["filter"], key + ".filter", "'" + filter + "', expected global or tracking");
+    for (const auto& other : map.robots) {
+      if (other.robot == t.robot) fail(r["name"], key + ".name", "robot '" + t.robot + "' is named twice");
+    }
     map.filters.push_back(filter);
     map.robots.push_back(std::move(t));
   }

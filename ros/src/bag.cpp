@@ -141,8 +141,16 @@ std::string rosbag2_metadata(const std::string& file, const std::vector<TopicInf
       << "  message_count: " << total << "\n"
       << "  topics_with_message_count:\n";
   for (const auto& t : topics) {
+    std::string qos = "\"\"";
+    if (!t.qos.empty()) {
+      // A literal block, indented under its key.
+      qos = "|\n";
+      std::istringstream lines(t.qos);
+      for (std::string line; std::getline(lines, line);) qos += "          " + line + "\n";
+      qos.pop_back();
+    }
     out << "    - topic_metadata:\n        name: " << t.name << "\n        type: " << t.type
-        << "\n        serialization_format: cdr\n        offered_qos_profiles: \"\"\n      message_count: " << t.count << "\n";
+        << "\n        serialization_format: cdr\n        offered_qos_profiles: " << qos << "\n      message_count: " << t.count << "\n";
   }
   out << "  compression_format: \"\"\n  compression_mode: \"\"\n"
       << "  relative_file_paths:\n    - " << file << "\n"

@@ -291,6 +291,7 @@ void McapReader::read_data(std::string_view file) {
   while (true) {
     if (file.size() - at < 9) {
       if (at + 8 == file.size() && file.substr(at) == kMagic && footer_at) break;
+      if (at + 8 == file.size() && footer_at) fail_at(at, "the closing magic is damaged");
       fail_at(at, data_ended ? "the file ends without its footer and closing magic (truncated?)"
                              : "the file ends without a data end record (truncated?)");
     }

@@ -65,7 +65,7 @@ TEST(Bag, ReadsEveryStorageInTimeOrder) {
     w.write(channel, 5, odom);
     w.close();
   }
-  std::ofstream(mcap_dir.file("metadata.yaml")) << rosbag2_metadata("run.mcap", {{"/a/odom", "nav_msgs/msg/Odometry", 1}}, 5, 5);
+  std::ofstream(mcap_dir.file("metadata.yaml")) << rosbag2_metadata("run.mcap", {{"/a/odom", "nav_msgs/msg/Odometry", 1, ""}}, 5, 5);
   EXPECT_EQ(read_bag(mcap_dir.path().string()).messages.at(0).time_ns, 5);
 }
 

@@ -84,7 +84,7 @@ for (const dir of dirs) {
       assert.equal(reader.statistics.messageCount, total);
       const metadata = fs.readFileSync(path.join(dir, "metadata.yaml"), "utf8");
       for (const [topic, messages] of byTopic) {
-        const entry = new RegExp(`name: ${topic}\\n(?:.*\\n){3}\\s+message_count: (\\d+)`).exec(metadata);
+        const entry = new RegExp(`name: ${topic}\\n[\\s\\S]*?\\n      message_count: (\\d+)`).exec(metadata);
         assert.ok(entry, `${topic} in metadata.yaml`);
         assert.equal(Number(entry[1]), messages.length, topic);
       }
@@ -145,10 +145,12 @@ for (const dir of dirs) {
     await t.test("every step's transforms name the REP 105 frames", () => {
       const tf = byTopic.get("/tf");
       assert.equal(tf.length, byTopic.get(`/${robots[0]}/odom`).length);
-      const frames = new Set(tf.flatMap((m) => m.message.transforms.map((x) => `${x.header.frame_id}>${x.child_frame_id}`)));
+      const pairs = (topic) => new Set(byTopic.get(topic).flatMap((m) => m.message.transforms.map((x) => `${x.header.frame_id}>${x.child_frame_id}`)));
+      const frames = pairs("/tf"), estimated = pairs("/cmcl/tf");
+      assert.equal(byTopic.get("/cmcl/tf").length, byTopic.get(`/${robots[0]}/pose`).length);
       for (const robot of robots) {
         assert.ok(frames.has(`${robot}/odom>${robot}/base_link`));
-        assert.ok(frames.has(`map>${robot}/odom`));
+        assert.ok(estimated.has(`map>${robot}/odom`));
       }
     });
 

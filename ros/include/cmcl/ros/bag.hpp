@@ -37,6 +37,7 @@ Bag read_bag(const std::string& path);
 struct TopicInfo {
   std::string name, type;
   std::uint64_t count = 0;
+  std::string qos;  ///< rosbag2's offered_qos_profiles YAML; "" for the player's defaults
 };
 
 /// rosbag2's metadata.yaml (version 5) of a bag folder holding one MCAP file `file`, so that

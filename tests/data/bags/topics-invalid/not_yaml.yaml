@@ -1,0 +1,3 @@
+# expect: not_yaml.yaml:4: end of map flow not found
+robots: [
+  {name: A

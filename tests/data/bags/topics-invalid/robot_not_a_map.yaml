@@ -1,0 +1,3 @@
+# expect: robots[0]: expected a map of the robot's name and topics
+robots:
+  - A
