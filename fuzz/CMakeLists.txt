@@ -1,7 +1,7 @@
 # libFuzzer programs, one per input reader (fuzz/README.md); configured with CMCL_FUZZ=ON and clang.
 include(${CMAKE_CURRENT_SOURCE_DIR}/targets.cmake)
 
-set(cmcl_fuzzers scenario world ros_map event_log message results)
+set(cmcl_fuzzers scenario world ros_map event_log message results bag)
 add_custom_target(cmcl_fuzzers)
 foreach(name IN LISTS cmcl_fuzzers)
   add_executable(${name}_fuzzer ${name}_fuzzer.cpp)

@@ -13,7 +13,7 @@ cd "$(dirname "$0")/.."
 seconds="${CMCL_FUZZ_SECONDS:-20}"
 timeout="${CMCL_FUZZ_TIMEOUT:-10}"
 rss_mb="${CMCL_FUZZ_RSS_MB:-2048}"
-targets=(${CMCL_FUZZ_TARGETS:-scenario world ros_map event_log message results})
+targets=(${CMCL_FUZZ_TARGETS:-scenario world ros_map event_log message results bag})
 
 scripts/build-san.sh  # asserts stay on (no NDEBUG): a failed assert is a finding too
 

@@ -35,6 +35,11 @@ bool event_log_input(Bytes bytes);
 bool message_input(Bytes bytes);
 /// results.csv text through `eval::parse_results_csv`. std::runtime_error is documented.
 bool results_input(Bytes bytes);
+/// An MCAP bag through `eval::read_bag_input`, as it is and with its CRC-32s set to 0 (not
+/// computed); a short bag that reads is then run through the filters with at most 64 particles,
+/// as `cmcl run --from-bag` does, and must leave them with finite estimates. InputError is
+/// documented; true when the bag as it is was read.
+bool bag_input(Bytes bytes);
 
 /// Separates the YAML from the image bytes in a ros_map input (a YAML comment line).
 inline constexpr char kImageSeparator[] = "\n#--image--\n";

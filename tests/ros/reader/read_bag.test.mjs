@@ -154,6 +154,18 @@ for (const dir of dirs) {
       }
     });
 
+    await t.test("the Foxglove layout shows topics the bag has", { skip: robots.join() !== "A,B" && "its robots are not A and B" }, () => {
+      const layout = JSON.parse(fs.readFileSync(new URL("../../../docs/foxglove-layout.json", import.meta.url), "utf8"));
+      const named = [];
+      for (const config of Object.values(layout.configById)) {
+        named.push(...Object.keys(config.topics ?? {}));
+        named.push(...(config.paths ?? []).map((p) => p.value.slice(0, p.value.indexOf("."))));
+        if (config.topicPath) named.push(config.topicPath);
+      }
+      assert.ok(named.length >= 10);
+      for (const topic of named) assert.ok(byTopic.has(topic), `${topic} of docs/foxglove-layout.json`);
+    });
+
     await t.test("one exchange message per row of exchanges.csv", () => {
       const rows = readCsv(path.join(dir, "exchanges.csv"));
       const sent = byTopic.get("/exchange") ?? [];
