@@ -31,10 +31,10 @@ std::optional<std::vector<std::uint8_t>> without_checksums(Bytes bytes) {
     if (length > b.size() - at - 9) break;
     const std::size_t content = at + 9;
     switch (b[at]) {
-      case 0x06: zero(content + 24); break;              // chunk: after its two times and its size
-      case 0x09: zero(content + length - 4); break;      // attachment: its last field
-      case 0x0F: zero(content); break;                   // data end
-      case 0x02: zero(content + 16); break;              // footer: after the two offsets
+      case 0x06: zero(content + 24); break;          // chunk: after its two times and its size
+      case 0x09: zero(content + length - 4); break;  // attachment: its last field
+      case 0x0F: zero(content); break;               // data end
+      case 0x02: zero(content + 16); break;          // footer: after the two offsets
       default: break;
     }
     at = content + length;

@@ -11,11 +11,11 @@
 #include "cmcl/scenarios/scenario_io.hpp"
 
 #include <gtest/gtest.h>
-#include <sqlite3.h>
 
 #include <bit>
 #include <fstream>
 
+#include "bag_files.hpp"
 #include "scenario_fixtures.hpp"
 #include "temp_dir.hpp"
 
@@ -105,58 +105,16 @@ TEST(Bag, CarriesAMapThatIsNotBundled) {
   expect_same(eval::Run(replay_spec).execute().front(), from_bag(in));
 }
 
-/// One message of a hand-made bag.
-struct Written {
-  std::string topic, type;
-  std::int64_t time_ns;
-  std::string data;
-};
-
-void write_mcap(const std::string& path, const std::vector<Written>& messages) {
-  ros::McapWriter w(path);
-  std::map<std::string, std::uint16_t> channels;
-  for (const auto& m : messages) {
-    if (!channels.count(m.topic))
-      channels[m.topic] = w.add_channel(w.add_schema(m.type, "ros2msg", ros::definition(m.type)), m.topic, "cdr");
-    w.write(channels[m.topic], static_cast<std::uint64_t>(m.time_ns), m.data);
-  }
-  w.close();
-}
-
-void write_db3(const std::string& path, const std::vector<Written>& messages) {
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  sqlite3_exec(db,
-               "CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT, type TEXT, serialization_format TEXT, offered_qos_profiles TEXT);"
-               "CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER, timestamp INTEGER, data BLOB);",
-               nullptr, nullptr, nullptr);
-  std::map<std::string, int> ids;
-  sqlite3_exec(db, "BEGIN", nullptr, nullptr, nullptr);
-  for (const auto& m : messages) {
-    if (!ids.count(m.topic)) {
-      ids[m.topic] = static_cast<int>(ids.size()) + 1;
-      const std::string sql =
-          "INSERT INTO topics VALUES(" + std::to_string(ids[m.topic]) + ", '" + m.topic + "', '" + m.type + "', 'cdr', '')";
-      sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr);
-    }
-    sqlite3_stmt* s = nullptr;
-    sqlite3_prepare_v2(db, "INSERT INTO messages(topic_id, timestamp, data) VALUES(?, ?, ?)", -1, &s, nullptr);
-    sqlite3_bind_int(s, 1, ids[m.topic]);
-    sqlite3_bind_int64(s, 2, m.time_ns);
-    sqlite3_bind_blob(s, 3, m.data.data(), static_cast<int>(m.data.size()), SQLITE_TRANSIENT);
-    sqlite3_step(s);
-    sqlite3_finalize(s);
-  }
-  sqlite3_exec(db, "COMMIT", nullptr, nullptr, nullptr);
-  sqlite3_close(db);
-}
+using testing::BagRecord;
+using testing::write_db3;
+using testing::write_mcap;
 
 /// A cmcl bag as another robot would have recorded it: its own topic names, stamps from a wall
 /// clock, the truth as nav_msgs/Odometry from a motion-capture system, the detections of B by A
 /// as points in A's base frame (or in the paper's implementation's layout).
-std::vector<Written> as_foreign(const std::string& cmcl_bag, bool indexed_detections) {
+std::vector<BagRecord> as_foreign(const std::string& cmcl_bag, bool indexed_detections) {
   const std::int64_t epoch = std::int64_t{1700000000} * 1000000000;
-  std::vector<Written> out;
+  std::vector<BagRecord> out;
   const auto shifted = [&](ros::Header h) {
     h.stamp = ros::time_from_ns(ros::to_ns(h.stamp) + epoch);
     return h;
@@ -234,7 +192,7 @@ TEST(Bag, BadTopicsTypesClocksAndBytesAreInputErrors) {
   const auto scenario = testing::two_robots_env1(3, 6.0);
   record(scenario, dir);
   auto foreign = as_foreign(dir.file("run.mcap"), false);
-  const auto refused = [&](const std::vector<Written>& messages, const std::string& topics, const std::string& part) {
+  const auto refused = [&](const std::vector<BagRecord>& messages, const std::string& topics, const std::string& part) {
     write_mcap(dir.file("bad.mcap"), messages);
     try {
       read_bag_input(dir.file("bad.mcap"), topics, scenario.map_path);

@@ -3,6 +3,7 @@
 #include "cmcl/core/input_error.hpp"
 #include "cmcl/ros/bag.hpp"
 #include "cmcl/ros/messages.hpp"
+#include "bag_files.hpp"
 #include "temp_dir.hpp"
 
 #include <gtest/gtest.h>
@@ -13,32 +14,7 @@
 namespace cmcl::ros {
 namespace {
 
-/// A rosbag2 sqlite3 file with the tables of rosbag2's sqlite3 storage.
-void write_db3(const std::string& path, const std::vector<std::tuple<std::string, std::string, std::int64_t, std::string>>& messages) {
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(path.c_str(), &db), SQLITE_OK);
-  sqlite3_exec(db,
-               "CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT NOT NULL, type TEXT NOT NULL, serialization_format TEXT NOT NULL,"
-               " offered_qos_profiles TEXT NOT NULL);"
-               "CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL, timestamp INTEGER NOT NULL, data BLOB NOT NULL);",
-               nullptr, nullptr, nullptr);
-  std::map<std::string, int> ids;
-  for (const auto& [topic, type, time, data] : messages) {
-    if (!ids.count(topic)) {
-      ids[topic] = static_cast<int>(ids.size()) + 1;
-      const std::string sql = "INSERT INTO topics VALUES(" + std::to_string(ids[topic]) + ", '" + topic + "', '" + type + "', 'cdr', '');";
-      sqlite3_exec(db, sql.c_str(), nullptr, nullptr, nullptr);
-    }
-    sqlite3_stmt* s = nullptr;
-    sqlite3_prepare_v2(db, "INSERT INTO messages(topic_id, timestamp, data) VALUES(?, ?, ?)", -1, &s, nullptr);
-    sqlite3_bind_int(s, 1, ids[topic]);
-    sqlite3_bind_int64(s, 2, time);
-    sqlite3_bind_blob(s, 3, data.data(), static_cast<int>(data.size()), SQLITE_TRANSIENT);
-    sqlite3_step(s);
-    sqlite3_finalize(s);
-  }
-  sqlite3_close(db);
-}
+using testing::write_db3;
 
 std::string metadata_yaml(const std::string& storage, const std::string& file) {
   return "rosbag2_bagfile_information:\n  version: 5\n  storage_identifier: " + storage + "\n  relative_file_paths:\n    - " + file + "\n";
