@@ -82,7 +82,8 @@ struct BagRecorder::State {
       schema = schema_ids.emplace(type, mcap.add_schema(std::string(type), "ros2msg", ros::definition(type))).first;
     }
     const auto qos = metadata.find("offered_qos_profiles");
-    channels[topic] = {mcap.add_channel(schema->second, topic, "cdr", metadata), std::string(type), qos == metadata.end() ? "" : qos->second};
+    channels[topic] = {mcap.add_channel(schema->second, topic, "cdr", metadata), std::string(type),
+                       qos == metadata.end() ? "" : qos->second};
   }
   template <class M>
   void publish(const std::string& topic, const M& message) {
@@ -226,7 +227,8 @@ void BagRecorder::on_step_end(std::int64_t step) {
     const sim::TimedPose& estimate = runner->estimates(r).back();
     s.estimates_sent[i] = runner->estimates(r).size();
     const Pose2 map_T_odom = estimate.pose * s.odom[i].inverse();
-    estimated.transforms.push_back({s.header("map"), name + "/odom", point(map_T_odom.translation()), ros::yaw_quaternion(map_T_odom.theta)});
+    estimated.transforms.push_back(
+        {s.header("map"), name + "/odom", point(map_T_odom.translation()), ros::yaw_quaternion(map_T_odom.theta)});
     const localization::PoseEstimate spread = runner->filter(r).estimate();
     ros::PoseWithCovarianceStamped pose{s.header("map"), pose_msg(estimate.pose), {}};
     pose.covariance[0] = spread.covariance_xy(0, 0), pose.covariance[1] = spread.covariance_xy(0, 1);
@@ -313,7 +315,8 @@ void BagRecorder::close() {
   State& s = *state_;
   s.mcap.close();
   std::vector<ros::TopicInfo> topics;
-  for (const auto& [topic, channel] : s.channels) topics.push_back({topic, channel.type, s.mcap.channel_counts().at(channel.id), channel.qos});
+  for (const auto& [topic, channel] : s.channels)
+    topics.push_back({topic, channel.type, s.mcap.channel_counts().at(channel.id), channel.qos});
   const auto start = static_cast<std::int64_t>(s.mcap.start_ns().value_or(0));
   write_file(s.dir / "metadata.yaml", ros::rosbag2_metadata("run.mcap", topics, start, static_cast<std::int64_t>(s.mcap.end_ns())),
              Durability::kAtomic);

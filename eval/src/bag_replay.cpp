@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -144,7 +145,9 @@ std::map<std::string, TopicRole> topic_roles(const ros::Bag& bag, const std::vec
     const std::string key = "robots[" + std::to_string(i) + "].";
     add(key + "scan", t.scan, {Role::kScan, r, -1, ""}, {ros::LaserScan::kType});
     add(key + "odom", t.odom, {Role::kOdometry, r, -1, ""}, {ros::Odometry::kType, ros::PoseStamped::kType});
-    add(key + "ground_truth", t.ground_truth, {Role::kTruth, r, -1, ""}, {ros::PoseStamped::kType, ros::Odometry::kType});
+    if (!t.ground_truth.empty()) {
+      add(key + "ground_truth", t.ground_truth, {Role::kTruth, r, -1, ""}, {ros::PoseStamped::kType, ros::Odometry::kType});
+    }
     for (const auto& d : t.detections) {
       TopicRole role{Role::kDetection, r, -1, ""};
       if (!d.target.empty()) {
@@ -303,11 +306,62 @@ std::shared_ptr<sim::EventRecording> to_events(const ros::Bag& bag, const scenar
   return events;
 }
 
+/// The header stamp of a message whose type begins with a std_msgs/Header (every type read here).
+std::int64_t stamp_ns(const ros::BagMessage& m) {
+  try {
+    ros::CdrReader in(m.data);
+    ros::Time t;
+    t.sec = in.get<std::int32_t>(), t.nanosec = in.get<std::uint32_t>();
+    return ros::to_ns(t);
+  } catch (const ros::CdrError& e) {
+    throw InputError(m.where, m.topic, std::string("no header: ") + e.what());
+  }
+}
+
+/// The centre of the first cell of the map, from its bottom row, with free space 0.5 m around it
+/// (more than a robot's clearance): a start the scenario accepts for a filter that ignores it.
+Pose2 first_free_pose(const world::Map& map) {
+  const auto& g = map.grid;
+  const int k = static_cast<int>(std::ceil(0.5 / g.resolution_m));
+  const auto free = [&](int x, int y) { return g.contains({x, y}) && g.at({x, y}) == world::Cell::kFree; };
+  for (int y = k; y + k < g.height; ++y) {
+    for (int x = k; x + k < g.width; ++x) {
+      bool clear = true;
+      for (int dy = -k; dy <= k && clear; ++dy) {
+        for (int dx = -k; dx <= k && clear; ++dx) clear = free(x + dx, y + dy);
+      }
+      if (clear) return {g.origin_m.x() + (x + 0.5) * g.resolution_m, g.origin_m.y() + (y + 0.5) * g.resolution_m, 0.0};
+    }
+  }
+  throw InputError(map.path, "", "no free space 0.5 m wide: the filters need some");
+}
+
+/// A scenario name (letters, digits, '_', '-') from a bag's file or folder name.
+std::string scenario_name(const std::string& bag_path) {
+  std::string name = std::filesystem::path(bag_path).lexically_normal().stem().string();
+  if (name.empty()) name = std::filesystem::path(bag_path).lexically_normal().parent_path().filename().string();
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-') c = '_';
+  }
+  return name.empty() ? "recording" : name;
+}
+
+/// A YAML double-quoted string.
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
 /// The topic map of TOPICS.yaml (docs/ros.md, "The topic map"), its step rate and each robot's filter start.
 struct TopicMap {
   int steps_per_second = 60;
   std::vector<RobotTopics> robots;
   std::vector<std::string> filters;
+  std::vector<std::optional<Pose2>> starts;  ///< where a robot without ground truth starts
 };
 
 TopicMap read_topic_map(const std::string& topics_yaml) {
@@ -344,7 +398,16 @@ TopicMap read_topic_map(const std::string& topics_yaml) {
     t.robot = text(r["name"], key + ".name");
     t.scan = text(r["scan"], key + ".scan");
     t.odom = text(r["odom"], key + ".odom");
-    t.ground_truth = text(r["ground_truth"], key + ".ground_truth");
+    if (r["ground_truth"]) t.ground_truth = text(r["ground_truth"], key + ".ground_truth");
+    std::optional<Pose2> start;
+    if (const YAML::Node at = r["start"]) {
+      std::vector<double> v;
+      if (!at.IsSequence() || at.size() != 3 || !YAML::convert<std::vector<double>>::decode(at, v) ||
+          !std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); })) {
+        fail(at, key + ".start", "expected [x, y, theta], m and rad");
+      }
+      start = Pose2{v[0], v[1], wrap_angle(v[2])};
+    }
     if (const YAML::Node detections = r["detections"]) {
       if (!detections.IsSequence()) fail(detections, key + ".detections", "expected a list of {topic, target}");
       for (const auto& d : detections) {
@@ -359,14 +422,15 @@ TopicMap read_topic_map(const std::string& topics_yaml) {
       if (other.robot == t.robot) fail(r["name"], key + ".name", "robot '" + t.robot + "' is named twice");
     }
     map.filters.push_back(filter);
+    map.starts.push_back(start);
     map.robots.push_back(std::move(t));
   }
   return map;
 }
 
-/// A scenario for a recording of other robots: the recording starts at its first message on the
-/// topics used (`t0_ns`); each robot starts where its ground truth first puts it, and its LiDAR is
-/// what its first scan says.
+/// A scenario for a recording of other robots: the recording starts at the earliest header stamp
+/// of the topics used (`t0_ns`); each robot starts where its ground truth first puts it (or as the
+/// topic map says), and its LiDAR is what its first scan says.
 BagInput recorded_bag(const ros::Bag& bag, const std::string& topics_yaml, const TopicMap& map, const std::string& map_path,
                       std::int64_t& t0_ns) {
   const auto& topics = map.robots;
@@ -374,36 +438,47 @@ BagInput recorded_bag(const ros::Bag& bag, const std::string& topics_yaml, const
   const int sps = map.steps_per_second;
   std::map<std::string, std::size_t> first;
   for (std::size_t k = 0; k < bag.messages.size(); ++k) first.try_emplace(bag.messages[k].topic, k);
+  const auto loaded = std::make_shared<const world::Map>(world::load_map(map_path));
   t0_ns = INT64_MAX;
   std::int64_t end_ns = 0;
   std::ostringstream yaml;
   yaml.precision(17);
-  yaml << "format: cmcl-scenario\nversion: 1\nname: " << std::filesystem::path(bag.path).stem().string()
-       << "\nenvironment: " << std::filesystem::absolute(map_path).string() << "\nseed: 1\nsteps_per_second: " << sps << "\nrobots:\n";
+  yaml << "format: cmcl-scenario\nversion: 1\nname: " << scenario_name(bag.path)
+       << "\nenvironment: " << quoted(std::filesystem::absolute(map_path).string()) << "\nseed: 1\nsteps_per_second: " << sps
+       << "\nrobots:\n";
   for (std::size_t i = 0; i < topics.size(); ++i) {
     const auto& t = topics[i];
+    const std::string key = "robots[" + std::to_string(i) + "]";
     for (const auto& topic : {t.scan, t.odom, t.ground_truth}) {
-      if (!first.count(topic))
-        throw InputError(topics_yaml, "robots[" + std::to_string(i) + "]", "no message on " + topic + " in " + bag.path);
+      if (!topic.empty() && !first.count(topic)) throw InputError(topics_yaml, key, "no message on " + topic + " in " + bag.path);
+      if (!topic.empty()) t0_ns = std::min(t0_ns, stamp_ns(bag.messages[first.at(topic)]));
     }
-    const auto& truth = bag.messages[first.at(t.ground_truth)];
     const auto& scan_msg = bag.messages[first.at(t.scan)];
-    Pose2 start;
     ros::LaserScan scan;
-    const std::string& truth_type = bag.topic_types.at(t.ground_truth);
-    try {
-      start = pose2(truth_type == ros::Odometry::kType ? ros::decode<ros::Odometry>(truth.data).pose
-                                                       : ros::decode<ros::PoseStamped>(truth.data).pose);
-    } catch (const ros::CdrError& e) {
-      throw InputError(truth.where, t.ground_truth, "not a " + truth_type + ": " + e.what());
-    }
     try {
       scan = ros::decode<ros::LaserScan>(scan_msg.data);
     } catch (const ros::CdrError& e) {
       throw InputError(scan_msg.where, t.scan, std::string("not a ") + std::string(ros::LaserScan::kType) + ": " + e.what());
     }
-    for (const auto& m : bag.messages)
-      t0_ns = std::min(t0_ns, m.topic == t.scan || m.topic == t.odom || m.topic == t.ground_truth ? m.time_ns : t0_ns);
+    // The start: the first ground truth, else the topic map's, else (a global filter ignores it)
+    // the first free cell of the map.
+    Pose2 start;
+    if (!t.ground_truth.empty()) {
+      const auto& truth = bag.messages[first.at(t.ground_truth)];
+      const std::string& truth_type = bag.topic_types.at(t.ground_truth);
+      try {
+        start = pose2(truth_type == ros::Odometry::kType ? ros::decode<ros::Odometry>(truth.data).pose
+                                                         : ros::decode<ros::PoseStamped>(truth.data).pose);
+      } catch (const ros::CdrError& e) {
+        throw InputError(truth.where, t.ground_truth, "not a " + truth_type + ": " + e.what());
+      }
+    } else if (map.starts[i]) {
+      start = *map.starts[i];
+    } else if (filters[i] == "tracking") {
+      throw InputError(topics_yaml, key + ".filter", "tracking needs the robot's ground_truth or its start");
+    } else {
+      start = first_free_pose(*loaded);
+    }
     const auto beams = scan.ranges.size();
     const double fov = static_cast<double>(beams) * std::abs(scan.angle_increment);
     const bool full = fov >= 2 * std::numbers::pi - 1e-3;
@@ -414,10 +489,12 @@ BagInput recorded_bag(const ros::Bag& bag, const std::string& topics_yaml, const
          << "}\n    camera: {enabled: " << (t.detections.empty() ? "false" : "true") << "}\n";
   }
   for (const auto& m : bag.messages) end_ns = std::max(end_ns, m.time_ns);
-  yaml << "duration_s: " << std::max(1.0, static_cast<double>(end_ns - t0_ns) * 1e-9 + 1.0) << "\n";
+  std::int64_t first_ns = INT64_MAX;
+  for (const auto& m : bag.messages) first_ns = std::min(first_ns, m.time_ns);
+  yaml << "duration_s: " << std::max(1.0, static_cast<double>(end_ns - first_ns) * 1e-9 + 1.0) << "\n";
   BagInput in;
   in.scenario = scenarios::load_scenario_string(yaml.str(), topics_yaml + " (the scenario made for " + bag.path + ")", "");
-  in.map = std::make_shared<const world::Map>(world::load_map(in.scenario.map_path));
+  in.map = loaded;
   return in;
 }
 

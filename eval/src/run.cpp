@@ -62,42 +62,43 @@ bool parse_bool(const std::string& text) {
 }
 
 // One row per field: its name, how to read it from a summary and how to set it from CSV text.
-#define CMCL_FIELD_OF(name, member, parse, timing)                                 \
-  SummaryField {                                                                   \
-    name, [](const RobotSummary& s) -> SummaryField::Value { return s.member; },   \
-        [](RobotSummary& s, const std::string& t) { s.member = parse(t); }, timing \
+#define CMCL_FIELD_OF(name, member, parse, timing, truth)                                 \
+  SummaryField {                                                                          \
+    name, [](const RobotSummary& s) -> SummaryField::Value { return s.member; },          \
+        [](RobotSummary& s, const std::string& t) { s.member = parse(t); }, timing, truth \
   }
-#define CMCL_FIELD(name, member, parse) CMCL_FIELD_OF(name, member, parse, false)
-#define CMCL_TIMING(name, member, parse) CMCL_FIELD_OF(name, member, parse, true)
+#define CMCL_FIELD(name, member, parse) CMCL_FIELD_OF(name, member, parse, false, false)
+#define CMCL_TRUTH(name, member, parse) CMCL_FIELD_OF(name, member, parse, false, true)
+#define CMCL_TIMING(name, member, parse) CMCL_FIELD_OF(name, member, parse, true, false)
 const SummaryField kSummaryFields[] = {
     CMCL_FIELD("received_message", received_message, parse_bool),
-    CMCL_FIELD("success", metrics.success, parse_bool),
+    CMCL_TRUTH("success", metrics.success, parse_bool),
     CMCL_FIELD("t0_s", metrics.t0_s, parse_double),
-    CMCL_FIELD("convergence_time_s", metrics.convergence_s, parse_optional),
-    CMCL_FIELD("ate_position_m", metrics.ate_position_m, parse_optional),
-    CMCL_FIELD("ate_heading_rad", metrics.ate_heading_rad, parse_optional),
-    CMCL_FIELD("final_position_error_m", metrics.final_position_error_m, parse_double),
-    CMCL_FIELD("final_heading_error_rad", metrics.final_heading_error_rad, parse_double),
-    CMCL_FIELD("mean_position_error_m", metrics.mean_position_error_m, parse_double),
-    CMCL_FIELD("mean_heading_error_rad", metrics.mean_heading_error_rad, parse_double),
+    CMCL_TRUTH("convergence_time_s", metrics.convergence_s, parse_optional),
+    CMCL_TRUTH("ate_position_m", metrics.ate_position_m, parse_optional),
+    CMCL_TRUTH("ate_heading_rad", metrics.ate_heading_rad, parse_optional),
+    CMCL_TRUTH("final_position_error_m", metrics.final_position_error_m, parse_double),
+    CMCL_TRUTH("final_heading_error_rad", metrics.final_heading_error_rad, parse_double),
+    CMCL_TRUTH("mean_position_error_m", metrics.mean_position_error_m, parse_double),
+    CMCL_TRUTH("mean_heading_error_rad", metrics.mean_heading_error_rad, parse_double),
     CMCL_FIELD("exchanges", exchanges, parse_count),
     CMCL_FIELD("bytes_total", bytes_total, parse_count),
     CMCL_FIELD("exchanges_sent", exchanges_sent, parse_count),
     CMCL_FIELD("bytes_sent", bytes_sent, parse_count),
     CMCL_FIELD("delocalized_at_s", delocalized_at_s, parse_optional),
     CMCL_FIELD("first_sender_modes", first_sender_modes, parse_optional),
-    CMCL_FIELD("within_per_second", within_per_second, parse_curve),
+    CMCL_TRUTH("within_per_second", within_per_second, parse_curve),
     CMCL_FIELD("elements_per_message", elements_per_message, parse_optional),
     CMCL_FIELD("team_robots", team_robots, parse_count),
     CMCL_FIELD("network_bytes", network_bytes, parse_count),
     CMCL_FIELD("network_dropped", network_dropped, parse_count),
     CMCL_FIELD("network_load_bps", network_load_bps, parse_double),
     CMCL_FIELD("queue_delay_max_s", queue_delay_max_s, parse_optional),
-    CMCL_FIELD("sender_truth_mass", sender_truth_mass, parse_optional),
-    CMCL_FIELD("message_truth_mass", message_truth_mass, parse_optional),
+    CMCL_TRUTH("sender_truth_mass", sender_truth_mass, parse_optional),
+    CMCL_TRUTH("message_truth_mass", message_truth_mass, parse_optional),
     CMCL_FIELD("message_mmd", message_mmd, parse_optional),
-    CMCL_FIELD("receiver_truth_mass_after", receiver_truth_mass_after, parse_optional),
-    CMCL_FIELD("receiver_truth_mass_1s", receiver_truth_mass_1s, parse_optional),
+    CMCL_TRUTH("receiver_truth_mass_after", receiver_truth_mass_after, parse_optional),
+    CMCL_TRUTH("receiver_truth_mass_1s", receiver_truth_mass_1s, parse_optional),
     CMCL_FIELD("messages_skipped", messages_skipped, parse_count),
     CMCL_TIMING("compress_ms_median", compress_ms_median, parse_optional),
     CMCL_TIMING("compress_ms_total", compress_ms_total, parse_double),
@@ -107,6 +108,7 @@ const SummaryField kSummaryFields[] = {
     CMCL_TIMING("update_ms_total", update_ms_total, parse_double),
 };
 #undef CMCL_TIMING
+#undef CMCL_TRUTH
 #undef CMCL_FIELD
 #undef CMCL_FIELD_OF
 
@@ -181,6 +183,7 @@ RobotSummary summarize_robot(const sim::LocalizationRunner& runner, const scenar
   s.network_load_bps = network.mean_load_bps;
   s.queue_delay_max_s = network.queue_delay_s_max;
   s.robot = scenario.robots[static_cast<std::size_t>(robot)].name;
+  s.truth_known = runner.truth_known(robot);
   const std::vector<Sample> samples = run_samples(runner, robot, method);
   // t0: arrival of the robot's first message (paper Sec. VI-A); from the start for a robot that never gets one.
   const std::optional<double> first = runner.first_message_s(robot, method);
@@ -208,7 +211,7 @@ RobotSummary summarize_robot(const sim::LocalizationRunner& runner, const scenar
   std::tie(s.fuse_ms_median, s.fuse_ms_total) = median_and_total(fuse_ms);
   std::tie(s.update_ms_median, s.update_ms_total) = median_and_total(runner.update_ms(robot, method));
   if (runner.delocalized_at_s(robot) >= 0.0) s.delocalized_at_s = runner.delocalized_at_s(robot);
-  s.within_per_second = within_per_second(samples, s.metrics.t0_s);
+  s.within_per_second = s.truth_known ? within_per_second(samples, s.metrics.t0_s) : "";
   return s;
 }
 

@@ -77,8 +77,8 @@ std::string exchanges_csv(const std::vector<sim::ExchangeRecord>& exchanges, con
                       csv::fixed(e.transmit_start_s, 3),
                       sim::fate_name(e.fate),
                       std::to_string(e.message.size()),
-                      csv::fixed(f.sender_truth_mass, 6),
-                      csv::fixed(f.message_truth_mass, 6),
+                      optional(f.sender_truth_mass),
+                      optional(f.message_truth_mass),
                       csv::fixed(f.message_mmd, 6),
                       f.fused ? std::string(*f.fused ? "1" : "0") : std::string(),
                       optional(f.receiver_before),
@@ -105,6 +105,10 @@ nlohmann::ordered_json summary_json(const RobotSummary& summary, bool timing) {
   nlohmann::ordered_json j = nlohmann::ordered_json::object();
   for (const auto& field : summary_fields()) {
     if (field.timing != timing) continue;
+    if (field.truth && !summary.truth_known) {
+      j[std::string(field.name)] = nullptr;
+      continue;
+    }
     std::visit(
         [&](const auto& v) {
           using T = std::decay_t<decltype(v)>;
@@ -148,7 +152,8 @@ void write_run_folder(const std::filesystem::path& dir, const Run& run, const Ru
   std::vector<std::string> names;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     names.push_back(robots[i].name);
-    sim::write_tum((dir / (robots[i].name + "_gt.tum")).string(), outcome.ground_truth[i]);
+    const bool truth = outcome.robots.empty() || outcome.robots[i].truth_known;
+    if (truth) sim::write_tum((dir / (robots[i].name + "_gt.tum")).string(), outcome.ground_truth[i]);
     if (run.runner()) sim::write_tum((dir / (robots[i].name + "_est.tum")).string(), outcome.estimates[i]);
   }
   // The scenario as run, its map by absolute path, so `cmcl export bag DIR` can replay the folder's log.

@@ -225,7 +225,10 @@ void LocalizationRunner::send(Branch& branch, double t, const Detection& d, bool
   record.message = std::move(message);
   // Compression works on a copy: the sender's particles are those the policy looked at.
   record.sender_shape = shape ? *shape : localization::belief_shape(sender.particles());
-  record.fidelity = fidelity(record.message, hypotheses, truth_.latest(reply ? from : to).translation(), branch.exchanges.size());
+  const int about = reply ? from : to;
+  record.fidelity =
+      fidelity(record.message, hypotheses, truth_.known(about) ? std::optional(truth_.latest(about).translation()) : std::nullopt,
+               branch.exchanges.size());
   if (config_.keep_sender_beliefs) record.sender_belief = sender.particles();
   const Transmission sent = branch.channel.send(t, from, to, branch.exchanges.size(), std::move(bytes));
   record.delivered_s = sent.delivered_s;
@@ -238,8 +241,9 @@ void LocalizationRunner::deliver(Branch& branch, double now_s) {
   for (const Packet& packet : branch.channel.deliver(now_s)) {
     // The truth's measures are not part of the fusion's time.
     const Pose2& truth = truth_.latest(packet.receiver);
+    const bool known = truth_.known(packet.receiver);
     MessageFidelity& fidelity = branch.exchanges[packet.id].fidelity;
-    fidelity.receiver_before = localization::pose_mass_near(branch.filters[index(packet.receiver)]->particles(), truth);
+    if (known) fidelity.receiver_before = localization::pose_mass_near(branch.filters[index(packet.receiver)]->particles(), truth);
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     const auto message = localization::decode_message(packet.bytes);
@@ -248,8 +252,10 @@ void LocalizationRunner::deliver(Branch& branch, double now_s) {
     localization::ParticleFilter& receiver = own_filter(branch, packet.receiver);
     fidelity.fused = localization::fuse_belief(message, receiver, exchange_config(observer));
     const double fuse_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-    fidelity.receiver_after = localization::pose_mass_near(receiver.particles(), truth);
-    branch.pending_after_1s.push_back({packet.id, packet.deliver_s + 1.0});
+    if (known) {
+      fidelity.receiver_after = localization::pose_mass_near(receiver.particles(), truth);
+      branch.pending_after_1s.push_back({packet.id, packet.deliver_s + 1.0});
+    }
     auto& first = branch.first_message_s[index(packet.receiver)];
     if (!first) first = packet.deliver_s;
     branch.exchanges[packet.id].fuse_ms = fuse_ms;
@@ -266,11 +272,13 @@ void LocalizationRunner::measure_after_1s(Branch& branch, double now_s) {
 }
 
 MessageFidelity LocalizationRunner::fidelity(const localization::ExchangeMessage& message, const std::vector<Eigen::Vector2d>& hypotheses,
-                                             const Eigen::Vector2d& truth, std::size_t index) const {
+                                             const std::optional<Eigen::Vector2d>& truth, std::size_t index) const {
   const localization::MessageGeometry density = localization::message_density(message);
   MessageFidelity f;
-  f.sender_truth_mass = localization::hypotheses_mass_within(hypotheses, truth, localization::kTruthRadiusM);
-  f.message_truth_mass = localization::density_mass_within(density, truth, localization::kTruthRadiusM);
+  if (truth) {
+    f.sender_truth_mass = localization::hypotheses_mass_within(hypotheses, *truth, localization::kTruthRadiusM);
+    f.message_truth_mass = localization::density_mass_within(density, *truth, localization::kTruthRadiusM);
+  }
   Rng rng = Rng::stream(seed_, "fidelity", index);
   f.message_mmd = localization::message_mmd(density, hypotheses, config_.exchange.of<localization::CompressPP>().lambda2, rng);
   return f;

@@ -11,14 +11,21 @@
 namespace cmcl::sim {
 
 GroundTruthRecorder::GroundTruthRecorder(std::size_t robots, int steps_per_second, int sample_rate_hz)
-    : steps_per_second_(steps_per_second), period_(steps_per_second / std::max(sample_rate_hz, 1)), latest_(robots), trajectories_(robots) {
+    : steps_per_second_(steps_per_second),
+      period_(steps_per_second / std::max(sample_rate_hz, 1)),
+      latest_(robots),
+      known_(robots, false),
+      trajectories_(robots) {
   if (sample_rate_hz < 1 || period_ < 1 || steps_per_second % sample_rate_hz != 0) {
     throw std::invalid_argument("GroundTruthRecorder: a sample rate of " + std::to_string(sample_rate_hz) + " Hz does not divide " +
                                 std::to_string(steps_per_second) + " steps per second");
   }
 }
 
-void GroundTruthRecorder::on_ground_truth(std::int64_t, int robot, const Pose2& p) { latest_[static_cast<std::size_t>(robot)] = p; }
+void GroundTruthRecorder::on_ground_truth(std::int64_t, int robot, const Pose2& p) {
+  latest_[static_cast<std::size_t>(robot)] = p;
+  known_[static_cast<std::size_t>(robot)] = true;
+}
 
 void GroundTruthRecorder::on_detection(std::int64_t step, const Detection& d) {
   detections_.push_back({step_time_s(step, steps_per_second_), d});

@@ -187,6 +187,49 @@ TEST(Bag, ARecordingOfOtherRobotsRunsThroughATopicMap) {
   EXPECT_EQ(indexed.exchanges.size(), mcap.exchanges.size());
 }
 
+TEST(Bag, ARobotWithoutGroundTruthRunsWithoutItsMetrics) {
+  testing::TempDir dir;
+  const auto scenario = testing::two_robots_env1(3, 20.0);
+  record(scenario, dir);
+  auto foreign = as_foreign(dir.file("run.mcap"), false);
+  std::erase_if(foreign, [](const BagRecord& m) { return m.topic == "/beta/mocap"; });
+  write_mcap(dir.file("no_truth.mcap"), foreign);
+  const std::string topics =
+      dir.write("topics.yaml",
+                "robots:\n"
+                "  - {name: alpha, scan: /alpha/base_scan, odom: /alpha/odometry, ground_truth: /alpha/mocap, filter: tracking,\n"
+                "     detections: [{topic: /alpha/seen_beta, target: beta}]}\n"
+                "  - {name: beta, scan: /beta/base_scan, odom: /beta/odometry}\n");
+  const BagInput in = read_bag_input(dir.file("no_truth.mcap"), topics, scenario.map_path);
+  RunSpec spec;
+  spec.scenario = in.scenario, spec.map = in.map, spec.replay_events = in.events, spec.methods = {kMethod};
+  eval::Run run(spec);
+  const RunOutcome out = run.execute().front();
+  ASSERT_EQ(out.robots.size(), 2u);
+  EXPECT_TRUE(out.robots[0].truth_known);
+  EXPECT_FALSE(out.robots[1].truth_known);
+  const auto beta = summary_json(out.robots[1]);
+  EXPECT_TRUE(beta["success"].is_null() && beta["ate_position_m"].is_null() && beta["final_position_error_m"].is_null());
+  EXPECT_FALSE(summary_json(out.robots[0])["success"].is_null());
+  EXPECT_GT(beta["exchanges"].get<int>(), 0);  // beta still received and fused A's messages
+  for (const auto& e : out.exchanges) {
+    EXPECT_FALSE(e.fidelity.sender_truth_mass || e.fidelity.receiver_after) << "the truth of a robot without it was measured";
+  }
+  EXPECT_EQ(out.estimates[1].size(), out.estimates[0].size());
+  std::filesystem::create_directories(dir.path() / "folder");
+  write_run_folder(dir.path() / "folder", run, out, "test");
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "folder" / "alpha_gt.tum"));
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "folder" / "beta_gt.tum"));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "folder" / "beta_est.tum"));
+  // Tracking needs a start: the ground truth's, or the topic map's.
+  const std::string tracking =
+      dir.write("tracking.yaml", "robots:\n  - {name: beta, scan: /beta/base_scan, odom: /beta/odometry, filter: tracking}\n");
+  EXPECT_THROW(read_bag_input(dir.file("no_truth.mcap"), tracking, scenario.map_path), InputError);
+  const std::string started = dir.write(
+      "started.yaml", "robots:\n  - {name: beta, scan: /beta/base_scan, odom: /beta/odometry, filter: tracking, start: [0.5, -1, 1.57]}\n");
+  EXPECT_EQ(read_bag_input(dir.file("no_truth.mcap"), started, scenario.map_path).scenario.robots[0].start.x, 0.5);
+}
+
 TEST(Bag, BadTopicsTypesClocksAndBytesAreInputErrors) {
   testing::TempDir dir;
   const auto scenario = testing::two_robots_env1(3, 6.0);
@@ -209,6 +252,8 @@ TEST(Bag, BadTopicsTypesClocksAndBytesAreInputErrors) {
           "has messages of type 'nav_msgs/msg/Odometry', expected sensor_msgs/msg/LaserScan");
   refused(foreign, dir.write("t3.yaml", "robots:\n  - {name: alpha, odom: /alpha/odometry, ground_truth: /alpha/mocap}\n"),
           "robots[0].scan: missing");
+  refused(foreign, dir.write("t4.yaml", "robots:\n  - {name: alpha, scan: /alpha/base_scan, odom: /alpha/odometry, start: [1, 2]}\n"),
+          "robots[0].start: expected [x, y, theta]");
   refused(foreign, topic_map(dir, "{topic: /alpha/seen_beta}", "nameless.yaml"), "carries no robot names: give its target");
   auto jumped = foreign;
   for (auto& m : jumped) {

@@ -25,8 +25,9 @@ struct Target {
 // Test names show the target's name.
 void PrintTo(const Target& target, std::ostream* out) { *out << target.name; }
 
-const Target kTargets[] = {{"scenario", scenario_input},   {"world", world_input},     {"ros_map", ros_map_input},
-                           {"event_log", event_log_input}, {"message", message_input}, {"results", results_input}, {"bag", bag_input}};
+const Target kTargets[] = {
+    {"scenario", scenario_input}, {"world", world_input},     {"ros_map", ros_map_input}, {"event_log", event_log_input},
+    {"message", message_input},   {"results", results_input}, {"bag", bag_input}};
 
 /// The regular files in `dir` (none when it does not exist), sorted.
 std::vector<std::filesystem::path> files_under(const std::filesystem::path& dir) {

@@ -125,7 +125,7 @@ TEST(ScenarioGenerator, MinorityObserversHoldTheirTrueModeAtTheWeightGivenWhenTh
       Simulation(world, s.seed).run(runner);
       ASSERT_EQ(runner.exchanges().size(), 1u) << s.name;
       EXPECT_LT(runner.exchanges()[0].sent_s, 0.5);
-      EXPECT_NEAR(runner.exchanges()[0].fidelity.sender_truth_mass, 0.2, 0.1) << s.name;
+      EXPECT_NEAR(runner.exchanges()[0].fidelity.sender_truth_mass.value_or(-1.0), 0.2, 0.1) << s.name;
     }
   }
 }

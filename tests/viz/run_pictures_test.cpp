@@ -104,6 +104,46 @@ TEST(BuildScene, MessagesOnTheirWayAreDrawnAndTheNetworkIsInThePanel) {
   EXPECT_EQ(colours.size(), 16u);
 }
 
+/// Forwards every event but robot `robot`'s ground truth: a recording that lacks it.
+class WithoutTruthOf final : public sim::EventSink {
+ public:
+  WithoutTruthOf(int robot, sim::EventSink& to) : robot_(robot), to_(to) {}
+  void on_ground_truth(std::int64_t step, int robot, const Pose2& p) override {
+    if (robot != robot_) to_.on_ground_truth(step, robot, p);
+  }
+  void on_odometry(std::int64_t step, int robot, const Pose2& p) override { to_.on_odometry(step, robot, p); }
+  void on_scan(std::int64_t step, int robot, const robots::Scan& scan) override { to_.on_scan(step, robot, scan); }
+  void on_detection(std::int64_t step, const sim::Detection& d) override { to_.on_detection(step, d); }
+  void on_step_end(std::int64_t step) override { to_.on_step_end(step); }
+
+ private:
+  int robot_;
+  sim::EventSink& to_;
+};
+
+TEST(RunPictures, ARobotWithoutGroundTruthIsDrawnWhereItsFilterPutsIt) {
+  testing::TempDir dir;
+  eval::RunSpec spec;
+  spec.scenario = testing::two_robots_env1(2, 8.0);
+  spec.localize = false;
+  sim::EventRecording live;
+  eval::Run(spec).execute({&live});
+  auto without = std::make_shared<sim::EventRecording>();
+  WithoutTruthOf filter(1, *without);
+  live.replay(filter);
+  spec.localize = true;
+  spec.particles = 300;
+  spec.replay_events = without;
+  spec.methods = {localization::MethodId::of<localization::KMeans>()};
+  eval::Run run(spec);
+  RunPictures pictures(run.world(), run.runner(), spec.methods.front(), dir.path(), {}, true);
+  const auto out = run.execute({&pictures}).front();
+  pictures.finish();
+  EXPECT_FALSE(out.robots[1].truth_known);
+  EXPECT_FALSE(cv::imread((dir.path() / "summary.png").string()).empty());
+  EXPECT_FALSE(cv::imread((dir.path() / "first_detection.png").string()).empty());
+}
+
 TEST(RunPictures, StillsOfAShortRunShowEveryRobotsColour) {
   testing::TempDir dir;
   eval::RunSpec spec;

@@ -299,6 +299,7 @@ RunPictures::RunPictures(const sim::SimWorld& world, const sim::LocalizationRunn
       scan_(scenario_.robots.size()),
       scan_pose_(scenario_.robots.size()),
       has_scan_(scenario_.robots.size(), false),
+      has_truth_(scenario_.robots.size(), false),
       walker_s_m_(scenario_.world.walkers.size(), 0.0) {
   paths_.resize(scenario_.robots.size());
   if (film_.frames) {
@@ -314,10 +315,12 @@ RunPictures::~RunPictures() = default;
 void RunPictures::on_ground_truth(std::int64_t step, int robot, const Pose2& map_T_robot) {
   truth_.on_ground_truth(step, robot, map_T_robot);
   pose_[static_cast<std::size_t>(robot)] = map_T_robot;
+  has_truth_[static_cast<std::size_t>(robot)] = true;
 }
 
 void RunPictures::on_scan(std::int64_t, int robot, const robots::Scan& scan) {
   const auto r = static_cast<std::size_t>(robot);
+  if (!has_truth_[r] && runner_ != nullptr) pose_[r] = runner_->filter(robot).estimate().pose;
   scan_[r] = scan;
   scan_pose_[r] = pose_[r];  // the ground truth of a robot comes before its scan in a step
   has_scan_[r] = true;
@@ -384,10 +387,10 @@ RunView RunPictures::view(PictureKind kind, std::string title) {
     robot.map_T_robot = pose_[i];
     robot.body = &spec.body;
     robot.path_m = paths_[i];
-    robot.truth = truth_.trajectory(r);
+    if (has_truth_[i]) robot.truth = truth_.trajectory(r);
     if (runner_ != nullptr) {
       robot.estimates = runner_->estimates(r);
-      robot.estimate = runner_->filter(r).estimate().pose;
+      if (has_truth_[i]) robot.estimate = runner_->filter(r).estimate().pose;
       robot.particles = &runner_->filter(r).particles();
     }
     if (has_scan_[i]) {

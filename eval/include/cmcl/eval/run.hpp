@@ -59,6 +59,7 @@ NetworkSummary summarize_network(const std::vector<sim::ExchangeRecord>& exchang
 /// How one robot did: the fields of `metrics.json` and of a results row, with the same names.
 struct RobotSummary {
   std::string robot;
+  bool truth_known = true;        ///< false: a recording without this robot's ground truth (docs/ros.md)
   bool received_message = false;  ///< t0 is its first message's arrival (else when it would have arrived, or 0)
   RobotMetrics metrics;
   std::size_t exchanges = 0;    ///< messages received
@@ -97,6 +98,7 @@ struct SummaryField {
   /// Sets the field from its CSV text; throws std::invalid_argument or std::out_of_range.
   void (*set)(RobotSummary&, const std::string&);
   bool timing = false;  ///< a wall time, left out when results are compared
+  bool truth = false;   ///< measured against the ground truth: null for a robot without it
 };
 
 /// Every field of RobotSummary but the robot's name, in the order of `metrics.json`.

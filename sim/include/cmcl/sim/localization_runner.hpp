@@ -37,12 +37,13 @@ struct RunnerConfig {
 /// What the simulator's truth says of one message (docs/metrics.md, "Fidelity"), with the
 /// position that the message is about: the receiver's, or for a reply the sender's own.
 struct MessageFidelity {
-  double sender_truth_mass = 0.0;   ///< share of the sender's hypotheses within kTruthRadiusM of it
-  double message_truth_mass = 0.0;  ///< the message's density within kTruthRadiusM of it
-  double message_mmd = 0.0;         ///< between the message and the sender's hypotheses
+  /// Share of the sender's hypotheses within kTruthRadiusM of it, and the message's density there;
+  /// nothing when the robot it is about has no ground truth (a recording without it).
+  std::optional<double> sender_truth_mass, message_truth_mass;
+  double message_mmd = 0.0;  ///< between the message and the sender's hypotheses
   /// The receiver's particle mass near its true pose (localization::pose_mass_near) just before
-  /// the fusion, just after it, and 1 s after it; nothing for a message never delivered, or before
-  /// the run's end.
+  /// the fusion, just after it, and 1 s after it; nothing for a message never delivered, before
+  /// the run's end, or to a robot without ground truth.
   std::optional<double> receiver_before, receiver_after, receiver_after_1s;
   std::optional<bool> fused;  ///< delivered: whether the fusion rule took it (the gated rule may skip it)
 };
@@ -87,6 +88,8 @@ class LocalizationRunner : public EventSink {
   std::size_t method_count() const { return branches_.size(); }
   const localization::ParticleFilter& filter(int robot, std::size_t method = 0) const { return *branches_[method].filters[index(robot)]; }
   const std::vector<TimedPose>& ground_truth(int robot) const { return truth_.trajectory(robot); }
+  /// Whether the robot's ground truth came with the events (docs/ros.md: a recording may lack it).
+  bool truth_known(int robot) const { return truth_.known(robot); }
   const std::vector<TimedPose>& estimates(int robot, std::size_t method = 0) const { return branches_[method].estimates[index(robot)]; }
   const std::vector<TimedDetection>& detections() const { return truth_.detections(); }
   /// Sim time of the robot's delocalization (first detection of it), or a negative value.
@@ -129,10 +132,11 @@ class LocalizationRunner : public EventSink {
   /// the shape it looked at into `shape`.
   bool willing(const localization::ParticleFilter& sender, std::optional<localization::BeliefShape>* shape = nullptr) const;
   void deliver(Branch& branch, double now_s);
-  /// What the truth says of `message`, compressed from `hypotheses`, about the position `truth`;
-  /// the MMD's draws from the stream "fidelity" of the run seed, index `index`.
+  /// What the truth says of `message`, compressed from `hypotheses`, about the position `truth`
+  /// (none: the truth's measures stay empty); the MMD's draws from the stream "fidelity" of the
+  /// run seed, index `index`.
   MessageFidelity fidelity(const localization::ExchangeMessage& message, const std::vector<Eigen::Vector2d>& hypotheses,
-                           const Eigen::Vector2d& truth, std::size_t index) const;
+                           const std::optional<Eigen::Vector2d>& truth, std::size_t index) const;
   /// The receiver's mass near its true pose for the messages delivered 1 s before `now_s`.
   void measure_after_1s(Branch& branch, double now_s);
   /// The filter of `robot` that `branch` alone will change: a copy when other methods share it.

@@ -36,6 +36,9 @@ class GroundTruthRecorder final : public EventSink {
   const std::vector<TimedDetection>& detections() const { return detections_; }
   /// The robot's true pose of the step so far (every step's, not only the samples').
   const Pose2& latest(int robot) const { return latest_[static_cast<std::size_t>(robot)]; }
+  /// Whether the robot's ground truth has come (a recording may have none for a robot; then its
+  /// trajectory holds the origin and means nothing).
+  bool known(int robot) const { return known_[static_cast<std::size_t>(robot)]; }
   /// Steps between two samples.
   int sample_period_steps() const { return period_; }
 
@@ -43,6 +46,7 @@ class GroundTruthRecorder final : public EventSink {
   int steps_per_second_;
   int period_;
   std::vector<Pose2> latest_;
+  std::vector<bool> known_;
   std::vector<std::vector<TimedPose>> trajectories_;
   std::vector<TimedDetection> detections_;
 };

@@ -203,6 +203,7 @@ class RunPictures final : public sim::EventSink {
   std::vector<robots::Scan> scan_;  ///< latest scan per robot
   std::vector<Pose2> scan_pose_;    ///< true pose at that scan
   std::vector<bool> has_scan_;
+  std::vector<bool> has_truth_;            ///< a recording may lack a robot's ground truth: it is then drawn where its filter puts it
   std::vector<double> walker_s_m_;         ///< each walker's arc length, advanced as sim::Simulation does
   std::vector<DetectionMark> detections_;  ///< every detection so far
   std::vector<DetectionMark> recent_;      ///< those a frame shows
