@@ -69,8 +69,9 @@ int run_command(const std::vector<std::string>& argv) {
     if (has_topics != has_map || (has_topics && !on_bag)) throw UsageError("--topics and --map go together, with --from-bag");
     eval::RunSpec spec;
     if (*bag_option) {
+      // A map the bag carries is kept in DIR/map, where the folder's scenario.yaml names it.
       eval::BagInput input = eval::read_bag_input(from_bag, *topics_option ? std::optional(topics_file) : std::nullopt,
-                                                  *map_option ? std::optional(map_file) : std::nullopt);
+                                                  *map_option ? std::optional(map_file) : std::nullopt, dir / "map");
       spec.scenario = std::move(input.scenario);
       spec.map = std::move(input.map);
       spec.replay_events = std::move(input.events);

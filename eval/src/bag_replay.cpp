@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <map>
@@ -49,31 +50,47 @@ struct TemporaryFolder {
 };
 
 /// A cmcl bag: its scenario read from the run metadata, its map from the bag's attachments when
-/// it is not a bundled one, at the place the scenario's relative `environment` names.
-BagInput cmcl_bag(const ros::Bag& bag, const ros::StringMap& info) {
+/// it is not a bundled one, written into `map_folder` (a temporary one when none), at the place the
+/// scenario's relative `environment` names (under its file name when it is absolute).
+BagInput cmcl_bag(const ros::Bag& bag, const ros::StringMap& info, const std::optional<std::filesystem::path>& map_folder) {
   const std::string where = bag.path + ": metadata " + kBagRunMetadata;
   BagInput in;
-  const std::string text = get(info, "scenario", where);
+  std::string text = get(info, "scenario", where);
   const auto map_file = info.find("map_file");
-  TemporaryFolder folder;
-  std::filesystem::path base = folder.path;
+  std::optional<TemporaryFolder> temporary;
+  if (!map_folder) temporary.emplace();
+  std::filesystem::path base = map_folder ? *map_folder : temporary->path;
   if (map_file != info.end()) {
+    YAML::Node yaml;
+    try {
+      yaml = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      throw InputError(where, "scenario", e.msg);
+    }
+    if (!yaml.IsMap() || !yaml["environment"] || !yaml["environment"].IsScalar()) throw InputError(where, "scenario", "no environment");
+    std::filesystem::path environment(yaml["environment"].Scalar());
+    if (environment.is_absolute()) {
+      environment = environment.filename();
+      yaml["environment"] = environment.string();
+      text = YAML::Dump(yaml);
+    }
     // The map goes where `environment`, taken from `base`, points: as deep as its "..".
-    const YAML::Node yaml = YAML::Load(text);
-    const std::filesystem::path environment(yaml["environment"].as<std::string>(""));
     for (const auto& part : environment) {
       if (part == "..") base /= "d";
     }
     const std::filesystem::path map_at = (base / environment).lexically_normal();
     for (const auto& a : bag.attachments) {
-      const auto target = a.name == map_file->second ? map_at : map_at.parent_path() / a.name;
+      const std::filesystem::path name(a.name);
+      if (name.empty() || name.is_absolute() || std::any_of(name.begin(), name.end(), [](const auto& p) { return p == ".."; })) {
+        throw InputError(where, "attachment", "'" + a.name + "': expected a file name inside the map's folder");
+      }
+      const auto target = a.name == map_file->second ? map_at : map_at.parent_path() / name;
       std::filesystem::create_directories(target.parent_path());
       write_file(target, a.data, Durability::kAtomic);
     }
   }
   in.scenario = scenarios::load_scenario_string(text, where + " scenario", base.string());
   in.map = std::make_shared<const world::Map>(world::load_map(in.scenario.map_path));
-  in.scenario.map_path = bag.path;
   const auto number = [&](const std::string& key) {
     const std::string value = get(info, key, where);
     std::size_t used = 0;
@@ -501,7 +518,7 @@ BagInput recorded_bag(const ros::Bag& bag, const std::string& topics_yaml, const
 }  // namespace
 
 BagInput read_bag_input(const std::string& bag_path, const std::optional<std::string>& topics_yaml,
-                        const std::optional<std::string>& map_path) {
+                        const std::optional<std::string>& map_path, const std::optional<std::filesystem::path>& map_folder) {
   const ros::Bag bag = ros::read_bag(bag_path);
   std::vector<RobotTopics> topics;
   std::int64_t t0_ns = 0;
@@ -517,7 +534,7 @@ BagInput read_bag_input(const std::string& bag_path, const std::optional<std::st
   } else {
     const ros::StringMap* info = run_metadata(bag);
     if (!info) throw InputError(bag_path, "", "not a bag that cmcl wrote (no run metadata): give --topics TOPICS.yaml and --map MAP.yaml");
-    in = cmcl_bag(bag, *info);
+    in = cmcl_bag(bag, *info, map_folder);
     topics = cmcl_topics(in.scenario);
   }
   in.events = to_events(bag, in.scenario, topics, source, t0_ns);

@@ -40,11 +40,13 @@ struct BagInput {
 };
 
 /// Reads a bag (an .mcap or .db3 file, or a rosbag2 folder). Without `topics_yaml` it must be one
-/// that cmcl wrote (it has the run metadata); with it, `map_path` is the map the filters use.
+/// that cmcl wrote (it has the run metadata); a map it carries is written into `map_folder` (where
+/// the scenario then finds it; without one, into a temporary folder removed before returning).
+/// With `topics_yaml`, `map_path` is the map the filters use.
 /// Throws cmcl::InputError naming the file and the record or key: unreadable files, missing
 /// topics, unknown message types, stamps that go back in time or jump ahead, scans of another
 /// beam count.
 BagInput read_bag_input(const std::string& bag_path, const std::optional<std::string>& topics_yaml,
-                        const std::optional<std::string>& map_path);
+                        const std::optional<std::string>& map_path, const std::optional<std::filesystem::path>& map_folder = std::nullopt);
 
 }  // namespace cmcl::eval
