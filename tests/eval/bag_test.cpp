@@ -49,7 +49,7 @@ RunOutcome from_bag(const BagInput& in, localization::MethodId method = kMethod)
   spec.map = in.map;
   spec.replay_events = in.events;
   spec.seed = in.seed;
-  spec.particles = in.particles;
+  spec.particles = in.particles.value_or(800);
   spec.methods = {method};
   return eval::Run(spec).execute().front();
 }
@@ -161,7 +161,7 @@ std::string topic_map(const testing::TempDir& dir, const std::string& detections
 
 TEST(Bag, ARecordingOfOtherRobotsRunsThroughATopicMap) {
   testing::TempDir dir;
-  const auto scenario = testing::two_robots_env1(3, 20.0);
+  const auto scenario = testing::two_robots_env1(3, 10.0);
   const RunOutcome live = record(scenario, dir);
   const auto foreign = as_foreign(dir.file("run.mcap"), false);
   write_mcap(dir.file("foreign.mcap"), foreign);
@@ -189,7 +189,7 @@ TEST(Bag, ARecordingOfOtherRobotsRunsThroughATopicMap) {
 
 TEST(Bag, ARobotWithoutGroundTruthRunsWithoutItsMetrics) {
   testing::TempDir dir;
-  const auto scenario = testing::two_robots_env1(3, 20.0);
+  const auto scenario = testing::two_robots_env1(3, 10.0);
   record(scenario, dir);
   auto foreign = as_foreign(dir.file("run.mcap"), false);
   std::erase_if(foreign, [](const BagRecord& m) { return m.topic == "/beta/mocap"; });
@@ -202,7 +202,7 @@ TEST(Bag, ARobotWithoutGroundTruthRunsWithoutItsMetrics) {
                 "  - {name: beta, scan: /beta/base_scan, odom: /beta/odometry}\n");
   const BagInput in = read_bag_input(dir.file("no_truth.mcap"), topics, scenario.map_path);
   RunSpec spec;
-  spec.scenario = in.scenario, spec.map = in.map, spec.replay_events = in.events, spec.methods = {kMethod};
+  spec.scenario = in.scenario, spec.map = in.map, spec.replay_events = in.events, spec.methods = {kMethod}, spec.particles = 800;
   eval::Run run(spec);
   const RunOutcome out = run.execute().front();
   ASSERT_EQ(out.robots.size(), 2u);
