@@ -37,18 +37,26 @@ int bag(const std::vector<std::string>& argv) {
     eval::RunSpec spec;
     spec.scenario = scenarios::load_scenario((dir / "scenario.yaml").string());
     const bool localized = std::filesystem::exists(dir / "metrics.json");
-    const nlohmann::json info = read_json(dir / (localized ? "metrics.json" : "sim.json"));
-    const auto field = [&](const char* key) {
-      if (!info.contains(key)) throw InputError((dir / (localized ? "metrics.json" : "sim.json")).string(), key, "missing");
-      return info.at(key);
+    const std::string info_file = (dir / (localized ? "metrics.json" : "sim.json")).string();
+    const nlohmann::json info = read_json(info_file);
+    // A field that passes `is` (a JSON type test); anything else names the file and the key.
+    const auto field = [&](const char* key, bool (nlohmann::json::*is)() const noexcept, const char* expected) -> const nlohmann::json& {
+      if (!info.is_object() || !info.contains(key)) throw InputError(info_file, key, "missing");
+      const nlohmann::json& value = info.at(key);
+      if (!(value.*is)()) throw InputError(info_file, key, value.dump() + ", expected " + expected);
+      return value;
     };
     spec.localize = localized;
-    spec.seed = field("seed").get<std::uint64_t>();
+    spec.seed = field("seed", &nlohmann::json::is_number_unsigned, "a seed").get<std::uint64_t>();
     if (localized) {
-      const auto method = localization::MethodId::parse(field("method").get<std::string>());
-      if (!method) throw InputError((dir / "metrics.json").string(), "method", "unknown method");
+      const std::string name = field("method", &nlohmann::json::is_string, "a method's name").get<std::string>();
+      const auto method = localization::MethodId::parse(name);
+      if (!method) throw InputError(info_file, "method", "unknown method '" + name + "'");
       spec.methods = {*method};
-      spec.particles = field("particles").get<int>();
+      const auto particles = field("particles", &nlohmann::json::is_number_unsigned, "a particle count").get<std::uint64_t>();
+      if (particles < 1 || particles > 10000000)
+        throw InputError(info_file, "particles", std::to_string(particles) + ", expected 1 to 10000000");
+      spec.particles = static_cast<int>(particles);
     }
     const std::string log_path = (dir / "events.log").string();
     std::shared_ptr<sim::EventLogReader> log;

@@ -5,6 +5,7 @@
 #include "cmcl/eval/bag_recording.hpp"
 #include "cmcl/ros/messages.hpp"
 #include "cmcl/scenarios/scenario_io.hpp"
+#include "cmcl/world/yaml_reader.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -382,61 +383,60 @@ struct TopicMap {
 };
 
 TopicMap read_topic_map(const std::string& topics_yaml) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(topics_yaml);
-  } catch (const YAML::Exception& e) {
-    throw InputError(topics_yaml, e.mark.line + 1, "", e.msg);
-  }
-  const auto fail = [&](const YAML::Node& node, const std::string& key, const std::string& problem) -> void {
-    throw InputError(topics_yaml, node ? node.Mark().line + 1 : 0, key, problem);
-  };
-  const auto text = [&](const YAML::Node& node, const std::string& key) {
-    if (!node || !node.IsScalar()) fail(node, key, "missing, expected a topic name");
-    return node.Scalar();
+  // The project's strict reader: its limits, no repeated keys, no unknown ones (a misspelt key
+  // would otherwise be dropped, and with it a robot's ground truth).
+  const world::YamlNode root = world::YamlNode::load_file(topics_yaml);
+  root.expect_unique_keys();
+  root.expect_keys({"steps_per_second", "robots"});
+  const auto text = [&](const world::YamlNode& parent, const std::string& child) {
+    const auto node = parent.find(child);
+    const std::string key = parent.key() + "." + child;
+    if (!node) throw InputError(topics_yaml, parent.line(), key, "missing, expected a topic name");
+    if (!node->is_scalar()) node->fail("missing, expected a topic name");
+    return node->raw().Scalar();
   };
   TopicMap map;
-  if (!root.IsMap()) fail(root, "", "expected a map with steps_per_second and robots");
-  if (const YAML::Node sps = root["steps_per_second"]) {
+  if (const auto sps = root.find("steps_per_second")) {
     int value = 0;
-    if (!sps.IsScalar() || !YAML::convert<int>::decode(sps, value) || value < 10 || value > 1000 || value % scenarios::kSampleRateHz != 0) {
-      fail(sps, "steps_per_second",
-           "'" + (sps.IsScalar() ? sps.Scalar() : std::string("...")) + "', expected a multiple of 10 in [10, 1000]");
+    if (!sps->is_scalar() || !YAML::convert<int>::decode(sps->raw(), value) || value < 10 || value > 1000 ||
+        value % scenarios::kSampleRateHz != 0) {
+      sps->fail("'" + (sps->is_scalar() ? sps->raw().Scalar() : std::string("...")) + "', expected a multiple of 10 in [10, 1000]");
     }
     map.steps_per_second = value;
   }
-  const YAML::Node robots = root["robots"];
-  if (!robots || !robots.IsSequence() || robots.size() < 1) fail(robots, "robots", "missing, expected a list of robots");
-  for (std::size_t i = 0; i < robots.size(); ++i) {
-    const YAML::Node r = robots[i];
-    const std::string key = "robots[" + std::to_string(i) + "]";
-    if (!r.IsMap()) fail(r, key, "expected a map of the robot's name and topics");
+  const auto robots = root.find("robots");
+  if (!robots || !robots->is_sequence() || robots->raw().size() < 1) {
+    throw InputError(topics_yaml, robots ? robots->line() : 0, "robots", "missing, expected a list of robots");
+  }
+  for (const world::YamlNode& r : robots->elements()) {
+    if (!r.is_map()) r.fail("expected a map of the robot's name and topics");
+    r.expect_keys({"name", "scan", "odom", "ground_truth", "filter", "start", "detections"});
     RobotTopics t;
-    t.robot = text(r["name"], key + ".name");
-    t.scan = text(r["scan"], key + ".scan");
-    t.odom = text(r["odom"], key + ".odom");
-    if (r["ground_truth"]) t.ground_truth = text(r["ground_truth"], key + ".ground_truth");
+    t.robot = text(r, "name");
+    t.scan = text(r, "scan");
+    t.odom = text(r, "odom");
+    if (r.has("ground_truth")) t.ground_truth = text(r, "ground_truth");
     std::optional<Pose2> start;
-    if (const YAML::Node at = r["start"]) {
+    if (const auto at = r.find("start")) {
       std::vector<double> v;
-      if (!at.IsSequence() || at.size() != 3 || !YAML::convert<std::vector<double>>::decode(at, v) ||
+      if (!at->is_sequence() || at->raw().size() != 3 || !YAML::convert<std::vector<double>>::decode(at->raw(), v) ||
           !std::all_of(v.begin(), v.end(), [](double x) { return std::isfinite(x); })) {
-        fail(at, key + ".start", "expected [x, y, theta], m and rad");
+        at->fail("expected [x, y, theta], m and rad");
       }
       start = Pose2{v[0], v[1], wrap_angle(v[2])};
     }
-    if (const YAML::Node detections = r["detections"]) {
-      if (!detections.IsSequence()) fail(detections, key + ".detections", "expected a list of {topic, target}");
-      for (const auto& d : detections) {
-        if (!d.IsMap()) fail(d, key + ".detections", "expected {topic: TOPIC} or {topic: TOPIC, target: ROBOT}");
-        t.detections.push_back(
-            {text(d["topic"], key + ".detections.topic"), d["target"] ? text(d["target"], key + ".detections.target") : ""});
+    if (const auto detections = r.find("detections")) {
+      if (!detections->is_sequence()) detections->fail("expected a list of {topic, target}");
+      for (const world::YamlNode& d : detections->elements()) {
+        if (!d.is_map()) d.fail("expected {topic: TOPIC} or {topic: TOPIC, target: ROBOT}");
+        d.expect_keys({"topic", "target"});
+        t.detections.push_back({text(d, "topic"), d.has("target") ? text(d, "target") : ""});
       }
     }
-    const std::string filter = r["filter"] ? text(r["filter"], key + ".filter") : "global";
-    if (filter != "global" && filter != "tracking") fail(r["filter"], key + ".filter", "'" + filter + "', expected global or tracking");
+    const std::string filter = r.has("filter") ? text(r, "filter") : "global";
+    if (filter != "global" && filter != "tracking") r["filter"].fail("'" + filter + "', expected global or tracking");
     for (const auto& other : map.robots) {
-      if (other.robot == t.robot) fail(r["name"], key + ".name", "robot '" + t.robot + "' is named twice");
+      if (other.robot == t.robot) r["name"].fail("robot '" + t.robot + "' is named twice");
     }
     map.filters.push_back(filter);
     map.starts.push_back(start);

@@ -106,16 +106,27 @@ Bag read_bag(const std::string& path) {
     if (!info || !info["relative_file_paths"] || !info["relative_file_paths"].IsSequence()) {
       throw InputError(yaml_path, "rosbag2_bagfile_information.relative_file_paths", "missing, expected the list of the bag's files");
     }
-    const std::string storage = info["storage_identifier"] ? info["storage_identifier"].as<std::string>() : "";
+    // A key's text; a list or a map where text belongs is an input error, not a conversion's.
+    const auto text = [&](const YAML::Node& node, const std::string& key) {
+      if (!node) return std::string();
+      if (!node.IsScalar()) {
+        throw InputError(yaml_path, node.Mark().line + 1, "rosbag2_bagfile_information." + key, "expected text, got a list or a map");
+      }
+      return node.Scalar();
+    };
+    const std::string storage = text(info["storage_identifier"], "storage_identifier");
     if (storage != "mcap" && storage != "sqlite3") {
       throw InputError(yaml_path, "rosbag2_bagfile_information.storage_identifier", "'" + storage + "', expected mcap or sqlite3");
     }
-    if (info["compression_format"] && !info["compression_format"].as<std::string>().empty()) {
+    if (const std::string compression = text(info["compression_format"], "compression_format"); !compression.empty()) {
       throw InputError(yaml_path, "rosbag2_bagfile_information.compression_format",
-                       "'" + info["compression_format"].as<std::string>() + "': compressed bag files are not read, decompress them first");
+                       "'" + compression + "': compressed bag files are not read, decompress them first");
     }
     for (const auto& file : info["relative_file_paths"]) {
-      const std::string name = (std::filesystem::path(path) / file.as<std::string>()).string();
+      const std::string listed = text(file, "relative_file_paths");
+      if (listed.empty())
+        throw InputError(yaml_path, file.Mark().line + 1, "rosbag2_bagfile_information.relative_file_paths", "an empty file name");
+      const std::string name = (std::filesystem::path(path) / listed).string();
       if (!std::filesystem::is_regular_file(name, error)) throw InputError(name, "", "missing: listed in " + yaml_path);
       add_file(bag, name);
     }

@@ -48,6 +48,19 @@ TEST(BagCommand, FromTheBagAsFromTheLog) {
   EXPECT_EQ(results_of(dir.file("bag")), results_of(dir.file("log")));
   for (const char* file : {"A_est.tum", "B_2_est.tum", "A_gt.tum"})
     EXPECT_EQ(slurp(dir.file("bag/") + file), slurp(dir.file("log/") + file)) << file;
+  // A run folder whose metrics.json does not say what export needs is refused, naming the key.
+  std::filesystem::copy(dir.file("run"), dir.file("broken"), std::filesystem::copy_options::recursive);
+  for (const auto& [json, part] : std::vector<std::pair<std::string, std::string>>{
+           {"{\"seed\": \"x\"}", "seed: \"x\", expected a seed"},
+           {"{\"seed\": -1, \"method\": \"mcl\", \"particles\": 5}", "seed: -1, expected a seed"},
+           {"{\"seed\": 1, \"method\": \"nope\", \"particles\": 5}", "method: unknown method 'nope'"},
+           {"{\"seed\": 1, \"method\": \"mcl\", \"particles\": 2.5}", "particles: 2.5, expected a particle count"},
+           {"[1, 2]", "seed: missing"}}) {
+    std::ofstream(dir.file("broken/metrics.json")) << json;
+    const auto r = run_cmcl("export bag " + dir.file("broken"));
+    EXPECT_EQ(r.exit_code, 2) << json;
+    EXPECT_NE(r.err.find("metrics.json: " + part), std::string::npos) << r.err;
+  }
   // A simulation only is exported too, and a folder without its scenario is refused.
   ASSERT_EQ(run_cmcl("sim " + tiny + " -o " + dir.file("sim")).exit_code, 0);
   const auto exported = run_cmcl("export bag " + dir.file("sim"));

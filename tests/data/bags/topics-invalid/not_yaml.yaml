@@ -1,3 +1,3 @@
-# expect: not_yaml.yaml:4: end of map flow not found
+# expect: not_yaml.yaml:4: not valid YAML: end of map flow not found
 robots: [
   {name: A

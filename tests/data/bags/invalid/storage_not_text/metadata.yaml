@@ -1,0 +1,5 @@
+rosbag2_bagfile_information:
+  version: 5
+  storage_identifier: [mcap]
+  relative_file_paths:
+    - run.mcap
