@@ -6,6 +6,8 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <memory>
+#include <vector>
 
 namespace cmcl::ros {
 namespace {
@@ -265,6 +267,25 @@ class Cursor {
   std::string where_;
 };
 
+/// A chunk's zstd records, decompressed as they come, so memory grows with what the data really
+/// hold and never past `size`, the uncompressed size the chunk claims.
+std::string unzstd(std::string_view compressed, std::uint64_t size, const Cursor& c) {
+  const std::unique_ptr<ZSTD_DStream, std::size_t (*)(ZSTD_DStream*)> stream(ZSTD_createDStream(), ZSTD_freeDStream);
+  std::string out;
+  std::vector<char> block(ZSTD_DStreamOutSize());
+  ZSTD_inBuffer in{compressed.data(), compressed.size(), 0};
+  while (true) {
+    ZSTD_outBuffer piece{block.data(), block.size(), 0};
+    const std::size_t left = ZSTD_decompressStream(stream.get(), &piece, &in);
+    if (ZSTD_isError(left)) c.fail(std::string("zstd: ") + ZSTD_getErrorName(left) + " (the chunk is corrupt)");
+    if (piece.pos > size - out.size()) c.fail("decompresses to more than the " + std::to_string(size) + " bytes it claims");
+    out.append(block.data(), piece.pos);
+    if (in.pos == in.size && piece.pos < piece.size) break;  // all input taken, all output flushed
+  }
+  if (out.size() != size) c.fail("decompresses to " + std::to_string(out.size()) + " bytes, not " + std::to_string(size));
+  return out;
+}
+
 }  // namespace
 
 McapReader::McapReader(const std::string& path) : path_(path) {
@@ -286,6 +307,7 @@ void McapReader::read_data(std::string_view file) {
   std::uint64_t at = 8;
   std::uint32_t data_crc = crc32_update(0, kMagic);
   bool seen_header = false, data_ended = false;
+  std::uint64_t unpacked = 0;
   std::uint64_t summary_start = 0, footer_at = 0;
   std::uint32_t summary_crc = 0;
   while (true) {
@@ -328,15 +350,13 @@ void McapReader::read_data(std::string_view file) {
           const std::string compression(c.str());
           const std::string_view records = c.take(c.get<std::uint64_t>());
           std::string plain;
+          // The chunks' content is held in memory beside the file: at most 4 GiB of it in all.
+          unpacked += uncompressed_size;
+          if (unpacked > kMaxFileBytes) c.fail("the chunks hold more than 4 GiB uncompressed, more than a bag may have here");
           if (compression.empty()) {
             plain = records;
           } else if (compression == "zstd") {
-            if (uncompressed_size > (std::uint64_t{1} << 32))
-              c.fail("an uncompressed size of " + std::to_string(uncompressed_size) + " bytes");
-            plain.resize(uncompressed_size);
-            const std::size_t n = ZSTD_decompress(plain.data(), plain.size(), records.data(), records.size());
-            if (ZSTD_isError(n)) c.fail(std::string("zstd: ") + ZSTD_getErrorName(n) + " (the chunk is corrupt)");
-            if (n != uncompressed_size) c.fail("decompresses to " + std::to_string(n) + " bytes, not " + std::to_string(uncompressed_size));
+            plain = unzstd(records, uncompressed_size, c);
           } else {
             c.fail("compression '" + compression + "', expected none or zstd");
           }
