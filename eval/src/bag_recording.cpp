@@ -1,5 +1,7 @@
 #include "cmcl/eval/bag_recording.hpp"
 
+#include "cmcl/core/input_error.hpp"
+
 #include "cmcl/localization/exchange.hpp"
 #include "cmcl/localization/exchange_codec.hpp"
 #include "cmcl/localization/exchange/registry.hpp"
@@ -26,6 +28,7 @@ std::string read_whole(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream out;
   out << in.rdbuf();
+  if (!in) throw InputError(path, "", "cannot be read, so the bag cannot carry it");
   return out.str();
 }
 
@@ -254,7 +257,7 @@ void BagRecorder::on_step_end(std::int64_t step) {
     for (; s.exchanges_sent < exchanges.size(); ++s.exchanges_sent) {
       const sim::ExchangeRecord& e = exchanges[s.exchanges_sent];
       ros::BeliefMessage m;
-      m.header = {ros::time_from_ns(static_cast<std::int64_t>(std::llround(e.sent_s * 1e9))), "map"};
+      m.header = s.header("map");  // sent at this step
       m.method = std::string(method.name()), m.sender = s.robot(e.sender), m.receiver = s.robot(e.receiver);
       m.reply = e.message.reply, m.fate = sim::fate_name(e.fate);
       if (e.delivered_s) m.delivered = ros::time_from_ns(static_cast<std::int64_t>(std::llround(*e.delivered_s * 1e9)));

@@ -16,6 +16,7 @@
 #include <numbers>
 #include <random>
 #include <sstream>
+#include <tuple>
 
 namespace cmcl::eval {
 namespace {
@@ -134,14 +135,16 @@ struct TopicRole {
   std::string type;  ///< set from the bag
 };
 
+/// The robot named `name` in the topic map, or -1.
+int robot_index(const std::vector<RobotTopics>& topics, const std::string& name) {
+  for (std::size_t i = 0; i < topics.size(); ++i) {
+    if (topics[i].robot == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
 std::map<std::string, TopicRole> topic_roles(const ros::Bag& bag, const std::vector<RobotTopics>& topics, const std::string& source) {
   std::map<std::string, TopicRole> roles;
-  const auto index_of = [&](const std::string& name) {
-    for (std::size_t i = 0; i < topics.size(); ++i) {
-      if (topics[i].robot == name) return static_cast<int>(i);
-    }
-    return -1;
-  };
   const auto add = [&](const std::string& key, const std::string& topic, TopicRole role, std::vector<std::string_view> types) {
     const auto it = bag.topic_types.find(topic);
     if (it == bag.topic_types.end()) {
@@ -169,7 +172,7 @@ std::map<std::string, TopicRole> topic_roles(const ros::Bag& bag, const std::vec
     for (const auto& d : t.detections) {
       TopicRole role{Role::kDetection, r, -1, ""};
       if (!d.target.empty()) {
-        role.target = index_of(d.target);
+        role.target = robot_index(topics, d.target);
         if (role.target < 0 || role.target == r)
           throw InputError(source, key + "detections", "target '" + d.target + "' is not another robot of the map");
       }
@@ -191,6 +194,16 @@ struct StepEvents {
 };
 
 Pose2 pose2(const ros::Pose& p) { return {p.position.x, p.position.y, wrap_angle(ros::quaternion_yaw(p.orientation))}; }
+
+/// The header and pose of an Odometry or a PoseStamped message (odometry and ground truth topics).
+std::pair<ros::Header, Pose2> stamped_pose(const std::string& type, std::string_view data) {
+  if (type == ros::Odometry::kType) {
+    const auto msg = ros::decode<ros::Odometry>(data);
+    return {msg.header, pose2(msg.pose)};
+  }
+  const auto msg = ros::decode<ros::PoseStamped>(data);
+  return {msg.header, pose2(msg.pose)};
+}
 
 /// A float of a scan as the scenario's double when it is that double rounded (a cmcl bag's), so
 /// that the filters see the simulator's values to the bit; the float itself otherwise.
@@ -238,12 +251,8 @@ std::shared_ptr<sim::EventRecording> to_events(const ros::Bag& bag, const scenar
         const auto beams = static_cast<std::size_t>(scenario.robots[static_cast<std::size_t>(r.robot)].lidar.beams);
         if (scan->ranges_m.size() != beams)
           fail("a scan of " + std::to_string(scan->ranges_m.size()) + " beams, expected " + std::to_string(beams));
-      } else if (type == ros::Odometry::kType) {
-        const auto msg = ros::decode<ros::Odometry>(m.data);
-        header = msg.header, pose = pose2(msg.pose);
-      } else if (type == ros::PoseStamped::kType && r.role != Role::kDetection) {
-        const auto msg = ros::decode<ros::PoseStamped>(m.data);
-        header = msg.header, pose = pose2(msg.pose);
+      } else if (r.role == Role::kOdometry || r.role == Role::kTruth) {
+        std::tie(header, pose) = stamped_pose(type, m.data);
       } else {
         sim::Detection d;
         d.observer = r.robot, d.target = r.target;
@@ -251,8 +260,7 @@ std::shared_ptr<sim::EventRecording> to_events(const ros::Bag& bag, const scenar
         if (type == ros::RobotDetection::kType) {
           const auto msg = ros::decode<ros::RobotDetection>(m.data);
           header = msg.header;
-          d.target = -1;
-          for (std::size_t i = 0; i < n; ++i) d.target = topics[i].robot == msg.target ? static_cast<int>(i) : d.target;
+          d.target = robot_index(topics, msg.target);
           if (d.target < 0 || d.target == d.observer) fail("a detection of '" + msg.target + "', not another robot of the run");
           d.measurement = {msg.range, msg.bearing};
         } else {
@@ -484,8 +492,7 @@ BagInput recorded_bag(const ros::Bag& bag, const std::string& topics_yaml, const
       const auto& truth = bag.messages[first.at(t.ground_truth)];
       const std::string& truth_type = bag.topic_types.at(t.ground_truth);
       try {
-        start = pose2(truth_type == ros::Odometry::kType ? ros::decode<ros::Odometry>(truth.data).pose
-                                                         : ros::decode<ros::PoseStamped>(truth.data).pose);
+        start = stamped_pose(truth_type, truth.data).second;
       } catch (const ros::CdrError& e) {
         throw InputError(truth.where, t.ground_truth, "not a " + truth_type + ": " + e.what());
       }

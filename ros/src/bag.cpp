@@ -18,7 +18,7 @@ void add_mcap(Bag& bag, const std::string& file) {
   try {
     reader.emplace(file);
   } catch (const McapError& e) {
-    throw InputError(file, "", e.what() + file.size() + 2);
+    throw InputError(file, "", e.detail());
   }
   for (const auto& [id, channel] : reader->channels()) {
     if (channel.message_encoding != "cdr") {

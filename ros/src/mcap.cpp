@@ -144,7 +144,6 @@ void McapWriter::close_chunk() {
   const std::uint64_t chunk_start = offset_;
   emit(record(kChunk, chunk.bytes));
   const std::uint64_t chunk_length = offset_ - chunk_start;
-  StringMap unused;
   Fields offsets;
   const std::uint64_t indexes_start = offset_;
   for (const auto& [channel, entries] : chunk_message_index_) {
@@ -228,7 +227,7 @@ namespace {
 /// Reads the fields of one record's content; every overrun is an McapError naming the record.
 class Cursor {
  public:
-  Cursor(std::string_view bytes, std::string where) : bytes_(bytes), where_(std::move(where)) {}
+  Cursor(std::string_view bytes, const std::string& path, std::string where) : bytes_(bytes), path_(path), where_(std::move(where)) {}
   template <class T>
   T get() {
     need(sizeof(T));
@@ -245,7 +244,7 @@ class Cursor {
     return out;
   }
   StringMap map() {
-    Cursor pairs(str(), where_);
+    Cursor pairs(str(), path_, where_);
     StringMap out;
     while (!pairs.done()) {
       std::string key(pairs.str());
@@ -255,7 +254,7 @@ class Cursor {
   }
   std::string_view rest() { return take(bytes_.size() - at_); }
   bool done() const { return at_ == bytes_.size(); }
-  [[noreturn]] void fail(const std::string& problem) const { throw McapError(where_ + ": " + problem); }
+  [[noreturn]] void fail(const std::string& problem) const { throw McapError(path_, where_ + ": " + problem); }
 
  private:
   void need(std::uint64_t n) const {
@@ -264,6 +263,7 @@ class Cursor {
   }
   std::string_view bytes_;
   std::size_t at_ = 0;
+  const std::string& path_;
   std::string where_;
 };
 
@@ -291,29 +291,28 @@ std::string unzstd(std::string_view compressed, std::uint64_t size, const Cursor
 McapReader::McapReader(const std::string& path) : path_(path) {
   std::error_code error;
   const auto size = std::filesystem::file_size(path, error);
-  if (error) throw McapError(path + ": cannot read: " + error.message());
-  if (size > kMaxFileBytes) throw McapError(path + ": " + std::to_string(size) + " bytes, more than the 4 GiB an MCAP file may have here");
+  if (error) throw McapError(path, "cannot read: " + error.message());
+  if (size > kMaxFileBytes) throw McapError(path, std::to_string(size) + " bytes, more than the 4 GiB an MCAP file may have here");
   std::ifstream in(path, std::ios::binary);
   std::string file(static_cast<std::size_t>(size), '\0');
-  if (!in.read(file.data(), static_cast<std::streamsize>(file.size()))) throw McapError(path + ": cannot read");
+  if (!in.read(file.data(), static_cast<std::streamsize>(file.size()))) throw McapError(path, "cannot read");
   read_data(file);
 }
 
 void McapReader::read_data(std::string_view file) {
   const auto fail_at = [&](std::uint64_t at, const std::string& problem) {
-    throw McapError(path_ + ": byte " + std::to_string(at) + ": " + problem + ", expected an MCAP file");
+    throw McapError(path_, "byte " + std::to_string(at) + ": " + problem + ", expected an MCAP file");
   };
   if (file.substr(0, 8) != kMagic) fail_at(0, "no MCAP magic at the start");
   std::uint64_t at = 8;
   std::uint32_t data_crc = crc32_update(0, kMagic);
   bool seen_header = false, data_ended = false;
   std::uint64_t unpacked = 0;
-  std::uint64_t summary_start = 0, footer_at = 0;
-  std::uint32_t summary_crc = 0;
+  bool footer_read = false;
   while (true) {
     if (file.size() - at < 9) {
-      if (at + 8 == file.size() && file.substr(at) == kMagic && footer_at) break;
-      if (at + 8 == file.size() && footer_at) fail_at(at, "the closing magic is damaged");
+      if (at + 8 == file.size() && file.substr(at) == kMagic && footer_read) break;
+      if (at + 8 == file.size() && footer_read) fail_at(at, "the closing magic is damaged");
       fail_at(at, data_ended ? "the file ends without its footer and closing magic (truncated?)"
                              : "the file ends without a data end record (truncated?)");
     }
@@ -326,8 +325,8 @@ void McapReader::read_data(std::string_view file) {
     }
     const std::string_view whole = file.substr(at, 9 + length);
     const std::string_view content = whole.substr(9);
-    const std::string where = path_ + ": byte " + std::to_string(at) + ": " + op_name(op) + " record";
-    Cursor c(content, where);
+    const std::string where = "byte " + std::to_string(at) + ": " + op_name(op) + " record";
+    Cursor c(content, path_, where);
     if (!seen_header) {
       if (op != kHeader) c.fail("the first record is not a header");
       profile_ = std::string(c.str());
@@ -340,7 +339,6 @@ void McapReader::read_data(std::string_view file) {
           const auto crc = c.get<std::uint32_t>();
           if (crc != 0 && crc != data_crc) c.fail("the data section's CRC-32 does not match (the file is corrupt)");
           data_ended = true;
-          summary_start = at + whole.size();
           break;
         }
         case kChunk: {
@@ -363,7 +361,7 @@ void McapReader::read_data(std::string_view file) {
           if (plain.size() != uncompressed_size)
             c.fail("holds " + std::to_string(plain.size()) + " bytes, not " + std::to_string(uncompressed_size));
           if (crc != 0 && crc32_update(0, plain) != crc) c.fail("the chunk's CRC-32 does not match (the chunk is corrupt)");
-          read_records(plain, at, true, at);
+          read_records(plain, at, true);
           break;
         }
         case kAttachment: {
@@ -378,14 +376,14 @@ void McapReader::read_data(std::string_view file) {
           attachments_.push_back(std::move(a));
           break;
         }
-        default: read_records(whole, at, false, at);
+        default: read_records(whole, at, false);
       }
       if (!data_ended) data_crc = crc32_update(data_crc, whole);
     } else if (op == kFooter) {
-      summary_start = c.get<std::uint64_t>();
+      const auto summary_start = c.get<std::uint64_t>();
       c.get<std::uint64_t>();
-      summary_crc = c.get<std::uint32_t>();
-      footer_at = at;
+      const auto summary_crc = c.get<std::uint32_t>();
+      footer_read = true;
       if (summary_crc != 0) {
         const std::uint64_t from = summary_start ? summary_start : at;
         if (from > at) c.fail("a summary start beyond the footer");
@@ -397,22 +395,22 @@ void McapReader::read_data(std::string_view file) {
     }
     at += whole.size();
   }
-  (void)summary_start;
 }
 
-void McapReader::read_records(std::string_view records, std::uint64_t base, bool in_chunk, std::uint64_t chunk_offset) {
+void McapReader::read_records(std::string_view records, std::uint64_t base, bool in_chunk) {
   std::uint64_t at = 0;
   while (at < records.size()) {
-    const std::string where_prefix = path_ + ": byte " + std::to_string(base + (in_chunk ? 0 : at));
-    if (records.size() - at < 9) throw McapError(where_prefix + (in_chunk ? ": chunk record: a record cut short" : ": a record cut short"));
+    const std::string where_prefix = "byte " + std::to_string(base);
+    if (records.size() - at < 9)
+      throw McapError(path_, where_prefix + (in_chunk ? ": chunk record: a record cut short" : ": a record cut short"));
     const auto op = static_cast<std::uint8_t>(records[at]);
     std::uint64_t length;
     std::memcpy(&length, records.data() + at + 1, 8);
     const std::string where = where_prefix + ": " +
                               (in_chunk ? "chunk record: " + std::string(op_name(op)) + " at " + std::to_string(at) + " in it"
                                         : std::string(op_name(op)) + " record");
-    if (length > records.size() - at - 9) throw McapError(where + ": " + std::to_string(length) + " bytes, more than are left");
-    Cursor c(records.substr(at + 9, length), where);
+    if (length > records.size() - at - 9) throw McapError(path_, where + ": " + std::to_string(length) + " bytes, more than are left");
+    Cursor c(records.substr(at + 9, length), path_, where);
     switch (op) {
       case kSchema: {
         McapSchema s;
@@ -434,7 +432,7 @@ void McapReader::read_records(std::string_view records, std::uint64_t base, bool
         McapMessage m;
         m.channel = c.get<std::uint16_t>(), m.sequence = c.get<std::uint32_t>(), m.log_time_ns = c.get<std::uint64_t>();
         m.publish_time_ns = c.get<std::uint64_t>(), m.data = std::string(c.rest());
-        m.file_offset = in_chunk ? chunk_offset : base + at;
+        m.file_offset = base;  // of the chunk, or of the record itself
         if (!channels_.count(m.channel)) c.fail("a message on channel " + std::to_string(m.channel) + ", not defined before it");
         messages_.push_back(std::move(m));
         break;

@@ -54,7 +54,6 @@ class McapWriter {
   std::uint64_t end_ns() const { return end_ns_; }
 
  private:
-  struct ChunkIndex;
   void emit(std::string_view record);
   void close_chunk();
 
@@ -78,7 +77,12 @@ class McapWriter {
 /// Bytes that are not a valid MCAP file: what() reads "PATH: byte OFFSET: RECORD: problem".
 class McapError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  McapError(const std::string& path, const std::string& detail) : std::runtime_error(path + ": " + detail), detail_(detail) {}
+  /// what() without the path: "byte OFFSET: RECORD: problem".
+  const std::string& detail() const { return detail_; }
+
+ private:
+  std::string detail_;
 };
 
 struct McapSchema {
@@ -124,7 +128,8 @@ class McapReader {
 
  private:
   void read_data(std::string_view file);
-  void read_records(std::string_view records, std::uint64_t base, bool in_chunk, std::uint64_t chunk_offset);
+  /// The records of a chunk, or one record outside chunks, at file offset `base`.
+  void read_records(std::string_view records, std::uint64_t base, bool in_chunk);
 
   std::string path_, profile_;
   std::map<std::uint16_t, McapSchema> schemas_;
