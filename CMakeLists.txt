@@ -16,6 +16,16 @@ option(CMCL_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CMCL_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(CMCL_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh)" OFF)
 option(CMCL_FUZZ "Build the libFuzzer targets in fuzz/; needs clang (scripts/fuzz.sh)" OFF)
+option(CMCL_BUILD_PYTHON "Build the Python module cmcl (python/, docs/python.md); needs pybind11 and numpy" ON)
+include(GNUInstallDirs)
+
+# The Python module links the project's static libraries into a shared object: they are compiled
+# position-independent then, without semantic interposition, so that calls inside a library stay
+# direct and inlinable as in an executable (docs/benchmarks.md, "Position-independent code").
+if(CMCL_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
 
 # Sanitizers (fuzz/README.md): any report aborts, so a test or a fuzzer sees it as a failure.
 if(CMCL_SANITIZE)
@@ -88,6 +98,7 @@ target_include_directories(cmcl_media PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/render
 target_link_libraries(cmcl_media PRIVATE PkgConfig::OSMESA opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio cmcl_warnings)
 set_target_properties(cmcl_media PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin CXX_VISIBILITY_PRESET hidden
                                             VISIBILITY_INLINES_HIDDEN ON)
+install(TARGETS cmcl_media LIBRARY DESTINATION ${CMAKE_INSTALL_BINDIR})
 cmcl_module(render cmcl::core opencv_core opencv_imgproc)
 add_dependencies(cmcl_render cmcl_media)
 cmcl_module(viz cmcl::render cmcl::sim cmcl::localization)
@@ -99,6 +110,9 @@ configure_file(report/src/published_data.cpp.in ${CMAKE_BINARY_DIR}/generated/pu
 target_sources(cmcl_report PRIVATE ${CMAKE_BINARY_DIR}/generated/published_data.cpp)
 
 add_subdirectory(apps)
+if(CMCL_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(CMCL_BUILD_TESTS)
   enable_testing()

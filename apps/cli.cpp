@@ -28,7 +28,13 @@ class UsageFormatter final : public CLI::Formatter {
   std::string usage_;
 };
 
+thread_local bool errors_thrown = false;
+
 }  // namespace
+
+ErrorsThrown::ErrorsThrown() : outer_(errors_thrown) { errors_thrown = true; }
+ErrorsThrown::~ErrorsThrown() { errors_thrown = outer_; }
+bool ErrorsThrown::active() { return errors_thrown; }
 
 Command::Command(std::string usage, std::string description) : usage_(std::move(usage)), app_(std::move(description)) {
   app_.formatter(std::make_shared<UsageFormatter>(usage_));
@@ -65,6 +71,15 @@ int Command::run(const std::vector<std::string>& argv, const std::function<int()
       }
     }
     return body();
+  } catch (...) {
+    if (errors_thrown) throw;
+    return report_error();
+  }
+}
+
+int Command::report_error() const {
+  try {
+    throw;
   } catch (const UsageError& e) {
     std::cerr << "error: " << e.what() << "\nusage: " << usage_ << "\n(see --help)\n";
     return 2;

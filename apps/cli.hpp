@@ -19,6 +19,22 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// While one lives, Command::run and dispatch on this thread throw an error on to their caller
+/// (UsageError, cmcl::InputError or what the command threw) instead of printing it and returning
+/// its exit code: for a host that reports errors its own way (the Python module, docs/python.md).
+class ErrorsThrown {
+ public:
+  ErrorsThrown();
+  ~ErrorsThrown();
+  ErrorsThrown(const ErrorsThrown&) = delete;
+  ErrorsThrown& operator=(const ErrorsThrown&) = delete;
+  /// Whether one lives on this thread.
+  static bool active();
+
+ private:
+  bool outer_;
+};
+
 /// One subcommand: a CLI11 app whose help and usage errors start with `usage`.
 class Command {
  public:
@@ -37,10 +53,14 @@ class Command {
 
   /// Parses `argv` and runs `body`. --help prints the help and gives 0; a usage error prints
   /// "error: ...", the usage and a pointer to --help and gives 2; an input error prints its one
-  /// line and gives 2; any other error prints it and gives 1.
+  /// line and gives 2; any other error prints it and gives 1. Under ErrorsThrown the errors are
+  /// thrown on, a usage error as UsageError.
   int run(const std::vector<std::string>& argv, const std::function<int()>& body);
 
  private:
+  /// Prints the error being handled and gives its exit code.
+  int report_error() const;
+
   std::string usage_;
   CLI::App app_;
   std::filesystem::path* output_dir_ = nullptr;

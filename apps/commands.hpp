@@ -6,6 +6,9 @@
 
 namespace cmcl::apps {
 
+/// `cmcl ARGS...`: --version, help, or the subcommand ARGS name.
+int cmcl_command(const std::vector<std::string>& args);
+
 int map_command(const std::vector<std::string>& args);
 int scenario_command(const std::vector<std::string>& args);
 int sim_command(const std::vector<std::string>& args);

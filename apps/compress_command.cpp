@@ -86,7 +86,7 @@ std::string k_help() {
 }  // namespace
 
 int compress_command(const std::vector<std::string>& argv) {
-  Command command("cmcl compress POINTS.csv --method M -o OUT.csv [--seed S] [--k K] [--lambda2 L]",
+  Command command("cmcl compress POINTS.csv --method M -o OUT.csv [--seed S] [--k K] [--lambda2 L] [--message FILE]",
                   "Compresses a 2-D point set (CSV x,y or x,y,w; header optional) with an exchange method, writes\n"
                   "the representatives as OUT.csv (x,y,w) and prints one JSON line: method, n_in, n_out, bytes\n"
                   "(the encoded message), mmd (output with its weights against the input, Gaussian kernel\n"
@@ -99,6 +99,8 @@ int compress_command(const std::vector<std::string>& argv) {
   command->add_option("POINTS.csv", points_file, "input points")->type_name("")->required();
   command->add_option("--method", method_name, "exchange method")->type_name("M")->required()->check(method_check(false));
   command->add_option("-o,--output", out_path, "output file")->type_name("OUT.csv")->required();
+  std::string message_path;
+  command->add_option("--message", message_path, "also write the encoded message, as sent (docs/messages.md)")->type_name("FILE");
   command->add_option("--seed", seed, "seed (default 0)")->type_name("S")->check(seed_check());
   auto* k_option = command->add_option("--k", k, "the method's size: " + k_help())->type_name("K")->check(CLI::Range(1, 1000000));
   command->add_option("--lambda2", lambda2, "kernel bandwidth lambda^2 for the MMD and Compress++, m^2 (default 1)")
@@ -112,20 +114,14 @@ int compress_command(const std::vector<std::string>& argv) {
       ->check(CLI::IsMember({"auto", "exact", "skip"}));
   return command.run(argv, [&] {
     const auto method = localization::MethodId::parse(method_name);
-    localization::ExchangeConfig config;
-    config.of<localization::CompressPP>().lambda2 = lambda2;
-    if (*k_option) {
-      if (method->info()->size_meaning.empty()) throw UsageError("--k: " + method_name + " decides its own output size");
-      config.set_size(k);
-    }
+    if (*k_option && method->info()->size_meaning.empty()) throw UsageError("--k: " + method_name + " decides its own output size");
     const localization::ParticleSet input = read_points(points_file);
-    Rng rng(seed);
 
-    // The points are the hypotheses themselves: a detection at range 0 maps each point onto itself.
     const auto start = std::chrono::steady_clock::now();
-    const auto message = localization::compress_belief(*method, input, 0.0, 0.0, 0, 1, 0.0, config, rng);
+    const auto message = localization::compress_point_set(*method, input, *k_option ? std::optional(k) : std::nullopt, lambda2, seed);
     const double compress_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     const auto bytes = localization::encode_message(message);
+    if (!message_path.empty()) cmcl::write_file(message_path, std::string(bytes.begin(), bytes.end()));
 
     const auto geometry = localization::message_geometry(message);
     const auto& points = geometry.points;

@@ -1,4 +1,5 @@
 #include "dispatch.hpp"
+#include "cli.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -37,6 +38,11 @@ int dispatch(const CommandGroup& group, const std::vector<std::string>& args) {
     std::cout << usage;
     return 0;
   } catch (const CLI::ParseError& e) {
+    if (ErrorsThrown::active()) {
+      throw UsageError(args.empty()                 ? "expected a command: " + usage
+                       : args[0].rfind("-", 0) == 0 ? "unknown option '" + args[0] + "'"
+                                                    : "unknown command '" + std::string(group.path) + " " + args[0] + "'");
+    }
     if (args.empty()) {
       std::cerr << usage;
     } else if (args[0].rfind("-", 0) == 0) {

@@ -67,10 +67,7 @@ int check(const std::vector<std::string>& argv) {
       Eigen::Vector2d from = robot.start.translation();
       for (std::size_t g = 0; g < robot.goals.size(); ++g) {
         const auto path = world::plan_path(space, from, robot.goals[g]);
-        if (!path) {
-          std::cerr << "error: " << s.file << ": robot " << robot.name << ": no path to goals[" << g << "]\n";
-          return 1;
-        }
+        if (!path) throw cmcl::InputError(s.file, "robot " + robot.name + ": goals[" + std::to_string(g) + "]", "no path to it");
         length_m += path->length_m;
         from = robot.goals[g];
       }

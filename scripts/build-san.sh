@@ -7,5 +7,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
 CC=clang-14 CXX=clang++-14 cmake -S . -B build-san -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DCMCL_FUZZ=ON -DCMCL_BUILD_BENCHMARKS=OFF > /dev/null
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" -DCMCL_FUZZ=ON -DCMCL_BUILD_BENCHMARKS=OFF -DCMCL_BUILD_PYTHON=OFF > /dev/null
 cmake --build build-san -j "${CMCL_JOBS:-$(nproc)}" --target cmcl_fuzzers core_tests localization_tests world_tests scenarios_tests sim_tests ros_tests eval_tests report_tests fuzz_tests

@@ -43,6 +43,11 @@ set_tests_properties(golden PROPERTIES LABELS apps TIMEOUT 600)
 # Bags of unseen runs read with the MCAP project's own reader (tests/ros/reader_test.sh, docs/ros.md).
 add_test(NAME bag_reader COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ros/reader_test.sh $<TARGET_FILE:cmcl> ${CMAKE_CURRENT_BINARY_DIR}/bag_reader)
 set_tests_properties(bag_reader PROPERTIES LABELS apps TIMEOUT 600)
+# The Python package against the executable, and installed (tests/python/run.sh, docs/python.md).
+if(CMCL_BUILD_PYTHON)
+  add_test(NAME python COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/python/run.sh ${CMCL_PYTHON} ${CMAKE_BINARY_DIR}/python $<TARGET_FILE:cmcl>)
+  set_tests_properties(python PROPERTIES LABELS apps TIMEOUT 900)
+endif()
 # The layers of docs/architecture.md, include by include (scripts/check-layers.sh).
 add_test(NAME layers COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh)
 set_tests_properties(layers PROPERTIES LABELS apps)

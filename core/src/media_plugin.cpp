@@ -4,14 +4,22 @@
 #include <dlfcn.h>
 
 #include <filesystem>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
 namespace cmcl {
 namespace {
 
-/// cmcl_media.so beside the running executable (symbolic links resolved).
+std::mutex host_dir_mutex;
+std::filesystem::path host_dir;  ///< set_media_plugin_dir's, empty: the executable's folder
+
+/// cmcl_media.so in the host's folder, or beside the running executable (symbolic links resolved).
 std::filesystem::path plugin_path() {
+  {
+    const std::lock_guard lock(host_dir_mutex);
+    if (!host_dir.empty()) return host_dir / "cmcl_media.so";
+  }
   std::error_code error;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
   if (error) throw std::runtime_error("cmcl_media.so: cannot find the running executable's folder: " + error.message());
@@ -31,6 +39,11 @@ void* load() {
 }
 
 }  // namespace
+
+void set_media_plugin_dir(const std::filesystem::path& dir) {
+  const std::lock_guard lock(host_dir_mutex);
+  host_dir = dir;
+}
 
 void* media_plugin_symbol(const char* name) {
   static void* const handle = load();  // once, thread-safe; a failed load is tried again

@@ -14,6 +14,7 @@
 
 namespace cmcl::localization {
 
+// A registered method's message names its family: the payload does not say which method of it.
 MethodId ExchangeMessage::method() const {
   return std::visit([]<class M>(const MethodPayload<M>&) { return MethodId::of<M>(); }, payload);
 }
@@ -73,7 +74,7 @@ ExchangeMessage compress_positions(MethodId method, const ParticleSet& particles
   resampled.normalize();
   low_variance_resample(resampled, rng, scratch);
   detection_hypotheses(resampled, hypothesis_range_m, hypothesis_bearing_rad, hypotheses);
-  const CompressInput input{resampled, hypotheses, range_m, bearing_rad, config.noise};
+  const CompressInput input{resampled, hypotheses, range_m, bearing_rad, config.noise, method.external()};
   msg.payload = method.visit(
       [&]<class M>(std::type_identity<M>) -> MessagePayload { return MethodPayload<M>{M::compress(input, config.of<M>(), rng)}; });
   if (hypotheses_out) *hypotheses_out = hypotheses;
@@ -97,6 +98,20 @@ ExchangeMessage compress_reply(MethodId method, const ParticleSet& own, double r
   ExchangeMessage msg = compress_positions(method, own, 0.0, 0.0, range_m, bearing_rad, sender, receiver, time_s, config, rng, hypotheses);
   msg.reply = true;
   return msg;
+}
+
+ExchangeMessage compress_point_set(MethodId method, const ParticleSet& points, std::optional<int> size, double lambda2,
+                                   std::uint64_t seed) {
+  ExchangeConfig config;
+  config.of<CompressPP>().lambda2 = lambda2;
+  if (size) {
+    if (method.is_mcl() || method.info()->size_meaning.empty()) {
+      throw std::invalid_argument(std::string(method.name()) + " decides its own output size");
+    }
+    config.set_size(*size);
+  }
+  Rng rng(seed);
+  return compress_belief(method, points, 0.0, 0.0, 0, 1, 0.0, config, rng);
 }
 
 bool is_point_method(MethodId method) {

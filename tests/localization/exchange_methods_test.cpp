@@ -150,13 +150,32 @@ struct AsTestTypes<MethodList<M...>> {
   using type = ::testing::Types<M...>;
 };
 
+/// The method that compresses with unit M: M itself, or for a family of methods registered at
+/// run time one of it, compressing by thinning's draws or by K-means' clusters.
+template <class M>
+MethodId compressing_method() {
+  if constexpr (!M::kInfo.external) {
+    return MethodId::of<M>();
+  } else if constexpr (std::is_same_v<M, ExternalPoints>) {
+    static const MethodId id =
+        register_method("registered-thinning", ExternalFamily::kPoints, [](auto h, int k, Rng& rng) -> ExternalPayload {
+          return PointSampleMethod::select(h, sample_without_replacement(h.size(), static_cast<std::size_t>(k), rng));
+        });
+    return id;
+  } else {
+    static const MethodId id = register_method("registered-kmeans", ExternalFamily::kMixture,
+                                               [](auto h, int k, Rng& rng) -> ExternalPayload { return kmeans_clusters(h, k, 5, rng); });
+    return id;
+  }
+}
+
 template <class M>
 class ExchangeMethodTest : public ::testing::Test {
  protected:
   /// The default compression of a 10000-particle observer, detection at 3 m.
   static ExchangeMessage message(std::uint64_t seed = 17, std::size_t particles = 10000) {
     Rng rng(seed);
-    return compress_belief(MethodId::of<M>(), observer_set(particles, seed), 3.0, 0.7, 3, 9, 12.25, config(), rng);
+    return compress_belief(compressing_method<M>(), observer_set(particles, seed), 3.0, 0.7, 3, 9, 12.25, config(), rng);
   }
   /// The defaults, with reciprocal sampling on where a method can turn it off.
   static ExchangeConfig config() {

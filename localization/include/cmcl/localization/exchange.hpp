@@ -53,6 +53,13 @@ ExchangeMessage compress_reply(MethodId method, const ParticleSet& own, double r
                                std::uint16_t receiver, double time_s, const ExchangeConfig& config, Rng& rng,
                                std::vector<Eigen::Vector2d>* hypotheses = nullptr);
 
+/// A 2-D point set compressed as `cmcl compress` does it (docs/cli.md): the points (weights in
+/// `points.weight`) are the hypotheses themselves, a detection at range 0 mapping each onto
+/// itself; resampled and compressed by `method` (not MCL) with `size` elements where it has a size
+/// (its default when nothing; std::invalid_argument for a method that decides its own) and
+/// Compress++'s kernel `lambda2`, from a stream seeded with `seed`.
+ExchangeMessage compress_point_set(MethodId method, const ParticleSet& points, std::optional<int> size, double lambda2, std::uint64_t seed);
+
 /// Whether `method` sends points fused by a kernel: thinning, naive and Compress++.
 bool is_point_method(MethodId method);
 

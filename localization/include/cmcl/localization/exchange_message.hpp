@@ -28,7 +28,7 @@ struct ExchangeMessage {
   std::optional<std::array<float, 2>> stale_variance_m2;
   MessagePayload payload;
 
-  /// The method that made the payload.
+  /// The method that made the payload (for a method registered at run time, its family).
   MethodId method() const;
   /// Elements in the payload (points, leaves, clusters or components).
   std::size_t size() const;

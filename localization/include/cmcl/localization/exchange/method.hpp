@@ -36,7 +36,12 @@ struct MethodInfo {
   /// Whether its payload can describe the sender's own position (a reply, docs/messages.md): not
   /// for a payload made of the observer's poses and its measurement in polar form.
   bool replies = true;
+  /// A family of methods registered at run time (exchange/external.hpp): a row of the registry,
+  /// but no method by itself.
+  bool external = false;
 };
+
+struct ExternalMethod;
 
 /// What the observer hands a method at a detection (range r, bearing phi): its particle set after
 /// low-variance resampling (equal weights) and one hypothesis of the detected robot's position per
@@ -47,6 +52,7 @@ struct CompressInput {
   double range_m = 0.0;
   double bearing_rad = 0.0;
   DetectionNoise noise;
+  const ExternalMethod* external = nullptr;  ///< the registration, for a method registered at run time
 };
 
 /// A payload as geometry, for pictures, figures and `cmcl compress`: weighted representative

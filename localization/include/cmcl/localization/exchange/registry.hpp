@@ -1,9 +1,11 @@
 #pragma once
 /// The exchange methods: one row each, in table order. This list is the only one; the CLI's
 /// method names and help, the tables' columns, the wire's method tags and the message's payload
-/// variant all come from it. A method is added here and in its own files (docs/exchange-methods.md).
+/// variant all come from it. A method is added here and in its own files (docs/exchange-methods.md);
+/// or, without building the project, registered at run time (register_method below).
 
 #include "cmcl/localization/exchange/compresspp.hpp"
+#include "cmcl/localization/exchange/external.hpp"
 #include "cmcl/localization/exchange/fox.hpp"
 #include "cmcl/localization/exchange/gmm.hpp"
 #include "cmcl/localization/exchange/kmeans.hpp"
@@ -60,7 +62,9 @@ using Methods = MethodList<
     Prorok,
     KMeans,
     CompressPP,
-    Gmm>;
+    Gmm,
+    ExternalPoints,
+    ExternalMixture>;
 // clang-format on
 
 /// Every method's wire tag is its own and in [1, 63] (docs/messages.md: byte 3 of a message, plus
@@ -91,7 +95,8 @@ struct PayloadVariantOf<MethodList<M...>> {
 };
 using MessagePayload = PayloadVariantOf<Methods>::type;
 
-/// The method a run uses: one of `Methods` or single-robot MCL (no exchange), by registry row.
+/// The method a run uses: one of `Methods`, a method registered at run time (its family's row and
+/// its registration) or single-robot MCL (no exchange).
 class MethodId {
  public:
   /// Single-robot MCL.
@@ -106,18 +111,21 @@ class MethodId {
     }
     return id;
   }
-  /// "mcl" or a method's name; nothing when unknown.
+  /// "mcl" or a method's name, registered ones too; nothing when unknown.
   static std::optional<MethodId> parse(std::string_view name);
-  /// Every method in table order, MCL first.
+  /// Every method in table order, MCL first, then those registered at run time in their order.
   static std::vector<MethodId> all();
 
   bool is_mcl() const { return row_ < 0; }
-  /// Registry row; only for a method (not MCL).
+  /// Registry row (a registered method's is its family's); only for a method (not MCL).
   std::size_t row() const { return static_cast<std::size_t>(row_); }
-  std::string_view name() const { return is_mcl() ? std::string_view("mcl") : Methods::kInfo[row()].name; }
-  /// The registry row, or nothing for MCL.
-  const MethodInfo* info() const { return is_mcl() ? nullptr : &Methods::kInfo[row()]; }
-  /// Calls f(std::type_identity<M>{}) for the method; only for a method (not MCL).
+  std::string_view name() const { return is_mcl() ? std::string_view("mcl") : info()->name; }
+  /// The registry row (a registered method's, with its name), or nothing for MCL.
+  const MethodInfo* info() const;
+  /// The registration of a method registered at run time; null for the others.
+  const ExternalMethod* external() const;
+  /// Calls f(std::type_identity<M>{}) for the method (a registered one's family); only for a
+  /// method (not MCL).
   template <class F>
   auto visit(F&& f) const {
     return Methods::visit(row(), std::forward<F>(f));
@@ -125,8 +133,20 @@ class MethodId {
   friend bool operator==(MethodId, MethodId) = default;
 
  private:
+  friend MethodId register_method(std::string, ExternalFamily, ExternalCompress, std::string);
+  /// The method of the `index`-th registration.
+  static MethodId registered(std::size_t index);
   int row_ = -1;
+  int external_ = -1;  ///< index of the registration, or -1
 };
+
+/// Registers `compress` as the method `name` of `family` (exchange/external.hpp) and returns it:
+/// a name of letters, digits, '_' or '-', at most 64 characters, not "mcl" nor a built-in
+/// method's name. Registering a registered name again replaces its compression (its family and
+/// summary stay). At most kMaxExternalMethods names. Thread-safe. Throws std::invalid_argument
+/// saying what is wrong.
+MethodId register_method(std::string name, ExternalFamily family, ExternalCompress compress, std::string summary = "");
+inline constexpr std::size_t kMaxExternalMethods = 256;
 
 /// "mcl naive thinning ..." with `separator` between names (MCL left out unless `with_mcl`).
 std::string method_names(std::string_view separator = " ", bool with_mcl = true);
