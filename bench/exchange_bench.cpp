@@ -8,6 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -95,6 +96,21 @@ void BM_CompressMultimodal(benchmark::State& state, MethodId method, std::option
   }
 }
 
+/// What `cmcl compress` and the Python module's cmcl.compress do in C++ (docs/benchmarks.md,
+/// "Python"): the saved belief's positions and weights compressed as a point set, the message
+/// encoded and its geometry taken.
+void BM_CompressPointSet(benchmark::State& state, MethodId method) {
+  ParticleSet points = multimodal_observer().particles;
+  std::fill(points.theta.begin(), points.theta.end(), 0.0);
+  for (auto _ : state) {
+    const auto message = compress_point_set(method, points, std::nullopt, 1.0, 1);
+    const auto bytes = encode_message(message);
+    const auto geometry = message_geometry(message);
+    benchmark::DoNotOptimize(bytes.data());
+    benchmark::DoNotOptimize(geometry.points.data());
+  }
+}
+
 void BM_Fuse(benchmark::State& state, MethodId method, std::optional<int> size) {
   const ParticleSet a = observer(10000);
   const ExchangeConfig config = config_for(size);
@@ -140,6 +156,8 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   for (const MethodId method : MethodId::all()) {
     if (method.is_mcl()) continue;
+    benchmark::RegisterBenchmark(("BM_CompressPointSet/" + std::string(method.name())).c_str(), BM_CompressPointSet, method)
+        ->Unit(benchmark::kMillisecond);
     std::vector<std::pair<std::string, std::optional<int>>> variants{{std::string(method.name()), std::nullopt}};
     if (!method.info()->size_meaning.empty()) variants.emplace_back(std::string(method.name()) + "_64", 64);
     for (const auto& [name, size] : variants) {

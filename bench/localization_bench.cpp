@@ -90,6 +90,35 @@ void BM_CorrectionRealScan_10000x667(benchmark::State& state) {
 }
 BENCHMARK(BM_CorrectionRealScan_10000x667)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
+/// The same correction (tracking) weighing `max_beams` evenly spaced beams of the 667 (docs/models.md,
+/// "Beam-end observation model"): the end points and the weighting, as a correction does both.
+void BM_CorrectionMaxBeams_10000(benchmark::State& state) {
+  b2World world(b2Vec2(0.0f, 0.0f));
+  world::add_static_geometry(world, env2_world());
+  const world::RayCaster rays(world);
+  Rng rng(11);
+  const world::Traversability space(env2_world().grid, 0.2);
+  const Eigen::Vector2d at = world::sample_passable(space, [&] { return rng.uniform01(); });
+  const Pose2 truth{at.x(), at.y(), 0.7};
+  const robots::LidarConfig lidar;
+  const robots::Scan scan = robots::simulate_scan(rays, nullptr, truth, lidar, rng, rng);
+  auto filter = make_filter(1);
+  filter.init_tracking(truth, {0.2, 0.2, 0.1});
+  localization::BeamEndModelConfig config = filter.config().beam;
+  config.max_beams = static_cast<int>(state.range(0));
+  const localization::BeamEndModel model(env2(), config);
+  std::size_t beams = 0;
+  for (auto _ : state) {
+    const auto ends = model.endpoints({scan.angle_min_rad, scan.angle_increment_rad, scan.range_max_m, scan.ranges_m, scan.hit});
+    filter.particles_mut().reset_weights();
+    model.weigh(filter.particles_mut(), ends, 0, filter.particles().size());
+    beams = ends.size();
+    benchmark::DoNotOptimize(filter.particles().weight.data());
+  }
+  state.counters["beams"] = static_cast<double>(beams);
+}
+BENCHMARK(BM_CorrectionMaxBeams_10000)->Arg(30)->Arg(60)->Arg(180)->Arg(667)->Unit(benchmark::kMillisecond);
+
 /// The headings' float cosines and sines of 10000 particles, as a correction needs them: arg 0,
 /// std::cos and std::sin one particle at a time; arg 1, float_cos_sin (the same bits).
 void BM_HeadingCosSin_10000(benchmark::State& state) {

@@ -17,6 +17,8 @@ set(package_dir ${CMAKE_BINARY_DIR}/python/cmcl)
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(_cmcl NO_EXTRAS ${sources})
 target_link_libraries(_cmcl PRIVATE cmcl_cli cmcl_warnings)
+# Calls inside the module bind to its own functions, as in an executable: no interposition through the PLT.
+target_link_options(_cmcl PRIVATE -Wl,-Bsymbolic)
 set_target_properties(_cmcl PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 # pybind11's headers are no code of ours: their warnings stay theirs.
 target_compile_options(_cmcl PRIVATE -Wno-shadow -Wno-conversion -Wno-pedantic)

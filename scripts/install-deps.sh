@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(cmake g++ make pkg-config libbox2d-dev libeigen3-dev libopencv-dev libosmesa6-dev libgl-dev
           libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev clang-format git
           clang-14 libclang-rt-14-dev libzstd-dev libsqlite3-dev zlib1g-dev
-          python3 python3-dev pybind11-dev python3-numpy python3-pytest)
+          python3 python3-dev pybind11-dev python3-numpy python3-pytest python3-pandas)
 # Node.js and npm only for the test that reads bags with the MCAP project's reader (docs/ros.md);
 # a Node.js that came with its own npm counts.
 command -v node >/dev/null || packages+=(nodejs)

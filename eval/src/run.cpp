@@ -100,6 +100,8 @@ const SummaryField kSummaryFields[] = {
     CMCL_TRUTH("receiver_truth_mass_after", receiver_truth_mass_after, parse_optional),
     CMCL_TRUTH("receiver_truth_mass_1s", receiver_truth_mass_1s, parse_optional),
     CMCL_FIELD("messages_skipped", messages_skipped, parse_count),
+    CMCL_FIELD("particles_mean", particles_mean, parse_optional),
+    CMCL_FIELD("particles_peak", particles_peak, parse_count),
     CMCL_TIMING("compress_ms_median", compress_ms_median, parse_optional),
     CMCL_TIMING("compress_ms_total", compress_ms_total, parse_double),
     CMCL_TIMING("fuse_ms_median", fuse_ms_median, parse_optional),
@@ -210,6 +212,12 @@ RobotSummary summarize_robot(const sim::LocalizationRunner& runner, const scenar
   std::tie(s.compress_ms_median, s.compress_ms_total) = median_and_total(compress_ms);
   std::tie(s.fuse_ms_median, s.fuse_ms_total) = median_and_total(fuse_ms);
   std::tie(s.update_ms_median, s.update_ms_total) = median_and_total(runner.update_ms(robot, method));
+  const auto& counts = runner.particle_counts(robot, method);
+  if (!counts.empty()) {
+    double total = 0.0;
+    for (const std::size_t n : counts) total += static_cast<double>(n), s.particles_peak = std::max(s.particles_peak, n);
+    s.particles_mean = total / static_cast<double>(counts.size());
+  }
   if (runner.delocalized_at_s(robot) >= 0.0) s.delocalized_at_s = runner.delocalized_at_s(robot);
   s.within_per_second = s.truth_known ? within_per_second(samples, s.metrics.t0_s) : "";
   return s;
@@ -279,6 +287,8 @@ Run::Run(RunSpec spec)
   config.filter.particles = particles_;
   config.filter.threads = spec_.threads;
   config.filter.beam.z_rand = scenario.observation.z_rand;
+  config.filter.beam.max_beams = scenario.compute.max_beams;
+  config.filter.kld = scenario.compute.kld;
   config.methods = spec_.methods;
   config.exchange = spec_.exchange;
   config.sample_rate_hz = spec_.sample_rate_hz;

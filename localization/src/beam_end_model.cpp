@@ -34,8 +34,10 @@ BeamEndModel::BeamEndModel(const LocalizationMap& map, const BeamEndModelConfig&
 
 BeamEndModel::Endpoints BeamEndModel::endpoints(const RangeScan& scan) const {
   Endpoints out;
-  const auto stride = static_cast<std::size_t>(std::max(config_.beam_stride, 1));
-  for (std::size_t i = 0; i < scan.ranges_m.size(); i += stride) {
+  const std::size_t n = scan.ranges_m.size();
+  const std::size_t used = config_.max_beams > 0 ? std::min(n, static_cast<std::size_t>(config_.max_beams)) : n;
+  for (std::size_t j = 0; j < used; ++j) {
+    const std::size_t i = j * n / used;  // j itself when every beam is used
     const float r = scan.ranges_m[i];
     if (!scan.valid[i] || !(r > 0.0f) || r >= scan.range_max_m) continue;
     const double a = scan.angle_min_rad + static_cast<double>(i) * scan.angle_increment_rad;

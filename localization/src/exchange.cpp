@@ -68,8 +68,12 @@ ExchangeMessage compress_positions(MethodId method, const ParticleSet& particles
 
   // Every method works on equal weights: resample a copy of the set (low variance).
   // The copies are kept per thread: fresh ones cost more in page faults than the work in them.
-  thread_local ParticleSet resampled, scratch;
-  thread_local std::vector<Eigen::Vector2d> hypotheses;
+  // Looked up once: in a shared library every use of a thread_local is a call.
+  thread_local ParticleSet resampled_kept, scratch_kept;
+  ParticleSet& resampled = resampled_kept;
+  ParticleSet& scratch = scratch_kept;
+  thread_local std::vector<Eigen::Vector2d> hypotheses_kept;
+  std::vector<Eigen::Vector2d>& hypotheses = hypotheses_kept;
   resampled = particles;
   resampled.normalize();
   low_variance_resample(resampled, rng, scratch);

@@ -128,12 +128,20 @@ void ParticleFilter::correct(const RangeScan& scan) {
 
 bool ParticleFilter::normalize_and_maybe_resample() {
   changed().normalize();
-  return resample_if_needed(particles_, config_.resample_threshold, rng_, scratch_);
+  return resample_if_needed(particles_, config_.resample_threshold, rng_, scratch_, config_.kld, max_particles());
 }
 
 void ParticleFilter::resample_now() {
   changed().normalize();
-  low_variance_resample(particles_, rng_, scratch_);
+  if (config_.kld.enabled) {
+    kld_resample(particles_, config_.kld, max_particles(), rng_, scratch_);
+  } else {
+    low_variance_resample(particles_, rng_, scratch_);
+  }
+}
+
+std::size_t ParticleFilter::max_particles() const {
+  return static_cast<std::size_t>(config_.kld.max_particles > 0 ? config_.kld.max_particles : config_.particles);
 }
 
 }  // namespace cmcl::localization

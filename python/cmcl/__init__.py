@@ -11,6 +11,7 @@ import csv
 import io
 import json
 import os
+import re
 from dataclasses import dataclass, field
 from typing import Callable, Iterable, Mapping, Sequence
 
@@ -61,6 +62,8 @@ class Message:
     """(G, 2, 2) their covariances, m^2, without detection noise."""
     boxes: np.ndarray
     """(B, 5) the boxes of fox's tree: x_min, y_min, x_max, y_max, density (1/m^2)."""
+    compress_ms: float
+    """Wall time of the compression alone, as ``cmcl compress`` prints it (not deterministic)."""
 
 
 def compress(points, weights=None, method: str = "compresspp", budget: int | None = None, seed: int = 0,
@@ -104,23 +107,37 @@ def register_method(name: str, compress: Callable, family: str = "points", summa
 
 # --- tables -----------------------------------------------------------------------------------
 
+# Columns of cmcl's CSV files that are text even when every value is made of digits.
+_TEXT_COLUMNS = {"within_per_second", "scenario_fingerprint", "revision"}
+
+
+def _column(name: str, values: list[str]) -> np.ndarray:
+    if name in _TEXT_COLUMNS:
+        return np.array(values, dtype=object)
+    if values and all(re.fullmatch(r"-?[0-9]+", v) for v in values):
+        numbers = [int(v) for v in values]
+        if all(-2**63 <= n < 2**63 for n in numbers):
+            return np.array(numbers, dtype=np.int64)
+        if all(0 <= n < 2**64 for n in numbers):
+            return np.array(numbers, dtype=np.uint64)  # seeds
+    try:
+        return np.array([float(v) if v != "" else np.nan for v in values], dtype=float)
+    except ValueError:
+        return np.array(values, dtype=object)
+
+
 class Table(dict):
-    """Columns of a CSV file by name, each a numpy array: floats where every value is a number or
-    empty (empty as NaN), text otherwise. ``to_pandas()`` gives a DataFrame."""
+    """Columns of a CSV file by name, each a numpy array: integers where every value is one (seeds
+    exact), floats where every value is a number or empty (empty as NaN), text otherwise.
+    ``to_pandas()`` gives a DataFrame."""
 
     @classmethod
     def from_csv(cls, text: str) -> "Table":
         rows = list(csv.reader(io.StringIO(text)))
         table = cls()
-        if not rows:
-            return table
-        header, body = rows[0], rows[1:]
-        for i, name in enumerate(header):
-            values = [row[i] for row in body]
-            try:
-                table[name] = np.array([float(v) if v != "" else np.nan for v in values], dtype=float)
-            except ValueError:
-                table[name] = np.array(values, dtype=object)
+        if rows:
+            for i, name in enumerate(rows[0]):
+                table[name] = _column(name, [row[i] for row in rows[1:]])
         return table
 
     def __len__(self) -> int:  # rows, as a DataFrame's
@@ -218,8 +235,12 @@ class RunResult:
     """exchanges.csv: one row per message, scored against the truth (docs/metrics.md)."""
 
 
+def _value(v) -> str:
+    return ("true" if v else "false") if isinstance(v, bool) else str(v)
+
+
 def _settings(settings: Mapping | None) -> list[str]:
-    return [f"{k}={v}" for k, v in (settings or {}).items()]
+    return [f"{k}={_value(v)}" for k, v in (settings or {}).items()]
 
 
 def _scenario_file(scenario) -> str:
@@ -264,7 +285,7 @@ def eval(suite: str | os.PathLike, output: str | os.PathLike, methods: str | Seq
     for s in _settings(settings):
         args += ["--set", s]
     for key, values in (sweep or {}).items():
-        args += ["--sweep", f"{key}=" + ",".join(str(v) for v in values)]
+        args += ["--sweep", f"{key}=" + ",".join(_value(v) for v in values)]
     cli(*args)
     with open(os.path.join(os.fspath(output), "results.csv"), encoding="utf-8") as f:
         return _rows(Table.from_csv(f.read()))

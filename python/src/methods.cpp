@@ -7,6 +7,7 @@
 #include "cmcl/localization/exchange_codec.hpp"
 #include "cmcl/localization/kernel_thinning.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -61,24 +62,21 @@ py::dict message_dict(const localization::ExchangeMessage& message, const std::s
   const auto bytes = localization::encode_message(message);
   const auto g = localization::message_geometry(message);
   py::array_t<double> points = matrix(g.points.size(), 2), weights(static_cast<py::ssize_t>(g.weights.size()));
-  for (std::size_t i = 0; i < g.points.size(); ++i) {
-    points.mutable_at(i, 0) = g.points[i].x(), points.mutable_at(i, 1) = g.points[i].y();
-    weights.mutable_at(i) = g.weights[i];
-  }
+  std::memcpy(points.mutable_data(), g.points.data(), g.points.size() * sizeof(Eigen::Vector2d));  // two doubles each, packed
+  std::copy(g.weights.begin(), g.weights.end(), weights.mutable_data());
   py::array_t<double> means = matrix(g.gaussians.size(), 2);
   py::array_t<double> covariances({static_cast<py::ssize_t>(g.gaussians.size()), py::ssize_t{2}, py::ssize_t{2}});
-  for (std::size_t i = 0; i < g.gaussians.size(); ++i) {
+  double* mean = means.mutable_data();
+  double* covariance = covariances.mutable_data();
+  for (const auto& gaussian : g.gaussians) {
+    *mean++ = gaussian.mean_m.x(), *mean++ = gaussian.mean_m.y();
     for (int r = 0; r < 2; ++r) {
-      means.mutable_at(i, r) = g.gaussians[i].mean_m(r);
-      for (int c = 0; c < 2; ++c) covariances.mutable_at(i, r, c) = g.gaussians[i].covariance_m2(r, c);
+      for (int c = 0; c < 2; ++c) *covariance++ = gaussian.covariance_m2(r, c);
     }
   }
   py::array_t<double> boxes = matrix(g.boxes.size(), 5);
-  for (std::size_t i = 0; i < g.boxes.size(); ++i) {
-    const auto& b = g.boxes[i];
-    const double row[5] = {b.min_m.x(), b.min_m.y(), b.max_m.x(), b.max_m.y(), b.density};
-    for (int c = 0; c < 5; ++c) boxes.mutable_at(i, c) = row[c];
-  }
+  double* box = boxes.mutable_data();
+  for (const auto& b : g.boxes) *box++ = b.min_m.x(), *box++ = b.min_m.y(), *box++ = b.max_m.x(), *box++ = b.max_m.y(), *box++ = b.density;
   py::dict out;
   out["method"] = method;
   out["size"] = message.size();
@@ -99,22 +97,28 @@ py::dict compress(const py::handle& points, const py::handle& weights, const std
   if (!(lambda2 > 0.0) || !std::isfinite(lambda2)) throw py::value_error("lambda2: expected a kernel bandwidth > 0, m^2");
   const auto p = point_array(points, "points");
   const auto n = static_cast<std::size_t>(p.shape(0));
-  localization::ParticleSet set(n);
+  // Kept per thread, as the exchange keeps its copies: memory taken and given back at every call
+  // costs more in page faults than the copy itself (docs/benchmarks.md, "Python").
+  thread_local localization::ParticleSet set;
+  set.x.resize(n), set.y.resize(n), set.theta.assign(n, 0.0);
   const double* data = p.data();
   for (std::size_t i = 0; i < n; ++i) set.x[i] = data[2 * i], set.y[i] = data[2 * i + 1];
   set.weight = weight_vector(weights, n, "weights");
   localization::ExchangeMessage message;
+  double compress_ms = 0.0;
   {
     py::gil_scoped_release release;  // a method written in Python takes it back
+    const auto start = std::chrono::steady_clock::now();
     message = localization::compress_point_set(*method, set, budget, lambda2, seed);
+    compress_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
-  return message_dict(message, method_name);
+  py::dict out = message_dict(message, method_name);
+  out["compress_ms"] = compress_ms;
+  return out;
 }
 
 localization::PointSet2 point_set(const py::array_t<double, py::array::c_style>& a) {
-  localization::PointSet2 out(a.shape(0), 2);
-  for (py::ssize_t i = 0; i < a.shape(0); ++i) out(i, 0) = a.at(i, 0), out(i, 1) = a.at(i, 1);
-  return out;
+  return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 2, Eigen::RowMajor>>(a.data(), a.shape(0), 2);
 }
 
 double mmd(const py::handle& a, const py::handle& b, const py::handle& weights_a, const py::handle& weights_b, double lambda2) {
@@ -227,12 +231,11 @@ py::array_t<double, py::array::c_style> point_array(const py::handle& points, co
   if (a.ndim() != 2 || a.shape(1) != 2 || a.shape(0) == 0) {
     throw py::value_error(what + ": expected an (N, 2) array of points, N >= 1, got shape " + shape_text(a));
   }
-  for (py::ssize_t i = 0; i < a.shape(0); ++i) {
-    for (py::ssize_t c = 0; c < 2; ++c) {
-      if (!(std::abs(a.at(i, c)) <= kMaxCoordinate)) {
-        throw py::value_error(what + "[" + std::to_string(i) + ", " + std::to_string(c) + "]: expected a coordinate within +-1e6 m, got " +
-                              std::string(py::str(py::float_(a.at(i, c)))));
-      }
+  const double* v = a.data();
+  for (py::ssize_t i = 0; i < 2 * a.shape(0); ++i) {
+    if (!(std::abs(v[i]) <= kMaxCoordinate)) {
+      throw py::value_error(what + "[" + std::to_string(i / 2) + ", " + std::to_string(i % 2) +
+                            "]: expected a coordinate within +-1e6 m, got " + std::string(py::str(py::float_(v[i]))));
     }
   }
   return a;

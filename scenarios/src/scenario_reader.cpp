@@ -433,6 +433,10 @@ LoadedScenario read_scenario(const YamlNode& root, const std::string& file, cons
   if (const double z = s.observation.z_rand; z != 0.0 && (z < localization::kMinOutlierWeight || z >= 1.0)) {
     root["observation"]["z_rand"].fail("expected 0 or a number in [0.002, 1), got " + number_text(z));
   }
+  if (const auto& k = s.compute.kld; k.max_particles > 0 && k.min_particles > k.max_particles) {
+    root["compute"]["kld"]["min_particles"].fail("expected at most max_particles, " + std::to_string(k.max_particles) + ", got " +
+                                                 std::to_string(k.min_particles));
+  }
   // The tempered rule's exponent comes with it, and only with it.
   const bool tempered = s.exchange.fusion == localization::FusionRule::kTempered;
   if (tempered && s.exchange.fusion_beta == 0.0) root["exchange"]["fusion"].fail("tempered needs fusion_beta, in (0, 1]");

@@ -229,6 +229,40 @@ struct ObservationBlock {
   }
 };
 
+/// KLD-sampling's parameters (nav2 AMCL's names in its comments), under `compute`.
+struct KldBlock {
+  static constexpr const char* kKey = "kld";
+  template <class V, class S>
+  static void fields(V& v, S& scenario) {
+    auto& k = scenario.compute.kld;
+    v.flag("enabled", k.enabled);
+    v.integer("min_particles", k.min_particles, 1, kMaxParticles, Presence::kOptional);
+    v.integer("max_particles", k.max_particles, 0, kMaxParticles, Presence::kOptional);
+    v.number("bin_m", k.bin_m, kPositive, Presence::kOptional);
+    v.number("bin_rad", k.bin_rad, kHalfTurn, Presence::kOptional);
+    v.number("err", k.err, kFusionExponent, Presence::kOptional);  // pf_err
+    v.number("z", k.z, kPositive, Presence::kOptional);            // pf_z
+  }
+  template <class S>
+  static bool at_default(const S& scenario) {
+    return scenario.compute.kld == localization::KldConfig{};
+  }
+};
+
+/// The filters' compute; left out at the paper's (every beam, a fixed count).
+struct ComputeBlock {
+  static constexpr const char* kKey = "compute";
+  template <class V, class S>
+  static void fields(V& v, S& scenario) {
+    v.integer("max_beams", scenario.compute.max_beams, 0, kMaxBeams, Presence::kOptional);
+    v.template block<KldBlock>(scenario);
+  }
+  template <class S>
+  static bool at_default(const S& scenario) {
+    return scenario.compute == ComputeSpec{};
+  }
+};
+
 /// When observers send; left out at the paper's (always).
 struct ExchangeBlock {
   static constexpr const char* kKey = "exchange";
@@ -323,6 +357,7 @@ struct ScenarioFields {
     v.integer("particles", s.particles, 1, kMaxParticles, Presence::kOmittedAtDefault);
     v.template block<ChannelBlock>(s);
     v.template block<ObservationBlock>(s);
+    v.template block<ComputeBlock>(s);
     v.template block<ExchangeBlock>(s);
     v.template block<WorldBlock>(s);
     v.template block<OriginalBlock>(s);

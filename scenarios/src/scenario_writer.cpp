@@ -173,6 +173,7 @@ std::uint64_t scenario_fingerprint(const Scenario& scenario) {
   simulated.particles = 0;
   simulated.channel = {};
   simulated.observation = {};
+  simulated.compute = {};
   simulated.exchange = {};
   simulated.original = {.detections = scenario.original.detections};  // the one the camera simulates
   return fnv1a(write_scenario(simulated));

@@ -68,11 +68,12 @@ LocalizationRunner::LocalizationRunner(const scenarios::Scenario& scenario, cons
   }
   // Every method starts from the same filters and identical copies of the exchange streams.
   for (const auto method : config.methods) {
-    Branch b{method, filters, {}, Channel(scenario.channel, Rng::stream(seed, "channel")), {}, {}, {}, {}, {}, {}, {}};
+    Branch b{method, filters, {}, Channel(scenario.channel, Rng::stream(seed, "channel")), {}, {}, {}, {}, {}, {}, {}, {}};
     for (const auto& spec : scenario.robots) b.exchange_rngs.push_back(Rng::stream(seed, spec.name + "/exchange"));
     b.first_message_s.resize(scenario.robots.size());
     b.estimates.resize(scenario.robots.size());
     b.update_ms.resize(scenario.robots.size());
+    b.particle_counts.resize(scenario.robots.size());
     b.predict_ms.resize(scenario.robots.size(), 0.0);
     branches_.push_back(std::move(b));
   }
@@ -98,6 +99,7 @@ void LocalizationRunner::timed_for_each_filter(int robot, F&& f) {
         continue;
       }
       b.update_ms[index(robot)].push_back(pending + ms);
+      b.particle_counts[index(robot)].push_back(filter->particles().size());
       pending = 0.0;
     }
   }
@@ -205,7 +207,9 @@ void LocalizationRunner::send(Branch& branch, double t, const Detection& d, bool
   const auto start = Clock::now();
   const auto compress = reply ? localization::compress_reply : localization::compress_belief;
   // The detection noise is that of the observer's camera, whichever way the message goes.
-  thread_local std::vector<Eigen::Vector2d> hypotheses;
+  // Looked up once: in a shared library every use of a thread_local is a call.
+  thread_local std::vector<Eigen::Vector2d> hypotheses_kept;
+  std::vector<Eigen::Vector2d>& hypotheses = hypotheses_kept;
   auto message =
       compress(branch.method, sender.particles(), d.measurement.range_m, d.measurement.bearing_rad, static_cast<std::uint16_t>(from),
                static_cast<std::uint16_t>(to), t, exchange_config(d.observer), branch.exchange_rngs[index(from)], &hypotheses);

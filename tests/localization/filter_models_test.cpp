@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -86,7 +87,7 @@ TEST(BeamEndModel, HandComputedFactors) {
   EXPECT_NEAR(clipped.log_factor({1.05, 1.05, std::numbers::pi}, one), -1.0 / (2 * 0.25), 1e-6);
 }
 
-TEST(BeamEndModel, EndpointsSkipNoHitBeamsAndHonourTheStride) {
+TEST(BeamEndModel, EndpointsSkipNoHitBeamsAndHonourMaxBeams) {
   const LocalizationMap map = wall_map();
   const std::vector<float> ranges{1.0f, 12.0f, 2.0f, 0.5f};
   const std::vector<std::uint8_t> valid{1, 0, 1, 1};
@@ -95,9 +96,73 @@ TEST(BeamEndModel, EndpointsSkipNoHitBeamsAndHonourTheStride) {
   ASSERT_EQ(all.size(), 3u);
   EXPECT_NEAR(all.x[1], -2.0f, 1e-6);
   EXPECT_NEAR(all.y[2], -0.5f, 1e-6);
-  BeamEndModelConfig strided;
-  strided.beam_stride = 2;
-  EXPECT_EQ(BeamEndModel(map, strided).endpoints(scan).size(), 2u);
+  BeamEndModelConfig two;
+  two.max_beams = 2;  // beams 0 and 2 of 4
+  const auto ends = BeamEndModel(map, two).endpoints(scan);
+  ASSERT_EQ(ends.size(), 2u);
+  EXPECT_NEAR(ends.x[1], -2.0f, 1e-6);
+  BeamEndModelConfig more;
+  more.max_beams = 10;  // more than the scan has: every beam
+  EXPECT_EQ(BeamEndModel(map, more).endpoints(scan).x, all.x);
+}
+
+TEST(BeamEndModel, MaxBeamsTakesEvenlySpacedBeams) {
+  const LocalizationMap map = wall_map();
+  const std::vector<float> ranges(667, 1.0f);
+  const std::vector<std::uint8_t> valid(667, 1);
+  const RangeScan scan{0.0, 2.0 * std::numbers::pi / 667, 12.0, ranges, valid};
+  for (const int m : {1, 30, 60, 180, 666, 667}) {
+    BeamEndModelConfig c;
+    c.max_beams = m;
+    const auto ends = BeamEndModel(map, c).endpoints(scan);
+    ASSERT_EQ(ends.size(), static_cast<std::size_t>(m));
+    for (int j = 0; j < m; ++j) {  // beam floor(j 667 / m), at its angle
+      const double a = (j * 667 / m) * scan.angle_increment_rad;
+      EXPECT_NEAR(ends.x[static_cast<std::size_t>(j)], std::cos(a), 1e-6) << m << " " << j;
+    }
+  }
+}
+
+TEST(Resampling, KldBoundIsFoxsClosedForm) {
+  KldConfig c;
+  c.min_particles = 1;
+  // ceil((k - 1) / (2 err) (1 - 2 / (9 (k - 1)) + sqrt(2 / (9 (k - 1))) z)^3), worked by hand.
+  EXPECT_EQ(kld_bound(2, c, 100000), 20u);
+  EXPECT_EQ(kld_bound(101, c, 100000), 1140u);
+  EXPECT_EQ(kld_bound(1001, c, 100000), 10443u);
+  c.err = 0.01, c.z = 2.33;
+  EXPECT_EQ(kld_bound(11, c, 100000), 1164u);
+  // Clamped to [min, max]; one bin or none needs the minimum (Fox; AMCL would take the maximum).
+  c = KldConfig{};
+  EXPECT_EQ(kld_bound(2, c, 10000), 500u);
+  EXPECT_EQ(kld_bound(1001, c, 10000), 10000u);
+  EXPECT_EQ(kld_bound(1, c, 10000), 500u);
+  EXPECT_EQ(kld_bound(0, c, 300), 300u);
+}
+
+TEST(Resampling, KldDrawsTheMinimumForATightBeliefAndTheMaximumForASpreadOne) {
+  KldConfig c;
+  c.enabled = true;
+  Rng rng(5);
+  ParticleSet tight(4000), spread(4000), scratch;
+  for (std::size_t i = 0; i < tight.size(); ++i) {
+    tight.set(i, {1.1 + 0.01 * rng.normal(), 2.2 + 0.01 * rng.normal(), 0.05 + 0.01 * rng.normal()});
+    spread.set(i, {rng.uniform(-25, 25), rng.uniform(-25, 25), rng.uniform(-3.1, 3.1)});
+  }
+  tight.normalize(), spread.normalize();
+  kld_resample(tight, c, 10000, rng, scratch);
+  EXPECT_EQ(tight.size(), 500u);
+  kld_resample(spread, c, 10000, rng, scratch);
+  EXPECT_EQ(spread.size(), 10000u);
+  EXPECT_DOUBLE_EQ(spread.weight[0], 1e-4);
+  // Two particles in different bins: once both are drawn, the bound of two bins.
+  ParticleSet two(2);
+  two.set(0, {0.1, 0.1, 0.0}), two.set(1, {5.1, 5.1, 0.0});
+  two.weight = {0.75, 0.25};
+  c.min_particles = 10;
+  kld_resample(two, c, 10000, rng, scratch);
+  EXPECT_EQ(two.size(), 20u);
+  EXPECT_NEAR(static_cast<double>(std::count(two.x.begin(), two.x.end(), 0.1)), 15.0, 5.0);
 }
 
 TEST(Resampling, LowVarianceIsUnbiasedAndKeepsCountsTight) {

@@ -111,7 +111,7 @@ def boom(p, w, k, rng):
     ("err_asym", lambda p, w, k, rng: ([1.0], [[0.0, 0.0]], [[[1.0, 0.5], [0.0, 1.0]]]), "mixture",
      r"method 'err_asym': covariance 0 is not symmetric"),
     ("err_notpsd", lambda p, w, k, rng: ([1.0], [[0.0, 0.0]], [[[1.0, 2.0], [2.0, 1.0]]]), "mixture",
-     r"method 'err_notpsd': component 0: covariance not finite and positive semi-definite"),
+     r"method 'err_notpsd': component 0: weight below 0 or covariance not positive semi-definite"),
 ])
 def test_a_failing_python_method_raises_a_method_error(name, function, family, message, source, tmp_path):
     cmcl.register_method(name, function, family=family)

@@ -73,13 +73,24 @@ def test_registered_methods_are_methods():
 
 
 def test_thinning_written_in_python_gives_the_rows_of_the_built_in_one(suite, tmp_path):
-    rows = table(cmcl.eval(suite, tmp_path / "eval", methods=["thinning", "py_thinning"], repeats=2, jobs=2,
-                           settings={"particles": 2000}))
+    returned = cmcl.eval(suite, tmp_path / "eval", methods=["thinning", "py_thinning"], repeats=2, jobs=2,
+                         settings={"particles": 2000})
+    try:
+        import pandas
+        assert isinstance(returned, pandas.DataFrame)
+    except ImportError:
+        assert isinstance(returned, cmcl.Table)
+    rows = table(returned)
     built_in = {k: v for k, v in rows_by_key(rows).items() if k[1] == "thinning"}
     python = {(k[0], "thinning", k[2], k[3]): v for k, v in rows_by_key(rows).items() if k[1] == "py_thinning"}
     assert len(built_in) == 4  # two scenarios, two repeats, robot B
     equal_rows(python, built_in)
     assert (tmp_path / "eval/table.md").read_text().count("py_thinning") >= 1
+    # The rows are the file's: seeds to the bit, the per-second curve as text.
+    text = (tmp_path / "eval/results.csv").read_text().splitlines()
+    header = text[0].split(",")
+    first = dict(zip(header, text[1].split(",")))
+    assert str(rows["seed"][0]) == first["seed"] and rows["within_per_second"][0] == first["within_per_second"]
 
 
 def test_python_methods_give_the_same_rows_twice_on_two_workers(suite, tmp_path):

@@ -91,3 +91,12 @@ def test_a_scenario_object_runs_like_its_file(source):
     a = cmcl.run(scenario, "mcl", particles=500)
     b = cmcl.run(scenario.file, "mcl", particles=500)
     assert deterministic(a.metrics) == deterministic(b.metrics)
+
+
+def test_kld_sampling_adapts_each_filters_particle_count(source):
+    plain = cmcl.run(source / "scenarios/demo.yaml", "compresspp", seed=3)
+    adaptive = cmcl.run(source / "scenarios/demo.yaml", "compresspp", seed=3, settings={"compute.kld.enabled": True})
+    assert plain.metrics["robots"]["A"]["particles_mean"] == plain.metrics["robots"]["A"]["particles_peak"] == 10000
+    a, b = adaptive.metrics["robots"]["A"], adaptive.metrics["robots"]["B"]
+    assert a["particles_mean"] < 3000  # tracking: 10000 until its first resampling, then the minimum, 500
+    assert b["particles_peak"] == 10000  # delocalized: spread over the map again, the maximum until it converges

@@ -40,42 +40,39 @@ Payload compress_external(const CompressInput& input, int budget, Rng& rng, Exte
   return std::move(*out);
 }
 
-void require(bool ok, const ExternalMethod& method, const std::string& problem) {
-  if (!ok) throw ExternalMethodError(method.name, problem);
-}
-
 }  // namespace
 
 PointPayload ExternalPoints::compress(const CompressInput& input, const Config& config, Rng& rng) {
   PointPayload p = compress_external<PointPayload>(input, config.k, rng, ExternalFamily::kPoints);
-  const ExternalMethod& method = *input.external;
-  require(!p.points.empty() && p.points.size() <= kMaxElements, method,
-          "returned " + std::to_string(p.points.size()) + " points; expected 1 to 2^22");
+  const std::string& name = input.external->name;
+  if (p.points.empty() || p.points.size() > kMaxElements) {
+    throw ExternalMethodError(name, "returned " + std::to_string(p.points.size()) + " points; expected 1 to 2^22");
+  }
   for (std::size_t i = 0; i < p.points.size(); ++i) {
-    require(valid_coordinate(p.points[i].x()) && valid_coordinate(p.points[i].y()), method,
-            "point " + std::to_string(i) + " is not finite or beyond +-1e6 m");
+    if (!valid_coordinate(p.points[i].x()) || !valid_coordinate(p.points[i].y())) {
+      throw ExternalMethodError(name, "point " + std::to_string(i) + " is not finite or beyond +-1e6 m");
+    }
   }
   return p;
 }
 
 GaussianMixturePayload ExternalMixture::compress(const CompressInput& input, const Config& config, Rng& rng) {
   GaussianMixturePayload p = compress_external<GaussianMixturePayload>(input, config.k, rng, ExternalFamily::kMixture);
-  const ExternalMethod& method = *input.external;
-  require(!p.clusters.empty() && p.clusters.size() <= kMaxElements, method,
-          "returned " + std::to_string(p.clusters.size()) + " components; expected 1 to 2^22");
+  const std::string& name = input.external->name;
+  if (p.clusters.empty() || p.clusters.size() > kMaxElements) {
+    throw ExternalMethodError(name, "returned " + std::to_string(p.clusters.size()) + " components; expected 1 to 2^22");
+  }
   double total = 0.0;
   for (std::size_t i = 0; i < p.clusters.size(); ++i) {
     const GaussianCluster& c = p.clusters[i];
-    const std::string which = "component " + std::to_string(i) + ": ";
-    require(valid_coordinate(c.mean_m.x()) && valid_coordinate(c.mean_m.y()), method, which + "mean not finite or beyond +-1e6 m");
-    require(std::isfinite(c.weight) && c.weight >= 0.0f, method, which + "weight not finite and >= 0");
-    const Eigen::Vector3f& v = c.covariance_m2;
-    // The codec's own rule (a message that breaks it would not decode): positive semi-definite.
-    require(v.allFinite() && v.x() >= 0.0f && v.z() >= 0.0f && v.x() * v.z() - v.y() * v.y() >= -1e-6f * (v.x() * v.z() + 1e-12f), method,
-            which + "covariance not finite and positive semi-definite");
+    const auto fail = [&](const char* problem) { return ExternalMethodError(name, "component " + std::to_string(i) + ": " + problem); };
+    if (!valid_coordinate(c.mean_m.x()) || !valid_coordinate(c.mean_m.y())) throw fail("mean not finite or beyond +-1e6 m");
+    if (!std::isfinite(c.weight) || !c.covariance_m2.allFinite()) throw fail("weight or covariance not finite");
+    // The codec's own rule: a message that breaks it would not decode.
+    if (!valid_component(c)) throw fail("weight below 0 or covariance not positive semi-definite");
     total += c.weight;
   }
-  require(total > 0.0, method, "returned weights that sum to 0");
+  if (!(total > 0.0)) throw ExternalMethodError(name, "returned weights that sum to 0");
   return p;
 }
 

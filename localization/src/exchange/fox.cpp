@@ -155,7 +155,9 @@ DetPayload build_density_tree(std::span<const Eigen::Vector2d> points, int max_l
       root.hi[axis] = c + 0.5 * kMinExtent_m;
     }
   }
-  thread_local SortedLists lists;
+  // Looked up once: in a shared library every use of a thread_local is a call.
+  thread_local SortedLists lists_kept;
+  SortedLists& lists = lists_kept;
   for (int axis = 0; axis < 2; ++axis) sort_along(points, axis, lists);
   root.begin = 0, root.end = points.size();
   const int leaf_min = std::max(min_leaf, 1);

@@ -29,7 +29,9 @@ struct PointRuns {
 
 /// The runs of `source`, in buffers kept by the thread (their pages stay mapped between messages).
 const PointRuns& runs_of(std::span<const Eigen::Vector2d> source) {
-  thread_local PointRuns runs;
+  // Looked up once: in a shared library every use of a thread_local is a call.
+  thread_local PointRuns runs_kept;
+  PointRuns& runs = runs_kept;
   runs.x.clear(), runs.y.clear(), runs.length.clear();
   runs.points = source.size();
   for (std::size_t i = 0; i < source.size(); ++i) {
@@ -133,7 +135,9 @@ std::vector<Eigen::Vector2d> seed_centres(const PointRuns& runs, int k, Rng& rng
   std::size_t run = 0;
   while (first >= runs.length[run]) first -= runs.length[run++];
   std::vector<Eigen::Vector2d> centres{runs.at(run)};
-  thread_local std::vector<double> d2, block_sum;
+  thread_local std::vector<double> d2_kept, block_sum_kept;
+  std::vector<double>& d2 = d2_kept;
+  std::vector<double>& block_sum = block_sum_kept;
   d2.assign(n, std::numeric_limits<double>::infinity());
   block_sum.resize((n + kSumBlock - 1) / kSumBlock);
   while (static_cast<int>(centres.size()) < k) {
@@ -196,7 +200,8 @@ GaussianMixturePayload kmeans_clusters(std::span<const Eigen::Vector2d> points, 
   // The clusters' sums add their points one by one in the points' order.
   const std::size_t kc = centres.size(), nr = runs.size();
   std::vector<double> cx(kc), cy(kc);
-  thread_local std::vector<std::uint32_t> label;
+  thread_local std::vector<std::uint32_t> label_kept;
+  std::vector<std::uint32_t>& label = label_kept;
   label.resize(nr);
   std::vector<Eigen::Vector2d> sum(kc);
   std::vector<std::size_t> count(kc);
@@ -360,9 +365,7 @@ GaussianMixturePayload GaussianMixtureMethod::decode(ByteReader& r, std::size_t 
   for (auto& c : p.clusters) {
     c.mean_m.x() = r.f32(), c.mean_m.y() = r.f32();
     c.covariance_m2.x() = r.f32(), c.covariance_m2.y() = r.f32(), c.covariance_m2.z() = r.f32(), c.weight = r.f32();
-    const auto& v = c.covariance_m2;
-    require_valid(c.weight >= 0.0f && v.x() >= 0.0f && v.z() >= 0.0f && v.x() * v.z() - v.y() * v.y() >= -1e-6f * (v.x() * v.z() + 1e-12f),
-                  "invalid Gaussian component");
+    require_valid(valid_component(c), "invalid Gaussian component");
   }
   return p;
 }

@@ -21,7 +21,10 @@ ProrokPayload prorok_clusters(const ParticleSet& observer, std::span<const Eigen
   struct Cluster {
     std::size_t begin, end;
   };
-  thread_local std::vector<std::uint32_t> order, right;
+  // Looked up once: in a shared library every use of a thread_local is a call.
+  thread_local std::vector<std::uint32_t> order_kept, right_kept;
+  std::vector<std::uint32_t>& order = order_kept;
+  std::vector<std::uint32_t>& right = right_kept;
   order.resize(observer.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<std::uint32_t>(i);
   std::vector<Cluster> clusters{{0, order.size()}};
@@ -87,7 +90,8 @@ ProrokPayload prorok_clusters(const ParticleSet& observer, std::span<const Eigen
   for (double w : observer.weight) total += w;
   // A resampled set holds its copies side by side, and a cluster keeps them in order: the
   // transcendentals of a copy are those of the point before it.
-  thread_local std::vector<Eigen::Vector2d> polar;
+  thread_local std::vector<Eigen::Vector2d> polar_kept;
+  std::vector<Eigen::Vector2d>& polar = polar_kept;
   for (const Cluster& cluster : clusters) {
     const std::span<const std::uint32_t> c(order.data() + cluster.begin, cluster.end - cluster.begin);
     double w = 0, x = 0, y = 0, sc = 0, ss = 0;

@@ -83,6 +83,10 @@ struct RobotSummary {
   /// (sim::MessageFidelity); nothing without one. And the messages the gated fusion skipped.
   std::optional<double> sender_truth_mass, message_truth_mass, message_mmd, receiver_truth_mass_after, receiver_truth_mass_1s;
   std::size_t messages_skipped = 0;
+  /// The filter's particle count after its updates, mean and most (docs/metrics.md, "Compute"): the
+  /// scenario's count throughout without KLD-sampling.
+  std::optional<double> particles_mean;
+  std::size_t particles_peak = 0;
   /// Wall time inside the loop, ms, median and total (not deterministic: `timing` fields): per
   /// message the robot received, its compression and encoding on the sender and its decoding and
   /// fusion here; per update of its filter (a correction and the predictions before it).

@@ -26,7 +26,9 @@ struct RangeScan {
 struct BeamEndModelConfig {
   double sigma_m = 0.5;         ///< sigma_obs (Table II)
   double max_distance_m = 2.0;  ///< distances are clipped here (at most 25 m); off-map endpoints count as this
-  int beam_stride = 1;          ///< use every k-th beam (1: all)
+  /// Beams weighed per scan: this many, evenly spaced, beam floor(j n / max_beams) for j <
+  /// max_beams of n (nav2 AMCL's max_beams); 0: every beam (the paper).
+  int max_beams = 0;
   /// Weight of a uniform outlier term beside the Gaussian (likelihood-field z_rand, z_hit = 1 -
   /// z_rand): 0 is the paper's model; else in [kMinOutlierWeight, 1).
   double z_rand = 0.0;

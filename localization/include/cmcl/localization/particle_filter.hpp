@@ -20,7 +20,10 @@ struct FilterConfig {
   double trigger_angle_rad = 0.05;   ///< ... or this much rotation (wrapped)
   double resample_threshold = 0.5;   ///< resample when N_eff < threshold * N
   bool redraw_outside_free = true;   ///< particles predicted out of free space are re-drawn uniformly
-  int threads = 1;                   ///< weighting threads; results do not depend on it
+  /// Adaptive particle counts (off: `particles` throughout); `particles` is then the start's count
+  /// and, unless kld.max_particles says otherwise, the most.
+  KldConfig kld;
+  int threads = 1;  ///< weighting threads; results do not depend on it
 };
 
 /// A particle filter over a LocalizationMap. All randomness comes from the Rng it is given.
@@ -50,6 +53,8 @@ class ParticleFilter {
   bool normalize_and_maybe_resample();
   /// Normalises and resamples unconditionally.
   void resample_now();
+  /// The most particles a resampling may draw: config().particles, or KLD's own maximum.
+  std::size_t max_particles() const;
 
   /// The weighted mean of the particles, computed once per state of them (estimates are sampled
   /// more often than the filter changes).

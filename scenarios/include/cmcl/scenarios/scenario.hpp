@@ -5,6 +5,7 @@
 #include "cmcl/core/pose.hpp"
 #include "cmcl/localization/fusion_rule.hpp"
 #include "cmcl/localization/original.hpp"
+#include "cmcl/localization/resampling.hpp"
 #include "cmcl/robots/sensors_config.hpp"
 
 #include <Eigen/Core>
@@ -86,6 +87,15 @@ struct ObservationSpec {
   bool operator==(const ObservationSpec&) const = default;
 };
 
+/// The filters' compute (docs/scenario-format.md, "Compute"): beams weighed per scan and adaptive
+/// particle counts. Off by default (the paper: every beam, a fixed count); it changes what the
+/// filters compute, never what the simulator senses.
+struct ComputeSpec {
+  int max_beams = 0;            ///< 0: every beam
+  localization::KldConfig kld;  ///< kld.max_particles 0: the scenario's particle count
+  bool operator==(const ComputeSpec&) const = default;
+};
+
 /// When an observer sends (paper Sec. III-B: at every detection, gated by its motion). It changes
 /// what the filters exchange, never what the simulator senses.
 /// Who sends at a detection: the observer to the robot it detected (the paper), or both ways, the
@@ -149,6 +159,7 @@ struct Scenario {
   int particles = 0;          ///< 0: the paper's count for the environment
   ChannelSpec channel;
   ObservationSpec observation;
+  ComputeSpec compute;
   ExchangePolicySpec exchange;
   WorldSpec world;
   /// The authors' implementation's behaviours (docs/original.md); all off: the paper's equations.

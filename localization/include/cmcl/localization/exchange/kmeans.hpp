@@ -17,6 +17,13 @@ struct GaussianMixturePayload {
   std::vector<GaussianCluster> clusters;
 };
 
+/// What the wire accepts of a component: weight >= 0 and a positive semi-definite covariance (up
+/// to float rounding).
+inline bool valid_component(const GaussianCluster& c) {
+  const Eigen::Vector3f& v = c.covariance_m2;
+  return c.weight >= 0.0f && v.x() >= 0.0f && v.z() >= 0.0f && v.x() * v.z() - v.y() * v.y() >= -1e-6f * (v.x() * v.z() + 1e-12f);
+}
+
 /// k-means++ seeding: the first centre uniformly, each next with probability proportional to the
 /// squared distance to the nearest centre so far; stops early when every point is a centre. One
 /// index draw, then one uniform draw per further centre. The draws are found from block sums and
