@@ -1,0 +1,11 @@
+# expect: compute.kld.bin_m: expected a number > 0, got 0
+format: cmcl-scenario
+version: 1
+environment: env1
+seed: 7
+duration_s: 120
+compute: {kld: {bin_m: 0}}
+robots:
+  - name: A
+    start: [-12, 3.5, 0]
+    goals: [[10, 3.5]]
