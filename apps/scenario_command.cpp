@@ -29,16 +29,6 @@
 namespace cmcl::apps {
 namespace {
 
-const char* filter_name(scenarios::FilterInit init) {
-  switch (init) {
-    case scenarios::FilterInit::kGlobal: return "global";
-    case scenarios::FilterInit::kTracking: return "tracking";
-    case scenarios::FilterInit::kDelocalized: return "delocalized";
-    case scenarios::FilterInit::kHypotheses: return "hypotheses";
-  }
-  return "?";
-}
-
 int check(const std::vector<std::string>& argv) {
   Command command("cmcl scenario check FILE",
                   "Validates a scenario file (docs/scenario-format.md) with its map, starts and goals, and prints\n"
@@ -73,7 +63,7 @@ int check(const std::vector<std::string>& argv) {
       }
       std::cout << std::fixed << std::setprecision(3) << "  " << robot.name << ": start (" << robot.start.x << ", " << robot.start.y << ", "
                 << robot.start.theta << "), " << robot.goals.size() << (robot.goals.size() == 1 ? " goal" : " goals") << ", path "
-                << std::setprecision(2) << length_m << " m, filter " << filter_name(robot.filter_init) << "\n"
+                << std::setprecision(2) << length_m << " m, filter " << scenarios::filter_init_name(robot.filter_init) << "\n"
                 << std::defaultfloat;
     }
     return 0;

@@ -67,7 +67,12 @@ BENCHMARK(BM_Correction_10000x667)->Arg(1)->Unit(benchmark::kMillisecond);
 
 /// Beam-end weights for a LiDAR scan cast in Env2's world from a free pose: arg 0, 10000 particles
 /// spread globally (a delocalized robot); arg 1, around the true pose with 0.2 m and 0.1 rad (tracking).
-void BM_CorrectionRealScan_10000x667(benchmark::State& state) {
+/// A LiDAR scan cast in Env2's world from a free pose, and that pose.
+struct RealScan {
+  Pose2 truth;
+  robots::Scan scan;
+};
+RealScan real_scan() {
   b2World world(b2Vec2(0.0f, 0.0f));
   world::add_static_geometry(world, env2_world());
   const world::RayCaster rays(world);
@@ -75,8 +80,11 @@ void BM_CorrectionRealScan_10000x667(benchmark::State& state) {
   const world::Traversability space(env2_world().grid, 0.2);
   const Eigen::Vector2d at = world::sample_passable(space, [&] { return rng.uniform01(); });
   const Pose2 truth{at.x(), at.y(), 0.7};
-  const robots::LidarConfig lidar;
-  const robots::Scan scan = robots::simulate_scan(rays, nullptr, truth, lidar, rng, rng);
+  return {truth, robots::simulate_scan(rays, nullptr, truth, robots::LidarConfig{}, rng, rng)};
+}
+
+void BM_CorrectionRealScan_10000x667(benchmark::State& state) {
+  const auto [truth, scan] = real_scan();
   auto filter = make_filter(1);
   if (state.range(0) == 1) filter.init_tracking(truth, {0.2, 0.2, 0.1});
   const localization::BeamEndModel model(env2(), filter.config().beam);
@@ -93,15 +101,7 @@ BENCHMARK(BM_CorrectionRealScan_10000x667)->Arg(0)->Arg(1)->Unit(benchmark::kMil
 /// The same correction (tracking) weighing `max_beams` evenly spaced beams of the 667 (docs/models.md,
 /// "Beam-end observation model"): the end points and the weighting, as a correction does both.
 void BM_CorrectionMaxBeams_10000(benchmark::State& state) {
-  b2World world(b2Vec2(0.0f, 0.0f));
-  world::add_static_geometry(world, env2_world());
-  const world::RayCaster rays(world);
-  Rng rng(11);
-  const world::Traversability space(env2_world().grid, 0.2);
-  const Eigen::Vector2d at = world::sample_passable(space, [&] { return rng.uniform01(); });
-  const Pose2 truth{at.x(), at.y(), 0.7};
-  const robots::LidarConfig lidar;
-  const robots::Scan scan = robots::simulate_scan(rays, nullptr, truth, lidar, rng, rng);
+  const auto [truth, scan] = real_scan();
   auto filter = make_filter(1);
   filter.init_tracking(truth, {0.2, 0.2, 0.1});
   localization::BeamEndModelConfig config = filter.config().beam;

@@ -108,7 +108,8 @@ def register_method(name: str, compress: Callable, family: str = "points", summa
 # --- tables -----------------------------------------------------------------------------------
 
 # Columns of cmcl's CSV files that are text even when every value is made of digits.
-_TEXT_COLUMNS = {"within_per_second", "scenario_fingerprint", "revision"}
+_TEXT_COLUMNS = {"within_per_second", "scenario_fingerprint", "revision", "scenario", "environment", "method", "robot", "sender",
+                 "receiver"}
 
 
 def _column(name: str, values: list[str]) -> np.ndarray:

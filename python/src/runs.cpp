@@ -39,16 +39,6 @@ std::string cli(const std::vector<std::string>& args) {
   return out.str();
 }
 
-const char* filter_name(scenarios::FilterInit init) {
-  switch (init) {
-    case scenarios::FilterInit::kGlobal: return "global";
-    case scenarios::FilterInit::kTracking: return "tracking";
-    case scenarios::FilterInit::kDelocalized: return "delocalized";
-    case scenarios::FilterInit::kHypotheses: return "hypotheses";
-  }
-  return "?";
-}
-
 py::dict scenario_dict(const std::string& path) {
   scenarios::Scenario s;
   {
@@ -63,7 +53,7 @@ py::dict scenario_dict(const std::string& path) {
     robot["name"] = r.name;
     robot["start"] = py::make_tuple(r.start.x, r.start.y, r.start.theta);
     robot["goals"] = goals;
-    robot["filter"] = filter_name(r.filter_init);
+    robot["filter"] = scenarios::filter_init_name(r.filter_init);
     robot["camera"] = r.camera_enabled;
     robot["beams"] = r.lidar.beams;
     robots.append(robot);

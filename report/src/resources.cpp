@@ -18,7 +18,7 @@ namespace {
 struct Costs {
   int runs = 0, successes = 0;
   std::size_t messages = 0, bytes = 0;
-  double elements = 0.0, compress_ms = 0.0, fuse_ms = 0.0;
+  double elements = 0.0, compress_ms = 0.0, fuse_ms = 0.0, particles = 0.0;
   std::vector<double> update_ms_medians;
   void add(const eval::EvaluationResult& r) {
     const eval::RobotSummary& s = r.summary;
@@ -30,7 +30,9 @@ struct Costs {
     compress_ms += s.compress_ms_total;
     fuse_ms += s.fuse_ms_total;
     if (s.update_ms_median) update_ms_medians.push_back(*s.update_ms_median);
+    particles += s.particles_mean.value_or(NAN);
   }
+  double particles_mean() const { return runs ? particles / runs : NAN; }
   double per_message(double total) const { return messages ? total / static_cast<double>(messages) : NAN; }
   double update_ms_median() const {
     if (update_ms_medians.empty()) return NAN;
@@ -46,10 +48,10 @@ std::map<std::pair<std::string, std::string>, Costs> by_point(const std::vector<
   return out;
 }
 
-/// Success against a cost per message: one line per method through the points (in order of the
-/// cost), Wilson 95 % bars, the paper's points where `paper_x` gives one.
+/// Success against a cost: one line per method through the points (in order of the cost), Wilson
+/// 95 % bars, the paper's points where `paper_x` gives one. MCL only with `with_mcl` (it sends nothing).
 cv::Mat tradeoff_figure(const std::vector<eval::EvaluationResult>& results, const std::string& title, const std::string& x_label,
-                        double (*x_of)(const Costs&), std::optional<double> (*paper_x)(localization::MethodId)) {
+                        double (*x_of)(const Costs&), std::optional<double> (*paper_x)(localization::MethodId), bool with_mcl = false) {
   const auto costs = by_point(results);
   render::LineChart chart;
   chart.title = title;
@@ -59,7 +61,7 @@ cv::Mat tradeoff_figure(const std::vector<eval::EvaluationResult>& results, cons
   chart.x_log = true;
   const auto methods = methods_of(results);
   for (const auto& m : methods) {
-    if (method_named(m).is_mcl()) continue;  // sends nothing
+    if (method_named(m).is_mcl() && !with_mcl) continue;
     std::vector<std::pair<double, const Costs*>> line;
     for (const auto& [key, c] : costs) {
       if (key.second == m && std::isfinite(x_of(c)) && x_of(c) > 0) line.emplace_back(x_of(c), &c);
@@ -90,6 +92,7 @@ cv::Mat tradeoff_figure(const std::vector<eval::EvaluationResult>& results, cons
 }
 
 double bytes_per_message(const Costs& c) { return c.per_message(static_cast<double>(c.bytes)); }
+double update_ms(const Costs& c) { return c.update_ms_median(); }
 double compute_per_message(const Costs& c) { return c.per_message(c.compress_ms + c.fuse_ms); }
 std::optional<double> paper_compute(localization::MethodId method) {
   const auto p = paper_runtime(method);
@@ -143,8 +146,10 @@ std::string sweep_markdown(const std::vector<eval::EvaluationResult>& results) {
   const auto costs = by_point(results);
   std::string out =
       "## Every point\n\nSuccess of the scored robots with its Wilson 95 % interval, then per message received: bytes "
-      "(header and checksum included), payload elements and compute (compression plus fusion, ms, the mean).\n\n| point | method | "
-      "runs | success | 95 % interval | bytes | elements | compute ms |\n|---|---|---|---|---|---|---|---|\n";
+      "(header and checksum included), payload elements and compute (compression plus fusion, ms, the mean); then per filter "
+      "update its time (the median of the runs' medians, ms) and its particles (the runs' means; docs/metrics.md).\n\n| point | "
+      "method | runs | success | 95 % interval | bytes | elements | compute ms | update ms | particles |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n";
   const auto points = points_of(results);
   for (const auto& p : points) {
     for (const auto& m : methods_of(results)) {
@@ -155,7 +160,8 @@ std::string sweep_markdown(const std::vector<eval::EvaluationResult>& results) {
       out += "| " + p + " | " + m + " | " + std::to_string(c.runs) + " | " + format_number("%.1f%%", 100.0 * c.successes / c.runs) + " | " +
              format_number("[%.0f-", 100.0 * ci.lo) + format_number("%.0f]", 100.0 * ci.hi) + " | " +
              format_number("%.0f", bytes_per_message(c)) + " | " + format_number("%.1f", c.per_message(c.elements)) + " | " +
-             format_number("%.2f", compute_per_message(c)) + " |\n";
+             format_number("%.2f", compute_per_message(c)) + " | " + format_number("%.2f", c.update_ms_median()) + " | " +
+             format_number("%.0f", c.particles_mean()) + " |\n";
     }
   }
   for (const auto& p : points) {
@@ -173,6 +179,11 @@ std::string sweep_markdown(const std::vector<eval::EvaluationResult>& results) {
 cv::Mat pareto_figure(const std::vector<eval::EvaluationResult>& results) {
   return tradeoff_figure(results, "Success against bandwidth", "bytes per message received (log scale)", bytes_per_message,
                          paper_bytes_per_message);
+}
+
+cv::Mat compute_figure(const std::vector<eval::EvaluationResult>& results) {
+  return tradeoff_figure(results, "Success against the filter's compute",
+                         "filter update per step, ms (the median of the runs' medians, log scale)", update_ms, nullptr, true);
 }
 
 cv::Mat cost_figure(const std::vector<eval::EvaluationResult>& results) {

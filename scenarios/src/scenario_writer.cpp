@@ -179,6 +179,13 @@ std::uint64_t scenario_fingerprint(const Scenario& scenario) {
   return fnv1a(write_scenario(simulated));
 }
 
+std::string_view filter_init_name(FilterInit init) {
+  for (const auto& [name, value] : schema::kFilterNames) {
+    if (value == init) return name;
+  }
+  return "?";
+}
+
 std::uint64_t definition_fingerprint(const Scenario& scenario) { return fnv1a(write_scenario(scenario)); }
 
 std::string fingerprint_text(std::uint64_t fingerprint) {

@@ -111,6 +111,7 @@ eval::EvaluationResult row(const char* method, const char* budget, int repeat, b
   r.summary.compress_ms_total = 2.0 * static_cast<double>(messages);
   r.summary.fuse_ms_total = 1.0 * static_cast<double>(messages);
   r.summary.update_ms_median = 5.0;
+  r.summary.particles_mean = 500.0 + 100.0 * repeat;
   return r;
 }
 
@@ -179,7 +180,8 @@ TEST(ResourceReport, SweepTablesCostAndFiguresPerPoint) {
       row("compresspp", "64", 0, true, 3, 544, 64), row("compresspp", "64", 1, true, 1, 544, 64)};
   const std::string sweep = sweep_markdown(results);
   // Success 1 of 2 with Wilson's [9-91]; bytes and compute per message received: 96 B, 2 + 1 ms.
-  EXPECT_NE(sweep.find("| budget=8 | thinning | 2 | 50.0% | [9-91] | 96 | 8.0 | 3.00 |"), std::string::npos) << sweep;
+  // Then the filter's update, the median of the runs' medians, and its particles, the runs' mean.
+  EXPECT_NE(sweep.find("| budget=8 | thinning | 2 | 50.0% | [9-91] | 96 | 8.0 | 3.00 | 5.00 | 550 |"), std::string::npos) << sweep;
   EXPECT_NE(sweep.find("| budget=64 | compresspp | 2 | 100.0% | [34-100] | 544 | 64.0 | 3.00 |"), std::string::npos) << sweep;
   EXPECT_LT(sweep.find("| budget=8 |"), sweep.find("| budget=64 |"));  // points in the order of their values
   EXPECT_LT(sweep.find("\n## budget=8\n"), sweep.find("\n## budget=64\n"));
@@ -191,8 +193,8 @@ TEST(ResourceReport, SweepTablesCostAndFiguresPerPoint) {
   testing::TempDir dir;
   eval::write_results_csv(results, dir.path().string());
   const auto written = write_report(results, dir.path().string());
-  EXPECT_EQ(written.size(), 4u);
-  for (const char* f : {"results.csv", "sweep.md", "cost.md", "pareto.png", "cost.png"}) {
+  EXPECT_EQ(written.size(), 5u);
+  for (const char* f : {"results.csv", "sweep.md", "cost.md", "pareto.png", "cost.png", "compute.png"}) {
     EXPECT_TRUE(std::filesystem::exists(dir.path() / f)) << f;
   }
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "table.md"));

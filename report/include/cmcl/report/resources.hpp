@@ -26,5 +26,8 @@ std::string sweep_markdown(const std::vector<eval::EvaluationResult>& results);
 cv::Mat pareto_figure(const std::vector<eval::EvaluationResult>& results);
 /// The same against compression plus fusion time per message (cost.png).
 cv::Mat cost_figure(const std::vector<eval::EvaluationResult>& results);
+/// The same against the filter's update time per step, MCL included (compute.png): what a beam
+/// budget or adaptive particle counts buy (docs/scenario-format.md, "Compute").
+cv::Mat compute_figure(const std::vector<eval::EvaluationResult>& results);
 
 }  // namespace cmcl::report

@@ -87,6 +87,9 @@ struct ObservationSpec {
   bool operator==(const ObservationSpec&) const = default;
 };
 
+/// The name a scenario file gives `init` (`robots[i].filter`): global, tracking, delocalized or hypotheses.
+std::string_view filter_init_name(FilterInit init);
+
 /// The filters' compute (docs/scenario-format.md, "Compute"): beams weighed per scan and adaptive
 /// particle counts. Off by default (the paper: every beam, a fixed count); it changes what the
 /// filters compute, never what the simulator senses.
