@@ -212,12 +212,11 @@ RobotSummary summarize_robot(const sim::LocalizationRunner& runner, const scenar
   std::tie(s.compress_ms_median, s.compress_ms_total) = median_and_total(compress_ms);
   std::tie(s.fuse_ms_median, s.fuse_ms_total) = median_and_total(fuse_ms);
   std::tie(s.update_ms_median, s.update_ms_total) = median_and_total(runner.update_ms(robot, method));
-  const auto& counts = runner.particle_counts(robot, method);
-  if (!counts.empty()) {
-    double total = 0.0;
-    for (const std::size_t n : counts) total += static_cast<double>(n), s.particles_peak = std::max(s.particles_peak, n);
-    s.particles_mean = total / static_cast<double>(counts.size());
+  Mean particles;
+  for (const std::size_t n : runner.particle_counts(robot, method)) {
+    particles.add(static_cast<double>(n)), s.particles_peak = std::max(s.particles_peak, n);
   }
+  s.particles_mean = particles.value();
   if (runner.delocalized_at_s(robot) >= 0.0) s.delocalized_at_s = runner.delocalized_at_s(robot);
   s.within_per_second = s.truth_known ? within_per_second(samples, s.metrics.t0_s) : "";
   return s;
