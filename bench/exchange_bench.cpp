@@ -130,6 +130,25 @@ void BM_Fuse(benchmark::State& state, MethodId method, std::optional<int> size) 
   }
 }
 
+/// Fusion on beliefs from a run: the saved observer's message at its detection, fused into that
+/// same saved belief (eight modes over Env2), as a delocalized receiver that sees it.
+void BM_FuseSaved(benchmark::State& state, MethodId method, std::optional<int> size) {
+  const SavedBelief& a = multimodal_observer();
+  const ExchangeConfig config = config_for(size);
+  Rng rng(3);
+  const auto message = compress_belief(method, a.particles, a.range_m, a.bearing_rad, 0, 1, 0.0, config, rng);
+  FilterConfig fc;
+  fc.particles = static_cast<int>(a.particles.size());
+  ParticleFilter receiver(open_map(), fc, Rng(4));
+  for (auto _ : state) {
+    state.PauseTiming();
+    receiver.particles_mut() = a.particles;
+    state.ResumeTiming();
+    fuse_belief(message, receiver, config);
+    benchmark::DoNotOptimize(receiver.particles().x.data());
+  }
+}
+
 /// The fidelity measures of one message (docs/metrics.md, "Fidelity"), as the runner takes them
 /// for every message sent: on the saved belief's 10000 hypotheses, so the MMD draws 4096.
 void BM_Fidelity(benchmark::State& state, MethodId method, std::optional<int> size) {
@@ -151,7 +170,7 @@ void BM_Fidelity(benchmark::State& state, MethodId method, std::optional<int> si
 }  // namespace
 
 // Every method of the registry at its defaults, and at 64 elements (the paper's budget) where it
-// has a size: BM_Compress/<method> and BM_Compress/<method>_64, the same for BM_Fuse.
+// has a size: BM_Compress/<method> and BM_Compress/<method>_64, the same for BM_Fuse and the others.
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   for (const MethodId method : MethodId::all()) {
@@ -163,6 +182,7 @@ int main(int argc, char** argv) {
     for (const auto& [name, size] : variants) {
       benchmark::RegisterBenchmark(("BM_Compress/" + name).c_str(), BM_Compress, method, size)->Unit(benchmark::kMillisecond);
       benchmark::RegisterBenchmark(("BM_Fuse/" + name).c_str(), BM_Fuse, method, size)->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("BM_FuseSaved/" + name).c_str(), BM_FuseSaved, method, size)->Unit(benchmark::kMillisecond);
       benchmark::RegisterBenchmark(("BM_CompressMultimodal/" + name).c_str(), BM_CompressMultimodal, method, size)
           ->Unit(benchmark::kMillisecond);
       benchmark::RegisterBenchmark(("BM_Fidelity/" + name).c_str(), BM_Fidelity, method, size)->Unit(benchmark::kMillisecond);

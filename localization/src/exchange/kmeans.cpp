@@ -1,11 +1,13 @@
 #include "cmcl/localization/exchange/kmeans.hpp"
 #include "cmcl/core/pose.hpp"
 #include "cmcl/localization/vector_clones.hpp"
+#include "../vector_lanes.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -45,14 +47,11 @@ const PointRuns& runs_of(std::span<const Eigen::Vector2d> source) {
   return runs;
 }
 
-/// Vectors of eight lanes (GCC's and Clang's vector extension; each target clone lowers them to
-/// its own registers).
-using Doubles = double __attribute__((vector_size(64)));
-using Int64s = std::int64_t __attribute__((vector_size(64)));
-using Uint32s = std::uint32_t __attribute__((vector_size(32)));
-constexpr std::size_t kLanes = 8;
-
-inline void load(Doubles& v, const double* from) { std::memcpy(&v, from, sizeof v); }
+using lanes::Doubles;
+using lanes::Int64s;
+using lanes::kLanes;
+using lanes::load;
+using lanes::Uint32s;
 
 /// Runs per block of the seeding's sums.
 constexpr std::size_t kSumBlock = 256;
@@ -310,17 +309,37 @@ Eigen::Matrix2d noisy_covariance(const GaussianCluster& c, double noise_variance
 }
 }  // namespace
 
+namespace {
+/// q_i = d_i' A d_i with d_i = (x_i - mx, y_i - my) and A = [a b; c e] for every receiver particle,
+/// as Eigen evaluates d.dot(A * d) for one particle (the products, then their sums), and a byte
+/// per particle, 1 where q_i <= kGaussianCutoff. An element-wise loop, so that it vectorises.
+CMCL_VECTOR_CLONES void quadratic_forms(const double* __restrict x, const double* __restrict y, std::size_t n, double mx, double my,
+                                        double a, double b, double c, double e, double* __restrict q, std::uint8_t* __restrict near) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = x[i] - mx, dy = y[i] - my;
+    q[i] = dx * (a * dx + b * dy) + dy * (c * dx + e * dy);
+    near[i] = q[i] <= kGaussianCutoff;
+  }
+}
+}  // namespace
+
 std::vector<double> GaussianMixtureMethod::likelihood(const Payload& payload, const ParticleSet& receiver, double noise_variance_m2) {
-  std::vector<double> factor(receiver.size(), 0.0);
+  // Component by component, the quadratic forms of all particles in vector registers, then the
+  // exp of those within the cutoff: each particle's sum adds the components in their order.
+  const std::size_t n = receiver.size();
+  std::vector<double> factor(n, 0.0);
+  thread_local std::vector<double> form_kept;
+  thread_local std::vector<std::uint8_t> near_kept;
+  std::vector<double>& form = form_kept;
+  std::vector<std::uint8_t>& near = near_kept;
+  form.resize(n), near.resize(n);
   for (const auto& c : payload.clusters) {
     const Eigen::Matrix2d s = noisy_covariance(c, noise_variance_m2);
     const Eigen::Matrix2d inv = s.inverse();
     const double norm = c.weight / (2.0 * std::numbers::pi * std::sqrt(s.determinant()));
-    for (std::size_t i = 0; i < receiver.size(); ++i) {
-      const Eigen::Vector2d d(receiver.x[i] - c.mean_m.x(), receiver.y[i] - c.mean_m.y());
-      const double q = d.dot(inv * d);
-      if (q <= kGaussianCutoff) factor[i] += norm * std::exp(-0.5 * q);
-    }
+    quadratic_forms(receiver.x.data(), receiver.y.data(), n, c.mean_m.x(), c.mean_m.y(), inv(0, 0), inv(0, 1), inv(1, 0), inv(1, 1),
+                    form.data(), near.data());
+    lanes::for_each_set(near, [&](std::size_t i) { factor[i] += norm * std::exp(-0.5 * form[i]); });
   }
   return factor;
 }

@@ -1,7 +1,13 @@
 #include "cmcl/localization/exchange/prorok.hpp"
 
 #include "cmcl/core/pose.hpp"
+#include "cmcl/localization/vector_clones.hpp"
+#include "../vector_lanes.hpp"
 
+#include <algorithm>
+#include <bit>
+#include <limits>
+#include <cstring>
 #include <array>
 #include <cstdint>
 #include <cmath>
@@ -156,21 +162,89 @@ std::vector<double> prorok_original_likelihood(const ProrokPayload& payload, con
   return factor;
 }
 
+namespace {
+
+using lanes::Doubles;
+using lanes::Int64s;
+using lanes::kLanes;
+
+/// Where a cluster's term is certainly skipped or certainly 0, from squared distances and dot
+/// products only (no square root, division or atan2), with margins far above their rounding:
+/// - outside the annulus d^2 > outer2 or d^2 < inner2 the range term exceeds the cutoff, so the
+///   term is skipped;
+/// - beyond the bearing window the bearing term exceeds kZeroExponent and exp() gives exactly 0:
+///   with u the window's direction and cos2 = cos^2 of its half width, a particle at d is beyond it
+///   where d.u < 0 or (d.u)^2 < cos2 |d|^2 (a half width below pi / 2: `narrow`), or where d.u < 0
+///   and (d.u)^2 > cos2 |d|^2 (above pi / 2: `wide`).
+struct PolarWindow {
+  double cx = 0, cy = 0;
+  double outer2 = std::numeric_limits<double>::infinity(), inner2 = -std::numeric_limits<double>::infinity();
+  double ux = 0, uy = 0, cos2 = 0;
+  bool narrow = false, wide = false;  // the case that applies, if any
+};
+
+/// -2 ln of a value below the smallest subnormal: exp(-kZeroExponent / 2) == 0.
+constexpr double kZeroExponent = 1600.0;
+
+PolarWindow polar_window(const ProrokCluster& c) {
+  PolarWindow w;
+  w.cx = c.centroid.x(), w.cy = c.centroid.y();
+  const double m = c.mean.x(), vr = c.variance.x(), vb = c.variance.y();
+  // |r - m| > reach is a range term above the cutoff; the margins (1e-6 relative, 1e-9 of m)
+  // exceed the rounding of r, r - m and the term by seven orders of magnitude.
+  const double reach = std::sqrt(kGaussianCutoff * vr) * (1.0 + 1e-6) + 1e-9 * std::abs(m);
+  if (m + reach > 0.0) w.outer2 = (m + reach) * (m + reach);
+  if (m - reach > 0.0) w.inner2 = (m - reach) * (m - reach);
+  // A bearing deviation beyond sqrt(kZeroExponent vb) makes the term exactly 0 (the weight and
+  // norm finite); with a margin of 1e-6 rad and 1e-6 relative.
+  const double half_width = std::sqrt(kZeroExponent * vb) * (1.0 + 1e-6) + 1e-6;
+  if (std::isfinite(c.weight) && std::isfinite(vr * vb) && half_width < std::numbers::pi - 1e-3) {
+    const double direction = static_cast<double>(c.centroid.z()) + static_cast<double>(c.mean.y());
+    w.ux = std::cos(direction), w.uy = std::sin(direction);
+    const double cos_half = std::cos(half_width);
+    w.cos2 = cos_half * cos_half;
+    (cos_half >= 0.0 ? w.narrow : w.wide) = true;
+  }
+  return w;
+}
+
+/// A byte per receiver particle, 1 where the cluster's term may be neither skipped nor 0
+/// (PolarWindow); NaN coordinates stay candidates. An element-wise loop, so that it vectorises.
+CMCL_VECTOR_CLONES void polar_candidates(const double* __restrict x, const double* __restrict y, std::size_t n, PolarWindow w,
+                                         std::uint8_t* __restrict candidate) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const double dx = x[i] - w.cx, dy = y[i] - w.cy;
+    const double d2 = dx * dx + dy * dy, along = dx * w.ux + dy * w.uy;
+    const double along2 = along * along, edge2 = w.cos2 * d2;
+    const bool behind = along < 0.0;
+    const bool outside = (d2 > w.outer2) | (d2 < w.inner2);
+    const bool beyond = (w.narrow & (behind | (along2 < edge2))) | (w.wide & behind & (along2 > edge2));
+    candidate[i] = !(outside | beyond);
+  }
+}
+
+}  // namespace
+
 std::vector<double> Prorok::likelihood(const Payload& payload, const ParticleSet& receiver, double) {
-  // A cluster whose range term alone exceeds the cutoff contributes < exp(-cutoff / 2) of its
-  // peak: skipped.
-  std::vector<double> factor(receiver.size());
-  for (std::size_t i = 0; i < receiver.size(); ++i) {
-    double f = 0.0;
-    for (const auto& c : payload.clusters) {
-      const double vr = c.variance.x(), vb = c.variance.y();
+  // Cluster by cluster, each particle's terms added in the clusters' order. A cluster whose range
+  // term alone exceeds the cutoff contributes < exp(-cutoff / 2) of its peak: skipped. The
+  // particles a cluster certainly skips or gives exactly 0 are left out before any square root or
+  // atan2 (polar_candidates); the others get the term as a particle by particle loop computes it.
+  const std::size_t n = receiver.size();
+  std::vector<double> factor(n, 0.0);
+  thread_local std::vector<std::uint8_t> candidate_kept;
+  std::vector<std::uint8_t>& candidate = candidate_kept;
+  candidate.resize(n);
+  for (const auto& c : payload.clusters) {
+    polar_candidates(receiver.x.data(), receiver.y.data(), n, polar_window(c), candidate.data());
+    const double vr = c.variance.x(), vb = c.variance.y();
+    lanes::for_each_set(candidate, [&](std::size_t i) {
       const double dx = receiver.x[i] - c.centroid.x(), dy = receiver.y[i] - c.centroid.y();
       const double dr = std::sqrt(dx * dx + dy * dy) - c.mean.x();
-      if (dr * dr / vr > kGaussianCutoff) continue;
+      if (dr * dr / vr > kGaussianCutoff) return;
       const double db = wrap_angle(std::atan2(dy, dx) - c.centroid.z() - c.mean.y());
-      f += c.weight * std::exp(-0.5 * (dr * dr / vr + db * db / vb)) / (2.0 * std::numbers::pi * std::sqrt(vr * vb));
-    }
-    factor[i] = f;
+      factor[i] += c.weight * std::exp(-0.5 * (dr * dr / vr + db * db / vb)) / (2.0 * std::numbers::pi * std::sqrt(vr * vb));
+    });
   }
   return factor;
 }
