@@ -37,6 +37,20 @@ std::string within_per_second(const std::vector<Sample>& samples, double t0_s) {
   return out;
 }
 
+/// The particle count after the last update at or before t0 + 0, 1, 2 ... s (before the first
+/// update, that of the first), to the last update, separated by spaces.
+std::string particles_per_second(const std::vector<sim::LocalizationRunner::ParticleCount>& counts, double t0_s) {
+  std::string out;
+  std::size_t k = 0;
+  for (int tau = 0; tau <= kCurveSeconds && !counts.empty(); ++tau) {
+    const double t = t0_s + tau;
+    if (t > counts.back().t_s + 1e-9) break;
+    while (k + 1 < counts.size() && counts[k + 1].t_s <= t + 1e-9) ++k;
+    out += (out.empty() ? "" : " ") + std::to_string(counts[k].particles);
+  }
+  return out;
+}
+
 double parse_double(const std::string& text) {
   std::size_t used = 0;
   const double v = std::stod(text, &used);
@@ -54,6 +68,11 @@ std::size_t parse_count(const std::string& text) {
 }
 std::string parse_curve(const std::string& text) {
   if (text.find_first_not_of("01") != std::string::npos) throw std::invalid_argument("expected 0s and 1s, got '" + text + "'");
+  return text;
+}
+std::string parse_counts(const std::string& text) {
+  if (text.find_first_not_of("0123456789 ") != std::string::npos)
+    throw std::invalid_argument("expected counts separated by spaces, got '" + text + "'");
   return text;
 }
 bool parse_bool(const std::string& text) {
@@ -102,6 +121,7 @@ const SummaryField kSummaryFields[] = {
     CMCL_FIELD("messages_skipped", messages_skipped, parse_count),
     CMCL_FIELD("particles_mean", particles_mean, parse_optional),
     CMCL_FIELD("particles_peak", particles_peak, parse_count),
+    CMCL_FIELD("particles_per_second", particles_per_second, parse_counts),
     CMCL_TIMING("compress_ms_median", compress_ms_median, parse_optional),
     CMCL_TIMING("compress_ms_total", compress_ms_total, parse_double),
     CMCL_TIMING("fuse_ms_median", fuse_ms_median, parse_optional),
@@ -213,10 +233,10 @@ RobotSummary summarize_robot(const sim::LocalizationRunner& runner, const scenar
   std::tie(s.fuse_ms_median, s.fuse_ms_total) = median_and_total(fuse_ms);
   std::tie(s.update_ms_median, s.update_ms_total) = median_and_total(runner.update_ms(robot, method));
   Mean particles;
-  for (const std::size_t n : runner.particle_counts(robot, method)) {
-    particles.add(static_cast<double>(n)), s.particles_peak = std::max(s.particles_peak, n);
-  }
+  const auto& counts = runner.particle_counts(robot, method);
+  for (const auto& c : counts) particles.add(static_cast<double>(c.particles)), s.particles_peak = std::max(s.particles_peak, c.particles);
   s.particles_mean = particles.value();
+  s.particles_per_second = particles_per_second(counts, s.metrics.t0_s);
   if (runner.delocalized_at_s(robot) >= 0.0) s.delocalized_at_s = runner.delocalized_at_s(robot);
   s.within_per_second = s.truth_known ? within_per_second(samples, s.metrics.t0_s) : "";
   return s;

@@ -108,7 +108,7 @@ def register_method(name: str, compress: Callable, family: str = "points", summa
 # --- tables -----------------------------------------------------------------------------------
 
 # Columns of cmcl's CSV files that are text even when every value is made of digits.
-_TEXT_COLUMNS = {"within_per_second", "scenario_fingerprint", "revision", "scenario", "environment", "method", "robot", "sender",
+_TEXT_COLUMNS = {"within_per_second", "particles_per_second", "scenario_fingerprint", "revision", "scenario", "environment", "method", "robot", "sender",
                  "receiver"}
 
 

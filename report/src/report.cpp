@@ -47,8 +47,10 @@ const Output kOutputs[] = {
      [](const Results& r) -> Content { return pareto_figure(r); }},
     {"cost.png", "success against compression plus fusion time per message", always,
      [](const Results& r) -> Content { return cost_figure(r); }},
-    {"compute.png", "sweeps: success against the filter's update time per step, one line per method across the points", several_points,
-     [](const Results& r) -> Content { return compute_figure(r); }},
+    {"compute.png",
+     "sweeps: success against the filter's update time per step, one line per method across the points; below, the particle count over "
+     "time where KLD-sampling varies it",
+     several_points, [](const Results& r) -> Content { return compute_figure(r); }},
     {"fidelity.md", "the messages' truth mass and MMD per method, the thinning law, Compress++ against each method paired", fidelity,
      [](const Results& r) -> Content { return "# Fidelity of the messages\n\n" + fidelity_markdown(r); }},
     {"fidelity.png", "the messages' truth mass per method against the swept setting; thinning against 1 - (1 - w)^K", fidelity,

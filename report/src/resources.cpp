@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <map>
 #include <set>
+#include <sstream>
 
 namespace cmcl::report {
 namespace {
@@ -181,9 +182,45 @@ cv::Mat pareto_figure(const std::vector<eval::EvaluationResult>& results) {
                          paper_bytes_per_message);
 }
 
+namespace {
+
+/// The particle count after t0, second by second, the mean over each method's runs whose count
+/// varies (KLD-sampling); nothing when no count varies.
+std::optional<cv::Mat> particles_over_time(const std::vector<eval::EvaluationResult>& results) {
+  render::LineChart chart;
+  chart.title = "Particle count after t0 (KLD-sampling: the mean over the runs whose count varies)";
+  chart.x_label = "seconds after t0";
+  chart.y_label = "particles";
+  chart.markers = false;
+  for (const auto& m : methods_of(results)) {
+    std::vector<double> sum, runs;
+    for (const auto& r : results) {
+      const eval::RobotSummary& s = r.summary;
+      if (r.task.method.name() != m || !s.particles_mean || *s.particles_mean == static_cast<double>(s.particles_peak)) continue;
+      std::istringstream counts(s.particles_per_second);
+      std::size_t tau = 0;
+      for (double n; counts >> n; ++tau) {
+        if (tau == sum.size()) sum.push_back(0.0), runs.push_back(0.0);
+        sum[tau] += n, runs[tau] += 1.0;
+      }
+    }
+    if (sum.empty()) continue;
+    render::LineSeries line;
+    line.name = m;
+    for (std::size_t tau = 0; tau < sum.size(); ++tau) line.x.push_back(static_cast<double>(tau)), line.y.push_back(sum[tau] / runs[tau]);
+    chart.series.push_back(std::move(line));
+  }
+  if (chart.series.empty()) return std::nullopt;
+  return render::line_chart(chart, {1000, 620});
+}
+
+}  // namespace
+
 cv::Mat compute_figure(const std::vector<eval::EvaluationResult>& results) {
-  return tradeoff_figure(results, "Success against the filter's compute",
-                         "filter update per step, ms (the median of the runs' medians, log scale)", update_ms, nullptr, true);
+  cv::Mat figure = tradeoff_figure(results, "Success against the filter's compute",
+                                   "filter update per step, ms (the median of the runs' medians, log scale)", update_ms, nullptr, true);
+  if (const auto counts = particles_over_time(results)) cv::vconcat(figure, *counts, figure);
+  return figure;
 }
 
 cv::Mat cost_figure(const std::vector<eval::EvaluationResult>& results) {

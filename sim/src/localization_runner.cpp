@@ -85,7 +85,7 @@ void LocalizationRunner::for_each_filter(int robot, F&& f) {
 }
 
 template <class F>
-void LocalizationRunner::timed_for_each_filter(int robot, F&& f) {
+void LocalizationRunner::timed_for_each_filter(int robot, double t_s, F&& f) {
   using Clock = std::chrono::steady_clock;
   for (localization::ParticleFilter* filter : distinct_[index(robot)]) {
     const auto start = Clock::now();
@@ -99,7 +99,7 @@ void LocalizationRunner::timed_for_each_filter(int robot, F&& f) {
         continue;
       }
       b.update_ms[index(robot)].push_back(pending + ms);
-      b.particle_counts[index(robot)].push_back(filter->particles().size());
+      b.particle_counts[index(robot)].push_back({t_s, filter->particles().size()});
       pending = 0.0;
     }
   }
@@ -128,18 +128,19 @@ localization::ParticleFilter& LocalizationRunner::own_filter(Branch& branch, int
 
 void LocalizationRunner::on_ground_truth(std::int64_t step, int robot, const Pose2& p) { truth_.on_ground_truth(step, robot, p); }
 
-void LocalizationRunner::on_odometry(std::int64_t, int robot, const Pose2& p) {
+void LocalizationRunner::on_odometry(std::int64_t step, int robot, const Pose2& p) {
   odometry_[index(robot)] = p;
   if (!odometry_origin_[index(robot)]) odometry_origin_[index(robot)] = p;
-  timed_for_each_filter(robot, [&](localization::ParticleFilter& f) {
+  timed_for_each_filter(robot, step_time_s(step, scenario_.steps_per_second), [&](localization::ParticleFilter& f) {
     f.on_odometry(p);
     return false;
   });
 }
 
-void LocalizationRunner::on_scan(std::int64_t, int robot, const robots::Scan& scan) {
+void LocalizationRunner::on_scan(std::int64_t step, int robot, const robots::Scan& scan) {
   const localization::RangeScan range_scan{scan.angle_min_rad, scan.angle_increment_rad, scan.range_max_m, scan.ranges_m, scan.hit};
-  timed_for_each_filter(robot, [&](localization::ParticleFilter& f) { return f.on_scan(range_scan); });
+  timed_for_each_filter(robot, step_time_s(step, scenario_.steps_per_second),
+                        [&](localization::ParticleFilter& f) { return f.on_scan(range_scan); });
 }
 
 void LocalizationRunner::on_detection(std::int64_t step, const Detection& d) {

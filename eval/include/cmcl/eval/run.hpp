@@ -87,6 +87,7 @@ struct RobotSummary {
   /// scenario's count throughout without KLD-sampling.
   std::optional<double> particles_mean;
   std::size_t particles_peak = 0;
+  std::string particles_per_second;  ///< the count at t0 + 0, 1, 2 ... s (as within_per_second), separated by spaces
   /// Wall time inside the loop, ms, median and total (not deterministic: `timing` fields): per
   /// message the robot received, its compression and encoding on the sender and its decoding and
   /// fusion here; per update of its filter (a correction and the predictions before it).

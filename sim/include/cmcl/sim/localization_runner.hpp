@@ -101,9 +101,13 @@ class LocalizationRunner : public EventSink {
   /// Wall time of each update of the robot's filter, ms (not deterministic): a correction and the
   /// predictions since the one before; a filter shared by several methods counts for each of them.
   const std::vector<double>& update_ms(int robot, std::size_t method = 0) const { return branches_[method].update_ms[index(robot)]; }
-  /// The robot's particle count after each update of its filter (docs/models.md, "Adaptive
-  /// particle counts": constant without KLD).
-  const std::vector<std::size_t>& particle_counts(int robot, std::size_t method = 0) const {
+  /// The robot's particle count after each update of its filter and the update's sim time
+  /// (docs/models.md, "Adaptive particle counts": constant without KLD).
+  struct ParticleCount {
+    double t_s = 0.0;
+    std::size_t particles = 0;
+  };
+  const std::vector<ParticleCount>& particle_counts(int robot, std::size_t method = 0) const {
     return branches_[method].particle_counts[index(robot)];
   }
   /// Filters updated per event: one per robot, plus one per method that has delivered it a message.
@@ -122,7 +126,7 @@ class LocalizationRunner : public EventSink {
     std::vector<std::optional<double>> first_message_s;
     std::vector<std::vector<TimedPose>> estimates;
     std::vector<std::vector<double>> update_ms;
-    std::vector<std::vector<std::size_t>> particle_counts;
+    std::vector<std::vector<ParticleCount>> particle_counts;
     std::vector<double> predict_ms;           ///< of the predictions since the robot's last correction
     std::map<std::pair<int, int>, int> sent;  ///< (sender, receiver): messages sent, for max_messages
     /// Messages delivered less than 1 s ago: (index in `exchanges`, when the receiver's mass is due).
@@ -151,9 +155,9 @@ class LocalizationRunner : public EventSink {
   template <class F>
   void for_each_filter(int robot, F&& f);
   /// As for_each_filter, timing each call for the methods that see the filter; `f` returns
-  /// whether it corrected the filter, which ends an update.
+  /// whether it corrected the filter, which ends an update (at sim time `t_s`).
   template <class F>
-  void timed_for_each_filter(int robot, F&& f);
+  void timed_for_each_filter(int robot, double t_s, F&& f);
   /// The exchange configuration with the detection noise of `observer`'s camera.
   const localization::ExchangeConfig& exchange_config(int observer) const { return exchange_configs_[index(observer)]; }
 
