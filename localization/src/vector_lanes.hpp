@@ -1,7 +1,8 @@
 #pragma once
 // Vectors of eight lanes (GCC's and Clang's vector extension) for the loops that
 // CMCL_VECTOR_CLONES compiles once per instruction set: each clone lowers them to its own
-// registers, and every lane computes what a scalar loop would.
+// registers, and every lane computes what a scalar loop would. And the walk over the flags such
+// a loop writes.
 
 #include <cstddef>
 #include <cstdint>
@@ -16,13 +17,6 @@ using Uint32s = std::uint32_t __attribute__((vector_size(32)));
 constexpr std::size_t kLanes = 8;
 
 inline void load(Doubles& v, const double* from) { std::memcpy(&v, from, sizeof v); }
-
-/// Bit l set where lane l of a comparison's result (0 or -1 per lane) is true.
-inline unsigned mask_bits(Int64s mask) {
-  unsigned bits = 0;
-  for (std::size_t l = 0; l < kLanes; ++l) bits |= static_cast<unsigned>(mask[l] & 1) << l;
-  return bits;
-}
 
 /// f(i) for every i, in order, where flags[i] != 0; eight flags at a time are skipped when all 0.
 template <class F>

@@ -4,13 +4,10 @@
 #include "cmcl/localization/vector_clones.hpp"
 #include "../vector_lanes.hpp"
 
-#include <algorithm>
-#include <bit>
-#include <limits>
-#include <cstring>
 #include <array>
 #include <cstdint>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace cmcl::localization {
@@ -164,10 +161,6 @@ std::vector<double> prorok_original_likelihood(const ProrokPayload& payload, con
 
 namespace {
 
-using lanes::Doubles;
-using lanes::Int64s;
-using lanes::kLanes;
-
 /// Where a cluster's term is certainly skipped or certainly 0, from squared distances and dot
 /// products only (no square root, division or atan2), with margins far above their rounding:
 /// - outside the annulus d^2 > outer2 or d^2 < inner2 the range term exceeds the cutoff, so the
@@ -183,7 +176,7 @@ struct PolarWindow {
   bool narrow = false, wide = false;  // the case that applies, if any
 };
 
-/// -2 ln of a value below the smallest subnormal: exp(-kZeroExponent / 2) == 0.
+/// exp(-kZeroExponent / 2) = exp(-800) is below half the smallest subnormal (exp(-745.1)): 0.
 constexpr double kZeroExponent = 1600.0;
 
 PolarWindow polar_window(const ProrokCluster& c) {
