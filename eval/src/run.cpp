@@ -24,30 +24,33 @@ std::vector<Sample> run_samples(const sim::LocalizationRunner& runner, int robot
   return out;
 }
 
-/// '1' / '0': within the thresholds at t0 + 0, 1, 2 ... s (the sample at or before), to the end.
-std::string within_per_second(const std::vector<Sample>& samples, double t0_s) {
-  std::string out;
+/// For t0 + 0, 1, 2 ... s, up to kCurveSeconds or the last item's time: the index of the last of
+/// `items` (each with a time t_s, in order) at or before it; before the first, the first.
+template <class T>
+std::vector<std::size_t> at_each_second(const std::vector<T>& items, double t0_s) {
+  std::vector<std::size_t> out;
   std::size_t k = 0;
-  for (int tau = 0; tau <= kCurveSeconds && !samples.empty(); ++tau) {
+  for (int tau = 0; tau <= kCurveSeconds && !items.empty(); ++tau) {
     const double t = t0_s + tau;
-    if (t > samples.back().t_s + 1e-9) break;
-    while (k + 1 < samples.size() && samples[k + 1].t_s <= t + 1e-9) ++k;
-    out += within(samples[k], {}) ? '1' : '0';
+    if (t > items.back().t_s + 1e-9) break;
+    while (k + 1 < items.size() && items[k + 1].t_s <= t + 1e-9) ++k;
+    out.push_back(k);
   }
   return out;
 }
 
-/// The particle count after the last update at or before t0 + 0, 1, 2 ... s (before the first
-/// update, that of the first), to the last update, separated by spaces.
+/// '1' / '0': within the thresholds at t0 + 0, 1, 2 ... s (the sample at or before), to the end.
+std::string within_per_second(const std::vector<Sample>& samples, double t0_s) {
+  std::string out;
+  for (const std::size_t k : at_each_second(samples, t0_s)) out += within(samples[k], {}) ? '1' : '0';
+  return out;
+}
+
+/// The particle count after the last update at or before t0 + 0, 1, 2 ... s, to the last update,
+/// separated by spaces.
 std::string particles_per_second(const std::vector<sim::LocalizationRunner::ParticleCount>& counts, double t0_s) {
   std::string out;
-  std::size_t k = 0;
-  for (int tau = 0; tau <= kCurveSeconds && !counts.empty(); ++tau) {
-    const double t = t0_s + tau;
-    if (t > counts.back().t_s + 1e-9) break;
-    while (k + 1 < counts.size() && counts[k + 1].t_s <= t + 1e-9) ++k;
-    out += (out.empty() ? "" : " ") + std::to_string(counts[k].particles);
-  }
+  for (const std::size_t k : at_each_second(counts, t0_s)) out += (out.empty() ? "" : " ") + std::to_string(counts[k].particles);
   return out;
 }
 

@@ -1,6 +1,7 @@
 // The single run path: live and replayed runs agree, one summary feeds metrics.json and the
 // results rows under the same names, evaluations score every delocalized or informed robot.
 
+#include "cmcl/core/input_error.hpp"
 #include "cmcl/eval/experiment.hpp"
 #include "cmcl/eval/results_table.hpp"
 #include "cmcl/eval/run.hpp"
@@ -9,7 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
+#include <sstream>
 
 #include "scenario_fixtures.hpp"
 #include "temp_dir.hpp"
@@ -94,6 +97,54 @@ TEST(Run, OneSummaryFeedsMetricsJsonAndResultsRowsByTheSameNames) {
   EXPECT_EQ(results_csv_row(back[0]), results_csv_row(r));
   EXPECT_EQ(metrics["robots"]["B"]["success"].get<bool>(), out.robots[1].metrics.success);
   EXPECT_EQ(metrics["robots"]["B"]["bytes_total"].get<std::size_t>(), out.robots[1].bytes_total);
+}
+
+/// The counts of a particles_per_second text.
+std::vector<std::size_t> counts_of(const std::string& text) {
+  std::vector<std::size_t> out;
+  std::istringstream in(text);
+  for (std::size_t n; in >> n;) out.push_back(n);
+  return out;
+}
+
+TEST(Run, ParticlesPerSecondFollowTheCountFromT0) {
+  auto scenario = testing::two_robots_env1(4, 20.0);
+  const auto method = localization::MethodId::of<localization::Thinning>();
+  const RobotSummary fixed = eval::Run(spec_of(scenario, method)).execute().front().robots[1];
+  const auto every = counts_of(fixed.particles_per_second);
+  ASSERT_FALSE(every.empty());
+  // One count per second from t0 (here 0) to the last update (the robots stop before 20 s), the
+  // run's 800 particles throughout.
+  EXPECT_EQ(fixed.metrics.t0_s, 0.0);
+  EXPECT_GE(every.size(), 10u);
+  EXPECT_LE(every.size(), 21u);
+  for (const std::size_t n : every) EXPECT_EQ(n, 800u);
+  // With KLD-sampling the counts move within its bounds, and the peak and mean agree with them.
+  scenario.compute.kld.enabled = true;
+  const RobotSummary kld = eval::Run(spec_of(scenario, method)).execute().front().robots[1];
+  const auto adapted = counts_of(kld.particles_per_second);
+  ASSERT_EQ(adapted.size(), every.size());
+  for (const std::size_t n : adapted) {
+    EXPECT_GE(n, 500u);
+    EXPECT_LE(n, kld.particles_peak);
+  }
+  EXPECT_LT(*std::min_element(adapted.begin(), adapted.end()), 800u);
+}
+
+TEST(Run, AResultsRowWithUnreadableParticleCountsIsRejectedByColumn) {
+  eval::Run run(spec_of(testing::two_robots_env1(4, 5.0), localization::MethodId::of<localization::Thinning>()));
+  const RunOutcome out = run.execute().front();
+  EvaluationResult r{{"file", "s", "env1", run.spec().methods.front(), 0, {}, 0}, out.seed, out.robots[1], 1.5, "rev"};
+  for (const std::string bad : {"500;600", "-5 10", "5e2"}) {
+    r.summary.particles_per_second = bad;
+    const std::string row = results_csv_row(r);
+    try {
+      parse_results_csv(results_csv_header() + "\n" + row + "\n", "results.csv");
+      ADD_FAILURE() << bad << " was read";
+    } catch (const cmcl::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("particles_per_second"), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Run, NetworkSummaryCountsFatesLoadAndQueueDelay) {
