@@ -215,18 +215,21 @@ std::vector<double> gaussian_kernel_means(const PointsRef& p, const PointsRef& q
   // The nearest and farthest corner of q's bounding box bound every squared distance from a point,
   // also after rounding (each step is monotonic). Where even the nearest gives an exponent at or
   // below kMinExponent, every kernel value of the row is 0 and so is its mean; where even the
-  // farthest stays above it, the row needs no clamping (exponents_stay_above_min).
+  // farthest stays above it, the row needs no clamping (exponents_stay_above_min). A NaN among the
+  // points has no box: then every row is computed in full.
   const auto [x_min, x_max] = std::minmax_element(qx.begin(), qx.end());
   const auto [y_min, y_max] = std::minmax_element(qy.begin(), qy.end());
+  const bool boxed = std::none_of(qx.begin(), qx.end(), [](double v) { return std::isnan(v); }) &&
+                     std::none_of(qy.begin(), qy.end(), [](double v) { return std::isnan(v); });
   const double neg_inv_lambda2 = -1.0 / lambda2;
   for (std::size_t i = 0; i < np; ++i) {
     const auto r = static_cast<Eigen::Index>(i);
     const double x = p(r, 0), y = p(r, 1);
     const double near_x = x < *x_min ? *x_min - x : (x > *x_max ? x - *x_max : 0.0);
     const double near_y = y < *y_min ? *y_min - y : (y > *y_max ? y - *y_max : 0.0);
-    if ((near_x * near_x + near_y * near_y) * neg_inv_lambda2 <= kMinExponent) continue;
+    if (boxed && (near_x * near_x + near_y * near_y) * neg_inv_lambda2 <= kMinExponent) continue;
     const double far_x = std::max(x - *x_min, *x_max - x), far_y = std::max(y - *y_min, *y_max - y);
-    const bool clamp = !((far_x * far_x + far_y * far_y) * neg_inv_lambda2 > kMinExponent);
+    const bool clamp = !boxed || !((far_x * far_x + far_y * far_y) * neg_inv_lambda2 > kMinExponent);
     gaussian_row(qx.data(), qy.data(), nq, x, y, neg_inv_lambda2, clamp, exponents.data(), row.data());
     means[i] = lane_sum(row.data(), nq) / static_cast<double>(nq);
   }

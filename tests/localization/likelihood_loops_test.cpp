@@ -184,6 +184,11 @@ TEST(LikelihoodLoops, PointMethodsEqualThePlainLoop) {
       expect_same_bits(Naive::likelihood(payload, r, noise), points_loop(payload, r, noise));
     }
   }
+  // A NaN point makes every row NaN, as the plain loop does: no row is skipped by the box.
+  const auto m = message_of(MethodId::of<Naive>(), observer(64, 0.05, 11), 0, 12);
+  PointPayload broken = std::get<MethodPayload<Naive>>(m.payload).value;
+  broken.points[5].x() = std::numeric_limits<float>::quiet_NaN();
+  expect_same_bits(Naive::likelihood(broken, r, 1e-3), points_loop(broken, r, 1e-3));
 }
 
 }  // namespace

@@ -306,9 +306,7 @@ Eigen::Matrix2d noisy_covariance(const GaussianCluster& c, double noise_variance
   s << c.covariance_m2.x() + noise_variance_m2, c.covariance_m2.y(), c.covariance_m2.y(), c.covariance_m2.z() + noise_variance_m2;
   return s;
 }
-}  // namespace
 
-namespace {
 /// q_i = d_i' A d_i with d_i = (x_i - mx, y_i - my) and A = [a b; c e] for every receiver particle,
 /// as Eigen evaluates d.dot(A * d) for one particle (the products, then their sums), and a byte
 /// per particle, 1 where q_i <= kGaussianCutoff. An element-wise loop, so that it vectorises.
