@@ -36,10 +36,10 @@ table_iv:
 # bench/exchange_bench at the methods' defaults, 10000 particles, on the project's 2-core
 # machine: compression and fusion, ms (docs/benchmarks.md, "Exchange methods").
 micro_benchmarks:
-  thinning:   [0.21, 0.78]
-  naive:      [2.5, 80.0]
-  fox:        [0.76, 0.23]
-  prorok:     [0.74, 0.74]
+  thinning:   [0.21, 0.53]
+  naive:      [2.5, 45.1]
+  fox:        [0.76, 0.21]
+  prorok:     [0.74, 0.58]
   kmeans:     [0.34, 0.21]
-  compresspp: [4.5, 0.72]
-  gmm:        [2.6, 0.25]
+  compresspp: [4.5, 0.53]
+  gmm:        [2.6, 0.16]
