@@ -208,9 +208,11 @@ std::vector<double> gaussian_kernel_means(const PointsRef& p, const PointsRef& q
   std::vector<double> means(np, 0.0);
   if (np == 0 || nq == 0) return means;
   std::vector<double> qx(nq), qy(nq), exponents(nq), row(nq);
+  bool boxed = true;  // no NaN among the points
   for (std::size_t j = 0; j < nq; ++j) {
     qx[j] = q(static_cast<Eigen::Index>(j), 0);
     qy[j] = q(static_cast<Eigen::Index>(j), 1);
+    boxed = boxed && !std::isnan(qx[j]) && !std::isnan(qy[j]);
   }
   // The nearest and farthest corner of q's bounding box bound every squared distance from a point,
   // also after rounding (each step is monotonic). Where even the nearest gives an exponent at or
@@ -219,8 +221,6 @@ std::vector<double> gaussian_kernel_means(const PointsRef& p, const PointsRef& q
   // points has no box: then every row is computed in full.
   const auto [x_min, x_max] = std::minmax_element(qx.begin(), qx.end());
   const auto [y_min, y_max] = std::minmax_element(qy.begin(), qy.end());
-  const bool boxed = std::none_of(qx.begin(), qx.end(), [](double v) { return std::isnan(v); }) &&
-                     std::none_of(qy.begin(), qy.end(), [](double v) { return std::isnan(v); });
   const double neg_inv_lambda2 = -1.0 / lambda2;
   for (std::size_t i = 0; i < np; ++i) {
     const auto r = static_cast<Eigen::Index>(i);

@@ -1,8 +1,9 @@
 // The fused likelihoods of Prorok, the Gaussian mixtures and the point methods leave out, before
 // any square root, atan2 or exp, the particles a component certainly skips or gives exactly 0, and
-// compute the rest in vector registers (docs/benchmarks.md, "Fusion"). Each must equal, bit for
-// bit, the plain particle by particle loop written here from docs/exchange-methods.md, on beliefs
-// near and far, narrow and wide bearing windows and components that cannot be culled.
+// compute the rest in vector registers (docs/benchmarks.md, "Fusion at the floor of its exact
+// sums"). Each must equal, bit for bit, the plain particle by particle loop written here from
+// docs/exchange-methods.md, on beliefs near and far, narrow and wide bearing windows and
+// components that cannot be culled.
 
 #include "cmcl/core/pose.hpp"
 #include "cmcl/localization/exchange.hpp"
